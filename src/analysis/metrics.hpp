@@ -1,0 +1,62 @@
+#pragma once
+// Metrics of a simulated run. Conventions (documented in README "Metrics"):
+//  - y = θ_l; r_f = r(t_final); e = r - y.
+//  - final_error = r_f - y(t_final).
+//  - step metrics only when r is constant after t = 0: step Δ = r_f - y(0).
+//    overshoot [%] = 100·max(0, max sign(Δ)(y - r_f))/|Δ|, and rise time (10 %→90 % of Δ)
+//    are null when |Δ| ≤ settling_band (the paper's step starts at y = r);
+//    settling_time = last time |y - r_f| > settling_band (absolute band, rad; 0 when never
+//    outside, null when still outside at t_final); peak_deviation = max |y - r_f|.
+//  - iae = ∫|r - y| dt (trapezoid on the output grid).
+//  - torque_peak = max |τ| over output samples and every accepted step end.
+//  - contact_switches = number of gap→flank transitions (gear impacts);
+//    impact_speed_max = max |θ̇| at those impacts.
+//  - limit cycle: on the tail (last tail_fraction of the horizon) y - mean(y) must cross
+//    zero at least 6 times, with regular spacing (relative std of periods ≤ 0.2), an
+//    amplitude above limit_cycle_tol and no decay (last-cycle amplitude ≥ 0.5 of the first).
+#include <optional>
+#include <string>
+
+#include "analysis/equilibrium.hpp"
+#include "sim/simulate.hpp"
+
+namespace gts {
+
+struct MetricsOptions {
+  double settling_band = 0.02;     // absolute band around r_f for settling  [rad]
+  double tail_fraction = 0.3;      // fraction of the horizon used for limit cycles [-]
+  double limit_cycle_tol = 1e-6;   // minimal amplitude of y for a limit cycle [rad]
+};
+
+struct LimitCycle {
+  bool detected = false;
+  double period = 0.0;           // [s]
+  double amplitude_y = 0.0;      // half peak-to-peak of y on the tail [rad]
+  double amplitude_theta = 0.0;  // half peak-to-peak of θ on the tail [rad]
+  int cycles = 0;                // full periods seen on the tail
+};
+
+struct Metrics {
+  Status status = Status::ok;
+  std::string message;
+  double final_error = 0.0;
+  std::optional<double> steady_state_error_worst;  // constant r only
+  double theta_worst = 0.0;
+  double torque_peak = 0.0;
+  std::optional<double> overshoot;       // [%]
+  std::optional<double> rise_time;       // [s]
+  std::optional<double> settling_time;   // [s]
+  double peak_deviation = 0.0;           // [rad]
+  double iae = 0.0;                      // [rad·s]
+  long contact_switches = 0;
+  double impact_speed_max = 0.0;         // [rad/s]
+  LimitCycle limit_cycle;
+};
+
+Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res,
+                        const MetricsOptions& opt = {});
+
+LimitCycle detect_limit_cycle(const Trajectory& tr, double N0, double tail_fraction,
+                              double tol);
+
+}  // namespace gts

@@ -1,0 +1,27 @@
+#pragma once
+// Subcommand registry of the `gts` command line: each cli/cmd_<name>.cpp registers itself
+// with a static RegisterCommand, so commands live in their own files.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gts::cli {
+
+struct Command {
+  std::string name;
+  std::string summary;
+  // Adds options to `sub` and returns the action run when the subcommand is chosen. The
+  // action returns the exit code: 0 ok, 3 algorithm did not succeed. Bad input is thrown
+  // as gts::InputError (exit 2, nothing written).
+  std::function<std::function<int()>(CLI::App& sub)> setup;
+};
+
+std::vector<Command>& registry();
+
+struct RegisterCommand {
+  explicit RegisterCommand(Command c) { registry().push_back(std::move(c)); }
+};
+
+}  // namespace gts::cli

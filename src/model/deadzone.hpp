@@ -1,0 +1,134 @@
+#pragma once
+// Deadzone models of the paper, written once for double and ceres::Jet.
+//
+//   Dead[θ]  (2)  hard asymmetric deadzone
+//   T_s[θ]   (3)  = (1/ϱ)[sp(ϱ k_r(θ-α_r)) - sp(-ϱ k_l(θ+α_l))],  sp(x) = ln(1+e^x)
+//   ι(θ)     (16) = dT_s/dθ = k_r S(a) + k_l S(b),  a = ϱk_r(θ-α_r), b = -ϱk_l(θ+α_l)
+//   λ(θ)          = dι/dθ  = ϱk_r² S(a)(1-S(a)) - ϱk_l² S(b)(1-S(b))
+//   T'_s[θ]  (9)  cosh model for k_l = k_r = k (and (10) for α_l = α_r)
+// with S the logistic function. All evaluations use the overflow-free forms
+//   sp(x) = max(x,0) + log1p(e^{-|x|}),   S(x) = 1/(1+e^{-x}) or e^{x}/(1+e^{x}),
+//   S(x)(1-S(x)) = e^{-|x|}/(1+e^{-|x|})²,  ln cosh x = |x| + log1p(e^{-2|x|}) - ln 2,
+// so no NaN or inf arises for any finite θ and ϱ in [1e-3, 1e8].
+#include <cmath>
+
+#include "model/plant_params.hpp"
+
+namespace gts {
+
+// Which piece of the hard deadzone (2) is active. Used to freeze the piece over an
+// integrator step (mode-locked integration, see sim/dopri5.hpp).
+enum class Contact : int { left = -1, gap = 0, right = 1 };
+
+template <class T>
+Contact contact_of(const T& theta, double alpha_l, double alpha_r) {
+  if (theta >= T(alpha_r)) return Contact::right;
+  if (theta <= T(-alpha_l)) return Contact::left;
+  return Contact::gap;
+}
+
+// Hard deadzone (2).
+template <class T, class P>
+T dead_hard(const T& theta, const PlantParamsT<P>& p) {
+  if (theta >= p.alpha_r) return p.k_r * (theta - p.alpha_r);
+  if (theta <= -p.alpha_l) return p.k_l * (theta + p.alpha_l);
+  return T(0.0);
+}
+
+// The linear piece `mode` of (2), extended to every θ (mode-locked right-hand sides).
+template <class T, class P>
+T dead_piece(const T& theta, const PlantParamsT<P>& p, Contact mode) {
+  switch (mode) {
+    case Contact::right: return p.k_r * (theta - p.alpha_r);
+    case Contact::left: return p.k_l * (theta + p.alpha_l);
+    default: return T(0.0);
+  }
+}
+
+namespace detail {
+// ln(1+e^x)/ϱ, with the linear part `lin_over_rho` = x/ϱ supplied exactly by the caller so
+// that large x lose no precision.
+template <class T>
+T softplus_over_rho(const T& x, const T& lin_over_rho, const T& rho) {
+  using std::abs;
+  using std::exp;
+  using std::log1p;
+  const T tail = log1p(exp(-abs(x))) / rho;
+  return x > T(0.0) ? lin_over_rho + tail : tail;
+}
+template <class T>
+T logistic(const T& x) {
+  using std::exp;
+  if (x >= T(0.0)) return T(1.0) / (T(1.0) + exp(-x));
+  const T e = exp(x);
+  return e / (T(1.0) + e);
+}
+// S(x)(1-S(x)), the derivative of the logistic function.
+template <class T>
+T logistic_slope(const T& x) {
+  using std::abs;
+  using std::exp;
+  const T e = exp(-abs(x));
+  return e / ((T(1.0) + e) * (T(1.0) + e));
+}
+template <class T>
+T log_cosh(const T& x) {
+  using std::abs;
+  using std::exp;
+  using std::log1p;
+  const T ax = abs(x);
+  return ax + log1p(exp(T(-2.0) * ax)) - T(0.69314718055994530942);
+}
+}  // namespace detail
+
+// Smooth asymmetric deadzone T_s (3).
+template <class T, class P, class R>
+T dead_smooth(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
+  const T rho(rho_in);
+  const T dr = theta - p.alpha_r;       // θ - α_r
+  const T dl = -(theta + p.alpha_l);    // -(θ + α_l)
+  return detail::softplus_over_rho<T>(rho * p.k_r * dr, p.k_r * dr, rho) -
+         detail::softplus_over_rho<T>(rho * p.k_l * dl, p.k_l * dl, rho);
+}
+
+// ι = dT_s/dθ (16).
+template <class T, class P, class R>
+T iota(const T& theta, const PlantParamsT<P>& p, const R& rho) {
+  const T a = rho * p.k_r * (theta - p.alpha_r);
+  const T b = -rho * p.k_l * (theta + p.alpha_l);
+  return p.k_r * detail::logistic(a) + p.k_l * detail::logistic(b);
+}
+
+// λ = dι/dθ = d²T_s/dθ² (the λ defined below (16)).
+template <class T, class P, class R>
+T lambda(const T& theta, const PlantParamsT<P>& p, const R& rho) {
+  const T a = rho * p.k_r * (theta - p.alpha_r);
+  const T b = -rho * p.k_l * (theta + p.alpha_l);
+  return rho * p.k_r * p.k_r * detail::logistic_slope(a) -
+         rho * p.k_l * p.k_l * detail::logistic_slope(b);
+}
+
+// Softening error η = Dead - T_s (6).
+template <class T, class P, class R>
+T softening_error(const T& theta, const PlantParamsT<P>& p, const R& rho) {
+  return dead_hard(theta, p) - dead_smooth(theta, p, rho);
+}
+
+// Cosh model (9) of [23], for equal rigidities k (k_r is used; callers ensure k_l = k_r):
+//   T'_s = k(θ + (α_l-α_r)/2) + k/(2ϱ) ln[cosh(ϱ(θ-α_r)) / cosh(ϱ(θ+α_l))].
+// With α_l = α_r it is the symmetric model (10).
+template <class T>
+T dead_cosh(const T& theta, double k, double alpha_l, double alpha_r, double rho) {
+  return k * (theta + 0.5 * (alpha_l - alpha_r)) +
+         k / (2.0 * rho) *
+             (detail::log_cosh(T(rho * (theta - alpha_r))) -
+              detail::log_cosh(T(rho * (theta + alpha_l))));
+}
+
+// Symmetric cosh model (10): (9) with α_l = α_r = α.
+template <class T>
+T dead_cosh_symmetric(const T& theta, double k, double alpha, double rho) {
+  return dead_cosh(theta, k, alpha, alpha, rho);
+}
+
+}  // namespace gts

@@ -1,0 +1,104 @@
+#pragma once
+// The closed loop as a hybrid system for integrate_dopri5 (mode = active piece of (2)),
+// with optional zero-order-hold execution of the controller.
+#include <cmath>
+#include <limits>
+
+#include "control/closed_loop_rhs.hpp"
+#include "sim/reference.hpp"
+
+namespace gts {
+
+class ClosedLoop {
+ public:
+  static constexpr int N = 6;
+  static constexpr int kNumEvents = 2;  // g0 = θ - α_r, g1 = θ + α_l
+  using State = LoopState<double>;
+
+  ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
+             const Reference& ref)
+      : p_(p), pm_(pm), spec_(spec), ref_(ref), c_(controller_params<double>(spec)) {}
+
+  int initial_mode(const State& x) const {
+    return int(contact_of(theta(x), p_.alpha_l, p_.alpha_r));
+  }
+  double theta(const State& x) const { return x[2] - p_.N0 * x[0]; }
+  double event(int i, const State& x) const {
+    return i == 0 ? theta(x) - p_.alpha_r : theta(x) + p_.alpha_l;
+  }
+  int event_side(int i, int mode) const {
+    if (i == 0) return mode == int(Contact::right) ? 1 : -1;
+    return mode == int(Contact::left) ? -1 : 1;
+  }
+  int mode_after(int i, int mode) const {
+    if (i == 0) return mode == int(Contact::right) ? int(Contact::gap) : int(Contact::right);
+    return mode == int(Contact::left) ? int(Contact::gap) : int(Contact::left);
+  }
+
+  // Reference used inside the current segment: left limit at the segment's end, so a step
+  // that ends on a jump never sees the new level.
+  double reference(double t) const { return t >= seg_end_ ? ref_.left_limit(t) : ref_(t); }
+
+  double commanded_torque(double t, const State& x, bool* singular) const {
+    return controller_torque(x, reference(t), p_, spec_, c_, singular);
+  }
+  // Applied torque: held sample (ZOH) or live law, saturated.
+  double torque(double t, const State& x) const {
+    if (sampled()) return held_tau_;
+    bool sing = false;
+    return saturate(commanded_torque(t, x, &sing), spec_.torque_limit);
+  }
+
+  void rhs(double t, const State& x, int mode, State& dx) {
+    double tau;
+    if (sampled()) {
+      tau = held_tau_;
+    } else {
+      bool sing = false;
+      tau = saturate(commanded_torque(t, x, &sing), spec_.torque_limit);
+      if (sing) failure_ = Status::controller_singular;
+    }
+    const double th = theta(x);
+    const double D = pm_.kind == DeadzoneKind::smooth ? dead_smooth(th, p_, pm_.rho)
+                                                      : dead_piece(th, p_, Contact(mode));
+    dx = closed_loop_rhs_given(x, tau, D, p_, spec_);
+  }
+
+  double next_time_stop(double t) const {
+    double next = ref_.next_breakpoint(t);
+    if (sampled()) {
+      const double Ts = spec_.sample_time;
+      const double k = std::floor((t + 1e-9 * Ts) / Ts) + 1.0;
+      next = std::min(next, k * Ts);
+    }
+    return next;
+  }
+  void on_time_stop(double t, const State& x, int /*mode*/) {
+    seg_end_ = ref_.next_breakpoint(t);
+    if (sampled()) {
+      const double Ts = spec_.sample_time;
+      const double k = std::round(t / Ts);
+      if (std::abs(t - k * Ts) <= 1e-9 * Ts || t == 0.0) {
+        bool sing = false;
+        held_tau_ = saturate(controller_torque(x, ref_(t), p_, spec_, c_, &sing),
+                             spec_.torque_limit);
+        if (sing) failure_ = Status::controller_singular;
+      }
+    }
+  }
+  Status failure() const { return failure_; }
+  bool sampled() const { return spec_.sample_time > 0; }
+  const PlantParams& params() const { return p_; }
+
+ private:
+  PlantParams p_;
+  PlantModel pm_;
+  ControllerSpec spec_;
+  Reference ref_;
+  ControllerParamsT<double> c_;
+  double held_tau_ = 0.0;
+  double seg_end_ = std::numeric_limits<double>::infinity();
+  Status failure_ = Status::ok;
+};
+
+}  // namespace gts

@@ -1,0 +1,129 @@
+#include "sim/simulate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/closed_loop.hpp"
+#include "sim/dopri5.hpp"
+#include "sim/rk4.hpp"
+
+namespace gts {
+
+LoopState<double> initial_loop_state(const SimulationProblem& pb) {
+  LoopState<double> X;
+  X.head<4>() = pb.x0;
+  X[4] = pb.x0[3];
+  X[5] = 0.0;
+  return X;
+}
+
+namespace {
+
+// Records the output grid, step-end torque peaks and contact events.
+struct Recorder {
+  const ClosedLoop& loop;
+  Trajectory& tr;
+  void sample(double t, const ClosedLoop::State& x, int) {
+    tr.t.push_back(t);
+    tr.ref.push_back(loop.reference(t));
+    const double tau = loop.torque(t, x);
+    tr.tau.push_back(tau);
+    tr.x.push_back(x);
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
+  }
+  void step(double t, const ClosedLoop::State& x, int) {
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(t, x)));
+  }
+  void event(double t, const ClosedLoop::State& x, int, int from, int to) {
+    const auto& p = loop.params();
+    tr.events.push_back({t, from, to, x[3] - p.N0 * x[1]});
+  }
+};
+
+SimulationResult simulate_rk4(const SimulationProblem& pb) {
+  SimulationResult res;
+  Trajectory& tr = res.traj;
+  const ControllerParamsT<double> c = controller_params<double>(pb.controller);
+  const double h = pb.rk4_dt;
+  const long n = long(std::ceil(pb.t_final / h - 1e-9));
+  const long out_every = std::max(1L, long(std::llround(pb.integrator.output_dt / h)));
+  const long hold_every =
+      pb.controller.sample_time > 0 ? std::max(1L, long(std::llround(pb.controller.sample_time / h)))
+                                    : 0;
+  bool singular = false;
+  double held = 0.0;
+  auto law = [&](double t, const LoopState<double>& X) {
+    return saturate(controller_torque(X, pb.reference(t), pb.plant, pb.controller, c, &singular),
+                    pb.controller.torque_limit);
+  };
+  auto f = [&](double t, const LoopState<double>& X, LoopState<double>& dX) {
+    const double tau = hold_every ? held : law(t, X);
+    const double th = X[2] - pb.plant.N0 * X[0];
+    dX = closed_loop_rhs_given(X, tau, transmission_torque(th, pb.plant, pb.plant_model),
+                               pb.plant, pb.controller);
+  };
+  LoopState<double> X = initial_loop_state(pb);
+  auto record = [&](double t) {
+    tr.t.push_back(t);
+    tr.ref.push_back(pb.reference(t));
+    const double tau = hold_every ? held : law(t, X);
+    tr.tau.push_back(tau);
+    tr.x.push_back(X);
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
+  };
+  if (hold_every) held = law(0.0, X);
+  record(0.0);
+  int mode = int(contact_of(X[2] - pb.plant.N0 * X[0], pb.plant.alpha_l, pb.plant.alpha_r));
+  for (long i = 1; i <= n && !singular; ++i) {
+    const double t0 = double(i - 1) * h;
+    rk4_step<double, 6>(f, t0, X, h);
+    const double t = double(i) * h;
+    ++res.stats.steps_accepted;
+    res.stats.rhs_evals += 4;
+    const int m = int(contact_of(X[2] - pb.plant.N0 * X[0], pb.plant.alpha_l, pb.plant.alpha_r));
+    if (m != mode) {
+      tr.events.push_back({t, mode, m, X[3] - pb.plant.N0 * X[1]});
+      ++res.stats.events;
+      mode = m;
+    }
+    if (!X.allFinite()) {
+      res.stats.status = Status::non_finite_state;
+      res.stats.message = "state became non-finite";
+      break;
+    }
+    if (hold_every && i % hold_every == 0) held = law(t, X);
+    if (i % out_every == 0 || i == n) record(t);
+    res.stats.t_end = t;
+  }
+  if (singular) res.stats.status = Status::controller_singular;
+  return res;
+}
+
+}  // namespace
+
+SimulationResult simulate(const SimulationProblem& pb) {
+  if (pb.method == IntegrationMethod::rk4) return simulate_rk4(pb);
+  SimulationResult res;
+  ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
+  const size_t n_out = size_t(pb.t_final / pb.integrator.output_dt) + 3;
+  res.traj.t.reserve(n_out);
+  res.traj.ref.reserve(n_out);
+  res.traj.tau.reserve(n_out);
+  res.traj.x.reserve(n_out);
+  res.traj.has_observer = pb.controller.has_observer();
+  Recorder rec{loop, res.traj};
+  res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
+  if (res.stats.status == Status::controller_singular && res.stats.message.empty()) {
+    std::ostringstream os;
+    os << "feedback-linearising law singular at t = " << res.stats.t_end
+       << " s: iota below " << pb.controller.iota_min
+       << "·min(k_l,k_r) (soft degree rho = " << pb.controller.rho
+       << " too large for this gap; lower rho)";
+    res.stats.message = os.str();
+  }
+  res.traj.has_observer = pb.controller.has_observer();
+  return res;
+}
+
+}  // namespace gts

@@ -1,0 +1,55 @@
+#pragma once
+// One simulation of the closed loop: problem in, recorded trajectory and status out.
+#include <Eigen/Core>
+#include <vector>
+
+#include "control/closed_loop_rhs.hpp"
+#include "sim/integrator_options.hpp"
+#include "sim/reference.hpp"
+
+namespace gts {
+
+enum class IntegrationMethod {
+  dopri5,  // adaptive, mode-locked, events at θ = α_r and θ = -α_l (default)
+  rk4,     // fixed step `rk4_dt` (templated path, for AD comparisons)
+};
+
+struct SimulationProblem {
+  PlantParams plant;
+  PlantModel plant_model;            // hard (true plant) or smooth (design model)
+  ControllerSpec controller;
+  Reference reference;
+  PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m] (paper, Sec. IV)
+  double t_final = 10.0;             // horizon [s]
+  IntegratorOptions integrator;
+  IntegrationMethod method = IntegrationMethod::dopri5;
+  double rk4_dt = 1e-4;              // RK4 step [s]
+};
+
+// A located change of contact (deadzone mode switch).
+struct ContactEvent {
+  double t;          // [s]
+  int from, to;      // Contact values (-1 left, 0 gap, 1 right)
+  double theta_dot;  // relative speed θ̇ at the switch [rad/s]
+};
+
+struct Trajectory {
+  std::vector<double> t, ref, tau;            // samples on the output grid
+  std::vector<LoopState<double>> x;
+  std::vector<ContactEvent> events;
+  bool has_observer = false;
+  double torque_peak_all_steps = 0.0;         // max |τ| over samples and step ends
+  double theta(size_t i, double N0) const { return x[i][2] - N0 * x[i][0]; }
+};
+
+struct SimulationResult {
+  Trajectory traj;
+  IntegratorStats stats;
+};
+
+// Initial loop state for the problem (observer starts at ω̂_m = ω_m(0), T̂ = 0).
+LoopState<double> initial_loop_state(const SimulationProblem& pb);
+
+SimulationResult simulate(const SimulationProblem& pb);
+
+}  // namespace gts
