@@ -1,6 +1,7 @@
 #include "io/csv.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +54,12 @@ std::string join(const std::vector<std::string>& v) {
 }  // namespace
 
 // ---- writing ----------------------------------------------------------------------------
+
+std::string format_shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
 
 std::string csv_text(const std::vector<CsvColumn>& columns, const std::vector<std::string>& comments) {
   const size_t n = columns.empty() ? 0 : columns.front().values.size();

@@ -14,6 +14,9 @@
 
 namespace gts {
 
+// Shortest text that reads back to exactly `v` (std::to_chars), e.g. 0.1 → "0.1".
+std::string format_shortest(double v);
+
 // ---- writing ----------------------------------------------------------------------------
 struct CsvColumn {
   std::string name;

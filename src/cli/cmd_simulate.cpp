@@ -1,0 +1,225 @@
+// gts simulate PROBLEM.yaml [--set key.path=value]... [--out DIR] [--log FILE] [--no-plots]
+//
+// Everything is parsed and checked before anything is written (bad input: exit 2, no
+// folder created); files are written atomically. A run whose integrator status is not ok
+// still writes its valid partial trajectory and metrics.json with that status (exit 3).
+#include <chrono>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "analysis/metrics.hpp"
+#include "cli/command.hpp"
+#include "io/files.hpp"
+#include "io/plot.hpp"
+#include "io/problem.hpp"
+#include "io/report.hpp"
+#include "io/sensor.hpp"
+#include "io/trajectory_io.hpp"
+#include "model/errors.hpp"
+
+namespace gts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulateArgs {
+  std::string problem;
+  std::vector<std::string> sets;
+  std::string out;
+  std::string log;
+  bool no_plots = false;
+};
+
+std::string fmt_g(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// The four figures of a run, all drawn from trajectory.csv.
+std::vector<PlotSpec> simulate_plots(const ProblemFile& pf) {
+  const PlantParams& p = pf.sim.plant;
+  const std::string data = "trajectory.csv";
+  const std::string who =
+      plot_literal(pf.name) + " (" + plot_literal(to_string(pf.sim.controller.type)) + ")";
+  std::vector<PlotSpec> plots;
+  {
+    PlotSpec s{"output", "Output y = θ_l and reference r — " + who, data, {}, 900, 550};
+    PlotPanel pn;
+    pn.xlabel = "t [s]";
+    pn.ylabel = "angle [rad]";
+    pn.series.push_back({"t", "ref", "reference r", "lines", 1.5, "#d62728", "2", ""});
+    pn.series.push_back({"t", "theta_l", "output y = θ_l", "lines", 1.8, "#1f77b4", "", ""});
+    s.panels.push_back(pn);
+    plots.push_back(s);
+  }
+  {
+    PlotSpec s{"torque", "Motor torque τ — " + who, data, {}, 900, 550};
+    PlotPanel pn;
+    pn.xlabel = "t [s]";
+    pn.ylabel = "τ [N·m]";
+    pn.series.push_back({"t", "tau", "τ", "lines", 1.5, "#2ca02c", "", ""});
+    if (std::isfinite(pf.sim.controller.torque_limit)) {
+      pn.hlines.push_back({pf.sim.controller.torque_limit, "torque limit", "#555555", "2"});
+      pn.hlines.push_back({-pf.sim.controller.torque_limit, "", "#555555", "2"});
+    }
+    s.panels.push_back(pn);
+    plots.push_back(s);
+  }
+  {
+    // Top: the whole run; bottom: zoom on the gap, where a run under FL comes to rest.
+    PlotSpec s{"theta", "Relative displacement θ = θ_m − N_0 θ_l and the deadzone — " + who, data,
+               {}, 900, 800};
+    PlotPanel full;
+    full.title = "whole run";
+    full.xlabel = "t [s]";
+    full.ylabel = "θ [rad]";
+    full.key = "bottom right";
+    full.series.push_back({"t", "theta", "θ", "lines", 1.5, "#9467bd", "", ""});
+    full.band = std::make_pair(-p.alpha_l, p.alpha_r);
+    full.band_title = "gap (−α_l, α_r)";
+    PlotPanel zoom = full;
+    zoom.title = "zoom on the gap";
+    const double w = std::max(p.alpha_l + p.alpha_r, 1e-12);
+    zoom.yrange = std::make_pair(-p.alpha_l - 1.5 * w, p.alpha_r + 1.5 * w);
+    zoom.band_title.clear();
+    zoom.hlines.push_back({p.alpha_r, "α_r = " + fmt_g(p.alpha_r) + " rad", "#d62728", "2"});
+    zoom.hlines.push_back({-p.alpha_l, "−α_l = −" + fmt_g(p.alpha_l) + " rad", "#ff7f0e", "2"});
+    s.panels.push_back(full);
+    s.panels.push_back(zoom);
+    plots.push_back(s);
+  }
+  {
+    PlotSpec s{"phase", "Load phase portrait θ_l – ω_l — " + who, data, {}, 900, 550};
+    PlotPanel pn;
+    pn.xlabel = "θ_l [rad]";
+    pn.ylabel = "ω_l [rad/s]";
+    pn.series.push_back({"theta_l", "omega_l", "trajectory", "lines", 1.2, "#1f77b4", "", ""});
+    s.panels.push_back(pn);
+    plots.push_back(s);
+  }
+  return plots;
+}
+
+std::string describe(const ProblemFile& pf) {
+  const SimulationProblem& pb = pf.sim;
+  std::ostringstream os;
+  os << to_string(pb.controller.type);
+  if (pb.controller.is_fl()) os << " (rho " << pb.controller.rho << ")";
+  os << " on the " << (pb.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard")
+     << " plant, " << to_string(pb.reference.type) << " reference, t_final " << pb.t_final << " s, ";
+  if (pb.method == IntegrationMethod::rk4) os << "rk4 dt " << pb.rk4_dt << " s";
+  else os << "dopri5 rtol " << pb.integrator.rtol << " atol " << pb.integrator.atol;
+  return os.str();
+}
+
+int run_simulate(const SimulateArgs& a) {
+  // 1. Parse and check everything; nothing is written before this block completes.
+  ProblemFile pf = load_problem(a.problem, a.sets);
+  const std::string out = a.out.empty() ? (fs::path("results") / "simulate" / pf.name).string() : a.out;
+  {
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw InputError("--out " + out + ": exists and is not a folder");
+  }
+  if (!a.log.empty()) {
+    check_sensor_grid(pf.sensor, pf.sim.integrator.output_dt, pf.source);
+    const fs::path lp(a.log);
+    std::error_code ec;
+    if (fs::is_directory(lp, ec)) throw InputError("--log " + a.log + ": is a folder, need a file name");
+    const fs::path parent = lp.parent_path();
+    const bool in_out = !parent.empty() && fs::absolute(parent).lexically_normal() ==
+                                              fs::absolute(out).lexically_normal();
+    if (!parent.empty() && !in_out && !fs::is_directory(parent, ec))
+      throw InputError("--log " + a.log + ": folder " + parent.string() +
+                       " does not exist (only the --out folder is created)");
+  }
+
+  // 2. Simulate.
+  std::cerr << "gts simulate: " << pf.name << ": " << describe(pf) << " ..." << std::endl;
+  const auto t0 = std::chrono::steady_clock::now();
+  const SimulationResult res = simulate(pf.sim);
+  const Metrics m = compute_metrics(pf.sim, res, pf.metrics);
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // 3. Write.
+  make_dirs(out);
+  const std::string traj = (fs::path(out) / "trajectory.csv").string();
+  write_trajectory_csv(traj, res.traj, pf.sim.plant);
+  nlohmann::json report = metrics_json(m, res.stats, pf.name);
+  report["description"] = pf.description;
+  report["source"] = pf.source;
+  report["controller"] = to_string(pf.sim.controller.type);
+  report["wall_time"] = wall;
+  write_json((fs::path(out) / "metrics.json").string(), report);
+  std::vector<std::string> written{"trajectory.csv", "metrics.json"};
+  if (!a.log.empty()) {
+    const SensorLog log = sample_sensor(res.traj, pf.sensor);
+    write_sensor_log(a.log, log, sensor_log_metadata(pf));
+    std::cerr << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
+              << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")" << std::endl;
+  }
+  if (!a.no_plots) {
+    for (const auto& spec : simulate_plots(pf)) {
+      const PlotOutcome o = write_plot(out, spec);
+      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
+    }
+  }
+
+  std::ostringstream done;
+  done << "gts simulate: " << pf.name << ": status " << to_string(res.stats.status) << ", t_end "
+       << res.stats.t_end << " s, " << res.stats.steps_accepted << " steps ("
+       << res.stats.steps_rejected << " rejected), " << res.stats.events << " contact events, "
+       << wall << " s; wrote " << out << "/{";
+  for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
+  done << "}";
+  std::cerr << done.str() << std::endl;
+  if (res.stats.status != Status::ok) {
+    std::cerr << "gts simulate: " << pf.name << ": did not succeed: " << to_string(res.stats.status)
+              << (res.stats.message.empty() ? "" : ": " + res.stats.message) << std::endl;
+    return 3;
+  }
+  return 0;
+}
+
+const RegisterCommand reg{Command{
+    "simulate",
+    "Simulate one closed loop: trajectory.csv, metrics.json, plots (and a sensor log)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<SimulateArgs>();
+      sub.add_option("problem", args->problem,
+                     "problem file (YAML), or embedded:NAME for a built-in problem (" +
+                         std::string("e.g. embedded:paper_fl_step_rho20)"))
+          ->required();
+      sub.add_option("--set", args->sets,
+                     "override a problem key before checking, e.g. --set controller.rho=2 "
+                     "(repeatable; the value is YAML)")
+          ->allow_extra_args(false);
+      sub.add_option("--out", args->out, "output folder (default results/simulate/<name>)");
+      sub.add_option("--log", args->log,
+                     "also write a sensor log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) "
+                     "through the sensor model of the problem's sensor: block");
+      sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots (and their .gp scripts)");
+      sub.footer(
+          "Writes DIR/trajectory.csv (t,ref,theta_l,omega_l,theta_m,omega_m,theta,tau and,\n"
+          "for pd_observer, omega_m_hat,T_dead_hat), DIR/metrics.json and\n"
+          "DIR/{output,torque,theta,phase}.png with their .gp scripts. Exit codes: 0 ok, 2 bad input (nothing written), 3 the\n"
+          "simulation did not succeed (partial trajectory and metrics with its status).\n\n" +
+          problem_keys_help());
+      // `gts --help` documents the problem keys too.
+      if (CLI::App* parent = sub.get_parent()) {
+        const std::string f = parent->get_footer();
+        if (f.find("Problem-file keys") == std::string::npos)
+          parent->footer((f.empty() ? "" : f + "\n\n") + problem_keys_help());
+      }
+      return [args]() { return run_simulate(*args); };
+    }}};
+
+}  // namespace
+
+}  // namespace gts::cli

@@ -1,0 +1,56 @@
+#pragma once
+// Sensor model of `gts simulate --log`: what a drive's data logger would record.
+//
+//  - samples at t_k = k / rate, k = 0, 1, ... while t_k ≤ t_end; a sample that falls on
+//    the trajectory grid (the usual case: the parser makes output_dt divide 1/rate) is
+//    taken exactly, otherwise states and τ are interpolated linearly between grid points;
+//  - angles: θ + n, n ~ N(0, noise_theta²), then encoder quantisation to the nearest
+//    multiple of q = 2π / counts (counts = 0: no quantisation), so |θ_log − θ| ≤ q/2 when
+//    the noise is zero;
+//  - speeds: ω + n (not quantised: a speed estimate), n ~ N(0, noise_omega²);
+//  - torque: τ·(1 + n_rel) + n_abs, n_rel ~ N(0, noise_tau_relative²), n_abs ~ N(0, noise_tau²);
+//  - noise from std::mt19937_64(seed) through Box–Muller written here (std::normal_
+//    distribution is implementation-defined), six draws per sample in a fixed order
+//    (θ_m, θ_l, ω_m, ω_l, τ_abs, τ_rel) whatever the stds: same seed → same log on any
+//    platform, and changing one channel's std leaves the other channels' noise unchanged.
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "io/csv.hpp"
+#include "io/problem.hpp"
+
+namespace gts {
+
+// Gaussian N(0, 1) samples from std::mt19937_64 (Box–Muller on 53-bit uniforms).
+class GaussianSource {
+ public:
+  explicit GaussianSource(std::uint64_t seed) : rng_(seed) {}
+  double next();
+
+ private:
+  std::mt19937_64 rng_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
+};
+
+// Encoder quantisation to the nearest multiple of 2π/counts (counts = 0: θ unchanged).
+double quantize_angle(double theta, long counts);
+
+// Throws InputError (naming sensor.rate and simulation.output_dt) when the sensor samples
+// faster than the trajectory grid.
+void check_sensor_grid(const SensorOptions& s, double output_dt, const std::string& where);
+
+// The sampled, quantised, noisy log of a trajectory.
+SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s);
+
+// "# key = value" metadata lines: problem, plant parameters, plant model, controller,
+// sensor settings and seed.
+std::vector<std::string> sensor_log_metadata(const ProblemFile& pf);
+
+// Writes the log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) with the metadata header.
+void write_sensor_log(const std::string& path, const SensorLog& log,
+                      const std::vector<std::string>& metadata);
+
+}  // namespace gts

@@ -1,0 +1,20 @@
+#pragma once
+// trajectory.csv of `gts simulate` (DESIGN.md): columns
+//   t [s], ref [rad], theta_l [rad], omega_l [rad/s], theta_m [rad], omega_m [rad/s],
+//   theta = theta_m - N0 theta_l [rad], tau [N·m],
+// then, for the PD + load observer (26), omega_m_hat [rad/s] and T_dead_hat [N·m].
+#include <string>
+#include <vector>
+
+#include "io/csv.hpp"
+#include "sim/simulate.hpp"
+
+namespace gts {
+
+// The column names written for a trajectory (with or without the observer states).
+std::vector<std::string> trajectory_column_names(bool has_observer);
+std::vector<CsvColumn> trajectory_columns(const Trajectory& tr, const PlantParams& p);
+// Writes trajectory.csv atomically.
+void write_trajectory_csv(const std::string& path, const Trajectory& tr, const PlantParams& p);
+
+}  // namespace gts
