@@ -12,7 +12,7 @@
 //  - contact_switches = number of gap→flank transitions (gear impacts);
 //    impact_speed_max = max |θ̇| at those impacts.
 //  - limit cycle: on the tail (last tail_fraction of the horizon) y - mean(y) must cross
-//    zero at least 6 times, with regular spacing (relative std of periods ≤ 0.2), an
+//    zero upwards at least 4 times, with regular spacing (relative std of periods ≤ 0.2), an
 //    amplitude above limit_cycle_tol and no decay (last-cycle amplitude ≥ 0.5 of the first).
 #include <optional>
 #include <string>
