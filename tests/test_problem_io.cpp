@@ -260,6 +260,25 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   CHECK(e.find("expected a mapping of top-level keys") != std::string::npos);
 }
 
+TEST_CASE("a sensor block sets a trajectory grid that divides the sensor period", "[io]") {
+  // No output_dt given: the grid is 1/(rate·m), the coarsest not above 1 ms.
+  CHECK(load_problem_text(with_plant("sensor: {rate: 1000}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1e-3).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 2000}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(5e-4).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 300}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1.0 / 1200).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 10}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1e-3).epsilon(1e-12));
+  // Given explicitly, it is kept, and must not be coarser than the sensor.
+  CHECK(load_problem_text(with_plant("sensor: {rate: 100}\nsimulation: {output_dt: 0.01}\n"), "s.yaml")
+            .sim.integrator.output_dt == 0.01);
+  CHECK_THROWS_AS(load_problem_text(with_plant("sensor: {rate: 101}\nsimulation: {output_dt: 0.01}\n"), "s.yaml"),
+                  InputError);
+  // Without a sensor block the grid is the simulation's.
+  CHECK(load_problem_text(with_plant("simulation: {output_dt: 0.02}\n"), "s.yaml").sim.integrator.output_dt == 0.02);
+}
+
 TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   const ProblemFile pf = load_problem_text(
       with_plant("controller: {poles: [-3, {re: -2, im: 1.5}, -4]}\n"), "p.yaml");

@@ -48,13 +48,22 @@ std::vector<PlotSpec> simulate_plots(const ProblemFile& pf) {
       plot_literal(pf.name) + " (" + plot_literal(to_string(pf.sim.controller.type)) + ")";
   std::vector<PlotSpec> plots;
   {
-    PlotSpec s{"output", "Output y = θ_l and reference r — " + who, data, {}, 900, 550};
+    // Top: y and r; bottom: the tracking error on a log scale, where steady-state errors and
+    // limit cycles far below the scale of r show.
+    PlotSpec s{"output", "Output y = θ_l and reference r — " + who, data, {}, 900, 800};
     PlotPanel pn;
     pn.xlabel = "t [s]";
     pn.ylabel = "angle [rad]";
     pn.series.push_back({"t", "ref", "reference r", "lines", 1.5, "#d62728", "2", ""});
     pn.series.push_back({"t", "theta_l", "output y = θ_l", "lines", 1.8, "#1f77b4", "", ""});
     s.panels.push_back(pn);
+    PlotPanel err;
+    err.xlabel = "t [s]";
+    err.ylabel = "|r − y| [rad] (log scale)";
+    err.logy = true;
+    err.series.push_back({"t", "(abs(column(\"ref\") - column(\"theta_l\")))", "tracking error |r − y|",
+                          "lines", 1.5, "#1f77b4", "", ""});
+    s.panels.push_back(err);
     plots.push_back(s);
   }
   {
@@ -164,11 +173,13 @@ int run_simulate(const SimulateArgs& a) {
     std::cerr << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
               << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")" << std::endl;
   }
-  if (!a.no_plots) {
-    for (const auto& spec : simulate_plots(pf)) {
-      const PlotOutcome o = write_plot(out, spec);
-      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
+  for (const auto& spec : simulate_plots(pf)) {
+    if (a.no_plots) {  // drop figures of an earlier run: they would not match these files
+      for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
+      continue;
     }
+    const PlotOutcome o = write_plot(out, spec);
+    written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
   }
 
   std::ostringstream done;
@@ -204,7 +215,8 @@ const RegisterCommand reg{Command{
       sub.add_option("--log", args->log,
                      "also write a sensor log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) "
                      "through the sensor model of the problem's sensor: block");
-      sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots (and their .gp scripts)");
+      sub.add_flag("--no-plots", args->no_plots,
+                   "skip the PNG plots and their .gp scripts (removes those of an earlier run)");
       sub.footer(
           "Writes DIR/trajectory.csv (t,ref,theta_l,omega_l,theta_m,omega_m,theta,tau and,\n"
           "for pd_observer, omega_m_hat,T_dead_hat), DIR/metrics.json and\n"

@@ -45,8 +45,8 @@ void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel&
   os << "set title " << q(p.title) << "\n";
   os << "set xlabel " << q(p.xlabel) << "\n";
   os << "set ylabel " << q(p.ylabel) << "\n";
-  os << (p.logx ? "set logscale x\n" : "unset logscale x\n");
-  os << (p.logy ? "set logscale y\n" : "unset logscale y\n");
+  os << (p.logx ? "set logscale x\nset format x \"10^{%L}\"\n" : "unset logscale x\nset format x \"% h\"\n");
+  os << (p.logy ? "set logscale y\nset format y \"10^{%L}\"\n" : "unset logscale y\nset format y \"% h\"\n");
   if (p.xrange) os << "set xrange [" << num(p.xrange->first) << ":" << num(p.xrange->second) << "]\n";
   else os << "set autoscale x\n";
   if (p.yrange) os << "set yrange [" << num(p.yrange->first) << ":" << num(p.yrange->second) << "]\n";
@@ -61,7 +61,8 @@ void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel&
   std::vector<std::string> items;
   for (const auto& s : p.series) {
     std::ostringstream it;
-    it << q(s.data.empty() ? spec.data : s.data) << " using " << q(s.x) << ":" << q(s.y)
+    auto col = [](const std::string& c) { return !c.empty() && c[0] == '(' ? c : q(c); };
+    it << q(s.data.empty() ? spec.data : s.data) << " using " << col(s.x) << ":" << col(s.y)
        << " with " << s.style;
     if (s.style.find("lines") != std::string::npos || s.style == "steps")
       it << " linewidth " << num(s.line_width);
@@ -128,7 +129,9 @@ bool gnuplot_available() {
 
 PlotOutcome write_plot(const std::string& dir, const PlotSpec& spec) {
   const std::string gp = resolve_path(dir, spec.name + ".gp");
+  const std::string png = resolve_path(dir, spec.name + ".png");
   write_file_atomic(gp, gnuplot_script(spec));
+  std::remove(png.c_str());  // a PNG of an earlier run would not match the new script
   if (!gnuplot_available()) {
     std::cerr << "gts: warning: gnuplot not found; kept " << gp
               << " and its data (install gnuplot and run it there to draw " << spec.name << ".png)\n";
@@ -149,6 +152,7 @@ PlotOutcome write_plot(const std::string& dir, const PlotSpec& spec) {
     std::remove(log_name);
   }
   if (rc != 0) {
+    std::remove(png.c_str());
     std::cerr << "gts: warning: gnuplot failed on " << gp << " (kept the script and data)";
     if (!log.empty()) std::cerr << ":\n" << log;
     std::cerr << "\n";

@@ -12,7 +12,8 @@
 namespace gts {
 
 struct PlotSeries {
-  std::string x, y;            // column names in the data CSV
+  std::string x, y;            // column names in the data CSV, or a gnuplot expression in
+                               // parentheses, e.g. "(column(\"ref\") - column(\"theta_l\"))"
   std::string title;           // legend entry (gnuplot enhanced text: θ_l gives a subscript)
   std::string style = "lines"; // gnuplot "with" style: lines, points, steps, linespoints
   double line_width = 1.5;
