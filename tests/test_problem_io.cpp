@@ -302,7 +302,7 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   CHECK(pg.sim.controller.gains.k_g == 70);
 }
 
-TEST_CASE("--set overrides apply before the strict parse", "[io]") {
+TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {
   const std::string text = with_plant("controller: {type: fl, rho: 20}\n");
   const ProblemFile a = load_problem_text(
       text, "o.yaml", {"controller.rho=2", "controller.poles=[-2,-2,-3,-3]", "simulation.t_final=3"});
