@@ -70,17 +70,6 @@ Run run_gts(const std::string& args, const Scratch& s, const std::string& env = 
   return r;
 }
 
-const char* kPlant = R"(plant:
-  J_m: 0.01
-  J_l: 0.5
-  c_m: 0.1
-  c_l: 0.12
-  N0: 5
-  k_l: 0.2
-  k_r: 0.3
-  alpha_l: 0.002
-  alpha_r: 0.001
-)";
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
@@ -109,19 +98,18 @@ CsvTable read_all(const fs::path& p) {
 
 TEST_CASE("gts simulate: bad problem files exit 2, name the key, write nothing", "[cli]") {
   Scratch s("bad");
-  const std::string good = std::string(kPlant) +
-                           "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\n"
-                           "simulation: {t_final: 1}\n";
+  // The paper's problem, shortened to 1 s; each case breaks one thing in its text.
+  const std::string good = replace(embedded_problem("paper_fl_step_rho20"), "t_final: 10,", "t_final: 1,");
   struct Case {
     const char* what;
     std::string text;
     const char* expect;  // substring of stderr
   };
   const Case cases[] = {
-      {"yaml syntax", replace(good, "poles: [-3, -3, -3, -3]}", "poles: [-3, -3, -3, -3}"), "YAML syntax error"},
+      {"yaml syntax", replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, -3"), "YAML syntax error"},
       {"unknown key", replace(good, "rho: 20", "rhoo: 20"), "controller.rhoo: unknown key"},
       {"unknown block", replace(good, "simulation:", "simulaton:"), "simulaton: unknown key"},
-      {"wrong type", replace(good, "rho: 20", "rho: [20]"), "controller.rho: expected a number"},
+      {"wrong type", replace(good, "rho: 20 ", "rho: [20] "), "controller.rho: expected a number"},
       {"wrong type plant", replace(good, "J_l: 0.5", "J_l: heavy"), "plant.J_l: expected a number"},
       {"J_m <= 0", replace(good, "J_m: 0.01", "J_m: -0.01"), "plant.J_m: got -0.01"},
       {"J_l <= 0", replace(good, "J_l: 0.5", "J_l: 0"), "plant.J_l: got 0"},

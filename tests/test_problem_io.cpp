@@ -217,8 +217,10 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   CHECK(e.find("controller.poles: complex pole without its conjugate") != std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, {re: -2, im: 0}, -1]}\n"));
   CHECK(e.find("controller.poles[1].im: got 0 1/s: must be > 0") != std::string::npos);
-  e = error_of(with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12]}\n"));
-  CHECK(e.find("controller.k: give either poles or k") != std::string::npos);
+  e = error_of(with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 13]}\n"));
+  CHECK(e.find("controller.k: k4 = 13 disagrees with the poles, which give 12") != std::string::npos);
+  e = error_of(with_plant("controller: {k: [81, 108, 54]}\n"));
+  CHECK(e.find("controller.k: expected 4 gains") != std::string::npos);
   e = error_of(with_plant("controller: {k: [1, 1, 1, 1]}\n"));  // s^4+s^3+s^2+s+1: roots on |s|=1, Re>0 for two
   CHECK(e.find("controller.k: A_c = A - b k' is not Hurwitz") != std::string::npos);
   e = error_of(with_plant("controller: {type: lqr}\n"));
@@ -300,6 +302,11 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   const ProblemFile pg =
       load_problem_text(with_plant("controller: {k: [81, 108, 54, 12], k_g: 70}\n"), "k.yaml");
   CHECK(pg.sim.controller.gains.k_g == 70);
+  // Both poles and k (as `gts tune` writes a design) are accepted when they agree.
+  const ProblemFile pb = load_problem_text(
+      with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12], k_g: 81}\n"), "d.yaml");
+  CHECK(pb.sim.controller.gains.k[3] == 12);
+  CHECK(pb.sim.controller.gains.k_g == 81);
 }
 
 TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {

@@ -214,7 +214,8 @@ const RegisterCommand reg{Command{
       sub.add_option("--out", args->out, "output folder (default results/simulate/<name>)");
       sub.add_option("--log", args->log,
                      "also write a sensor log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) "
-                     "through the sensor model of the problem's sensor: block");
+                     "through the sensor model of the problem's sensor: block (default: 1 kHz, "
+                     "no quantisation, no noise)");
       sub.add_flag("--no-plots", args->no_plots,
                    "skip the PNG plots and their .gp scripts (removes those of an earlier run)");
       sub.footer(

@@ -39,12 +39,6 @@ std::vector<std::string> split_cells(const std::string& line) {
   return cells;
 }
 
-std::string fmt(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -201,8 +195,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
         const auto j = size_t(std::find(tab.header.begin(), tab.header.end(), opt.increasing) -
                               tab.header.begin());
         throw InputError(where(tab.lines[i]) + "row " + std::to_string(i + 1) + ", column '" +
-                         opt.increasing + "' (" + std::to_string(j + 1) + "): " + fmt(t[i]) +
-                         " is not greater than the previous row's " + fmt(t[i - 1]) +
+                         opt.increasing + "' (" + std::to_string(j + 1) + "): " + format_shortest(t[i]) +
+                         " is not greater than the previous row's " + format_shortest(t[i - 1]) +
                          " (must be strictly increasing)");
       }
   }

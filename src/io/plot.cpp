@@ -9,6 +9,7 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include "io/csv.hpp"
 #include "io/files.hpp"
 
 namespace gts {
@@ -35,11 +36,7 @@ std::string shq(const std::string& s) {
   return o + "'";
 }
 
-std::string num(double v) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
-}
+std::string num(double v) { return format_shortest(v); }
 
 void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel& p) {
   os << "set title " << q(p.title) << "\n";

@@ -16,12 +16,7 @@ namespace gts {
 
 namespace {
 
-std::string num_text(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
+std::string num_text(double v) { return format_shortest(v); }
 
 // Strict key check of a block against the table (plus duplicate keys, which yaml-cpp
 // keeps silently).
@@ -280,38 +275,43 @@ ControllerSpec parse_controller(const YNode& node) {
   else c.type = ControllerType::open_loop;
 
   read_number(node, s, "rho", c.rho);
-  if (node.has("poles") && node.has("k"))
-    node.child("k").fail("give either poles or k, not both (set the other to ~)");
-  if (node.has("k_g") && !node.has("k"))
-    node.child("k_g").fail("k_g is only used with k (with poles it is feedforward_gain(k))");
+  // Gains from poles, from k, or from both when they agree (a design written by `gts tune`
+  // lists both); k_g defaults to feedforward_gain(k) (unit DC gain) in every case.
   if (node.has("poles")) {
     const YNode pn = node.child("poles");
     c.poles = parse_pole_list(pn);
     c.gains = place_poles(c.poles, where_of(pn));
-  } else if (node.has("k")) {
+  }
+  if (node.has("k")) {
     const YNode kn = node.child("k");
     const std::vector<double> k = kn.as_double_list();
     if (k.size() != 4)
       kn.fail("expected 4 gains [k1, k2, k3, k4], got " + std::to_string(k.size()));
-    for (int i = 0; i < 4; ++i) c.gains.k[i] = k[size_t(i)];
-    c.poles = closed_loop_poles(c.gains.k);
-    for (const auto& p : c.poles)
-      if (!(p.real() < 0)) {
-        std::ostringstream os;
-        os << "A_c = A - b k' is not Hurwitz: eigenvalue " << p.real() << (p.imag() >= 0 ? "+" : "")
-           << p.imag() << "i has real part >= 0";
-        kn.fail(os.str());
-      }
-    if (node.has("k_g")) {
-      read_number(node, s, "k_g", c.gains.k_g);
+    Eigen::Vector4d kv(k[0], k[1], k[2], k[3]);
+    if (node.has("poles")) {
+      for (int i = 0; i < 4; ++i)
+        if (std::abs(kv[i] - c.gains.k[i]) > 1e-6 * std::max(1.0, std::abs(c.gains.k[i])))
+          kn.fail("k" + std::to_string(i + 1) + " = " + num_text(kv[i]) +
+                  " disagrees with the poles, which give " + num_text(c.gains.k[i]) +
+                  " (give one of poles and k, or both consistent to 1e-6)");
     } else {
+      c.gains.k = kv;
+      c.poles = closed_loop_poles(kv);
+      for (const auto& p : c.poles)
+        if (!(p.real() < 0)) {
+          std::ostringstream os;
+          os << "A_c = A - b k' is not Hurwitz: eigenvalue " << p.real()
+             << (p.imag() >= 0 ? "+" : "") << p.imag() << "i has real part >= 0";
+          kn.fail(os.str());
+        }
       try {
-        c.gains.k_g = feedforward_gain(c.gains.k);
+        c.gains.k_g = feedforward_gain(kv);
       } catch (const InputError& e) {
         kn.fail(e.what());
       }
     }
   }
+  read_number(node, s, "k_g", c.gains.k_g);
   read_number(node, s, "kp", c.kp);
   read_number(node, s, "kd", c.kd);
   read_number(node, s, "ko", c.ko);
