@@ -102,6 +102,8 @@ std::vector<std::complex<double>> parse_pole_list(const YNode& node);
 // `path` may be "embedded:NAME" (problems/NAME.yaml compiled in). `overrides` are
 // "key.path=value" strings (--set), applied to the YAML tree before the strict parse, so a
 // mistyped key is an unknown-key error. Throws InputError; returns a validated problem.
+// Relative file names in the problem (reference.file) resolve against the problem file's
+// folder, or the current folder for embedded problems and for load_problem_text's default.
 ProblemFile load_problem(const std::string& path, const std::vector<std::string>& overrides = {});
 ProblemFile load_problem_text(const std::string& text, const std::string& name,
                               const std::vector<std::string>& overrides = {},
