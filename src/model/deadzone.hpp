@@ -47,14 +47,16 @@ T dead_piece(const T& theta, const PlantParamsT<P>& p, Contact mode) {
 
 namespace detail {
 // ln(1+e^x)/ϱ, with the linear part `lin_over_rho` = x/ϱ supplied exactly by the caller so
-// that large x lose no precision.
+// that large x lose no precision. Each branch is the exact function (not a kink plus a
+// |x| term), so a dual number (ceres::Jet) gets the right derivative S(x) everywhere,
+// including x = 0 where d|x|/dx has no meaning: x/ϱ + ln(1+e^{-x})/ϱ for x > 0,
+// ln(1+e^{x})/ϱ for x ≤ 0.
 template <class T>
 T softplus_over_rho(const T& x, const T& lin_over_rho, const T& rho) {
-  using std::abs;
   using std::exp;
   using std::log1p;
-  const T tail = log1p(exp(-abs(x))) / rho;
-  return x > T(0.0) ? lin_over_rho + tail : tail;
+  if (x > T(0.0)) return lin_over_rho + log1p(exp(-x)) / rho;
+  return log1p(exp(x)) / rho;
 }
 template <class T>
 T logistic(const T& x) {
