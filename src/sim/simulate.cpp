@@ -78,6 +78,9 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   for (long i = 1; i <= n && !singular; ++i) {
     const double t0 = double(i - 1) * h;
     rk4_step<double, 6>(f, t0, X, h);
+    // The law was singular at a stage of this step (τ = 0 was substituted there): the step
+    // is not valid, stop at the previous one (as the adaptive path does).
+    if (singular) break;
     const double t = double(i) * h;
     ++res.stats.steps_accepted;
     res.stats.rhs_evals += 4;
@@ -103,17 +106,20 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
 }  // namespace
 
 SimulationResult simulate(const SimulationProblem& pb) {
-  if (pb.method == IntegrationMethod::rk4) return simulate_rk4(pb);
   SimulationResult res;
-  ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
-  const size_t n_out = size_t(pb.t_final / pb.integrator.output_dt) + 3;
-  res.traj.t.reserve(n_out);
-  res.traj.ref.reserve(n_out);
-  res.traj.tau.reserve(n_out);
-  res.traj.x.reserve(n_out);
-  res.traj.has_observer = pb.controller.has_observer();
-  Recorder rec{loop, res.traj};
-  res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
+  if (pb.method == IntegrationMethod::rk4) {
+    res = simulate_rk4(pb);
+  } else {
+    ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
+    const size_t n_out = size_t(pb.t_final / pb.integrator.output_dt) + 3;
+    res.traj.t.reserve(n_out);
+    res.traj.ref.reserve(n_out);
+    res.traj.tau.reserve(n_out);
+    res.traj.x.reserve(n_out);
+    res.traj.has_observer = pb.controller.has_observer();
+    Recorder rec{loop, res.traj};
+    res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
+  }
   if (res.stats.status == Status::controller_singular && res.stats.message.empty()) {
     std::ostringstream os;
     os << "feedback-linearising law singular at t = " << res.stats.t_end
