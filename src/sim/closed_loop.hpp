@@ -87,6 +87,7 @@ class ClosedLoop {
     }
   }
   Status failure() const { return failure_; }
+  void clear_failure() { failure_ = Status::ok; }
   bool sampled() const { return spec_.sample_time > 0; }
   const PlantParams& params() const { return p_; }
 

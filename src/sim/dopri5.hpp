@@ -18,19 +18,38 @@
 //   double next_time_stop(double t) const;       // > t (ZOH samples, reference edges) or inf
 //   void   on_time_stop(double t, const State& x, int mode);
 //   Status failure() const;                      // e.g. controller_singular
+//   void   clear_failure();                      // optional: forget a failure raised by
+//                                                // a trial stage (see below)
 // Observer concept:
 //   void sample(double t, const State& x, int mode);    // on the output grid
 //   void step(double t, const State& x, int mode);      // each accepted step end
 //   void event(double t, const State& x, int i, int old_mode, int new_mode);
 // No heap allocation happens inside the step loop.
+//
+// Failures raised by the right-hand side (e.g. the FL law singular) are trusted only at
+// accepted states. A failure raised while evaluating the stages of a trial step — whose
+// stage states may lie beyond the point where the trajectory itself fails — rejects the
+// step and halves it, so the reported failure time converges to the first time the
+// trajectory reaches the failure set (to the step-size floor). Systems without
+// clear_failure() keep the old behaviour (failure at the first stage that raises it).
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
+#include <utility>
 
 #include "sim/integrator_options.hpp"
 
 namespace gts {
+
+namespace detail_dp5 {
+template <class Sys, class = void>
+struct has_clear_failure : std::false_type {};
+template <class Sys>
+struct has_clear_failure<Sys, std::void_t<decltype(std::declval<Sys&>().clear_failure())>>
+    : std::true_type {};
+}  // namespace detail_dp5
 
 namespace dp5 {
 // Butcher tableau of DOPRI5.
@@ -113,6 +132,13 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     const double m = std::max(d1n, d2);
     const double h1 = m <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / m, 0.2);
     h = std::min(100 * h0, h1);
+    // The probe state x + h0 k1 is not on the trajectory: a failure there is not one.
+    if constexpr (detail_dp5::has_clear_failure<Sys>::value) {
+      if (sys.failure() != Status::ok) {
+        sys.clear_failure();
+        f(t, x, k1);  // re-raise it if it belongs to the initial state itself
+      }
+    }
   }
 
   double err_prev = 1e-4;  // PI step control memory
@@ -158,6 +184,15 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     y1 = x + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
     f(t + h, y1, k7);
     if (sys.failure() != Status::ok) {
+      if constexpr (detail_dp5::has_clear_failure<Sys>::value) {
+        // A trial stage failed: retry with half the step, until the step floor.
+        if (h * 0.5 >= h_floor) {
+          sys.clear_failure();
+          ++st.steps_rejected;
+          h *= 0.5;
+          continue;
+        }
+      }
       st.status = sys.failure();
       break;
     }
