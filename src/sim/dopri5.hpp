@@ -255,9 +255,12 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
           dense.eval(b, xt);
           double gb = sys.event(i, xt) * side;  // < 0 (crossed)
           int last = 0;
-          while ((b - a) * h > o.event_tol) {
+          // Stop at event_tol, or when [a, b] holds no double strictly inside (a long
+          // step: h·ulp(s) > event_tol), or after a generous iteration cap.
+          for (int iter = 0; (b - a) * h > o.event_tol && iter < 400; ++iter) {
             double s = (ga * b - gb * a) / (ga - gb);
             if (!(s > a && s < b)) s = 0.5 * (a + b);
+            if (!(s > a && s < b)) break;
             dense.eval(s, xt);
             const double gs = sys.event(i, xt) * side;
             if (gs <= 0) {  // zero counts as reached: end on the surface
