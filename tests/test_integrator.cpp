@@ -59,6 +59,22 @@ struct BlowUp {
   Status failure() const { return Status::ok; }
 };
 
+// ẋ = v, one event at x = 1 (crossing time 1/v), so steps grow without bound.
+struct SlowRamp {
+  static constexpr int N = 1;
+  static constexpr int kNumEvents = 1;
+  using State = Eigen::Matrix<double, 1, 1>;
+  double v = 1e-3;
+  int initial_mode(const State&) const { return 0; }
+  void rhs(double, const State&, int, State& dx) const { dx[0] = v; }
+  double event(int, const State& x) const { return x[0] - 1.0; }
+  int event_side(int, int m) const { return m == 0 ? -1 : 1; }
+  int mode_after(int, int m) const { return 1 - m; }
+  double next_time_stop(double) const { return INFINITY; }
+  void on_time_stop(double, const State&, int) {}
+  Status failure() const { return Status::ok; }
+};
+
 template <class State>
 struct Samples {
   std::vector<double> t;
@@ -68,7 +84,8 @@ struct Samples {
     x.push_back(xx);
   }
   void step(double, const State&, int) {}
-  void event(double, const State&, int, int, int) {}
+  std::vector<double> event_t;
+  void event(double tt, const State&, int, int, int) { event_t.push_back(tt); }
 };
 
 // Fixed step h with DOPRI5: the step is capped at h and the tolerances are made so loose
@@ -396,4 +413,24 @@ TEST_CASE("A law that becomes singular mid-run stops both integrators at the sam
   INFO("max |x_dp - x_rk4| over " << n << " common samples = " << worst);
   CHECK(worst <= 1e-7);
   CHECK(rk.traj.t.back() <= dp.stats.t_end + 1e-4);
+}
+
+TEST_CASE("Event location terminates and is exact to rounding when steps are very long",
+          "[integrator][events]") {
+  // With a linear solution the error estimate vanishes and h grows ×10 per step. Once
+  // h·ulp(s) exceeds event_tol the bracket in s cannot shrink below event_tol/h; the
+  // Illinois loop used to spin forever there (h ≳ 1e3 s with event_tol = 1e-13 s).
+  for (double v : {1.0, 1e-3, 1e-6}) {
+    SlowRamp sys;
+    sys.v = v;
+    Samples<SlowRamp::State> obs;
+    IntegratorOptions o;
+    o.output_dt = 1e12;
+    const IntegratorStats st = integrate_dopri5(sys, 0.0, SlowRamp::State(0.0), 100.0 / v, o, obs);
+    REQUIRE(st.status == Status::ok);
+    REQUIRE(obs.event_t.size() == 1);
+    INFO("v = " << v << ": event at " << obs.event_t[0] << " (exact " << 1 / v << "), "
+                << st.steps_accepted << " steps");
+    CHECK(obs.event_t[0] == Approx(1.0 / v).epsilon(1e-14));
+  }
 }
