@@ -67,8 +67,12 @@ class ClosedLoop {
   double next_time_stop(double t) const {
     double next = ref_.next_breakpoint(t);
     if (sampled()) {
+      // The first sample instant k·Ts strictly after t (no fudge: one of 1e-9·Ts skipped
+      // a sample lying just after t, leaving τ held for an extra period).
       const double Ts = spec_.sample_time;
-      const double k = std::floor((t + 1e-9 * Ts) / Ts) + 1.0;
+      double k = std::floor(t / Ts) + 1.0;
+      if ((k - 1.0) * Ts > t) k -= 1.0;  // quotient rounded up onto an integer
+      if (k * Ts <= t) k += 1.0;         // t on a sample, or quotient rounded down
       next = std::min(next, k * Ts);
     }
     return next;

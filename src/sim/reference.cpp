@@ -65,10 +65,14 @@ double Reference::next_breakpoint(double t) const {
     case Type::step: return (t < time && time > 0) ? time : kInf;
     case Type::square: {
       if (t < time) return time;
+      // The first edge time + n·half strictly after t. No fudge in the floor: a fudge
+      // skipped an edge lying within 1e-12·half after t (e.g. after an event located just
+      // before the edge). Both roundings of (t - time)/half are corrected instead.
       const double half = 0.5 * period;
-      const double n = std::floor((t - time) / half + 1e-12) + 1.0;
+      const double n = std::floor((t - time) / half) + 1.0;
       double tb = time + n * half;
-      if (tb <= t) tb += half;
+      if (tb - half > t) tb -= half;  // quotient rounded up onto an integer
+      if (tb <= t) tb += half;        // t on an edge, or quotient rounded down
       return tb;
     }
     case Type::sine: return kInf;
