@@ -121,7 +121,9 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
     }
   }
   for (const auto& ev : tr.events) {
-    if (ev.from == int(Contact::gap) && ev.to != int(Contact::gap)) {
+    if (ev.from != int(Contact::gap) || ev.to == int(Contact::gap)) continue;
+    const double into_flank = ev.to == int(Contact::right) ? ev.theta_dot : -ev.theta_dot;
+    if (into_flank > opt.impact_speed_tol) {
       ++m.contact_switches;
       m.impact_speed_max = std::max(m.impact_speed_max, std::abs(ev.theta_dot));
     }

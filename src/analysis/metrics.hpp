@@ -9,8 +9,12 @@
 //    outside, null when still outside at t_final); peak_deviation = max |y - r_f|.
 //  - iae = ∫|r - y| dt (trapezoid on the output grid).
 //  - torque_peak = max |τ| over output samples and every accepted step end.
-//  - contact_switches = number of gap→flank transitions (gear impacts);
-//    impact_speed_max = max |θ̇| at those impacts.
+//  - contact_switches = number of gap→flank transitions (gear impacts) whose relative
+//    speed θ̇ points into the flank (θ̇ > 0 onto the right flank, < 0 onto the left) with
+//    |θ̇| > impact_speed_tol; impact_speed_max = max |θ̇| at those impacts. Transitions
+//    below the threshold or with θ̇ of the wrong sign are the integrator grazing the break
+//    point while the state rests on it (θ within ~1e-13 rad of α_r, |θ̇| ~ 1e-12 rad/s,
+//    seen on the FL loop for ϱ ≥ 2000), not impacts.
 //  - limit cycle: on the tail (last tail_fraction of the horizon) y - mean(y) must cross
 //    zero at least 6 times, with regular spacing (relative std of periods ≤ 0.2), an
 //    amplitude above limit_cycle_tol and no decay (last-cycle amplitude ≥ 0.5 of the first).
@@ -26,6 +30,7 @@ struct MetricsOptions {
   double settling_band = 0.02;     // absolute band around r_f for settling  [rad]
   double tail_fraction = 0.3;      // fraction of the horizon used for limit cycles [-]
   double limit_cycle_tol = 1e-6;   // minimal amplitude of y for a limit cycle [rad]
+  double impact_speed_tol = 1e-8;  // minimal |θ̇| of a gap→flank transition counted as an impact [rad/s]
 };
 
 struct LimitCycle {
