@@ -139,10 +139,18 @@ TEST_CASE("Contact switches and impact speeds from a constructed event list", "[
       {0.40, L, G, 1.70},    // separation
       {0.50, G, R, 0.25},    // impact
       {0.60, R, G, -2.00},   // separation
+      // Grazing of the break point by a state resting on it (numerical, not impacts):
+      {0.70, G, R, -8.6e-13},  // wrong direction
+      {0.71, R, G, -8.5e-13},
+      {0.80, G, R, 4e-15},     // right direction, below impact_speed_tol
+      {0.90, G, L, 0.9},       // wrong direction (would be the largest speed)
   };
   const Metrics m = compute_metrics(step_problem(1.0), res);
   CHECK(m.contact_switches == 3);
   CHECK(m.impact_speed_max == Approx(0.55).epsilon(1e-15));
+  MetricsOptions loose;
+  loose.impact_speed_tol = 0.0;
+  CHECK(compute_metrics(step_problem(1.0), res, loose).contact_switches == 4);  // + the 4e-15 one
   res.traj.events.clear();
   CHECK(compute_metrics(step_problem(1.0), res).contact_switches == 0);
   CHECK(compute_metrics(step_problem(1.0), res).impact_speed_max == 0.0);
@@ -167,4 +175,39 @@ TEST_CASE("Limit-cycle detection on synthetic oscillations", "[metrics][limit_cy
   CHECK_FALSE(detect_limit_cycle(dec.traj, 5.0, 0.3, 1e-9).detected);
   // Below the amplitude tolerance: not detected.
   CHECK_FALSE(detect_limit_cycle(sus.traj, 5.0, 0.3, 1e-3).detected);
+}
+
+TEST_CASE("Contact switches on simulated runs: real impacts counted, grazing of a rest point not",
+          "[metrics][impacts]") {
+  // FL, rho = 2000: two real impacts (left flank at 1.2 ms, right flank at 1.357 s); then the
+  // state comes to rest on θ = α_r and the event locator registers dozens of crossings with
+  // |θ̇| ~ 1e-12 rad/s, mostly with θ̇ pointing away from the flank.
+  const SimulationProblem fl = test::paper_problem(ControllerType::fl, 2000.0, 30.0);
+  const SimulationResult rf = simulate(fl);
+  const Metrics mf = compute_metrics(fl, rf);
+  long gap_to_flank = 0, fast = 0;
+  for (const ContactEvent& e : rf.traj.events) {
+    if (e.from == int(Contact::gap) && e.to != int(Contact::gap)) ++gap_to_flank;
+    if (e.from == int(Contact::gap) && e.to != int(Contact::gap) && std::abs(e.theta_dot) > 1e-3) ++fast;
+  }
+  INFO("FL rho 2000: " << rf.traj.events.size() << " events, " << gap_to_flank << " gap→flank, " << fast
+                       << " with |theta_dot| > 1e-3; contact_switches = " << mf.contact_switches
+                       << ", impact_speed_max = " << mf.impact_speed_max);
+  CHECK(mf.contact_switches == fast);
+  CHECK(mf.contact_switches == 2);
+  CHECK(gap_to_flank > 10);
+  // PD limit cycle: every gap→flank transition is a real impact (|θ̇| ≥ 2e-3 rad/s).
+  const SimulationProblem pd = test::paper_problem(ControllerType::pd, 20.0, 60.0);
+  const SimulationResult rp = simulate(pd);
+  long pd_impacts = 0;
+  double pd_speed = 0;
+  for (const ContactEvent& e : rp.traj.events)
+    if (e.from == int(Contact::gap) && e.to != int(Contact::gap)) {
+      ++pd_impacts;
+      pd_speed = std::max(pd_speed, std::abs(e.theta_dot));
+    }
+  const Metrics mp = compute_metrics(pd, rp);
+  INFO("PD: contact_switches = " << mp.contact_switches << ", impact_speed_max = " << mp.impact_speed_max);
+  CHECK(mp.contact_switches == pd_impacts);
+  CHECK(mp.impact_speed_max == pd_speed);
 }
