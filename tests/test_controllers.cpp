@@ -143,3 +143,28 @@ TEST_CASE("Brandenburg observer recovers the transmission torque in permanent co
   CHECK(T_hat == Approx(T_true).epsilon(1e-6));
   CHECK(late < 1e-6 * early);
 }
+
+TEST_CASE("Torque limit: the applied torque never exceeds it and the limit is active",
+          "[controllers][saturation]") {
+  // FL rho 20 from the paper's x0 peaks at |τ| ≈ 0.061 N·m; limit it to 0.02 N·m.
+  SimulationProblem pb = test::paper_problem(ControllerType::fl, 20.0, 10.0);
+  const SimulationResult free_run = simulate(pb);
+  const Metrics mfree = compute_metrics(pb, free_run);
+  pb.controller.torque_limit = 0.02;
+  for (auto method : {IntegrationMethod::dopri5, IntegrationMethod::rk4}) {
+    pb.method = method;
+    const SimulationResult res = simulate(pb);
+    REQUIRE(res.stats.status == Status::ok);
+    const Metrics m = compute_metrics(pb, res);
+    long at_limit = 0;
+    for (double tau : res.traj.tau) {
+      CHECK(std::abs(tau) <= 0.02);
+      if (std::abs(tau) == 0.02) ++at_limit;
+    }
+    INFO("free torque peak " << mfree.torque_peak << " N·m; limited: peak " << m.torque_peak << ", "
+                             << at_limit << " samples on the limit");
+    CHECK(mfree.torque_peak > 0.05);
+    CHECK(m.torque_peak == 0.02);
+    CHECK(at_limit > 10);
+  }
+}

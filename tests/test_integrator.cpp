@@ -310,7 +310,7 @@ TEST_CASE("Adaptive DOPRI5 and fine fixed-step RK4 agree on the hard-deadzone cl
     ControllerType type;
     double t_final, h;
   };
-  const Case cases[] = {{"paper PD", ControllerType::pd, 20.0, 2e-4},
+  const Case cases[] = {{"paper PD", ControllerType::pd, 60.0, 2e-4},
                         {"paper FL rho 20", ControllerType::fl, 10.0, 2e-4}};
   for (const Case& c : cases) {
     SimulationProblem pb = test::paper_problem(c.type, 20.0, c.t_final);
