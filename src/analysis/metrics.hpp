@@ -16,7 +16,7 @@
 //    point while the state rests on it (θ within ~1e-13 rad of α_r, |θ̇| ~ 1e-12 rad/s,
 //    seen on the FL loop for ϱ ≥ 2000), not impacts.
 //  - limit cycle: on the tail (last tail_fraction of the horizon) y - mean(y) must cross
-//    zero at least 6 times, with regular spacing (relative std of periods ≤ 0.2), an
+//    zero upwards at least 4 times, with regular spacing (relative std of periods ≤ 0.2), an
 //    amplitude above limit_cycle_tol and no decay (last-cycle amplitude ≥ 0.5 of the first).
 #include <optional>
 #include <string>
