@@ -370,6 +370,7 @@ MetricsOptions parse_metrics(const YNode& node) {
   read_number(node, "metrics", "settling_band", m.settling_band);
   read_number(node, "metrics", "tail_fraction", m.tail_fraction);
   read_number(node, "metrics", "limit_cycle_tol", m.limit_cycle_tol);
+  read_number(node, "metrics", "impact_speed_tol", m.impact_speed_tol);
   return m;
 }
 

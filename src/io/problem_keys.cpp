@@ -87,6 +87,7 @@ const std::vector<KeyDoc>& problem_keys() {
       {"metrics.settling_band", T::number, "0.02", "rad", R::positive, "", "absolute band around r(t_final) for settling time"},
       {"metrics.tail_fraction", T::number, "0.3", "-", R::fraction, "", "tail of the horizon searched for a limit cycle"},
       {"metrics.limit_cycle_tol", T::number, "1e-06", "rad", R::positive, "", "smallest amplitude of y counted as a limit cycle"},
+      {"metrics.impact_speed_tol", T::number, "1e-08", "rad/s", R::positive, "", "smallest relative speed into a flank counted as a gear impact"},
       // sensor (--log)
       {"sensor.rate", T::number, "1000", "Hz", R::positive, "", "sample rate of the log (<= 1/simulation.output_dt)"},
       {"sensor.counts_motor", T::integer, "0", "-", R::nonnegative, "", "motor encoder counts per revolution (0: no quantisation)"},
