@@ -103,6 +103,7 @@ class Reproduction {
     step_figures();
     square_figures();
     rho_sweep();
+    observer_sweep();
     printed_law_note();
     write_runs_json();
     write_readme();
@@ -500,6 +501,31 @@ class Reproduction {
     s.panels.push_back(p);
     plot(s);
     md << "\n![rho sweep](rho_sweep.png)\n";
+    extra_.push_back(md.str());
+  }
+
+  // Fig. 9 elaborated: the observer's compensation gain k_s on the square wave (k_s = 0 is
+  // plain PD: the observer then has no effect on τ).
+  void observer_sweep() {
+    const Run& base = run("paper_pd_observer_square");
+    std::ostringstream md;
+    md << "## PD + load observer (26) against its compensation gain k_s\n\n"
+       << "Square wave of Fig. 9, k_o = " << fmt(base.pf.sim.controller.ko)
+       << ", kp = 0.5, kd = 0.05 (k_s = 0 is plain PD).\n\n"
+       << "| k_s | IAE [rad·s] | torque peak [N·m] | gear impacts | worst overshoot [% of jump] |\n"
+       << "|---|---|---|---|---|\n";
+    for (double ks : {0.0, 0.2, 0.4, 0.6, 0.8}) {
+      SimulationProblem pb = base.pf.sim;
+      pb.controller.ks = ks;
+      std::cerr << "reproduce: observer sweep, ks = " << ks << "\n";
+      const SimulationResult res = simulate(pb);
+      const Metrics m = compute_metrics(pb, res, base.pf.metrics);
+      double over = 0;
+      for (const auto& e : edge_responses(res.traj, base.pf.metrics.settling_band))
+        over = std::max(over, e.overshoot / std::abs(e.step));
+      md << "| " << fmt(ks) << " | " << fmt(m.iae, 4) << " | " << fmt(m.torque_peak, 4) << " | "
+         << m.contact_switches << " | " << fmt(100 * over, 3) << " |\n";
+    }
     extra_.push_back(md.str());
   }
 
