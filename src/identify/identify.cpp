@@ -1,0 +1,782 @@
+#include "identify/identify.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "identify/equation_error.hpp"
+#include "identify/multiple_shooting.hpp"
+#include "identify/signal_estimates.hpp"
+#include "identify/uncertainty.hpp"
+#include "model/errors.hpp"
+
+namespace gts {
+
+const char* to_string(InputHold h) { return h == InputHold::zoh ? "zoh" : "linear"; }
+
+const char* to_string(LossType t) {
+  switch (t) {
+    case LossType::none: return "none";
+    case LossType::huber: return "huber";
+    case LossType::cauchy: return "cauchy";
+  }
+  return "none";
+}
+
+double fit_percent(const std::vector<double>& y, const std::vector<double>& yhat) {
+  double mean = 0;
+  for (double v : y) mean += v;
+  mean /= double(std::max<size_t>(1, y.size()));
+  double num = 0, den = 0;
+  for (size_t i = 0; i < y.size(); ++i) {
+    num += (y[i] - yhat[i]) * (y[i] - yhat[i]);
+    den += (y[i] - mean) * (y[i] - mean);
+  }
+  return den > 0 ? 100.0 * (1.0 - std::sqrt(num / den)) : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<PlantState<double>> simulate_log(const PlantParams& p, const ExperimentLog& log,
+                                             const PlantState<double>& x0, InputHold hold,
+                                             int n_sub, const PlantModel& model) {
+  std::vector<PlantState<double>> out(log.size());
+  PlantState<double> x = x0;
+  for (size_t k = 0; k < log.size(); ++k) {
+    out[k] = x;
+    if (k + 1 < log.size())
+      advance_interval(x, p, model, log.tau[k], log.tau[k + 1], log.t[k + 1] - log.t[k], n_sub,
+                       hold);
+  }
+  return out;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool positive_param(int i) { return i == 0 || i == 1 || i == 4 || i == 5 || i == 6; }
+
+// Per-log settings of the fit.
+struct LogSetup {
+  int S = 0;              // samples per segment
+  int n_sub = 1;          // RK4 sub-steps per interval
+  int first_seg = 0, num_seg = 0;
+  double h_mean = 0, h_max = 0;
+  double sig_m = 0, sig_l = 0, sig_wm = 0, sig_wl = 0;
+  TorqueNoise tn;          // logged-torque noise model
+  double sig_tau = 0;      // its RMS over the log [N·m]
+};
+
+void check_options(const IdentifyOptions& o) {
+  validate(o.plant, "identify: plant");
+  if (o.free.empty()) throw InputError("identify: no free parameter (free: is empty)");
+  std::set<int> seen;
+  for (const auto& f : o.free) {
+    if (f.index < 0 || f.index >= kNumPlantParams)
+      throw InputError("identify: free parameter index " + std::to_string(f.index) +
+                       " is not one of the nine plant parameters");
+    const std::string& n = plant_param_names()[f.index];
+    if (!seen.insert(f.index).second) throw InputError("identify: free." + n + " given twice");
+    if (f.initial && !std::isfinite(*f.initial))
+      throw InputError("identify: free." + n + ".initial is not finite");
+    if (std::isfinite(f.lower) && std::isfinite(f.upper) && !(f.lower < f.upper)) {
+      std::ostringstream os;
+      os << "identify: free." << n << ": lower bound " << f.lower << " is not below upper bound "
+         << f.upper;
+      throw InputError(os.str());
+    }
+  }
+  auto positive = [](double v, const char* key) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      std::ostringstream os;
+      os << "identify: " << key << " = " << v << " must be a positive number";
+      throw InputError(os.str());
+    }
+  };
+  positive(o.rho_factor, "rho_factor");
+  if (!(o.rho_factor > 1)) throw InputError("identify: rho_factor must be > 1");
+  positive(o.mismatch_tol, "mismatch_tol");
+  positive(o.loss_scale, "loss_scale");
+  positive(double(o.max_iterations), "max_iterations");
+  positive(double(o.max_rho_stages), "max_rho_stages");
+  positive(double(o.threads), "threads");
+  if (o.substeps < 0) throw InputError("identify: substeps must be ≥ 0 (0 = automatic)");
+  if (o.segment_time < 0 || !std::isfinite(o.segment_time))
+    throw InputError("identify: segment_time must be ≥ 0 s (0 = automatic)");
+  if (o.rho_initial < 0 || !std::isfinite(o.rho_initial))
+    throw InputError("identify: rho_initial must be ≥ 0 (0 = automatic)");
+}
+
+// Van Loan: covariance of the state error at the end of a segment of length L caused by
+// white torque noise of intensity q [N²·m²·s] entering ω̇_m through 1/J_m, for the plant
+// linearised with transmission stiffness kappa.
+Eigen::Matrix4d torque_noise_covariance(const PlantParams& p, double kappa, double q, double L) {
+  Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
+  A(0, 1) = 1.0;
+  A(1, 0) = -p.N0 * p.N0 * kappa / p.J_l;
+  A(1, 1) = -p.c_l / p.J_l;
+  A(1, 2) = p.N0 * kappa / p.J_l;
+  A(2, 3) = 1.0;
+  A(3, 0) = p.N0 * kappa / p.J_m;
+  A(3, 2) = -kappa / p.J_m;
+  A(3, 3) = -p.c_m / p.J_m;
+  Eigen::Vector4d B(0, 0, 0, 1.0 / p.J_m);
+  Eigen::Matrix<double, 8, 8> M = Eigen::Matrix<double, 8, 8>::Zero();
+  M.topLeftCorner<4, 4>() = -A * L;
+  M.topRightCorner<4, 4>() = B * q * B.transpose() * L;
+  M.bottomRightCorner<4, 4>() = A.transpose() * L;
+  const Eigen::Matrix<double, 8, 8> E = M.exp();
+  Eigen::Matrix4d Q = E.bottomRightCorner<4, 4>().transpose() * E.topRightCorner<4, 4>();
+  return 0.5 * (Q + Q.transpose());
+}
+
+class Fit {
+ public:
+  Fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& o) : logs_(logs), o_(o) {}
+
+  IdentifyResult run(const std::vector<ExperimentLog>& validation);
+
+ private:
+  void start_values(IdentifyResult& r);
+  void setup_logs();
+  std::vector<SegmentSpec> make_segments();
+  void initial_states();
+  void update_weights();  // measurement weights from setups, continuity weights from Q
+  ceres::Solver::Summary solve(int stage, bool states_only = false);
+  double mismatch();
+  double weighted_rms(const SegmentContext& c, bool robust);
+  void reweight();
+  PlantParams current_plant() const;
+  void segment_outputs(const SegmentContext& c, int s, std::vector<double>& res,
+                       std::vector<double>& out);
+  LogFit log_fit(int li);
+  LogFit validation_fit(const ExperimentLog& log);
+
+  const std::vector<ExperimentLog>& logs_;
+  const IdentifyOptions& o_;
+  std::vector<int> free_idx_;          // plant index of each free parameter
+  std::vector<std::string> free_names_;
+  std::vector<double> theta0_, lower_, upper_;
+  std::vector<LogSetup> setup_;
+  std::unique_ptr<MultipleShooting> ms_;
+  double rho_ = 0;
+};
+
+PlantParams Fit::current_plant() const {
+  PlantParams p = o_.plant;
+  const auto& th = ms_ ? ms_->theta() : theta0_;
+  for (size_t i = 0; i < free_idx_.size(); ++i) plant_param(p, free_idx_[i]) = th[i];
+  return p;
+}
+
+void Fit::start_values(IdentifyResult& r) {
+  std::array<bool, kNumPlantParams> need{};
+  bool any = false;
+  for (const auto& f : o_.free)
+    if (!f.initial) need[f.index] = any = true;
+  EquationErrorFit ee;
+  if (any) {
+    ee = equation_error_fit(logs_, o_.plant, need);
+    r.equation_error_note = ee.note;
+  }
+  for (const auto& f : o_.free) {
+    free_idx_.push_back(f.index);
+    free_names_.push_back(plant_param_names()[f.index]);
+    ParameterEstimate e;
+    e.name = free_names_.back();
+    double v;
+    if (f.initial) {
+      v = *f.initial;
+      e.initial_source = "given";
+    } else if (ee.estimated[f.index]) {
+      v = plant_param(ee.plant, f.index);
+      e.initial_source = "equation_error";
+    } else {
+      v = plant_param(o_.plant, f.index);
+      e.initial_source = "plant";
+    }
+    double lo = f.lower, hi = f.upper;
+    if (!std::isfinite(lo)) lo = positive_param(f.index) ? 1e-6 * std::abs(v) : 0.0;
+    if (!std::isfinite(hi)) {
+      hi = HUGE_VAL;
+      // A break point beyond every measured θ would switch its flank off: bound α_r by the
+      // largest measured θ = θ_m − N0 θ_l and α_l by the largest −θ (when positive).
+      if (f.index == 7 || f.index == 8) {
+        double m = 0;
+        for (const auto& l : logs_)
+          for (size_t k = 0; k < l.size(); ++k) {
+            const double th = l.theta_m[k] - o_.plant.N0 * l.theta_l[k];
+            m = std::max(m, f.index == 8 ? th : -th);
+          }
+        if (m > 0) hi = m;
+      }
+    }
+    if (positive_param(f.index) && !(v > 0))
+      throw InputError("identify: free." + e.name + ": initial guess must be > 0");
+    v = std::clamp(v, lo, hi);
+    e.initial = v;
+    e.lower = lo;
+    e.upper = hi;
+    theta0_.push_back(v);
+    lower_.push_back(lo);
+    upper_.push_back(std::isfinite(hi) ? hi : HUGE_VAL);
+    r.estimates.push_back(e);
+  }
+}
+
+void Fit::setup_logs() {
+  const PlantParams p0 = current_plant();
+  // Stiffest plant the fit may reach: twice the larger initial rigidity.
+  const double k_hi = 2.0 * std::max(p0.k_l, p0.k_r);
+  const double w_max = std::sqrt(k_hi * (1.0 / p0.J_m + p0.N0 * p0.N0 / p0.J_l));
+  setup_.clear();
+  for (const auto& log : logs_) {
+    LogSetup s;
+    const size_t n = log.size();
+    s.h_mean = (log.t.back() - log.t.front()) / double(n - 1);
+    for (size_t k = 1; k < n; ++k) s.h_max = std::max(s.h_max, log.t[k] - log.t[k - 1]);
+    s.n_sub = o_.substeps > 0
+                  ? o_.substeps
+                  : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
+    const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
+    s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
+                                   : std::max(difference_noise_std(log.theta_m), range_m);
+    s.sig_l = o_.noise_theta_l > 0 ? o_.noise_theta_l
+                                   : std::max(difference_noise_std(log.theta_l), range_m);
+    if (log.has_omega_m())
+      s.sig_wm = o_.noise_omega_m > 0 ? o_.noise_omega_m
+                                      : std::max(difference_noise_std(log.omega_m), 1e-9);
+    if (log.has_omega_l())
+      s.sig_wl = o_.noise_omega_l > 0 ? o_.noise_omega_l
+                                      : std::max(difference_noise_std(log.omega_l), 1e-9);
+    if (o_.torque_noise >= 0 && o_.torque_noise_relative >= 0)
+      s.tn = TorqueNoise{o_.torque_noise, o_.torque_noise_relative};
+    else
+      s.tn = torque_noise_model(log.tau);
+    double v = 0;
+    for (double tau : log.tau) v += s.tn.variance(tau);
+    s.sig_tau = std::sqrt(v / double(n));
+    // Segment length (IdentifyOptions::segment_time): the accumulated torque-noise error in
+    // θ_m over L, σ_τ √h L^{3/2} / (J_m √3), equal to the encoder noise; at most one
+    // period of the fastest mode (a factor-2 error in stiffness cannot wrap the phase).
+    double L = 2.0 * M_PI / w_max;
+    if (s.sig_tau > 0)
+      L = std::min(L, std::pow(s.sig_m * p0.J_m * std::sqrt(3.0) /
+                                   (s.sig_tau * std::sqrt(s.h_mean)),
+                               2.0 / 3.0));
+    if (o_.segment_time > 0) L = o_.segment_time;
+    s.S = std::clamp(int(std::lround(L / s.h_mean)), 4, 400);
+    s.S = std::min<int>(s.S, int(n) - 1);
+    setup_.push_back(s);
+  }
+}
+
+std::vector<SegmentSpec> Fit::make_segments() {
+  std::vector<SegmentSpec> segs;
+  for (size_t li = 0; li < logs_.size(); ++li) {
+    LogSetup& s = setup_[li];
+    const int n = int(logs_[li].size());
+    s.first_seg = int(segs.size());
+    int first = 0;
+    while (first < n) {
+      int count = s.S;
+      if (n - (first + count) < s.S / 2) count = n - first;  // merge a short tail
+      SegmentSpec sp;
+      sp.log = &logs_[li];
+      sp.first = first;
+      sp.count = count;
+      sp.has_next = first + count < n;
+      sp.n_sub = s.n_sub;
+      segs.push_back(sp);
+      first += count;
+    }
+    s.num_seg = int(segs.size()) - s.first_seg;
+  }
+  return segs;
+}
+
+void Fit::initial_states() {
+  for (size_t li = 0; li < logs_.size(); ++li) {
+    const ExperimentLog& log = logs_[li];
+    std::vector<double> wm, wl;
+    local_derivatives(log.t, log.theta_m, 5, &wm, nullptr);
+    local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
+    for (int s = setup_[li].first_seg; s < setup_[li].first_seg + setup_[li].num_seg; ++s) {
+      const int k = ms_->segments()[s].first;
+      double* x = ms_->state(s);
+      x[0] = log.theta_l[k];
+      x[1] = log.has_omega_l() ? log.omega_l[k] : wl[k];
+      x[2] = log.theta_m[k];
+      x[3] = log.has_omega_m() ? log.omega_m[k] : wm[k];
+    }
+  }
+}
+
+void Fit::update_weights() {
+  const PlantParams p = current_plant();
+  for (size_t li = 0; li < logs_.size(); ++li) {
+    const LogSetup& st = setup_[li];
+    for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
+      SegmentSpec& sp = ms_->segments()[s];
+      sp.w_theta_m = 1.0 / st.sig_m;
+      sp.w_theta_l = 1.0 / st.sig_l;
+      sp.w_omega_m = st.sig_wm > 0 ? 1.0 / st.sig_wm : 0.0;
+      sp.w_omega_l = st.sig_wl > 0 ? 1.0 / st.sig_wl : 0.0;
+      if (!sp.has_next) continue;
+      const ExperimentLog& log = *sp.log;
+      const double L = log.t[sp.first + sp.count] - log.t[sp.first];
+      const double* x = ms_->state(s);
+      const double kappa = iota(x[2] - p.N0 * x[0], p, rho_);
+      Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+      double var = 0;  // mean torque-noise variance over the segment
+      for (int j = 0; j < sp.count; ++j) var += st.tn.variance(log.tau[sp.first + j]);
+      var /= double(sp.count);
+      if (var > 0) Q = torque_noise_covariance(p, kappa, var * st.h_mean, L);
+      // Floor: continuity to 1 % of the encoder noise (nearly hard without torque noise).
+      const double f = 0.01;
+      Q(0, 0) += std::pow(f * st.sig_l, 2);
+      Q(1, 1) += std::pow(f * st.sig_l / L, 2);
+      Q(2, 2) += std::pow(f * st.sig_m, 2);
+      Q(3, 3) += std::pow(f * st.sig_m / L, 2);
+      Eigen::LLT<Eigen::Matrix4d> llt(Q);
+      sp.W = llt.matrixL().solve(Eigen::Matrix4d::Identity());
+    }
+  }
+}
+
+class ProgressCallback : public ceres::IterationCallback {
+ public:
+  ProgressCallback(const IdentifyOptions& o, int stage, double rho)
+      : o_(o), stage_(stage), rho_(rho) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (o_.progress) {
+      std::ostringstream os;
+      os.precision(6);
+      os << "identify: stage " << stage_ << " rho " << rho_ << " iter " << s.iteration
+         << " cost " << s.cost << " |step| " << s.step_norm << " |grad| " << s.gradient_max_norm
+         << (s.step_is_successful ? "" : " (rejected)");
+      o_.progress(os.str());
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const IdentifyOptions& o_;
+  int stage_;
+  double rho_;
+};
+
+ceres::Solver::Summary Fit::solve(int stage, bool states_only) {
+  // Sub-steps for the current estimates (the stiffness may have grown since the start).
+  if (o_.substeps <= 0) {
+    const PlantParams p = current_plant();
+    for (size_t li = 0; li < logs_.size(); ++li) {
+      LogSetup& st = setup_[li];
+      const int n = std::max(st.n_sub, rk4_substeps(1.5 * std::max(p.k_l, p.k_r), p.J_m, p.J_l,
+                                                    p.N0, p.c_m, p.c_l, st.h_max));
+      st.n_sub = n;
+      for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) ms_->segments()[s].n_sub = n;
+    }
+  }
+  update_weights();
+  ms_->context().model = PlantModel{DeadzoneKind::smooth, rho_};
+  ms_->build();
+  if (states_only) ms_->problem().SetParameterBlockConstant(ms_->theta().data());
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  so.max_num_iterations = o_.max_iterations;
+  so.function_tolerance = o_.function_tolerance;
+  so.parameter_tolerance = o_.parameter_tolerance;
+  so.gradient_tolerance = 1e-14;
+  so.num_threads = o_.threads;
+  so.minimizer_progress_to_stdout = false;
+  so.logging_type = ceres::SILENT;
+  ProgressCallback cb(o_, stage, rho_);
+  so.callbacks.push_back(&cb);
+  return ms_->solve(so);
+}
+
+void Fit::segment_outputs(const SegmentContext& c, int s, std::vector<double>& res,
+                          std::vector<double>& out) {
+  const SegmentSpec& sp = ms_->segments()[s];
+  res.resize(sp.num_residuals());
+  out.resize(4 * size_t(sp.count));
+  segment_residuals<double>(c, sp, ms_->state(s), sp.has_next ? ms_->state(s + 1) : nullptr,
+                            ms_->theta().data(), res.data(), true, out.data());
+}
+
+// Norm of the difference between the smooth-model and hard-model residual vectors at the
+// current estimates, in units of the residual std σ̂: a model discrepancy d moves the
+// linearised estimate by (JᵀJ)⁻¹Jᵀd, i.e. by at most ‖d‖/σ̂ standard errors in any
+// parameter. (An RMS would divide this by √m and hide a bias of many standard errors.)
+double Fit::mismatch() {
+  SegmentContext hard = ms_->context();
+  hard.model = PlantModel{DeadzoneKind::hard, 0.0};
+  const SegmentContext& smooth = ms_->context();
+  std::vector<double> r1, r2, o1, o2;
+  double sum = 0, ssr = 0;
+  long m = 0;
+  for (int s = 0; s < ms_->num_segments(); ++s) {
+    const SegmentSpec& sp = ms_->segments()[s];
+    r1.resize(sp.num_residuals());
+    r2.resize(sp.num_residuals());
+    const double* xn = sp.has_next ? ms_->state(s + 1) : nullptr;
+    segment_residuals<double>(smooth, sp, ms_->state(s), xn, ms_->theta().data(), r1.data(), false);
+    segment_residuals<double>(hard, sp, ms_->state(s), xn, ms_->theta().data(), r2.data(), false);
+    for (size_t i = 0; i < r1.size(); ++i) {
+      sum += (r1[i] - r2[i]) * (r1[i] - r2[i]);
+      ssr += r1[i] * r1[i];
+    }
+    m += long(r1.size());
+  }
+  const double sigma2 = ssr / double(std::max<long>(1, m - ms_->num_parameters()));
+  return std::sqrt(sum / std::max(sigma2, 1e-300));
+}
+
+double Fit::weighted_rms(const SegmentContext& c, bool robust) {
+  std::vector<double> res;
+  double sum = 0;
+  long n = 0;
+  for (int s = 0; s < ms_->num_segments(); ++s) {
+    const SegmentSpec& sp = ms_->segments()[s];
+    res.resize(sp.num_residuals());
+    segment_residuals<double>(c, sp, ms_->state(s), sp.has_next ? ms_->state(s + 1) : nullptr,
+                              ms_->theta().data(), res.data(), robust);
+    for (double v : res) sum += v * v;
+    n += long(res.size());
+  }
+  return std::sqrt(sum / double(std::max<long>(1, n)));
+}
+
+// Re-estimates each log's encoder noise from its measurement residuals,
+// σ² = SSR/(n (1 − p/m)) (the fit's degrees of freedom shared evenly), or 1.4826·MAD
+// with a robust loss.
+void Fit::reweight() {
+  long m = 0;
+  for (const auto& sp : ms_->segments()) m += sp.num_residuals();
+  const double dof = std::max(0.05, 1.0 - double(ms_->num_parameters()) / double(m));
+  std::vector<double> res, out;
+  for (size_t li = 0; li < logs_.size(); ++li) {
+    LogSetup& st = setup_[li];
+    const ExperimentLog& log = logs_[li];
+    std::vector<double> em, el, ewm, ewl;
+    for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
+      const SegmentSpec& sp = ms_->segments()[s];
+      segment_outputs(ms_->context(), s, res, out);
+      for (int j = 0; j < sp.count; ++j) {
+        const int k = sp.first + j;
+        em.push_back(out[4 * j + 2] - log.theta_m[k]);
+        el.push_back(out[4 * j + 0] - log.theta_l[k]);
+        if (log.has_omega_m()) ewm.push_back(out[4 * j + 3] - log.omega_m[k]);
+        if (log.has_omega_l()) ewl.push_back(out[4 * j + 1] - log.omega_l[k]);
+      }
+    }
+    auto scale = [&](std::vector<double>& e) {
+      if (e.empty()) return 0.0;
+      if (o_.loss != LossType::none) {
+        for (double& v : e) v = std::abs(v);
+        std::nth_element(e.begin(), e.begin() + e.size() / 2, e.end());
+        return 1.4826 * e[e.size() / 2] / std::sqrt(dof);
+      }
+      double s2 = 0;
+      for (double v : e) s2 += v * v;
+      return std::sqrt(s2 / (double(e.size()) * dof));
+    };
+    if (!(o_.noise_theta_m > 0)) st.sig_m = std::max(scale(em), 1e-12);
+    if (!(o_.noise_theta_l > 0)) st.sig_l = std::max(scale(el), 1e-12);
+    if (log.has_omega_m() && !(o_.noise_omega_m > 0)) st.sig_wm = std::max(scale(ewm), 1e-12);
+    if (log.has_omega_l() && !(o_.noise_omega_l > 0)) st.sig_wl = std::max(scale(ewl), 1e-12);
+  }
+}
+
+LogFit Fit::log_fit(int li) {
+  const ExperimentLog& log = logs_[li];
+  const LogSetup& st = setup_[li];
+  LogFit f;
+  f.name = log.name;
+  f.noise_theta_m = st.sig_m;
+  f.noise_theta_l = st.sig_l;
+  f.torque_noise = st.tn.abs;
+  f.torque_noise_relative = st.tn.rel;
+  f.samples_per_segment = st.S;
+  f.segments = st.num_seg;
+  f.substeps = st.n_sub;
+  const double* x0 = ms_->state(st.first_seg);
+  f.x0 << x0[0], x0[1], x0[2], x0[3];
+  const PlantParams p = current_plant();
+  const PlantModel hard{DeadzoneKind::hard, 0.0};
+  f.simulated = simulate_log(p, log, f.x0, o_.hold, st.n_sub, hard);
+  SegmentContext hc = ms_->context();
+  hc.model = hard;
+  std::vector<double> res, out;
+  double sm = 0, sl = 0;
+  for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
+    const SegmentSpec& sp = ms_->segments()[s];
+    segment_outputs(hc, s, res, out);
+    for (int j = 0; j < sp.count; ++j) {
+      PlantState<double> x;
+      x << out[4 * j], out[4 * j + 1], out[4 * j + 2], out[4 * j + 3];
+      f.segment_prediction.push_back(x);
+      const int k = sp.first + j;
+      sm += std::pow(x[2] - log.theta_m[k], 2);
+      sl += std::pow(x[0] - log.theta_l[k], 2);
+    }
+  }
+  f.rms_theta_m = std::sqrt(sm / double(log.size()));
+  f.rms_theta_l = std::sqrt(sl / double(log.size()));
+  std::vector<double> yl, ym, yt, hl, hm, ht;
+  for (size_t k = 0; k < log.size(); ++k) {
+    yl.push_back(log.theta_l[k]);
+    ym.push_back(log.theta_m[k]);
+    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
+    hl.push_back(f.simulated[k][0]);
+    hm.push_back(f.simulated[k][2]);
+    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
+  }
+  f.fit_theta_l = fit_percent(yl, hl);
+  f.fit_theta_m = fit_percent(ym, hm);
+  f.fit_theta = fit_percent(yt, ht);
+  return f;
+}
+
+// Residuals of one segment as a function of its initial state only (all parameters fixed).
+struct InitialStateCost {
+  const SegmentContext* c;
+  SegmentSpec s;
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    const T none[1] = {T(0.0)};
+    return segment_residuals(*c, s, x, static_cast<const T*>(nullptr), none, r);
+  }
+};
+
+// A held-out log: its initial state is fitted on its first samples (parameters fixed at the
+// estimates, final smooth model), then the hard model runs free through the whole log.
+LogFit Fit::validation_fit(const ExperimentLog& log) {
+  LogFit f;
+  f.name = log.name;
+  f.held_out = true;
+  const PlantParams p = current_plant();
+  const double k_hi = std::max(p.k_l, p.k_r);
+  double h_max = 0;
+  for (size_t k = 1; k < log.size(); ++k) h_max = std::max(h_max, log.t[k] - log.t[k - 1]);
+  const int n_sub = o_.substeps > 0 ? o_.substeps
+                                    : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
+  f.substeps = n_sub;
+  f.noise_theta_m = std::max(difference_noise_std(log.theta_m), 1e-12);
+  f.noise_theta_l = std::max(difference_noise_std(log.theta_l), 1e-12);
+  SegmentContext c;
+  c.fixed = p;
+  c.slot.fill(-1);
+  c.model = ms_->context().model;
+  c.hold = o_.hold;
+  SegmentSpec sp;
+  sp.log = &log;
+  sp.first = 0;
+  sp.count = int(std::min<size_t>(log.size(), std::max(setup_[0].S, 50)));
+  sp.n_sub = n_sub;
+  sp.w_theta_m = 1.0 / f.noise_theta_m;
+  sp.w_theta_l = 1.0 / f.noise_theta_l;
+  std::vector<double> wm, wl;
+  local_derivatives(log.t, log.theta_m, 5, &wm, nullptr);
+  local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
+  double x0[4] = {log.theta_l[0], wl[0], log.theta_m[0], wm[0]};
+  ceres::Problem pb;
+  pb.AddResidualBlock(new ceres::AutoDiffCostFunction<InitialStateCost, ceres::DYNAMIC, 4>(
+                          new InitialStateCost{&c, sp}, sp.num_residuals()),
+                      nullptr, x0);
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.logging_type = ceres::SILENT;
+  so.max_num_iterations = 50;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &pb, &sum);
+  f.x0 << x0[0], x0[1], x0[2], x0[3];
+  f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0});
+  std::vector<double> yl, ym, yt, hl, hm, ht;
+  for (size_t k = 0; k < log.size(); ++k) {
+    yl.push_back(log.theta_l[k]);
+    ym.push_back(log.theta_m[k]);
+    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
+    hl.push_back(f.simulated[k][0]);
+    hm.push_back(f.simulated[k][2]);
+    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
+  }
+  f.fit_theta_l = fit_percent(yl, hl);
+  f.fit_theta_m = fit_percent(ym, hm);
+  f.fit_theta = fit_percent(yt, ht);
+  return f;
+}
+
+IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
+  const auto t0 = Clock::now();
+  IdentifyResult r;
+  check_options(o_);
+  if (logs_.empty()) throw InputError("identify: no log given");
+  for (const auto& l : logs_) validate_log(l);
+  for (const auto& l : validation) validate_log(l);
+  start_values(r);
+  setup_logs();
+
+  SegmentContext ctx;
+  ctx.fixed = o_.plant;
+  ctx.slot.fill(-1);
+  for (size_t i = 0; i < free_idx_.size(); ++i) ctx.slot[free_idx_[i]] = int(i);
+  ctx.hold = o_.hold;
+  ctx.loss = o_.loss;
+  ctx.loss_scale = o_.loss_scale;
+  ms_ = std::make_unique<MultipleShooting>(ctx, make_segments(), theta0_);
+  ms_->set_bounds(lower_, upper_);
+  initial_states();
+
+  const PlantParams p0 = current_plant();
+  const double gap = std::max(p0.alpha_l + p0.alpha_r, 1e-9);
+  // ϱ_0: the smooth corner no wider than the gap, 1/(ϱ k) ≤ α_l + α_r, and the largest
+  // softening error (8), ≈ ln 2/ϱ, at most a tenth of the RMS logged torque.
+  double tau_rms = 0;
+  long n_tau = 0;
+  for (const auto& l : logs_)
+    for (double v : l.tau) tau_rms += v * v, ++n_tau;
+  tau_rms = std::sqrt(tau_rms / double(std::max<long>(1, n_tau)));
+  rho_ = o_.rho_initial > 0
+             ? o_.rho_initial
+             : std::max(1.0 / (std::max(p0.k_l, p0.k_r) * gap), 10.0 * std::log(2.0) / tau_rms);
+
+  bool converged = false;
+  // The segment states first, the parameters held at their initial guesses: the states then
+  // start from a trajectory that fits the data, not from finite differences.
+  ceres::Solver::Summary last = solve(0, true);
+  r.iterations += std::max(0, int(last.iterations.size()) - 1);
+  for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
+    last = solve(stage);
+    RhoStage rs;
+    rs.rho = rho_;
+    rs.iterations = int(last.iterations.size()) - 1;
+    rs.cost = last.final_cost;
+    rs.termination = last.message;
+    r.iterations += std::max(0, rs.iterations);
+    rs.mismatch = mismatch();
+    // Re-estimate the encoder noise only once the smooth model is close to the hard one:
+    // residuals of a too-soft model would inflate it.
+    if (o_.reweight && rs.mismatch < 10.0) reweight();
+    r.stages.push_back(rs);
+    if (o_.progress) {
+      std::ostringstream os;
+      os << "identify: stage " << stage << " done: rho " << rho_ << ", " << rs.iterations
+         << " iterations, cost " << rs.cost << ", smooth-vs-hard mismatch " << rs.mismatch
+         << " std errors";
+      o_.progress(os.str());
+    }
+    if (rs.mismatch < o_.mismatch_tol) {
+      converged = true;
+      break;
+    }
+    rho_ *= o_.rho_factor;
+  }
+  // Final solve with the re-estimated weights at the last soft degree.
+  if (o_.reweight) {
+    last = solve(int(r.stages.size()));
+    RhoStage rs;
+    rs.rho = rho_;
+    rs.iterations = int(last.iterations.size()) - 1;
+    rs.cost = last.final_cost;
+    rs.termination = last.message;
+    rs.mismatch = mismatch();
+    r.iterations += std::max(0, rs.iterations);
+    r.stages.push_back(rs);
+  }
+
+  // Hard-model check.
+  {
+    SegmentContext hard = ms_->context();
+    hard.model = PlantModel{DeadzoneKind::hard, 0.0};
+    r.rms_smooth = weighted_rms(ms_->context(), true);
+    r.rms_hard = weighted_rms(hard, true);
+  }
+
+  r.plant = current_plant();
+  UncertaintyOptions uo;
+  uo.rcond = o_.identifiability_rcond;
+  uo.max_relative_std = o_.max_relative_std;
+  uo.cluster_segments = o_.cluster_segments;
+  uo.threads = o_.threads;
+  const UncertaintyResult u = parameter_uncertainty(*ms_, free_names_, uo);
+  r.sigma2 = u.sigma2;
+  r.num_residuals = u.m;
+  r.num_parameters = u.p;
+  r.covariance_model = u.covariance_model;
+  r.covariance_robust = u.covariance_robust;
+  r.clusters = u.clusters;
+  const bool robust = o_.covariance == CovarianceKind::robust && u.robust_available;
+  r.covariance_method = robust ? "robust" : "model";
+  r.covariance = robust ? u.covariance_robust : u.covariance_model;
+  r.covariance_crosscheck = u.crosscheck;
+  r.identifiability_note = u.note;
+  const int P = int(free_idx_.size());
+  r.correlation = Eigen::MatrixXd::Constant(P, P, std::numeric_limits<double>::quiet_NaN());
+  for (int i = 0; i < P; ++i)
+    for (int j = 0; j < P; ++j)
+      r.correlation(i, j) = r.covariance(i, j) / std::sqrt(r.covariance(i, i) * r.covariance(j, j));
+  for (int i = 0; i < P; ++i) {
+    ParameterEstimate& e = r.estimates[i];
+    e.value = ms_->theta()[i];
+    const bool bad = std::find(u.not_identifiable.begin(), u.not_identifiable.end(), i) !=
+                     u.not_identifiable.end();
+    e.identifiable = !bad;
+    e.std = std::sqrt(r.covariance(i, i));
+    e.std_model = std::sqrt(u.covariance_model(i, i));
+    e.std_robust = std::sqrt(u.covariance_robust(i, i));
+    e.ci_low = e.value - 1.96 * e.std;
+    e.ci_high = e.value + 1.96 * e.std;
+    const double tol = 1e-9 * std::max(1.0, std::abs(e.value));
+    e.at_bound = std::abs(e.value - e.lower) <= tol ||
+                 (std::isfinite(e.upper) && std::abs(e.value - e.upper) <= tol);
+    if (bad) r.not_identifiable.push_back(e.name);
+  }
+
+  for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
+  for (const auto& v : validation) r.fits.push_back(validation_fit(v));
+
+  std::ostringstream msg;
+  if (!u.identifiable) {
+    r.status = Status::not_identifiable;
+    msg << "not identifiable from these logs:";
+    for (const auto& n : r.not_identifiable) msg << " " << n;
+    msg << " (" << u.note << ")";
+  } else if (!converged) {
+    r.status = Status::not_converged;
+    msg << "continuation in rho stopped after " << o_.max_rho_stages
+        << " stages with smooth-vs-hard mismatch " << r.stages.back().mismatch
+        << " standard errors (tolerance " << o_.mismatch_tol << ")";
+  } else if (last.termination_type == ceres::FAILURE ||
+             last.termination_type == ceres::USER_FAILURE) {
+    r.status = Status::not_converged;
+    msg << "Ceres failed: " << last.message;
+  } else if (r.rms_hard > 1.1 * r.rms_smooth) {
+    r.status = Status::not_converged;
+    msg << "hard-model check failed: residual RMS " << r.rms_hard << " with the hard deadzone vs "
+        << r.rms_smooth << " with the smooth one";
+  } else {
+    msg << "ok: " << r.stages.size() << " stages, " << r.iterations << " iterations";
+  }
+  r.message = msg.str();
+  r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace
+
+IdentifyResult identify(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
+                        const std::vector<ExperimentLog>& validation) {
+  Fit fit(logs, options);
+  return fit.run(validation);
+}
+
+}  // namespace gts

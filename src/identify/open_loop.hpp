@@ -1,0 +1,57 @@
+#pragma once
+// The open-loop plant (14) driven by a logged torque: the one dynamics path of
+// identification, templated on the scalar (double for simulation and checks, ceres::Jet
+// for the Jacobians of the multiple-shooting problem).
+//
+// Between two log samples t_k < t_{k+1} the torque is
+//   zoh:    τ(t) = τ_k                                   (a digital drive's held command)
+//   linear: τ(t) = τ_k + (τ_{k+1} − τ_k)(t − t_k)/(t_{k+1} − t_k)   (a continuous signal)
+// and the state is advanced by `n_sub` classical RK4 steps (sim/rk4.hpp) of equal size
+// (t_{k+1} − t_k)/n_sub. The transmission torque is the hard deadzone (2) or the smooth
+// model T_s (3) with soft degree ϱ (PlantModel).
+#include <cmath>
+
+#include "model/plant.hpp"
+#include "sim/rk4.hpp"
+
+namespace gts {
+
+enum class InputHold { zoh, linear };
+
+const char* to_string(InputHold h);
+
+template <class T, class P>
+struct OpenLoopRhs {
+  const PlantParamsT<P>& p;
+  const PlantModel& model;
+  double tau0;     // torque at the interval start      [N·m]
+  double tau_dot;  // its slope inside the interval     [N·m/s]
+  void operator()(double s, const PlantState<T>& x, PlantState<T>& dx) const {
+    const T tau(tau0 + tau_dot * s);
+    dx = plant_rhs(x, tau, p, model);
+  }
+};
+
+// Advances x over one log interval of length h (local time s ∈ [0, h]).
+template <class T, class P>
+void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantModel& model,
+                      double tau_k, double tau_k1, double h, int n_sub, InputHold hold) {
+  const OpenLoopRhs<T, P> f{p, model, tau_k, hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
+  const double hs = h / double(n_sub);
+  for (int j = 0; j < n_sub; ++j) rk4_step<T, 4>(f, double(j) * hs, x, hs);
+}
+
+// Step-size rule for the sub-steps: the fastest mode of the linearised plant in contact,
+// ω_max² = max(k_l, k_r)·(1/J_m + N0²/J_l), plus the friction rates c_m/J_m, c_l/J_l, must
+// satisfy ω_max·h_sub ≤ `omega_h_max` (default 0.25: RK4's phase error per step is then
+// below (ωh)⁴/120 ≈ 3e-5 and the amplitude error below 1e-6, far inside RK4's stability
+// interval |ωh| < 2.83). Returns the number of sub-steps for a log interval h.
+inline int rk4_substeps(double k_max, double J_m, double J_l, double N0, double c_m,
+                        double c_l, double h, double omega_h_max = 0.25) {
+  const double w2 = k_max * (1.0 / J_m + N0 * N0 / J_l);
+  const double rate = std::sqrt(w2) + c_m / J_m + c_l / J_l;
+  const double n = std::ceil(rate * h / omega_h_max);
+  return n < 1 ? 1 : (n > 1000 ? 1000 : int(n));
+}
+
+}  // namespace gts

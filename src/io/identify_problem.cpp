@@ -1,0 +1,324 @@
+#include "io/identify_problem.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "io/files.hpp"
+#include "io/problem.hpp"
+#include "model/errors.hpp"
+
+namespace gts {
+
+namespace {
+
+std::string format_num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+struct IdKey {
+  const char* path;
+  const char* def;
+  const char* unit;
+  const char* meaning;
+};
+
+// The `identify:` keys (the parser's allowed lists come from here, and --help prints it).
+const std::vector<IdKey>& id_keys() {
+  static const std::vector<IdKey> k = {
+      {"logs", "required", "", "list of log CSVs (t,tau,theta_m,theta_l[,omega_m,omega_l]) fitted together"},
+      {"validate", "[]", "", "held-out logs: only their fit % is computed"},
+      {"free", "required", "", "parameters to identify: a list of names, or name: {initial, lower, upper}"},
+      {"free.<name>.initial", "auto", "SI", "number, 'auto' (equation-error fit) or 'plant' (the plant: value)"},
+      {"free.<name>.lower", "physical", "SI", "lower bound (0 for c, alpha; 1e-6·initial for J, N0, k)"},
+      {"free.<name>.upper", "none", "SI", "upper bound (alpha_r: max measured theta, alpha_l: max −theta)"},
+      {"input_hold", "linear", "", "torque between samples: linear (continuous signal) or zoh (held command)"},
+      {"use_speeds", "false", "", "also fit omega_m/omega_l columns (only if they are independent of the encoders)"},
+      {"segment_time", "auto", "s", "multiple-shooting segment length (auto: torque-noise drift = encoder noise)"},
+      {"substeps", "auto", "-", "RK4 steps per log interval (auto: omega_max·h ≤ 0.25 at 1.5× the stiffness)"},
+      {"noise.theta_m", "auto", "rad", "motor encoder noise std (auto: from the data, refined by the residuals)"},
+      {"noise.theta_l", "auto", "rad", "load encoder noise std"},
+      {"noise.omega_m", "auto", "rad/s", "omega_m noise std (use_speeds)"},
+      {"noise.omega_l", "auto", "rad/s", "omega_l noise std (use_speeds)"},
+      {"noise.torque", "auto", "N·m", "additive torque-noise std (auto: from third differences of tau)"},
+      {"noise.torque_relative", "auto", "-", "multiplicative torque-noise std"},
+      {"noise.reweight", "true", "", "re-estimate the encoder noise from the fit's residuals"},
+      {"loss.type", "none", "", "robust loss on the measurement residuals: none, huber, cauchy"},
+      {"loss.scale", "3", "noise std", "scale of the robust loss"},
+      {"rho.initial", "auto", "1/(N·m)", "first soft degree (auto: corner ≤ gap and softening error ≤ 0.1 RMS tau)"},
+      {"rho.factor", "10", "-", "growth of rho per continuation stage"},
+      {"rho.max_stages", "8", "-", "continuation stages at most"},
+      {"rho.mismatch_tol", "0.1", "std errors", "stop hardening when ‖r_smooth − r_hard‖/σ is below this"},
+      {"solver.max_iterations", "100", "-", "Levenberg–Marquardt iterations per stage"},
+      {"solver.function_tolerance", "1e-10", "-", "Ceres function tolerance"},
+      {"solver.parameter_tolerance", "1e-10", "-", "Ceres parameter tolerance"},
+      {"solver.threads", "1", "-", "threads of the Jacobian evaluation"},
+      {"covariance", "robust", "", "standard errors from the robust (cluster sandwich) or the model covariance"},
+      {"cluster_segments", "4", "-", "consecutive segments per cluster of the sandwich"},
+      {"identifiability.rcond", "1e-10", "-", "relative eigenvalue below which a direction is unidentifiable"},
+      {"identifiability.max_relative_std", "0.5", "-", "relative std above which a direction is unidentifiable"},
+  };
+  return k;
+}
+
+void check_unique_keys(const YNode& n) {
+  std::set<std::string> seen;
+  for (const auto& kv : n.node) {
+    const std::string k = kv.first.as<std::string>();
+    if (!seen.insert(k).second) n.child(k).fail("key '" + k + "' appears twice");
+  }
+}
+
+void check(const YNode& n, std::initializer_list<const char*> keys) {
+  n.check_keys(keys);
+  check_unique_keys(n);
+}
+
+bool is_auto(const YNode& n) { return n.node.IsScalar() && n.node.Scalar() == "auto"; }
+
+// A number or 'auto' (→ `automatic`).
+double number_or_auto(const YNode& n, double automatic) {
+  if (!n.defined() || is_auto(n)) return automatic;
+  return n.as_double();
+}
+
+double positive(const YNode& n, double automatic) {
+  const double v = number_or_auto(n, automatic);
+  if (n.defined() && !is_auto(n) && !(v > 0)) n.fail("got " + format_num(v) + ": must be > 0");
+  return v;
+}
+
+std::vector<std::string> string_list(const YNode& n) {
+  std::vector<std::string> out;
+  if (!n.defined()) return out;
+  if (n.node.IsScalar()) return {n.as_string()};
+  if (!n.is_seq()) n.fail("expected a list of file names");
+  for (size_t i = 0; i < n.size(); ++i) out.push_back(n.at(i).as_string());
+  return out;
+}
+
+int param_index(const YNode& where, const std::string& name) {
+  const int i = plant_param_index(name);
+  if (i < 0) {
+    std::string all;
+    for (const auto& n : plant_param_names()) all += (all.empty() ? "" : ", ") + n;
+    where.fail("'" + name + "' is not a plant parameter (one of " + all + ")");
+  }
+  return i;
+}
+
+}  // namespace
+
+std::vector<std::string> parse_free_list(const std::string& csv) {
+  std::vector<std::string> out;
+  std::stringstream ss(csv);
+  for (std::string item; std::getline(ss, item, ',');) {
+    const auto a = item.find_first_not_of(" \t"), b = item.find_last_not_of(" \t");
+    if (a == std::string::npos) continue;
+    item = item.substr(a, b - a + 1);
+    if (plant_param_index(item) < 0) {
+      std::string all;
+      for (const auto& n : plant_param_names()) all += (all.empty() ? "" : ", ") + n;
+      throw InputError("--free: '" + item + "' is not a plant parameter (one of " + all + ")");
+    }
+    out.push_back(item);
+  }
+  if (out.empty()) throw InputError("--free: no parameter named (e.g. --free k_l,k_r,alpha_l,alpha_r)");
+  return out;
+}
+
+IdentifyProblem parse_identify_problem(const YNode& root, const std::string& file_stem,
+                                       const std::string& base_dir) {
+  IdentifyProblem pb;
+  check(root, {"name", "description", "plant", "identify"});
+  pb.name = file_stem;
+  root.get("name", pb.name);
+  root.get("description", pb.description);
+  pb.base_dir = base_dir;
+  if (!root.has("plant")) root.fail("missing block 'plant' (the nine plant parameters)");
+  IdentifyOptions& o = pb.options;
+  o.plant = parse_plant(root.child("plant"));
+  const YNode id = root.child("identify");
+  if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
+  check(id, {"logs", "validate", "free", "input_hold", "use_speeds", "segment_time", "substeps",
+             "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
+             "identifiability"});
+
+  const YNode logs = id.child("logs");
+  if (!logs.defined()) id.fail("missing key 'logs' (list of log CSV files)");
+  for (const auto& f : string_list(logs)) pb.logs.push_back(resolve_path(base_dir, f));
+  if (pb.logs.empty()) logs.fail("no log given");
+  for (const auto& f : string_list(id.child("validate")))
+    pb.validate.push_back(resolve_path(base_dir, f));
+
+  const YNode free = id.child("free");
+  if (!free.defined()) id.fail("missing key 'free' (parameters to identify)");
+  std::set<int> seen;
+  auto add_free = [&](const YNode& where, const std::string& name, const YNode& spec) {
+    FreeParameter f;
+    f.index = param_index(where, name);
+    if (!seen.insert(f.index).second) where.fail("'" + name + "' is listed twice");
+    if (spec.defined()) {
+      if (!spec.is_map()) spec.fail("expected {initial, lower, upper} or {}");
+      check(spec, {"initial", "lower", "upper"});
+      const YNode ini = spec.child("initial");
+      if (ini.defined() && ini.node.IsScalar() && ini.node.Scalar() == "plant")
+        f.initial = plant_param(o.plant, f.index);
+      else if (ini.defined() && !is_auto(ini))
+        f.initial = ini.as_double();
+      if (spec.has("lower")) f.lower = spec.child("lower").as_double();
+      if (spec.has("upper")) f.upper = spec.child("upper").as_double();
+      if (std::isfinite(f.lower) && std::isfinite(f.upper) && !(f.lower < f.upper))
+        spec.fail("lower bound " + format_num(f.lower) + " is not below upper bound " +
+                  format_num(f.upper));
+      if (f.initial && std::isfinite(f.lower) && *f.initial < f.lower)
+        spec.child("initial").fail("initial guess " + format_num(*f.initial) +
+                                   " is below the lower bound " + format_num(f.lower));
+      if (f.initial && std::isfinite(f.upper) && *f.initial > f.upper)
+        spec.child("initial").fail("initial guess " + format_num(*f.initial) +
+                                   " is above the upper bound " + format_num(f.upper));
+    }
+    o.free.push_back(f);
+  };
+  if (free.is_seq()) {
+    for (size_t i = 0; i < free.size(); ++i) add_free(free.at(i), free.at(i).as_string(), YNode{});
+  } else if (free.is_map()) {
+    check_unique_keys(free);
+    for (const auto& kv : free.node) {
+      const std::string name = kv.first.as<std::string>();
+      add_free(free.child(name), name, free.child(name));
+    }
+  } else {
+    free.fail("expected a list of parameter names or a mapping name → {initial, lower, upper}");
+  }
+  if (o.free.empty()) free.fail("no free parameter");
+
+  if (id.has("input_hold")) {
+    const std::string h = id.child("input_hold").as_string();
+    if (h == "linear") o.hold = InputHold::linear;
+    else if (h == "zoh") o.hold = InputHold::zoh;
+    else id.child("input_hold").fail("got '" + h + "': expected linear or zoh");
+  } else {
+    o.hold = InputHold::linear;
+  }
+  id.get("use_speeds", pb.use_speeds);
+  o.segment_time = number_or_auto(id.child("segment_time"), 0.0);
+  if (id.has("segment_time") && !is_auto(id.child("segment_time")) && !(o.segment_time > 0))
+    id.child("segment_time").fail("must be > 0 s or auto");
+  {
+    const YNode n = id.child("substeps");
+    if (n.defined() && !is_auto(n)) {
+      const long v = n.as_long();
+      if (v < 1 || v > 1000) n.fail("got " + std::to_string(v) + ": must be in 1..1000 or auto");
+      o.substeps = int(v);
+    }
+  }
+  if (id.has("noise")) {
+    const YNode n = id.child("noise");
+    check(n, {"theta_m", "theta_l", "omega_m", "omega_l", "torque", "torque_relative", "reweight"});
+    o.noise_theta_m = positive(n.child("theta_m"), 0.0);
+    o.noise_theta_l = positive(n.child("theta_l"), 0.0);
+    o.noise_omega_m = positive(n.child("omega_m"), 0.0);
+    o.noise_omega_l = positive(n.child("omega_l"), 0.0);
+    const YNode t = n.child("torque"), tr = n.child("torque_relative");
+    const bool t_auto = !t.defined() || is_auto(t), tr_auto = !tr.defined() || is_auto(tr);
+    if (t_auto != tr_auto)
+      n.fail("give both torque and torque_relative, or neither (auto)");
+    if (!t_auto) {
+      o.torque_noise = t.as_double();
+      o.torque_noise_relative = tr.as_double();
+      if (o.torque_noise < 0) t.fail("must be ≥ 0 N·m");
+      if (o.torque_noise_relative < 0) tr.fail("must be ≥ 0");
+    }
+    n.get("reweight", o.reweight);
+  }
+  if (id.has("loss")) {
+    const YNode n = id.child("loss");
+    check(n, {"type", "scale"});
+    std::string t = "none";
+    n.get("type", t);
+    if (t == "none") o.loss = LossType::none;
+    else if (t == "huber") o.loss = LossType::huber;
+    else if (t == "cauchy") o.loss = LossType::cauchy;
+    else n.child("type").fail("got '" + t + "': expected none, huber or cauchy");
+    o.loss_scale = positive(n.child("scale"), o.loss_scale);
+  }
+  if (id.has("rho")) {
+    const YNode n = id.child("rho");
+    check(n, {"initial", "factor", "max_stages", "mismatch_tol"});
+    o.rho_initial = positive(n.child("initial"), 0.0);
+    o.rho_factor = positive(n.child("factor"), o.rho_factor);
+    if (!(o.rho_factor > 1)) n.child("factor").fail("must be > 1");
+    if (n.has("max_stages")) {
+      const long v = n.child("max_stages").as_long();
+      if (v < 1 || v > 30) n.child("max_stages").fail("must be in 1..30");
+      o.max_rho_stages = int(v);
+    }
+    o.mismatch_tol = positive(n.child("mismatch_tol"), o.mismatch_tol);
+  }
+  if (id.has("solver")) {
+    const YNode n = id.child("solver");
+    check(n, {"max_iterations", "function_tolerance", "parameter_tolerance", "threads"});
+    if (n.has("max_iterations")) {
+      const long v = n.child("max_iterations").as_long();
+      if (v < 1) n.child("max_iterations").fail("must be ≥ 1");
+      o.max_iterations = int(v);
+    }
+    o.function_tolerance = positive(n.child("function_tolerance"), o.function_tolerance);
+    o.parameter_tolerance = positive(n.child("parameter_tolerance"), o.parameter_tolerance);
+    if (n.has("threads")) {
+      const long v = n.child("threads").as_long();
+      if (v < 1 || v > 64) n.child("threads").fail("must be in 1..64");
+      o.threads = int(v);
+    }
+  }
+  if (id.has("covariance")) {
+    const std::string c = id.child("covariance").as_string();
+    if (c == "robust") o.covariance = CovarianceKind::robust;
+    else if (c == "model") o.covariance = CovarianceKind::model;
+    else id.child("covariance").fail("got '" + c + "': expected robust or model");
+  }
+  if (id.has("cluster_segments")) {
+    const long v = id.child("cluster_segments").as_long();
+    if (v < 1) id.child("cluster_segments").fail("must be ≥ 1");
+    o.cluster_segments = int(v);
+  }
+  if (id.has("identifiability")) {
+    const YNode n = id.child("identifiability");
+    check(n, {"rcond", "max_relative_std"});
+    o.identifiability_rcond = positive(n.child("rcond"), o.identifiability_rcond);
+    o.max_relative_std = positive(n.child("max_relative_std"), o.max_relative_std);
+  }
+  return pb;
+}
+
+IdentifyProblem load_identify_problem(const std::string& path,
+                                      const std::vector<std::string>& overrides) {
+  const std::string text = read_text_file(path, "problem");
+  const YNode root = load_yaml_with_overrides(text, path, overrides);
+  std::filesystem::path p(path);
+  IdentifyProblem pb =
+      parse_identify_problem(root, p.stem().string(), p.parent_path().empty() ? "." : p.parent_path().string());
+  pb.source = path;
+  return pb;
+}
+
+std::string identify_keys_help() {
+  std::ostringstream os;
+  os << "Problem-file keys of gts identify (top level: name, description, plant, identify):\n"
+     << "  plant.<J_m|J_l|c_m|c_l|N0|k_l|k_r|alpha_l|alpha_r>   all nine, SI units (see gts simulate --help)\n";
+  for (const auto& k : id_keys()) {
+    std::string left = std::string("  identify.") + k.path;
+    if (left.size() < 44) left.resize(44, ' ');
+    os << left << " " << k.def;
+    if (*k.unit) os << " [" << k.unit << "]";
+    os << "  " << k.meaning << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace gts

@@ -1,0 +1,50 @@
+#pragma once
+// Problem files of `gts identify` (YAML): the known plant, the logs, the free parameters
+// and the options of identify/identify_options.hpp. Parsing is strict (unknown keys, wrong
+// types, non-finite numbers → InputError naming file:line: key.path). Only headers of the
+// identify layer are used here, so the io library does not link against it.
+//
+//   name: identify_paper_pd_sine        # optional; default: the file stem
+//   description: ...                    # optional
+//   plant: {J_m: ..., ..., alpha_r: ...}  # all nine (values of the fixed parameters and
+//                                       # fallback guesses of the free ones)
+//   identify:
+//     logs: [train.csv]                 # required; relative to the problem file's folder
+//     validate: [heldout.csv]           # optional held-out logs (fit % only)
+//     free:                             # a list of names, or a mapping name → settings
+//       k_l: {initial: 0.4, lower: 0.01, upper: 10}   # initial: number | auto | plant
+//       alpha_r: {}
+//     ...                               # further keys: identify_keys_help()
+#include <string>
+#include <vector>
+
+#include "identify/identify_options.hpp"
+#include "io/yaml_util.hpp"
+
+namespace gts {
+
+struct IdentifyProblem {
+  std::string name;
+  std::string description;
+  std::string source;                 // path of the problem file ("" for the shorthand)
+  std::string base_dir;               // folder of relative log names
+  IdentifyOptions options;
+  std::vector<std::string> logs;      // resolved paths
+  std::vector<std::string> validate;  // resolved paths
+  bool use_speeds = false;            // fit omega_m / omega_l columns too
+};
+
+// `root` is the whole document (after --set overrides).
+IdentifyProblem parse_identify_problem(const YNode& root, const std::string& file_stem,
+                                       const std::string& base_dir);
+IdentifyProblem load_identify_problem(const std::string& path,
+                                      const std::vector<std::string>& overrides = {});
+
+// Parses "k_l,k_r,alpha_l" (the --free option) into plant parameter names; throws
+// InputError naming an unknown name and listing the nine.
+std::vector<std::string> parse_free_list(const std::string& csv);
+
+// The `identify:` keys, their defaults, units and meaning (for --help).
+std::string identify_keys_help();
+
+}  // namespace gts
