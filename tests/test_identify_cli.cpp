@@ -191,3 +191,40 @@ TEST_CASE("identify: validate_log names the row and column of the first bad valu
   for (auto* c : {&bad.t, &bad.tau, &bad.theta_m, &bad.theta_l}) c->resize(kMinLogSamples - 1);
   CHECK_THROWS_WITH(validate_log(bad), Catch::Contains("too short"));
 }
+
+TEST_CASE("gts identify: the built-in synthetic study (truth, held-out log, Monte Carlo)",
+          "[identify][cli]") {
+  ScratchDir s("identify_default");
+  const auto r = run_cli("identify --set identify.synthetic.monte_carlo=3 --out out --no-plots", s);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const auto j = nlohmann::json::parse(gts::test::slurp_file(s.dir / "out" / "report.json"));
+  CHECK(j["status"] == "ok");
+  for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"}) {
+    const auto& e = j["estimates"][n];
+    CHECK(e["truth"].get<double>() == plant_param(PlantParams{}, plant_param_index(n)));
+    // The issue's acceptance tolerances.
+    CHECK(std::abs(e["error_relative"].get<double>()) < (n[0] == 'k' ? 0.005 : 0.02));
+    CHECK(e["initial"].get<double>() != Approx(e["truth"].get<double>()).epsilon(0.1));
+  }
+  CHECK(j["fit_percent"][1]["held_out"] == true);
+  CHECK(j["fit_percent"][1]["theta_l"].get<double>() > 99.0);
+  CHECK(j["monte_carlo"]["runs"] == 3);
+  CHECK(j["monte_carlo"]["runs_ok"] == 3);
+  CHECK(fs::exists(s.dir / "out" / "logs" / "train.csv"));
+  CHECK(fs::exists(s.dir / "out" / "logs" / "validate.csv"));
+  CHECK(fs::exists(s.dir / "out" / "monte_carlo.csv"));
+  // The written training log refits to the same estimates through the shorthand.
+  const auto r2 = run_cli(
+      "identify --log out/logs/train.csv --plant out/problem.yaml --free k_l,k_r,alpha_l,alpha_r "
+      "--set identify.free.k_l.initial=0.4 --set identify.free.k_r.initial=0.15 "
+      "--set identify.free.alpha_l.initial=0.001 --set identify.free.alpha_r.initial=0.002 "
+      "--out again --no-plots",
+      s);
+  INFO(r2.err);
+  REQUIRE(r2.rc == 0);
+  const auto j2 = nlohmann::json::parse(gts::test::slurp_file(s.dir / "again" / "report.json"));
+  for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"})
+    CHECK(j2["estimates"][n]["value"].get<double>() ==
+          Approx(j["estimates"][n]["value"].get<double>()).epsilon(1e-9));
+}

@@ -1,27 +1,25 @@
-// gts identify PROBLEM.yaml [--set key.path=value]... [--out DIR] [--no-plots]
+// gts identify [PROBLEM.yaml] [--set key.path=value]... [--out DIR] [--no-plots]
 // gts identify --log a.csv [--log b.csv]... --plant known.yaml --free k_l,k_r,alpha_l,alpha_r
 //              [--validate c.csv]... [--set identify.key=value]... [--out DIR] [--no-plots]
 //
-// Everything (problem, plant, every log) is read and checked before anything is written:
-// bad input → exit 2, nothing written. The fit's outcome is a status: not ok (e.g.
-// not_identifiable) → the valid results are still written, exit 3.
-#include <Eigen/Core>
-#include <cmath>
+// Without a problem or --log: the built-in synthetic study (kDefaultProblem below), the
+// default of the main job. Everything (problem, plant, every log, the synthetic
+// experiment's simulation) is read and checked before anything is written: bad input →
+// exit 2, nothing written. The fit's outcome is a status: not ok (e.g. not_identifiable) →
+// the valid results are still written, exit 3.
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
-#include <optional>
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/identify_report.hpp"
 #include "identify/identify.hpp"
-#include "io/csv.hpp"
 #include "io/experiment_log.hpp"
 #include "io/files.hpp"
 #include "io/identify_problem.hpp"
-#include "io/plot.hpp"
 #include "io/problem.hpp"
 #include "io/report.hpp"
+#include "io/sensor.hpp"
 #include "model/errors.hpp"
 
 namespace gts::cli {
@@ -29,6 +27,29 @@ namespace gts::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The built-in study (issue 5 acceptance): the paper plant under PD with a sine reference,
+// logged by the acceptance sensors (problems/identify_paper_pd_sine.yaml), the four
+// backlash parameters from guesses off by a factor of 2, a held-out log with another
+// reference and sensor seed, and a Monte Carlo over 30 sensor seeds.
+const char* kDefaultProblem = R"(name: identify_paper
+description: >-
+  k_l, k_r, alpha_l, alpha_r of the paper's plant (Table I) from a 20 s log of PD tracking a
+  sine (embedded:identify_paper_pd_sine: 1 kHz, 2^16 / 2^18 counts/rev encoders, 1e-5 rad
+  noise, 1 % torque noise), initial guesses off by a factor of 2; held-out log: another
+  sine and sensor seed; Monte Carlo over sensor seeds 1..30.
+plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l: 0.002, alpha_r: 0.001}
+identify:
+  synthetic:
+    problem: embedded:identify_paper_pd_sine
+    validate: [reference.frequency=0.4, reference.amplitude=0.3, sensor.seed=1001]
+    monte_carlo: 30
+  free:
+    k_l: {initial: 0.4}
+    k_r: {initial: 0.15}
+    alpha_l: {initial: 0.001}
+    alpha_r: {initial: 0.002}
+)";
 
 struct IdentifyArgs {
   std::string problem;
@@ -40,16 +61,9 @@ struct IdentifyArgs {
   bool no_plots = false;
 };
 
-std::string g(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
-
 // The shorthand as a problem tree: plant from --plant (its `plant:` block, or the whole
 // file when it has none), logs and free names from the options; then --set.
-IdentifyProblem shorthand_problem(const IdentifyArgs& a) {
+YNode shorthand_tree(const IdentifyArgs& a) {
   if (a.logs.empty()) throw InputError("gts identify: give a PROBLEM.yaml, or --log with --plant and --free");
   if (a.plant.empty()) throw InputError("gts identify: --plant known.yaml is required with --log");
   if (a.free.empty()) throw InputError("gts identify: --free k_l,k_r,... is required with --log");
@@ -66,236 +80,68 @@ IdentifyProblem shorthand_problem(const IdentifyArgs& a) {
   root["identify"] = id;
   YAML::Emitter em;
   em << root;
-  const YNode tree = load_yaml_with_overrides(em.c_str(), "(command line; plant from " + a.plant + ")", a.sets);
-  return parse_identify_problem(tree, "identify", ".");
+  return load_yaml_with_overrides(em.c_str(), "(command line; plant from " + a.plant + ")", a.sets);
 }
 
-std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) {
-  std::ostringstream os;
-  os.precision(10);
-  os << "# gts identify: " << pb.name << " — status " << to_string(r.status) << "\n";
-  os << "# " << r.message << "\n";
-  os << "# free parameters (value ± std, 95 % interval, " << r.covariance_method << " covariance):\n";
-  for (const auto& e : r.estimates) {
-    os << "#   " << e.name << " = " << e.value;
-    if (std::isfinite(e.std))
-      os << " ± " << g(e.std) << "  [" << g(e.ci_low) << ", " << g(e.ci_high) << "]";
-    else
-      os << "  (not identifiable)";
-    os << "\n";
-  }
-  os << "name: " << pb.name << "_identified\n";
-  os << "plant:\n";
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i) << "\n";
-  return os.str();
+
+// A simulated experiment: the trajectory of a problem and its sensor model.
+struct Simulated {
+  ProblemFile pf;
+  SimulationResult res;
+};
+
+Simulated simulate_experiment(const std::string& problem, const std::vector<std::string>& sets) {
+  Simulated s;
+  s.pf = load_problem(problem, sets);
+  check_sensor_grid(s.pf.sensor, s.pf.sim.integrator.output_dt, s.pf.source);
+  s.res = simulate(s.pf.sim);
+  if (s.res.stats.status != Status::ok)
+    throw InputError("identify.synthetic.problem " + problem + ": simulation did not succeed: " +
+                     to_string(s.res.stats.status) + " " + s.res.stats.message);
+  return s;
 }
 
-nlohmann::json report_json(const IdentifyProblem& pb, const IdentifyResult& r,
-                           const std::vector<std::string>& fit_files) {
-  using nlohmann::json;
-  json j;
-  j["problem"] = pb.name;
-  j["source"] = pb.source;
-  j["status"] = to_string(r.status);
-  j["message"] = r.message;
-  json est = json::object();
-  for (const auto& e : r.estimates) {
-    json x;
-    x["value"] = json_number(e.value);
-    x["std"] = json_number(e.std);
-    x["ci95"] = json::array({json_number(e.ci_low), json_number(e.ci_high)});
-    x["std_model"] = json_number(e.std_model);
-    x["std_robust"] = json_number(e.std_robust);
-    x["initial"] = json_number(e.initial);
-    x["initial_source"] = e.initial_source;
-    x["lower"] = json_number(e.lower);
-    x["upper"] = json_number(e.upper);
-    x["identifiable"] = e.identifiable;
-    x["at_bound"] = e.at_bound;
-    est[e.name] = x;
-  }
-  j["estimates"] = est;
-  json names = json::array(), corr = json::array();
-  for (const auto& e : r.estimates) names.push_back(e.name);
-  for (int a = 0; a < r.correlation.rows(); ++a) {
-    json row = json::array();
-    for (int b = 0; b < r.correlation.cols(); ++b) row.push_back(json_number(r.correlation(a, b)));
-    corr.push_back(row);
-  }
-  j["correlation"] = {{"names", names}, {"matrix", corr}};
-  j["covariance_method"] = r.covariance_method;
-  j["clusters"] = r.clusters;
-  j["not_identifiable"] = r.not_identifiable;
-  j["identifiability_note"] = r.identifiability_note;
-  json fits = json::object(), fitlist = json::array();
-  for (size_t i = 0; i < r.fits.size(); ++i) {
-    const LogFit& f = r.fits[i];
-    json x;
-    x["log"] = f.name;
-    x["held_out"] = f.held_out;
-    x["theta_l"] = json_number(f.fit_theta_l);
-    x["theta_m"] = json_number(f.fit_theta_m);
-    x["theta"] = json_number(f.fit_theta);
-    x["data"] = fit_files[i];
-    if (!f.held_out) {
-      x["rms_residual_theta_m"] = json_number(f.rms_theta_m);
-      x["rms_residual_theta_l"] = json_number(f.rms_theta_l);
-      x["noise_theta_m"] = json_number(f.noise_theta_m);
-      x["noise_theta_l"] = json_number(f.noise_theta_l);
-      x["torque_noise"] = json_number(f.torque_noise);
-      x["torque_noise_relative"] = json_number(f.torque_noise_relative);
-      x["samples_per_segment"] = f.samples_per_segment;
-      x["segments"] = f.segments;
-    }
-    x["substeps"] = f.substeps;
-    fitlist.push_back(x);
-  }
-  j["fit_percent"] = fitlist;
-  j["iterations"] = r.iterations;
-  j["wall_time"] = r.wall_time;
-  json st = json::array();
-  for (const auto& s : r.stages)
-    st.push_back({{"rho", s.rho}, {"iterations", s.iterations}, {"cost", json_number(s.cost)},
-                  {"mismatch", json_number(s.mismatch)}, {"termination", s.termination}});
-  j["stages"] = st;
-  j["hard_model_check"] = {{"rms_smooth", json_number(r.rms_smooth)},
-                           {"rms_hard", json_number(r.rms_hard)}};
-  j["sigma2"] = json_number(r.sigma2);
-  j["num_residuals"] = r.num_residuals;
-  j["num_parameters"] = r.num_parameters;
-  j["covariance_crosscheck"] = json_number(r.covariance_crosscheck);
-  j["equation_error_note"] = r.equation_error_note;
-  j["input_hold"] = to_string(pb.options.hold);
-  j["plant"] = json::object();
-  for (int i = 0; i < kNumPlantParams; ++i) j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
-  return j;
-}
-
-void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogFit& f, double N0) {
-  std::vector<CsvColumn> c = {{"t", log.t},
-                              {"theta_l", log.theta_l},
-                              {"theta_l_sim", {}},
-                              {"theta_m", log.theta_m},
-                              {"theta_m_sim", {}},
-                              {"theta", {}},
-                              {"theta_sim", {}},
-                              {"tau", log.tau},
-                              {"seg_res_theta_l", {}},
-                              {"seg_res_theta_m", {}}};
-  for (size_t k = 0; k < log.size(); ++k) {
-    const auto& x = f.simulated[k];
-    c[2].values.push_back(x[0]);
-    c[4].values.push_back(x[2]);
-    c[5].values.push_back(log.theta_m[k] - N0 * log.theta_l[k]);
-    c[6].values.push_back(x[2] - N0 * x[0]);
-    const bool seg = k < f.segment_prediction.size();
-    c[8].values.push_back(seg ? log.theta_l[k] - f.segment_prediction[k][0] : NAN);
-    c[9].values.push_back(seg ? log.theta_m[k] - f.segment_prediction[k][2] : NAN);
-  }
-  write_csv(path, c, {"gts identify: " + log.name + " measured vs free-run simulation (hard model)"});
-}
-
-// Time window around the first full crossing of the gap by the measured θ (from one
-// flank to the other), for a zoomed panel; none when θ never crosses.
-std::optional<std::pair<double, double>> crossing_window(const ExperimentLog& log,
-                                                         const PlantParams& p) {
-  int side = 0;
-  size_t last = 0;
-  for (size_t k = 0; k < log.size(); ++k) {
-    const double th = log.theta_m[k] - p.N0 * log.theta_l[k];
-    const int s = th >= p.alpha_r ? 1 : (th <= -p.alpha_l ? -1 : 0);
-    if (s == 0) continue;
-    if (side != 0 && s != side) {
-      const double span = log.t[k] - log.t[last];
-      const double mid = 0.5 * (log.t[k] + log.t[last]);
-      const double half = std::max(3.0 * span, 10.0 * (log.t[1] - log.t[0]));
-      return std::make_pair(mid - half, mid + half);
-    }
-    side = s;
-    last = k;
-  }
-  return std::nullopt;
-}
-
-std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& label,
-                                const PlantParams& p, bool has_segments,
-                                const std::optional<std::pair<double, double>>& zoom) {
-  const std::string data = stem + ".csv";
-  const std::string who = plot_literal(label);
-  std::vector<PlotSpec> plots;
-  {
-    PlotSpec s{stem, "Measured vs simulated (identified plant, hard deadzone) — " + who, data, {}, 900, 1050};
-    PlotPanel l;
-    l.xlabel = "t [s]";
-    l.ylabel = "θ_l [rad]";
-    l.series.push_back({"t", "theta_l", "measured θ_l", "lines", 2.5, "#999999", "", ""});
-    l.series.push_back({"t", "theta_l_sim", "simulated θ_l", "lines", 1.2, "#1f77b4", "", ""});
-    PlotPanel m;
-    m.xlabel = "t [s]";
-    m.ylabel = "θ_m [rad]";
-    m.series.push_back({"t", "theta_m", "measured θ_m", "lines", 2.5, "#999999", "", ""});
-    m.series.push_back({"t", "theta_m_sim", "simulated θ_m", "lines", 1.2, "#2ca02c", "", ""});
-    PlotPanel th;
-    th.title = "θ = θ_m − N_0 θ_l";
-    th.xlabel = "t [s]";
-    th.ylabel = "θ [rad]";
-    th.series.push_back({"t", "theta", "measured θ", "lines", 2.5, "#999999", "", ""});
-    th.series.push_back({"t", "theta_sim", "simulated θ", "lines", 1.2, "#9467bd", "", ""});
-    th.band = std::make_pair(-p.alpha_l, p.alpha_r);
-    th.band_title = "identified gap (−α_l, α_r)";
-    s.panels = {l, m, th};
-    if (zoom) {
-      PlotPanel z = th;
-      z.title = "zoom on the first crossing of the gap";
-      z.series[0].style = "linespoints";
-      z.xrange = zoom;
-      const double w = std::max(p.alpha_l + p.alpha_r, 1e-12);
-      z.yrange = std::make_pair(-p.alpha_l - 2.0 * w, p.alpha_r + 2.0 * w);
-      z.hlines.push_back({p.alpha_r, "α_r = " + g(p.alpha_r) + " rad", "#d62728", "2"});
-      z.hlines.push_back({-p.alpha_l, "−α_l = −" + g(p.alpha_l) + " rad", "#ff7f0e", "2"});
-      z.band_title.clear();
-      s.panels.push_back(z);
-      s.height = 1350;
-    }
-    plots.push_back(s);
-  }
-  {
-    PlotSpec s{stem + "_residuals", "Residuals — " + who, data, {}, 900, 800};
-    if (has_segments) {
-      PlotPanel r;
-      r.title = "multiple-shooting residuals (what the fit minimises)";
-      r.xlabel = "t [s]";
-      r.ylabel = "measured − model [rad]";
-      r.series.push_back({"t", "seg_res_theta_m", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
-      r.series.push_back({"t", "seg_res_theta_l", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
-      s.panels.push_back(r);
-    }
-    PlotPanel f;
-    f.title = "free-run simulation error";
-    f.xlabel = "t [s]";
-    f.ylabel = "measured − simulated [rad]";
-    f.series.push_back({"t", "(column(\"theta_m\") - column(\"theta_m_sim\"))", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
-    f.series.push_back({"t", "(column(\"theta_l\") - column(\"theta_l_sim\"))", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
-    f.series.push_back({"t", "(column(\"theta\") - column(\"theta_sim\"))", "θ", "lines", 1.0, "#9467bd", "", ""});
-    s.panels.push_back(f);
-    plots.push_back(s);
-  }
-  return plots;
+ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name) {
+  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), false);
+  e.name = name;
+  validate_log(e);
+  return e;
 }
 
 int run_identify(const IdentifyArgs& a) {
   // 1. Parse and read everything; nothing is written before this block completes.
-  IdentifyProblem pb;
+  YNode tree;
+  std::string stem = "identify", base = ".", source;
   if (!a.problem.empty()) {
     if (!a.logs.empty() || !a.plant.empty() || !a.free.empty() || !a.validate.empty())
       throw InputError("gts identify: give either PROBLEM.yaml or --log/--plant/--free, not both");
-    pb = load_identify_problem(a.problem, a.sets);
+    tree = load_yaml_with_overrides(read_text_file(a.problem, "problem"), a.problem, a.sets);
+    const fs::path p(a.problem);
+    stem = p.stem().string();
+    base = p.parent_path().empty() ? "." : p.parent_path().string();
+    source = a.problem;
+  } else if (!a.logs.empty() || !a.plant.empty() || !a.free.empty()) {
+    tree = shorthand_tree(a);
+    source = "(command line)";
   } else {
-    pb = shorthand_problem(a);
+    tree = load_yaml_with_overrides(kDefaultProblem, "<built-in identify_paper>", a.sets);
+    source = "<built-in identify_paper>";
   }
+  IdentifyProblem pb = parse_identify_problem(tree, stem, base);
+  pb.source = source;
+
   std::vector<ExperimentLog> logs, held;
-  for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_speeds));
+  std::optional<Simulated> train, heldout;
+  if (pb.synthetic) {
+    train = simulate_experiment(pb.synthetic->problem, {});
+    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv"));
+    if (pb.synthetic->has_validate) {
+      heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
+      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv"));
+    }
+  } else {
+    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_speeds));
+  }
   for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
   const std::string out =
       a.out.empty() ? (fs::path("results") / "identify" / pb.name).string() : a.out;
@@ -305,43 +151,65 @@ int run_identify(const IdentifyArgs& a) {
       throw InputError("--out " + out + ": exists and is not a folder");
   }
 
-  // 2. Identify.
+  // 2. Identify (and the Monte Carlo of a synthetic study).
   std::cerr << "gts identify: " << pb.name << ": " << logs.size() << " log(s), "
             << pb.options.free.size() << " free parameter(s), input " << to_string(pb.options.hold)
             << " ..." << std::endl;
-  pb.options.progress = [](const std::string& line) { std::cerr << line << std::endl; };
-  const IdentifyResult r = identify(logs, pb.options, held);
+  IdentifyOptions opt = pb.options;
+  opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  const IdentifyResult r = identify(logs, opt, held);
+  std::vector<MonteCarloRun> mc;
+  if (pb.synthetic && pb.synthetic->monte_carlo > 0) {
+    IdentifyOptions quiet = pb.options;
+    for (int s = 1; s <= pb.synthetic->monte_carlo; ++s) {
+      SensorOptions sensor = train->pf.sensor;
+      sensor.seed = std::uint64_t(s);
+      MonteCarloRun run;
+      run.seed = (unsigned long)s;
+      run.result = identify({sampled(*train, sensor, "seed " + std::to_string(s))}, quiet);
+      std::ostringstream os;
+      os << "gts identify: monte carlo seed " << s << "/" << pb.synthetic->monte_carlo << ": "
+         << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
+      for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
+      std::cerr << os.str() << std::endl;
+      mc.push_back(std::move(run));
+    }
+  }
 
   // 3. Write.
   make_dirs(out);
-  std::vector<std::string> written, fit_files;
-  for (size_t i = 0; i < r.fits.size(); ++i) {
-    const ExperimentLog& log = i < logs.size() ? logs[i] : held[i - logs.size()];
-    const std::string stem =
-        (r.fits[i].held_out ? "validate_" + std::to_string(i - logs.size() + 1)
-                            : "fit_" + std::to_string(i + 1));
-    write_fit_csv((fs::path(out) / (stem + ".csv")).string(), log, r.fits[i], r.plant.N0);
-    fit_files.push_back(stem + ".csv");
-    written.push_back(stem + ".csv");
-    for (const auto& spec : fit_plots(stem, log.name, r.plant, !r.fits[i].held_out,
-                                      crossing_window(log, r.plant))) {
-      if (a.no_plots) {
-        for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
-        continue;
-      }
-      const PlotOutcome o = write_plot(out, spec);
-      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
+  std::vector<std::string> written = {"identified.yaml", "report.json", "problem.yaml"};
+  if (pb.synthetic) {
+    make_dirs((fs::path(out) / "logs").string());
+    write_sensor_log((fs::path(out) / "logs" / "train.csv").string(),
+                     sample_sensor(train->res.traj, train->pf.sensor), sensor_log_metadata(train->pf));
+    written.push_back("logs/train.csv");
+    if (heldout) {
+      write_sensor_log((fs::path(out) / "logs" / "validate.csv").string(),
+                       sample_sensor(heldout->res.traj, heldout->pf.sensor),
+                       sensor_log_metadata(heldout->pf));
+      written.push_back("logs/validate.csv");
     }
   }
+  const std::vector<std::string> fit_files = write_fit_outputs(out, logs, held, r, a.no_plots, written);
+  const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
+  nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
+  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(out, *truth, mc, a.no_plots, written);
   write_file_atomic((fs::path(out) / "identified.yaml").string(), identified_yaml(pb, r));
-  write_json((fs::path(out) / "report.json").string(), report_json(pb, r, fit_files));
-  written.insert(written.begin(), {"identified.yaml", "report.json"});
+  write_json((fs::path(out) / "report.json").string(), report);
+  {
+    YAML::Emitter em;
+    em << tree.node;
+    write_file_atomic((fs::path(out) / "problem.yaml").string(),
+                      "# gts identify: the problem as run (after --set), from " + source + "\n" +
+                          std::string(em.c_str()) + "\n");
+  }
 
   std::ostringstream done;
   done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", "
-       << r.iterations << " iterations, " << g(r.wall_time) << " s;";
+       << r.iterations << " iterations, " << g6(r.wall_time) << " s;";
   for (const auto& e : r.estimates)
-    done << " " << e.name << " = " << g(e.value) << " ± " << g(e.std) << ";";
+    done << " " << e.name << " = " << g6(e.value) << " ± " << g6(e.std) << ";";
   done << " wrote " << out << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
@@ -359,7 +227,9 @@ const RegisterCommand reg{Command{
     "Identify plant parameters (backlash k_l, k_r, alpha_l, alpha_r, ...) from logs",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<IdentifyArgs>();
-      sub.add_option("problem", args->problem, "identify problem file (YAML); or use --log/--plant/--free");
+      sub.add_option("problem", args->problem,
+                     "identify problem file (YAML); or --log/--plant/--free; neither: the built-in "
+                     "synthetic study (paper plant, 20 s PD log, 30-seed Monte Carlo)");
       sub.add_option("--set", args->sets,
                      "override a problem key, e.g. --set identify.free.k_l.initial=0.4 "
                      "(repeatable; the value is YAML)")
@@ -382,7 +252,9 @@ const RegisterCommand reg{Command{
           "Writes DIR/identified.yaml (a plant: block for gts simulate / gts tune), DIR/report.json\n"
           "(status, estimates.<name>.{value,std,ci95,...}, correlation, fit_percent, iterations,\n"
           "wall_time, stages), DIR/fit_<k>.csv with fit_<k>.png (measured vs simulated theta_l,\n"
-          "theta_m, theta with the gap) and fit_<k>_residuals.png, validate_<k>.* for held-out logs.\n"
+          "theta_m, theta with the gap) and fit_<k>_residuals.png, validate_<k>.* for held-out logs,\n"
+          "DIR/problem.yaml (the problem as run); synthetic studies also DIR/logs/*.csv and\n"
+          "DIR/monte_carlo.{csv,json,png} (spread of the estimates vs their standard errors).\n"
           "Progress on stderr. Exit codes: 0 ok, 2 bad input (nothing written; a bad log names its\n"
           "row and column), 3 not ok (e.g. not_identifiable: results written, the parameters named).\n\n" +
           identify_keys_help());

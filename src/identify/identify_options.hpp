@@ -33,7 +33,10 @@ struct IdentifyOptions {
   std::vector<FreeParameter> free;  // at least one
 
   // --- model of the experiment ---
-  InputHold hold = InputHold::zoh;  // torque between samples (see open_loop.hpp)
+  // Torque between samples (open_loop.hpp): linear for a log of a continuous torque signal
+  // (e.g. `gts simulate --log` of a continuous controller), zoh for a drive that holds its
+  // command τ_k on [t_k, t_{k+1}).
+  InputHold hold = InputHold::linear;
   // Sub-steps of RK4 per log interval; 0 → rk4_substeps() at the largest stiffness the
   // fit may reach (2 × the larger of the initial k_l, k_r) and the initial inertias.
   int substeps = 0;

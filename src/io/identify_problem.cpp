@@ -30,7 +30,10 @@ struct IdKey {
 // The `identify:` keys (the parser's allowed lists come from here, and --help prints it).
 const std::vector<IdKey>& id_keys() {
   static const std::vector<IdKey> k = {
-      {"logs", "required", "", "list of log CSVs (t,tau,theta_m,theta_l[,omega_m,omega_l]) fitted together"},
+      {"logs", "logs or synthetic", "", "list of log CSVs (t,tau,theta_m,theta_l[,omega_m,omega_l]) fitted together"},
+      {"synthetic.problem", "", "", "instead of logs: a gts simulate problem (or embedded:NAME) logged by its sensor: block"},
+      {"synthetic.validate", "none", "", "--set overrides (list) of the same problem for a held-out log, e.g. [sensor.seed=1001]"},
+      {"synthetic.monte_carlo", "0", "-", "refit the log for sensor seeds 1..N: spread of the estimates vs their std"},
       {"validate", "[]", "", "held-out logs: only their fit % is computed"},
       {"free", "required", "", "parameters to identify: a list of names, or name: {initial, lower, upper}"},
       {"free.<name>.initial", "auto", "SI", "number, 'auto' (equation-error fit) or 'plant' (the plant: value)"},
@@ -144,14 +147,34 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   o.plant = parse_plant(root.child("plant"));
   const YNode id = root.child("identify");
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
-  check(id, {"logs", "validate", "free", "input_hold", "use_speeds", "segment_time", "substeps",
+  check(id, {"logs", "synthetic", "validate", "free", "input_hold", "use_speeds", "segment_time", "substeps",
              "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
              "identifiability"});
 
   const YNode logs = id.child("logs");
-  if (!logs.defined()) id.fail("missing key 'logs' (list of log CSV files)");
-  for (const auto& f : string_list(logs)) pb.logs.push_back(resolve_path(base_dir, f));
-  if (pb.logs.empty()) logs.fail("no log given");
+  const YNode syn = id.child("synthetic");
+  if (logs.defined() == syn.defined())
+    id.fail("give exactly one of 'logs' (log CSV files) and 'synthetic' (a simulated experiment)");
+  if (logs.defined()) {
+    for (const auto& f : string_list(logs)) pb.logs.push_back(resolve_path(base_dir, f));
+    if (pb.logs.empty()) logs.fail("no log given");
+  } else {
+    check(syn, {"problem", "validate", "monte_carlo"});
+    SyntheticExperiment se;
+    if (!syn.has("problem")) syn.fail("missing key 'problem' (a gts simulate problem file)");
+    se.problem = syn.child("problem").as_string();
+    if (se.problem.rfind("embedded:", 0) != 0) se.problem = resolve_path(base_dir, se.problem);
+    if (syn.has("validate")) {
+      se.has_validate = true;
+      se.validate_set = string_list(syn.child("validate"));
+    }
+    if (syn.has("monte_carlo")) {
+      const long v = syn.child("monte_carlo").as_long();
+      if (v < 0 || v > 10000) syn.child("monte_carlo").fail("must be in 0..10000");
+      se.monte_carlo = int(v);
+    }
+    pb.synthetic = se;
+  }
   for (const auto& f : string_list(id.child("validate")))
     pb.validate.push_back(resolve_path(base_dir, f));
 

@@ -9,12 +9,17 @@
 //   plant: {J_m: ..., ..., alpha_r: ...}  # all nine (values of the fixed parameters and
 //                                       # fallback guesses of the free ones)
 //   identify:
-//     logs: [train.csv]                 # required; relative to the problem file's folder
+//     logs: [train.csv]                 # relative to the problem file's folder; or
+//     synthetic:                        # logs simulated from a gts simulate problem file
+//       problem: embedded:identify_paper_pd_sine   # its plant is the truth, its sensor: the logger
+//       validate: [reference.frequency=0.4, sensor.seed=1001]  # --set overrides of a held-out log
+//       monte_carlo: 30                 # refit over sensor seeds 1..N (spread vs std errors)
 //     validate: [heldout.csv]           # optional held-out logs (fit % only)
 //     free:                             # a list of names, or a mapping name → settings
 //       k_l: {initial: 0.4, lower: 0.01, upper: 10}   # initial: number | auto | plant
 //       alpha_r: {}
 //     ...                               # further keys: identify_keys_help()
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,13 +28,22 @@
 
 namespace gts {
 
+// Logs simulated from a `gts simulate` problem through its sensor model (io/sensor.hpp).
+struct SyntheticExperiment {
+  std::string problem;                     // path (resolved) or embedded:NAME
+  bool has_validate = false;               // also a held-out log
+  std::vector<std::string> validate_set;   // its --set overrides (may be empty)
+  int monte_carlo = 0;                     // sensor seeds 1..N refitted (0: none)
+};
+
 struct IdentifyProblem {
   std::string name;
   std::string description;
   std::string source;                 // path of the problem file ("" for the shorthand)
   std::string base_dir;               // folder of relative log names
   IdentifyOptions options;
-  std::vector<std::string> logs;      // resolved paths
+  std::vector<std::string> logs;      // resolved paths (empty when synthetic)
+  std::optional<SyntheticExperiment> synthetic;
   std::vector<std::string> validate;  // resolved paths
   bool use_speeds = false;            // fit omega_m / omega_l columns too
 };

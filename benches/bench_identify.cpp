@@ -1,0 +1,178 @@
+// Identification speed (issue 5; goal ≤ 5 s for the acceptance fit):
+//  * IdentifyAcceptance: the whole `identify()` of the acceptance experiment (paper plant
+//    under PD, 20 s at 1 kHz, 2^16/2^18-count encoders, 1e-5 rad noise, 1 % torque noise,
+//    k_l, k_r, alpha_l, alpha_r free from guesses off by a factor of 2);
+//  * Jacobian/AutoDiff vs Jacobian/NumericDiff: one evaluation of the full multiple-shooting
+//    Jacobian (all segments, 444 blocks of 45 samples) with ceres::Jet (the method) and, as
+//    the peer, with central differences of the same residual functor
+//    (ceres::NumericDiffCostFunction); Residuals: the residuals alone (the floor).
+//
+//   build/bench_identify --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "identify/identify.hpp"
+#include "identify/multiple_shooting.hpp"
+#include "io/experiment_log.hpp"
+#include "io/sensor.hpp"
+
+using namespace gts;
+
+namespace {
+
+SimulationProblem acceptance_problem() {
+  SimulationProblem pb;
+  pb.controller.type = ControllerType::pd;
+  pb.controller.kp = 0.5;
+  pb.controller.kd = 0.05;
+  pb.reference.type = Reference::Type::sine;
+  pb.reference.amplitude = 0.5;
+  pb.reference.frequency = 0.25;
+  pb.reference.offset = 0.0;
+  pb.x0 = PlantState<double>::Zero();
+  pb.t_final = 20.0;
+  pb.integrator.rtol = 1e-10;
+  pb.integrator.atol = 1e-12;
+  pb.integrator.output_dt = 1e-3;
+  return pb;
+}
+
+struct Fixture {
+  SimulationResult sim;
+  ExperimentLog log;
+  Fixture() {
+    const SimulationProblem pb = acceptance_problem();
+    sim = simulate(pb);
+    SensorOptions s;
+    s.rate = 1000;
+    s.counts_motor = 65536;
+    s.counts_load = 262144;
+    s.noise_theta_m = s.noise_theta_l = 1e-5;
+    s.noise_tau_relative = 0.01;
+    s.seed = 1;
+    log = experiment_from_sensor_log(sample_sensor(sim.traj, s), false);
+    log.name = "acceptance";
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+IdentifyOptions acceptance_options() {
+  IdentifyOptions o;
+  o.hold = InputHold::linear;
+  const PlantParams truth;
+  const char* names[] = {"k_l", "k_r", "alpha_l", "alpha_r"};
+  const double factors[] = {2.0, 0.5, 0.5, 2.0};
+  for (int i = 0; i < 4; ++i) {
+    FreeParameter f;
+    f.index = plant_param_index(names[i]);
+    f.initial = factors[i] * plant_param(truth, f.index);
+    o.free.push_back(f);
+  }
+  return o;
+}
+
+void BM_IdentifyAcceptance(benchmark::State& st) {
+  const Fixture& fx = fixture();
+  const IdentifyOptions o = acceptance_options();
+  int iters = 0;
+  for (auto _ : st) {
+    const IdentifyResult r = identify({fx.log}, o);
+    iters = r.iterations;
+    benchmark::DoNotOptimize(r.plant.k_l);
+  }
+  st.counters["lm_iterations"] = iters;
+}
+BENCHMARK(BM_IdentifyAcceptance)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The multiple-shooting problem of the acceptance fit at the truth (segments of 45 samples,
+// as chosen by the automatic rule for this log), with AutoDiff or NumericDiff blocks.
+struct JacobianProblem {
+  SegmentContext ctx;
+  std::vector<SegmentSpec> segs;
+  std::vector<double> states;
+  std::vector<double> theta;
+  std::unique_ptr<ceres::Problem> problem;
+  std::vector<double*> blocks;
+
+  explicit JacobianProblem(bool numeric) {
+    const Fixture& fx = fixture();
+    const PlantParams truth;
+    ctx.fixed = truth;
+    ctx.slot.fill(-1);
+    const char* names[] = {"k_l", "k_r", "alpha_l", "alpha_r"};
+    for (int i = 0; i < 4; ++i) ctx.slot[plant_param_index(names[i])] = i;
+    ctx.model = PlantModel{DeadzoneKind::smooth, 8.3e4};
+    ctx.hold = InputHold::linear;
+    theta = {truth.k_l, truth.k_r, truth.alpha_l, truth.alpha_r};
+    const int n = int(fx.log.size()), S = 45;
+    for (int first = 0; first < n; first += S) {
+      SegmentSpec s;
+      s.log = &fx.log;
+      s.first = first;
+      s.count = std::min(S, n - first);
+      s.has_next = first + s.count < n;
+      s.n_sub = 1;
+      s.w_theta_m = 1 / 3e-5;
+      s.w_theta_l = 1 / 1.2e-5;
+      segs.push_back(s);
+    }
+    states.resize(4 * segs.size());
+    for (size_t s = 0; s < segs.size(); ++s)
+      for (int q = 0; q < 4; ++q) states[4 * s + q] = fx.sim.traj.x[size_t(segs[s].first)][q];
+    problem = std::make_unique<ceres::Problem>();
+    for (size_t s = 0; s < segs.size(); ++s) {
+      ceres::CostFunction* c;
+      if (segs[s].has_next) {
+        auto* f = new SegmentCost{&ctx, segs[s]};
+        if (numeric)
+          c = new ceres::NumericDiffCostFunction<SegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4, 4>(
+              f, ceres::TAKE_OWNERSHIP, segs[s].num_residuals());
+        else
+          c = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 4, 4, 4>(f, segs[s].num_residuals());
+        problem->AddResidualBlock(c, nullptr, &states[4 * s], &states[4 * (s + 1)], theta.data());
+      } else {
+        auto* f = new LastSegmentCost{&ctx, segs[s]};
+        if (numeric)
+          c = new ceres::NumericDiffCostFunction<LastSegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4>(
+              f, ceres::TAKE_OWNERSHIP, segs[s].num_residuals());
+        else
+          c = new ceres::AutoDiffCostFunction<LastSegmentCost, ceres::DYNAMIC, 4, 4>(f, segs[s].num_residuals());
+        problem->AddResidualBlock(c, nullptr, &states[4 * s], theta.data());
+      }
+    }
+    for (size_t s = 0; s < segs.size(); ++s) blocks.push_back(&states[4 * s]);
+    blocks.push_back(theta.data());
+  }
+  void evaluate(bool jacobian) {
+    ceres::Problem::EvaluateOptions eo;
+    eo.parameter_blocks = blocks;
+    double cost;
+    std::vector<double> res;
+    ceres::CRSMatrix J;
+    problem->Evaluate(eo, &cost, &res, nullptr, jacobian ? &J : nullptr);
+    benchmark::DoNotOptimize(cost);
+  }
+};
+
+void BM_Jacobian(benchmark::State& st, bool numeric) {
+  JacobianProblem p(numeric);
+  for (auto _ : st) p.evaluate(true);
+  st.counters["jacobians_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+void BM_Residuals(benchmark::State& st) {
+  JacobianProblem p(false);
+  for (auto _ : st) p.evaluate(false);
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_Jacobian, AutoDiff, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Jacobian, NumericDiff, true)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Residuals)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,364 @@
+#include "cli/identify_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "io/files.hpp"
+#include "io/plot.hpp"
+#include "io/report.hpp"
+
+namespace gts::cli {
+
+namespace fs = std::filesystem;
+
+std::string g6(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "# gts identify: " << pb.name << " — status " << to_string(r.status) << "\n";
+  os << "# " << r.message << "\n";
+  os << "# free parameters (value ± std, 95 % interval, " << r.covariance_method << " covariance):\n";
+  for (const auto& e : r.estimates) {
+    os << "#   " << e.name << " = " << e.value;
+    if (std::isfinite(e.std))
+      os << " ± " << g6(e.std) << "  [" << g6(e.ci_low) << ", " << g6(e.ci_high) << "]";
+    else
+      os << "  (not identifiable)";
+    os << "\n";
+  }
+  os << "name: " << pb.name << "_identified\n";
+  os << "plant:\n";
+  for (int i = 0; i < kNumPlantParams; ++i)
+    os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i) << "\n";
+  return os.str();
+}
+
+nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyResult& r,
+                                    const std::vector<std::string>& fit_files,
+                                    const PlantParams* truth) {
+  using nlohmann::json;
+  json j;
+  j["problem"] = pb.name;
+  j["source"] = pb.source;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  json est = json::object();
+  for (const auto& e : r.estimates) {
+    json x;
+    x["value"] = json_number(e.value);
+    x["std"] = json_number(e.std);
+    x["ci95"] = json::array({json_number(e.ci_low), json_number(e.ci_high)});
+    x["std_model"] = json_number(e.std_model);
+    x["std_robust"] = json_number(e.std_robust);
+    x["initial"] = json_number(e.initial);
+    x["initial_source"] = e.initial_source;
+    x["lower"] = json_number(e.lower);
+    x["upper"] = json_number(e.upper);
+    x["identifiable"] = e.identifiable;
+    x["at_bound"] = e.at_bound;
+    if (truth) {
+      const double t = plant_param(*truth, plant_param_index(e.name));
+      x["truth"] = t;
+      x["error_relative"] = json_number((e.value - t) / t);
+      x["z"] = json_number((e.value - t) / e.std);
+      x["ci95_covers_truth"] = std::isfinite(e.std) ? json(std::abs(e.value - t) <= 1.96 * e.std) : json();
+    }
+    est[e.name] = x;
+  }
+  j["estimates"] = est;
+  json names = json::array(), corr = json::array();
+  for (const auto& e : r.estimates) names.push_back(e.name);
+  for (int a = 0; a < r.correlation.rows(); ++a) {
+    json row = json::array();
+    for (int b = 0; b < r.correlation.cols(); ++b) row.push_back(json_number(r.correlation(a, b)));
+    corr.push_back(row);
+  }
+  j["correlation"] = {{"names", names}, {"matrix", corr}};
+  j["covariance_method"] = r.covariance_method;
+  j["clusters"] = r.clusters;
+  j["not_identifiable"] = r.not_identifiable;
+  j["identifiability_note"] = r.identifiability_note;
+  json fits = json::object(), fitlist = json::array();
+  for (size_t i = 0; i < r.fits.size(); ++i) {
+    const LogFit& f = r.fits[i];
+    json x;
+    x["log"] = f.name;
+    x["held_out"] = f.held_out;
+    x["theta_l"] = json_number(f.fit_theta_l);
+    x["theta_m"] = json_number(f.fit_theta_m);
+    x["theta"] = json_number(f.fit_theta);
+    x["data"] = fit_files[i];
+    if (!f.held_out) {
+      x["rms_residual_theta_m"] = json_number(f.rms_theta_m);
+      x["rms_residual_theta_l"] = json_number(f.rms_theta_l);
+      x["noise_theta_m"] = json_number(f.noise_theta_m);
+      x["noise_theta_l"] = json_number(f.noise_theta_l);
+      x["torque_noise"] = json_number(f.torque_noise);
+      x["torque_noise_relative"] = json_number(f.torque_noise_relative);
+      x["samples_per_segment"] = f.samples_per_segment;
+      x["segments"] = f.segments;
+    }
+    x["substeps"] = f.substeps;
+    fitlist.push_back(x);
+  }
+  j["fit_percent"] = fitlist;
+  j["iterations"] = r.iterations;
+  j["wall_time"] = r.wall_time;
+  json st = json::array();
+  for (const auto& s : r.stages)
+    st.push_back({{"rho", s.rho}, {"iterations", s.iterations}, {"cost", json_number(s.cost)},
+                  {"mismatch", json_number(s.mismatch)}, {"termination", s.termination}});
+  j["stages"] = st;
+  j["hard_model_check"] = {{"rms_smooth", json_number(r.rms_smooth)},
+                           {"rms_hard", json_number(r.rms_hard)}};
+  j["sigma2"] = json_number(r.sigma2);
+  j["num_residuals"] = r.num_residuals;
+  j["num_parameters"] = r.num_parameters;
+  j["covariance_crosscheck"] = json_number(r.covariance_crosscheck);
+  j["equation_error_note"] = r.equation_error_note;
+  j["input_hold"] = to_string(pb.options.hold);
+  j["plant"] = json::object();
+  for (int i = 0; i < kNumPlantParams; ++i) j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
+  return j;
+}
+
+namespace {
+
+void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogFit& f, double N0) {
+  std::vector<CsvColumn> c = {{"t", log.t},
+                              {"theta_l", log.theta_l},
+                              {"theta_l_sim", {}},
+                              {"theta_m", log.theta_m},
+                              {"theta_m_sim", {}},
+                              {"theta", {}},
+                              {"theta_sim", {}},
+                              {"tau", log.tau},
+                              {"seg_res_theta_l", {}},
+                              {"seg_res_theta_m", {}}};
+  for (size_t k = 0; k < log.size(); ++k) {
+    const auto& x = f.simulated[k];
+    c[2].values.push_back(x[0]);
+    c[4].values.push_back(x[2]);
+    c[5].values.push_back(log.theta_m[k] - N0 * log.theta_l[k]);
+    c[6].values.push_back(x[2] - N0 * x[0]);
+    const bool seg = k < f.segment_prediction.size();
+    c[8].values.push_back(seg ? log.theta_l[k] - f.segment_prediction[k][0] : NAN);
+    c[9].values.push_back(seg ? log.theta_m[k] - f.segment_prediction[k][2] : NAN);
+  }
+  write_csv(path, c, {"gts identify: " + log.name + " measured vs free-run simulation (hard model)"});
+}
+
+// Time window around the first full crossing of the gap by the measured θ (from one
+// flank to the other), for a zoomed panel; none when θ never crosses.
+std::optional<std::pair<double, double>> crossing_window(const ExperimentLog& log,
+                                                         const PlantParams& p) {
+  int side = 0;
+  size_t last = 0;
+  for (size_t k = 0; k < log.size(); ++k) {
+    const double th = log.theta_m[k] - p.N0 * log.theta_l[k];
+    const int s = th >= p.alpha_r ? 1 : (th <= -p.alpha_l ? -1 : 0);
+    if (s == 0) continue;
+    if (side != 0 && s != side) {
+      const double span = log.t[k] - log.t[last];
+      const double mid = 0.5 * (log.t[k] + log.t[last]);
+      const double half = std::max(3.0 * span, 10.0 * (log.t[1] - log.t[0]));
+      return std::make_pair(mid - half, mid + half);
+    }
+    side = s;
+    last = k;
+  }
+  return std::nullopt;
+}
+
+std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& label,
+                                const PlantParams& p, bool has_segments,
+                                const std::optional<std::pair<double, double>>& zoom) {
+  const std::string data = stem + ".csv";
+  const std::string who = plot_literal(label);
+  std::vector<PlotSpec> plots;
+  {
+    PlotSpec s{stem, "Measured vs simulated (identified plant, hard deadzone) — " + who, data, {}, 900, 1050};
+    PlotPanel l;
+    l.xlabel = "t [s]";
+    l.ylabel = "θ_l [rad]";
+    l.series.push_back({"t", "theta_l", "measured θ_l", "lines", 2.5, "#999999", "", ""});
+    l.series.push_back({"t", "theta_l_sim", "simulated θ_l", "lines", 1.2, "#1f77b4", "", ""});
+    PlotPanel m;
+    m.xlabel = "t [s]";
+    m.ylabel = "θ_m [rad]";
+    m.series.push_back({"t", "theta_m", "measured θ_m", "lines", 2.5, "#999999", "", ""});
+    m.series.push_back({"t", "theta_m_sim", "simulated θ_m", "lines", 1.2, "#2ca02c", "", ""});
+    PlotPanel th;
+    th.title = "θ = θ_m − N_0 θ_l";
+    th.xlabel = "t [s]";
+    th.ylabel = "θ [rad]";
+    th.series.push_back({"t", "theta", "measured θ", "lines", 2.5, "#999999", "", ""});
+    th.series.push_back({"t", "theta_sim", "simulated θ", "lines", 1.2, "#9467bd", "", ""});
+    th.band = std::make_pair(-p.alpha_l, p.alpha_r);
+    th.band_title = "identified gap (−α_l, α_r)";
+    s.panels = {l, m, th};
+    if (zoom) {
+      PlotPanel z = th;
+      z.title = "zoom on the first crossing of the gap";
+      z.series[0].style = "linespoints";
+      z.xrange = zoom;
+      const double w = std::max(p.alpha_l + p.alpha_r, 1e-12);
+      z.yrange = std::make_pair(-p.alpha_l - 2.0 * w, p.alpha_r + 2.0 * w);
+      z.hlines.push_back({p.alpha_r, "α_r = " + g6(p.alpha_r) + " rad", "#d62728", "2"});
+      z.hlines.push_back({-p.alpha_l, "−α_l = −" + g6(p.alpha_l) + " rad", "#ff7f0e", "2"});
+      z.band_title.clear();
+      s.panels.push_back(z);
+      s.height = 1350;
+    }
+    plots.push_back(s);
+  }
+  {
+    PlotSpec s{stem + "_residuals", "Residuals — " + who, data, {}, 900, 800};
+    if (has_segments) {
+      PlotPanel r;
+      r.title = "multiple-shooting residuals (what the fit minimises)";
+      r.xlabel = "t [s]";
+      r.ylabel = "measured − model [rad]";
+      r.series.push_back({"t", "seg_res_theta_m", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
+      r.series.push_back({"t", "seg_res_theta_l", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
+      s.panels.push_back(r);
+    }
+    PlotPanel f;
+    f.title = "free-run simulation error";
+    f.xlabel = "t [s]";
+    f.ylabel = "measured − simulated [rad]";
+    f.series.push_back({"t", "(column(\"theta_m\") - column(\"theta_m_sim\"))", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
+    f.series.push_back({"t", "(column(\"theta_l\") - column(\"theta_l_sim\"))", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
+    f.series.push_back({"t", "(column(\"theta\") - column(\"theta_sim\"))", "θ", "lines", 1.0, "#9467bd", "", ""});
+    s.panels.push_back(f);
+    plots.push_back(s);
+  }
+  return plots;
+}
+
+}  // namespace
+
+std::vector<std::string> write_fit_outputs(const std::string& out,
+                                           const std::vector<ExperimentLog>& logs,
+                                           const std::vector<ExperimentLog>& held,
+                                           const IdentifyResult& r, bool no_plots,
+                                           std::vector<std::string>& written) {
+  std::vector<std::string> files;
+  for (size_t i = 0; i < r.fits.size(); ++i) {
+    const ExperimentLog& log = i < logs.size() ? logs[i] : held[i - logs.size()];
+    const std::string stem = r.fits[i].held_out ? "validate_" + std::to_string(i - logs.size() + 1)
+                                                : "fit_" + std::to_string(i + 1);
+    write_fit_csv((fs::path(out) / (stem + ".csv")).string(), log, r.fits[i], r.plant.N0);
+    files.push_back(stem + ".csv");
+    written.push_back(stem + ".csv");
+    for (const auto& spec :
+         fit_plots(stem, log.name, r.plant, !r.fits[i].held_out, crossing_window(log, r.plant))) {
+      if (no_plots) {
+        for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
+        continue;
+      }
+      const PlotOutcome o = write_plot(out, spec);
+      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
+    }
+  }
+  return files;
+}
+
+nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& truth,
+                                 const std::vector<MonteCarloRun>& runs, bool no_plots,
+                                 std::vector<std::string>& written) {
+  using nlohmann::json;
+  json summary;
+  if (runs.empty()) return summary;
+  const auto& first = runs.front().result.estimates;
+  const size_t P = first.size();
+  // One row per seed: status, then per parameter value, std, std_model, z.
+  std::vector<CsvColumn> cols = {{"seed", {}}, {"ok", {}}, {"iterations", {}}, {"wall_time", {}}};
+  for (const auto& e : first)
+    for (const char* k : {"", "_std", "_std_model", "_z"}) cols.push_back({e.name + k, {}});
+  int n_ok = 0;
+  for (const auto& run : runs) {
+    const IdentifyResult& r = run.result;
+    const bool ok = r.status == Status::ok;
+    n_ok += ok;
+    cols[0].values.push_back(double(run.seed));
+    cols[1].values.push_back(ok ? 1.0 : 0.0);
+    cols[2].values.push_back(r.iterations);
+    cols[3].values.push_back(r.wall_time);
+    for (size_t i = 0; i < P; ++i) {
+      const auto& e = r.estimates[i];
+      const double t = plant_param(truth, plant_param_index(e.name));
+      cols[4 + 4 * i].values.push_back(e.value);
+      cols[5 + 4 * i].values.push_back(e.std);
+      cols[6 + 4 * i].values.push_back(e.std_model);
+      cols[7 + 4 * i].values.push_back((e.value - t) / e.std);
+    }
+  }
+  write_csv((fs::path(out) / "monte_carlo.csv").string(), cols,
+            {"gts identify: Monte Carlo over sensor seeds (synthetic experiment); z = (value - truth)/std"});
+  written.push_back("monte_carlo.csv");
+  summary["runs"] = runs.size();
+  summary["runs_ok"] = n_ok;
+  json params = json::object();
+  for (size_t i = 0; i < P; ++i) {
+    const std::string& name = first[i].name;
+    const double t = plant_param(truth, plant_param_index(name));
+    double m = 0, m2 = 0, s_std = 0, s_model = 0, worst = 0;
+    int cover = 0, cover_model = 0, n = 0;
+    for (const auto& run : runs) {
+      if (run.result.status != Status::ok) continue;
+      const auto& e = run.result.estimates[i];
+      m += e.value, m2 += e.value * e.value, s_std += e.std, s_model += e.std_model, ++n;
+      cover += std::abs(e.value - t) <= 1.96 * e.std;
+      cover_model += std::abs(e.value - t) <= 1.96 * e.std_model;
+      worst = std::max(worst, std::abs(e.value - t) / t);
+    }
+    if (n == 0) continue;
+    m /= n;
+    const double spread = n > 1 ? std::sqrt(std::max(0.0, (m2 - n * m * m) / (n - 1))) : NAN;
+    json x;
+    x["truth"] = t;
+    x["mean"] = m;
+    x["bias_relative"] = (m - t) / t;
+    x["spread"] = json_number(spread);
+    x["mean_std"] = s_std / n;
+    x["spread_over_std"] = json_number(spread / (s_std / n));
+    x["coverage95"] = double(cover) / n;
+    x["mean_std_model"] = s_model / n;
+    x["spread_over_std_model"] = json_number(spread / (s_model / n));
+    x["coverage95_model"] = double(cover_model) / n;
+    x["max_error_relative"] = worst;
+    params[name] = x;
+  }
+  summary["parameters"] = params;
+  write_json((fs::path(out) / "monte_carlo.json").string(), summary);
+  written.push_back("monte_carlo.json");
+  if (!no_plots) {
+    PlotSpec s{"monte_carlo", "Monte Carlo over sensor seeds: z = (estimate − truth)/std", "monte_carlo.csv", {}, 900, 550};
+    PlotPanel pn;
+    pn.xlabel = "sensor seed";
+    pn.ylabel = "z [-]";
+    const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
+    for (size_t i = 0; i < P; ++i)
+      pn.series.push_back({"seed", first[i].name + "_z", plot_literal(first[i].name), "linespoints", 1.0, colors[i % 9], "", ""});
+    pn.hlines.push_back({1.96, "±1.96 (95 % interval)", "#555555", "2"});
+    pn.hlines.push_back({-1.96, "", "#555555", "2"});
+    pn.yrange = std::make_pair(-4.0, 4.0);
+    s.panels.push_back(pn);
+    const PlotOutcome o = write_plot(out, s);
+    written.push_back(std::string("monte_carlo") + (o == PlotOutcome::drawn ? ".png" : ".gp"));
+  }
+  return summary;
+}
+
+}  // namespace gts::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Output files of `gts identify` (cmd_identify.cpp): identified.yaml, report.json, the fit
+// CSVs and plots of each log, and the Monte Carlo summary of a synthetic study.
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "identify/identify.hpp"
+#include "io/identify_problem.hpp"
+
+namespace gts::cli {
+
+std::string g6(double v);  // 6 significant digits
+
+// A `plant:` problem file usable by `gts simulate` and `gts tune`, with the estimates and
+// their intervals in comments.
+std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r);
+
+// report.json. `truth` (synthetic experiments) adds estimates.<name>.{truth, error, z}.
+nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyResult& r,
+                                    const std::vector<std::string>& fit_files,
+                                    const PlantParams* truth);
+
+// fit_<k>.csv / validate_<k>.csv with their plots (unless no_plots); appends the file names
+// written to `written`, returns the CSV names in the order of r.fits.
+std::vector<std::string> write_fit_outputs(const std::string& out,
+                                           const std::vector<ExperimentLog>& logs,
+                                           const std::vector<ExperimentLog>& held,
+                                           const IdentifyResult& r, bool no_plots,
+                                           std::vector<std::string>& written);
+
+struct MonteCarloRun {
+  unsigned long seed = 0;
+  IdentifyResult result;
+};
+
+// monte_carlo.csv (one row per seed), monte_carlo.json (per parameter: truth, mean, spread,
+// mean std, spread/std, 95 % coverage, largest relative error) and monte_carlo.png (z-scores
+// per seed against ±1.96). Returns the summary JSON.
+nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& truth,
+                                 const std::vector<MonteCarloRun>& runs, bool no_plots,
+                                 std::vector<std::string>& written);
+
+}  // namespace gts::cli
