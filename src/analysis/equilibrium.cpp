@@ -25,13 +25,18 @@ double equilibrium_error(double theta, double r, const PlantParams& p, const Con
 }
 
 EquilibriumSet equilibrium_set(double r, const PlantParams& p, const ControllerSpec& c, int n) {
+  return equilibrium_set(r, p, p, c, n);
+}
+
+EquilibriumSet equilibrium_set(double r, const PlantParams& p, const PlantParams& law_p,
+                               const ControllerSpec& c, int n) {
   EquilibriumSet es;
   n = std::max(n, 3);
   const double a = -p.alpha_l, b = p.alpha_r;
   size_t best = 0;
   for (int i = 0; i < n; ++i) {
     const double th = a + (b - a) * double(i) / double(n - 1);
-    const double e = equilibrium_error(th, r, p, c);
+    const double e = equilibrium_error(th, r, law_p, c);
     if (!std::isfinite(e)) es.singular = true;
     es.theta.push_back(th);
     es.error.push_back(e);
@@ -44,7 +49,7 @@ EquilibriumSet equilibrium_set(double r, const PlantParams& p, const ControllerS
   // Golden-section refinement of max |e| on the bracket around the best grid point.
   double lo = es.theta[best > 0 ? best - 1 : 0];
   double hi = es.theta[std::min(best + 1, size_t(n - 1))];
-  auto g = [&](double th) { return std::abs(equilibrium_error(th, r, p, c)); };
+  auto g = [&](double th) { return std::abs(equilibrium_error(th, r, law_p, c)); };
   const double phi = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - phi * (hi - lo), x2 = lo + phi * (hi - lo);
   double g1 = g(x1), g2 = g(x2);

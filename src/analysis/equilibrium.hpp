@@ -28,5 +28,9 @@ struct EquilibriumSet {
 // best grid point (e is smooth in θ).
 EquilibriumSet equilibrium_set(double r, const PlantParams& p, const ControllerSpec& c,
                                int n = 401);
+// Model mismatch: the gap [-α_l, α_r] is the plant's (`p`), the law is evaluated with the
+// controller's model `law_p` (SimulationProblem::law_plant).
+EquilibriumSet equilibrium_set(double r, const PlantParams& p, const PlantParams& law_p,
+                               const ControllerSpec& c, int n = 401);
 
 }  // namespace gts

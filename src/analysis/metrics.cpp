@@ -114,7 +114,7 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
       m.settling_time = tr.t[i] + (tr.t[i + 1] - tr.t[i]) * a / (a - b);
     }
     // Equilibrium-set analysis (worst steady-state error over θ ∈ [-α_l, α_r]).
-    const EquilibriumSet es = equilibrium_set(rf, pb.plant, pb.controller);
+    const EquilibriumSet es = equilibrium_set(rf, pb.plant, law_params(pb), pb.controller);
     if (!es.singular) {
       m.steady_state_error_worst = es.worst;
       m.theta_worst = es.theta_worst;

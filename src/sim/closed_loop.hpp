@@ -15,9 +15,15 @@ class ClosedLoop {
   static constexpr int kNumEvents = 2;  // g0 = θ - α_r, g1 = θ + α_l
   using State = LoopState<double>;
 
+  // `law_p`: the plant parameters the controller's law uses (model mismatch when they
+  // differ from the plant's `p`).
   ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
              const Reference& ref)
-      : p_(p), pm_(pm), spec_(spec), ref_(ref), c_(controller_params<double>(spec)) {}
+      : ClosedLoop(p, pm, spec, ref, p) {}
+  ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
+             const Reference& ref, const PlantParams& law_p)
+      : p_(p), law_p_(law_p), pm_(pm), spec_(spec), ref_(ref),
+        c_(controller_params<double>(spec)) {}
 
   int initial_mode(const State& x) const {
     return int(contact_of(theta(x), p_.alpha_l, p_.alpha_r));
@@ -40,7 +46,7 @@ class ClosedLoop {
   double reference(double t) const { return t >= seg_end_ ? ref_.left_limit(t) : ref_(t); }
 
   double commanded_torque(double t, const State& x, bool* singular) const {
-    return controller_torque(x, reference(t), p_, spec_, c_, singular);
+    return controller_torque(x, reference(t), law_p_, spec_, c_, singular);
   }
   // Applied torque: held sample (ZOH) or live law, saturated.
   double torque(double t, const State& x) const {
@@ -80,7 +86,7 @@ class ClosedLoop {
       const double k = std::round(t / Ts);
       if (std::abs(t - k * Ts) <= 1e-9 * Ts || t == 0.0) {
         bool sing = false;
-        held_tau_ = saturate(controller_torque(x, ref_(t), p_, spec_, c_, &sing),
+        held_tau_ = saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, &sing),
                              spec_.torque_limit);
         if (sing) failure_ = Status::controller_singular;
       }
@@ -92,6 +98,7 @@ class ClosedLoop {
 
  private:
   PlantParams p_;
+  PlantParams law_p_;
   PlantModel pm_;
   ControllerSpec spec_;
   Reference ref_;

@@ -54,7 +54,7 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   bool singular = false;
   double held = 0.0;
   auto law = [&](double t, const LoopState<double>& X) {
-    return saturate(controller_torque(X, pb.reference(t), pb.plant, pb.controller, c, &singular),
+    return saturate(controller_torque(X, pb.reference(t), law_params(pb), pb.controller, c, &singular),
                     pb.controller.torque_limit);
   };
   auto f = [&](double t, const LoopState<double>& X, LoopState<double>& dX) {
@@ -105,7 +105,7 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
 SimulationResult simulate(const SimulationProblem& pb) {
   if (pb.method == IntegrationMethod::rk4) return simulate_rk4(pb);
   SimulationResult res;
-  ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
+  ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference, law_params(pb));
   const size_t n_out = size_t(pb.t_final / pb.integrator.output_dt) + 3;
   res.traj.t.reserve(n_out);
   res.traj.ref.reserve(n_out);

@@ -1,6 +1,7 @@
 #pragma once
 // One simulation of the closed loop: problem in, recorded trajectory and status out.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "control/closed_loop_rhs.hpp"
@@ -17,6 +18,10 @@ enum class IntegrationMethod {
 struct SimulationProblem {
   PlantParams plant;
   PlantModel plant_model;            // hard (true plant) or smooth (design model)
+  // Plant parameters the controller's law is computed with (its model of the plant).
+  // Unset: the law knows the plant exactly. Set: model mismatch, e.g. a law designed on
+  // the nominal plant running on a worn one (robust tuning, src/tune).
+  std::optional<PlantParams> law_plant;
   ControllerSpec controller;
   Reference reference;
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m] (paper, Sec. IV)
@@ -46,6 +51,11 @@ struct SimulationResult {
   Trajectory traj;
   IntegratorStats stats;
 };
+
+// The parameters the controller's law uses: law_plant when set, else plant.
+inline const PlantParams& law_params(const SimulationProblem& pb) {
+  return pb.law_plant ? *pb.law_plant : pb.plant;
+}
 
 // Initial loop state for the problem (observer starts at ω̂_m = ω_m(0), T̂ = 0).
 LoopState<double> initial_loop_state(const SimulationProblem& pb);

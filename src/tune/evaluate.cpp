@@ -1,0 +1,215 @@
+#include "tune/evaluate.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tune/rest_analysis.hpp"
+
+namespace gts::tune {
+
+namespace {
+constexpr double kFailed = 1e3;  // scaled constraint value of a failed simulation
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+ControllerSpec design_controller(const TuneProblem& p, const Design& d) {
+  ControllerSpec base;
+  base.type = p.law;
+  return controller_for(d, base);
+}
+
+SimulationProblem scenario_problem(const TuneProblem& p, const Scenario& s, const Design& d) {
+  SimulationProblem pb;
+  pb.plant = s.plant;
+  pb.law_plant = p.plant;
+  pb.plant_model = PlantModel{DeadzoneKind::hard, d.rho};
+  pb.controller = design_controller(p, d);
+  pb.reference.type = Reference::Type::step;
+  pb.reference.value = p.reference;
+  pb.reference.initial = p.reference;
+  pb.reference.time = 0.0;
+  pb.x0 = s.x0;
+  pb.t_final = p.t_final;
+  pb.integrator = p.integrator;
+  return pb;
+}
+
+Design baseline_design(const TuneProblem& p) {
+  Design d;
+  d.rho = p.baseline_rho;
+  d.poles = p.baseline_poles;
+  const StateFeedbackGains g = place_poles(d.poles, "baseline.poles");
+  d.k = g.k;
+  d.k_g = g.k_g;
+  return d;
+}
+
+int num_constraint_functions(const TuneProblem& p) {
+  int n = 0;
+  for (const auto& c : p.constraints) n += c.metric == TuneMetric::rest_decay_rate ? 2 : 1;
+  return n;
+}
+
+namespace {
+
+double settling_limit(const TuneProblem& p) {
+  for (const auto& c : p.constraints)
+    if (c.metric == TuneMetric::settling_time && c.upper) return c.limit;
+  return p.t_final;
+}
+double decay_limit(const TuneProblem& p) {
+  for (const auto& c : p.constraints)
+    if (c.metric == TuneMetric::rest_decay_rate && !c.upper) return c.limit;
+  return 0.0;
+}
+
+ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, const Design& d,
+                                     const ControllerParamsT<double>& cp, Status& status,
+                                     std::string& message) {
+  ScenarioEvaluation se;
+  se.name = s.name;
+  const SimulationProblem pb = scenario_problem(p, s, d);
+  const SimulationResult res = simulate(pb);
+  MetricsOptions mo;
+  mo.settling_band = p.settling_band;
+  se.metrics = compute_metrics(pb, res, mo);
+  if (res.stats.status != Status::ok && status == Status::ok) {
+    status = res.stats.status;
+    message = s.name + ": " + (res.stats.message.empty() ? to_string(status) : res.stats.message);
+  }
+  // Settling constraint on the samples after the limit.
+  const double ts = settling_limit(p);
+  double excess = -p.settling_band;
+  const Trajectory& tr = res.traj;
+  for (size_t i = 0; i < tr.t.size(); ++i)
+    if (tr.t[i] >= ts) excess = std::max(excess, std::abs(tr.x[i][0] - p.reference) - p.settling_band);
+  se.settle_excess = excess;
+  se.tail_motion = 0.0;
+  if (!tr.t.empty()) {
+    // Load motion plus the motor's motion in the gap, seen at the load side (θ/N0).
+    const double N0 = s.plant.N0;
+    const double y_end = tr.x.back()[0], th_end = tr.theta(tr.t.size() - 1, N0);
+    for (size_t i = 0; i < tr.t.size(); ++i)
+      if (tr.t[i] >= p.t_final - p.tail_window)
+        se.tail_motion = std::max(se.tail_motion, std::hypot(tr.x[i][0] - y_end,
+                                                             (tr.theta(i, N0) - th_end) / N0));
+  }
+  // Rest analysis on the θ grid over this plant's gap.
+  const double sig = decay_limit(p);
+  se.ss_error_grid = 0.0;
+  se.rest_decay_rate = kInf;
+  se.routh_d = se.routh_q = kInf;
+  const int n = std::max(2, p.solver.theta_grid);
+  for (int j = 0; j < n; ++j) {
+    const RestPoint<double> rp =
+        rest_point<double>(gap_point(s.plant, j, n), p.reference, s.plant, p.plant, pb.controller, cp,
+                           rest_theta_step(s.plant, p.plant, std::pow(10.0, p.design.log10_rho().hi)));
+    if (rp.singular || !std::isfinite(rp.error)) {
+      if (status == Status::ok) {
+        status = Status::controller_singular;
+        message = s.name + ": the law is singular at rest in the gap (ι too small for ϱ = " +
+                  std::to_string(d.rho) + ")";
+      }
+      se.ss_error_grid = kInf;
+      se.rest_decay_rate = -kInf;
+      se.routh_d = se.routh_q = -kInf;
+      break;
+    }
+    se.ss_error_grid = std::max(se.ss_error_grid, std::abs(rp.error));
+    se.rest_decay_rate = std::min(se.rest_decay_rate, decay_rate(rp.d, rp.q));
+    se.routh_d = std::min(se.routh_d, rp.d - 2.0 * sig);
+    se.routh_q = std::min(se.routh_q, sig * sig - rp.d * sig + rp.q);
+  }
+  return se;
+}
+
+double metric_value(const ScenarioEvaluation& se, TuneMetric m, double t_final) {
+  const Metrics& mt = se.metrics;
+  switch (m) {
+    case TuneMetric::steady_state_error_worst:
+      return mt.steady_state_error_worst ? std::max(*mt.steady_state_error_worst, se.ss_error_grid)
+                                         : kInf;
+    case TuneMetric::final_error: return std::abs(mt.final_error);
+    case TuneMetric::torque_peak: return mt.torque_peak;
+    case TuneMetric::settling_time: return mt.settling_time ? *mt.settling_time : 2.0 * t_final;
+    case TuneMetric::overshoot: return mt.overshoot ? *mt.overshoot : 0.0;
+    case TuneMetric::iae: return mt.iae;
+    case TuneMetric::impacts: return double(mt.contact_switches);
+    case TuneMetric::rest_decay_rate: return se.rest_decay_rate;
+    case TuneMetric::tail_motion: return se.tail_motion;
+  }
+  return kInf;
+}
+
+}  // namespace
+
+DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
+  DesignEvaluation ev;
+  ev.design = d;
+  const ControllerParamsT<double> cp = controller_params<double>(design_controller(p, d));
+  for (int m = 0; m < kNumTuneMetrics; ++m)
+    ev.worst[size_t(m)] = larger_is_better(TuneMetric(m)) ? kInf : 0.0;
+  for (const Scenario& s : p.scenarios) {
+    ev.scenarios.push_back(evaluate_scenario(p, s, d, cp, ev.status, ev.message));
+    const ScenarioEvaluation& se = ev.scenarios.back();
+    if (!se.metrics.settling_time) ev.settled = false;
+    for (int m = 0; m < kNumTuneMetrics; ++m) {
+      const double v = metric_value(se, TuneMetric(m), p.t_final);
+      double& w = ev.worst[size_t(m)];
+      w = larger_is_better(TuneMetric(m)) ? std::min(w, v) : std::max(w, v);
+    }
+  }
+  const bool failed = ev.status != Status::ok;
+  ev.objective = 0.0;
+  for (const auto& t : p.objective) ev.objective += t.weight * ev.metric(t.metric);
+  if (failed) ev.objective = kInf;
+  // Constraint functions and margins.
+  ev.feasible = !failed;
+  ev.violation = 0.0;
+  for (const auto& c : p.constraints) {
+    const double v = ev.metric(c.metric);
+    const double margin = c.upper ? c.limit - v : v - c.limit;
+    ev.margins.push_back(failed ? -kInf : margin);
+    const double tol = p.solver.feasibility_tol * std::max(std::abs(c.limit), 1e-12);
+    if (!(margin >= -tol)) ev.feasible = false;
+    auto push = [&](double g) {
+      g = failed || !std::isfinite(g) ? kFailed : g;
+      ev.g.push_back(g);
+      ev.violation += std::max(0.0, g);
+    };
+    switch (c.metric) {
+      case TuneMetric::settling_time: {
+        double ex = -kInf;
+        for (const auto& se : ev.scenarios) ex = std::max(ex, se.settle_excess);
+        push(ex / p.settling_band);
+        // The settle excess and the settling time agree up to interpolation between
+        // samples; the reported margin is the settling time's.
+        break;
+      }
+      case TuneMetric::rest_decay_rate: {
+        double gd = kInf, gq = kInf;
+        for (const auto& se : ev.scenarios) {
+          gd = std::min(gd, se.routh_d);
+          gq = std::min(gq, se.routh_q);
+        }
+        push(-gd / (1.0 + 2.0 * c.limit));
+        push(-gq / (1.0 + c.limit * c.limit));
+        break;
+      }
+      default: {
+        const double scale = std::max(std::abs(c.limit), 1e-12);
+        push((c.upper ? v - c.limit : c.limit - v) / scale);
+      }
+    }
+  }
+  if (failed) ev.violation = kInf;
+  return ev;
+}
+
+double solver_objective(const DesignEvaluation& e) {
+  if (!(e.objective > 0) || !std::isfinite(e.objective)) return e.objective == 0.0 ? -700.0 : 1e3;
+  return std::log(e.objective);
+}
+
+}  // namespace gts::tune

@@ -1,0 +1,59 @@
+#pragma once
+// Evaluation of one design on every scenario of a tuning problem with the adaptive
+// simulator (DOPRI5 on the hard plant, events at θ = α_r and θ = -α_l) and the metrics of
+// analysis/metrics.hpp — exactly what `gts simulate` computes for the same problem — plus
+// the rest analysis of tune/rest_analysis.hpp. Metrics are taken in their worst case over
+// the scenarios; constraint functions are scaled so that g ≤ 0 means "met".
+#include <array>
+#include <string>
+#include <vector>
+
+#include "analysis/metrics.hpp"
+#include "sim/simulate.hpp"
+#include "tune/tune_problem.hpp"
+
+namespace gts::tune {
+
+struct ScenarioEvaluation {
+  std::string name;
+  Metrics metrics;              // compute_metrics of the simulated run
+  double ss_error_grid = 0.0;   // max |e(θ_j)| on the θ grid used by the solvers   [rad]
+  double rest_decay_rate = 0.0; // min over the θ grid of σ(θ)                       [1/s]
+  double routh_d = 0.0;         // min over θ of the Routh margin d - 2σ_min (σ_min of the constraint)
+  double routh_q = 0.0;         // min over θ of σ_min² - dσ_min + q
+  double settle_excess = 0.0;   // max |y - r| - band over t ≥ settling limit          [rad]
+  double tail_motion = 0.0;     // max |y(t) - y(t_final)| over the tail window          [rad]
+};
+
+struct DesignEvaluation {
+  Design design;
+  Status status = Status::ok;   // first non-ok status of a scenario (singular law, ...)
+  std::string message;
+  std::vector<ScenarioEvaluation> scenarios;
+  std::array<double, kNumTuneMetrics> worst{};  // worst case of each metric over scenarios
+  bool settled = true;          // every scenario settles within the horizon
+  double objective = 0.0;       // Σ w_j worst_j
+  std::vector<double> g;        // scaled constraint functions (≤ 0: met), one per constraint
+                                // (two for rest_decay_rate)
+  std::vector<double> margins;  // per constraint: limit - value (upper) or value - limit, SI
+  double violation = 0.0;       // Σ max(0, g) (infinite when the simulation failed)
+  bool feasible = false;        // every constraint met within feasibility_tol of its limit
+  double metric(TuneMetric m) const { return worst[size_t(m)]; }
+};
+
+// The SimulationProblem of scenario `s` for design `d` (what design.yaml reproduces).
+SimulationProblem scenario_problem(const TuneProblem& p, const Scenario& s, const Design& d);
+// The controller of a design (the problem's law type, ϱ, poles, k, k_g).
+ControllerSpec design_controller(const TuneProblem& p, const Design& d);
+// The baseline design (the paper's, unless the problem says otherwise).
+Design baseline_design(const TuneProblem& p);
+
+// Number of scaled constraint functions of the problem (rest_decay_rate counts twice).
+int num_constraint_functions(const TuneProblem& p);
+
+DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d);
+
+// log of the objective, or a large finite value when the simulation failed (solvers).
+double solver_objective(const DesignEvaluation& e);
+
+}  // namespace gts::tune

@@ -1,0 +1,198 @@
+#include "tune/nlopt_solver.hpp"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "model/errors.hpp"
+
+namespace gts::tune {
+
+namespace {
+
+nlopt::algorithm algorithm_of(const std::string& name, const std::string& key) {
+  const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
+  if (int(a) < 0) throw InputError(key + " = '" + name + "': unknown NLopt algorithm");
+  return nlopt::algorithm(a);
+}
+
+bool takes_constraints(nlopt::algorithm a) {
+  return a == nlopt::GN_ISRES || a == nlopt::LN_COBYLA || a == nlopt::AUGLAG ||
+         a == nlopt::AUGLAG_EQ || a == nlopt::GN_ORIG_DIRECT || a == nlopt::GN_ORIG_DIRECT_L;
+}
+
+struct Context {
+  UnitEvaluator* eval;
+  const SolverControl* control;
+  const Stopwatch* clock;
+  BestTracker* tracker;
+  std::string stage;
+  long iteration = 0;
+  long report_every = 1;
+  long stage_evals = 0;
+};
+
+void report(Context& c, const DesignEvaluation& e) {
+  ++c.stage_evals;
+  if (c.stage_evals % c.report_every != 0) return;
+  ++c.iteration;
+  if (!c.control->progress) return;
+  Progress pr;
+  pr.stage = c.stage;
+  pr.iteration = c.iteration;
+  pr.evaluations = c.eval->evaluations();
+  pr.objective = c.tracker->best_objective();
+  pr.current = e.objective;
+  pr.violation = e.violation;
+  pr.elapsed = c.clock->seconds();
+  c.control->progress(pr);
+}
+
+double objective_cb(unsigned n, const double* u, double* grad, void* data) {
+  auto& c = *static_cast<Context*>(data);
+  if (grad) std::fill(grad, grad + n, 0.0);
+  if (c.control->interrupted()) throw nlopt::forced_stop();
+  const long before = c.eval->evaluations();
+  const DesignEvaluation& e = (*c.eval)(u, int(n));
+  if (c.eval->evaluations() != before) report(c, e);
+  return solver_objective(e);
+}
+
+void constraints_cb(unsigned m, double* result, unsigned n, const double* u, double* grad,
+                    void* data) {
+  auto& c = *static_cast<Context*>(data);
+  if (grad) std::fill(grad, grad + size_t(m) * n, 0.0);
+  if (c.control->interrupted()) throw nlopt::forced_stop();
+  const long before = c.eval->evaluations();
+  const DesignEvaluation& e = (*c.eval)(u, int(n));
+  if (c.eval->evaluations() != before) report(c, e);
+  for (unsigned i = 0; i < m; ++i) result[i] = e.g[i];
+}
+
+// Runs one stage; returns NLopt's result (forced_stop when interrupted).
+nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& ctx,
+                        const TuneProblem& p, std::vector<double>& u, long max_evals,
+                        bool local, std::string& text) {
+  const unsigned n = unsigned(u.size());
+  const unsigned m = unsigned(num_constraint_functions(p));
+  const bool wrap = !takes_constraints(alg) && m > 0;
+  nlopt::opt opt(wrap ? nlopt::AUGLAG : alg, n);
+  nlopt::opt inner;
+  if (wrap) {
+    inner = nlopt::opt(alg, n);
+    if (local) {
+      inner.set_xtol_rel(p.solver.xtol_rel);
+      inner.set_ftol_rel(p.solver.ftol_rel);
+    }
+    inner.set_maxeval(int(max_evals));
+    if (p.solver.population > 0) inner.set_population(unsigned(p.solver.population));
+    opt.set_local_optimizer(inner);
+    text = "AUGLAG(" + sub + ")";
+  } else {
+    text = sub;
+  }
+  opt.set_lower_bounds(std::vector<double>(n, 0.0));
+  opt.set_upper_bounds(std::vector<double>(n, 1.0));
+  opt.set_min_objective(objective_cb, &ctx);
+  if (m > 0) opt.add_inequality_mconstraint(constraints_cb, &ctx, std::vector<double>(m, 1e-9));
+  opt.set_maxeval(int(max_evals));
+  if (!wrap && p.solver.population > 0 && !local) opt.set_population(unsigned(p.solver.population));
+  if (local) {
+    opt.set_xtol_rel(p.solver.xtol_rel);
+    opt.set_ftol_rel(p.solver.ftol_rel);
+    opt.set_initial_step(std::vector<double>(n, 0.05));
+  }
+  double f = 0;
+  try {
+    return opt.optimize(u, f);
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::runtime_error&) {
+    return nlopt::FAILURE;
+  }
+}
+
+}  // namespace
+
+void check_nlopt_algorithms(const SolverOptions& o) {
+  const nlopt::algorithm g = algorithm_of(o.global_algorithm, "solver.global_algorithm");
+  const nlopt::algorithm l = algorithm_of(o.local_algorithm, "solver.local_algorithm");
+  const std::string gn = o.global_algorithm, ln = o.local_algorithm;
+  if (gn.rfind("GN_", 0) != 0)
+    throw InputError("solver.global_algorithm = '" + gn + "': need a derivative-free global "
+                     "algorithm (GN_ISRES, GN_DIRECT_L, GN_CRS2_LM, ...)");
+  if (ln.rfind("LN_", 0) != 0)
+    throw InputError("solver.local_algorithm = '" + ln + "': need a derivative-free local "
+                     "algorithm (LN_COBYLA, LN_BOBYQA, ...)");
+  (void)g;
+  (void)l;
+}
+
+SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
+                          const std::vector<double>* start) {
+  check_nlopt_algorithms(p.solver);
+  SolverOutcome out;
+  Stopwatch clock;
+  UnitEvaluator eval(p, tracker);
+  const int n = p.design.num_free();
+  nlopt::srand(p.solver.seed);
+  Context ctx{&eval, &control, &clock, &tracker, "", 0, 1, 0};
+  std::vector<double> u = p.design.unit_from_values(
+      start ? *start : p.initial_values ? *p.initial_values : p.design.center_values());
+  std::ostringstream desc;
+  desc << "nlopt ";
+  bool interrupted = false;
+  if (n == 0) {
+    eval(u.data(), 0);
+  } else {
+    if (p.solver.global_max_evals > 0) {
+      const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
+      ctx.stage = "global";
+      ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
+      std::string text;
+      const nlopt::result r =
+          run_stage(g, p.solver.global_algorithm, ctx, p, u, p.solver.global_max_evals, false, text);
+      interrupted = r == nlopt::FORCED_STOP;
+      out.iterations += ctx.iteration;
+      desc << text << " (" << ctx.stage_evals << " evaluations) + ";
+      // Continue from the best point of the global stage.
+      const DesignEvaluation* b = tracker.best();
+      if (b) u = p.design.unit_from_values(b->design.values);
+    }
+    if (!interrupted) {
+      const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
+      ctx.stage = "local";
+      ctx.iteration = 0;
+      ctx.report_every = 1;
+      ctx.stage_evals = 0;
+      std::string text;
+      const nlopt::result r =
+          run_stage(l, p.solver.local_algorithm, ctx, p, u, p.solver.local_max_evals, true, text);
+      out.iterations += ctx.iteration;
+      desc << text << " (" << ctx.stage_evals << " evaluations)";
+      interrupted = r == nlopt::FORCED_STOP;
+      if (r == nlopt::MAXEVAL_REACHED) {
+        out.status = Status::not_converged;
+        out.message = "local stage used up its budget of " + std::to_string(p.solver.local_max_evals) +
+                      " evaluations (solver.local_max_evals)";
+      } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
+        out.status = Status::not_converged;
+        out.message = std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));
+      }
+    }
+  }
+  if (interrupted) {
+    out.status = Status::interrupted;
+    out.message = "interrupted; the best design so far is kept";
+  }
+  out.solver = desc.str();
+  out.evaluations = eval.evaluations();
+  if (const DesignEvaluation* b = tracker.best()) out.values = b->design.values;
+  return out;
+}
+
+}  // namespace gts::tune

@@ -1,0 +1,90 @@
+#pragma once
+// What every solver adapter shares: the evaluation of a point of the unit box with a cache,
+// the record of the best feasible and of the least-violating design seen, progress lines
+// and the interrupt flag (Ctrl-C keeps the best design so far).
+#include <atomic>
+#include <chrono>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tune/evaluate.hpp"
+
+namespace gts::tune {
+
+struct Progress {
+  std::string stage;         // "global", "local", "ipopt start 2/4", "pareto 3/15 ..."
+  long iteration = 0;        // iteration of this stage
+  long evaluations = 0;      // simulations so far (all stages)
+  double objective = 0.0;    // best feasible objective so far (inf: none yet)
+  double current = 0.0;      // objective of the latest iterate
+  double violation = 0.0;    // constraint violation of the latest iterate (scaled)
+  double elapsed = 0.0;      // wall time since the start [s]
+};
+
+struct SolverControl {
+  std::function<void(const Progress&)> progress;   // one call per iteration (may be empty)
+  const std::atomic<bool>* interrupt = nullptr;    // set (by SIGINT) to stop early
+  bool interrupted() const { return interrupt && interrupt->load(); }
+};
+
+struct SolverOutcome {
+  Status status = Status::ok;    // ok, not_converged, infeasible or interrupted
+  std::string message;
+  std::string solver;            // e.g. "nlopt GN_ISRES + LN_COBYLA"
+  std::vector<double> values;    // best design (all variables, physical units)
+  long iterations = 0;
+  long evaluations = 0;          // double-precision evaluations (simulations of all scenarios)
+  long gradient_evaluations = 0; // sensitivity (Jet) evaluations
+};
+
+// Keeps the best feasible and the least-violating design of every evaluation.
+class BestTracker {
+ public:
+  void offer(const DesignEvaluation& e) {
+    if (e.feasible && (!feasible_ || e.objective < feasible_->objective)) feasible_ = e;
+    if (!least_ || e.violation < least_->violation ||
+        (e.violation == least_->violation && e.objective < least_->objective))
+      least_ = e;
+  }
+  const std::optional<DesignEvaluation>& best_feasible() const { return feasible_; }
+  const std::optional<DesignEvaluation>& least_violating() const { return least_; }
+  // The best feasible design, or else the least-violating one.
+  const DesignEvaluation* best() const {
+    return feasible_ ? &*feasible_ : least_ ? &*least_ : nullptr;
+  }
+  double best_objective() const;
+
+ private:
+  std::optional<DesignEvaluation> feasible_, least_;
+};
+
+// Evaluates points of the unit box (cached on the last point), feeding the tracker.
+class UnitEvaluator {
+ public:
+  UnitEvaluator(const TuneProblem& p, BestTracker& t) : p_(p), tracker_(t) {}
+  const DesignEvaluation& operator()(const double* u, int n);
+  long evaluations() const { return evals_; }
+  const TuneProblem& problem() const { return p_; }
+
+ private:
+  const TuneProblem& p_;
+  BestTracker& tracker_;
+  std::vector<double> last_u_;
+  DesignEvaluation last_;
+  long evals_ = 0;
+};
+
+// Wall-clock seconds since construction.
+class Stopwatch {
+ public:
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  }
+
+ private:
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
+}  // namespace gts::tune

@@ -1,0 +1,116 @@
+#pragma once
+// A tuning problem of `gts tune`: plant, scenarios, design variables, objective,
+// constraints and solver options (read from problems/tune_*.yaml by io/tune_problem_file).
+//
+// Scenarios. The law (15)-(17),(21) is always computed with the nominal `plant` (the
+// controller's model). Each scenario is a true plant (e.g. worn: α_l, α_r scaled, k_l, k_r
+// off by ±20 %) and an initial state; every metric is taken in its worst case over the
+// scenarios (robust tuning). Without a scenario list there is one: the nominal plant at x0.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control/controller.hpp"
+#include "model/plant.hpp"
+#include "sim/integrator_options.hpp"
+#include "tune/design_space.hpp"
+
+namespace gts::tune {
+
+// Metrics usable in objectives and constraints (all in SI units):
+enum class TuneMetric {
+  steady_state_error_worst,  // max |r - y*(θ)| over the equilibrium set θ ∈ [-α_l, α_r] [rad]
+  final_error,               // |r - y(t_final)|                                         [rad]
+  torque_peak,               // max |τ(t)|                                               [N·m]
+  settling_time,             // last time |y - r| > band                                 [s]
+  overshoot,                 // 100 max(0, sgn(Δ)(y - r))/|Δ|, Δ = r - y(0)               [%]
+  iae,                       // ∫|r - y| dt                                              [rad·s]
+  impacts,                   // gap → flank contact switches (gear impacts)              [-]
+  rest_decay_rate,           // slowest decay rate of the motor at rest in the gap       [1/s]
+  tail_motion,               // max √(Δy² + (Δθ/N0)²) from t_final over the tail window [rad]
+};
+constexpr int kNumTuneMetrics = 9;
+const char* to_string(TuneMetric m);
+// The metric of a name, or nullopt.
+std::optional<TuneMetric> tune_metric_from_string(const std::string& s);
+// Upper limit is the natural sense for every metric but rest_decay_rate (a lower limit).
+bool larger_is_better(TuneMetric m);
+
+struct Scenario {
+  std::string name;
+  PlantParams plant;                    // the true plant of this scenario
+  PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m]
+};
+
+struct ObjectiveTerm {
+  TuneMetric metric = TuneMetric::steady_state_error_worst;
+  double weight = 1.0;  // > 0, in 1/(unit of the metric)
+};
+
+struct Constraint {
+  TuneMetric metric = TuneMetric::torque_peak;
+  double limit = 0.0;   // in the metric's unit
+  bool upper = true;    // true: metric ≤ limit; false: metric ≥ limit
+};
+
+enum class SolverKind { nlopt, ipopt };
+const char* to_string(SolverKind s);
+
+struct SolverOptions {
+  SolverKind solver = SolverKind::nlopt;
+  unsigned long seed = 1;            // random seed (global stage, multistart points)
+  double feasibility_tol = 1e-3;     // a constraint counts as met within this fraction of its limit
+  int theta_grid = 41;               // equilibrium grid points over each scenario's gap
+  // NLopt: a global stage, then a local one from its best point.
+  std::string global_algorithm = "GN_ISRES";  // GN_ISRES, or GN_DIRECT_L/GN_CRS2_LM in AUGLAG
+  std::string local_algorithm = "LN_COBYLA";  // LN_COBYLA, or LN_BOBYQA in AUGLAG
+  long global_max_evals = 1500;
+  long local_max_evals = 1500;
+  long population = 0;               // ISRES/CRS population; 0: NLopt's default
+  double xtol_rel = 1e-7;            // local stage stopping tolerance on the unit-box variables
+  double ftol_rel = 1e-9;            // local stage stopping tolerance on the objective
+  // Ipopt: exact gradients by forward sensitivities (fixed-step RK4 on ceres::Jet), multistart.
+  int multistart = 4;                // number of starting points (first: the box centre)
+  int max_iter = 150;                // Ipopt iterations per start
+  double tol = 1e-7;                 // Ipopt tol
+  double rk4_dt = 1e-3;              // RK4 step of the sensitivity simulation         [s]
+  double sample_dt = 5e-3;           // spacing of the per-sample constraints           [s]
+  int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
+};
+
+// ε-constraint sweep on the torque peak.
+struct ParetoOptions {
+  bool enabled = false;
+  int levels = 15;                   // number of torque-peak limits (≥ 2)
+  double torque_min = 0.05;          // smallest limit [N·m]
+  double torque_max = 0.5;           // largest limit  [N·m]
+  bool log_spacing = true;           // geometric spacing of the levels
+};
+
+struct TuneProblem {
+  std::string name = "tune";
+  std::string description;
+  PlantParams plant;                 // nominal plant: the law's model
+  std::vector<Scenario> scenarios;   // true plants and initial states (≥ 1)
+  double reference = 2.0;            // constant reference r (step at t = 0)   [rad]
+  double t_final = 10.0;             // horizon                                [s]
+  double settling_band = 0.02;       // |y - r| band of the settling time      [rad]
+  double tail_window = 3.0;          // the tail [t_final - tail_window, t_final] of tail_motion [s]
+  IntegratorOptions integrator;      // adaptive simulation of every evaluation (DOPRI5)
+  ControllerType law = ControllerType::fl;  // fl (derived) or fl_printed
+  DesignSpace design;
+  std::vector<ObjectiveTerm> objective;
+  std::vector<Constraint> constraints;
+  SolverOptions solver;
+  ParetoOptions pareto;
+  // The design compared against in reports and plots (default: the paper's, poles -3, ϱ = 20).
+  double baseline_rho = 20.0;
+  std::vector<std::complex<double>> baseline_poles{-3.0, -3.0, -3.0, -3.0};
+  std::optional<std::vector<double>> initial_values;  // optional start (all variables)
+};
+
+// Throws InputError naming `where` when the problem is inconsistent (no scenario, no
+// objective term, a metric the solver cannot use, non-positive limits, ...).
+void validate(const TuneProblem& p, const std::string& where);
+
+}  // namespace gts::tune
