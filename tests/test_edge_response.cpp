@@ -8,6 +8,18 @@
 
 using namespace gts;
 
+namespace {
+// Appends one output sample with load angle y (other states zero).
+void push_sample(Trajectory& tr, double t, double level, double y) {
+  LoopState<double> x = LoopState<double>::Zero();
+  x[0] = y;
+  tr.t.push_back(t);
+  tr.ref.push_back(level);
+  tr.tau.push_back(0.0);
+  tr.x.push_back(x);
+}
+}  // namespace
+
 TEST_CASE("edge_responses: settle lag of exponential approach equals T ln(|Δ|/band)", "[metrics]") {
   Trajectory tr;
   const double T = 0.5, band = 0.02, dt = 1e-4, period = 20.0;
@@ -17,12 +29,7 @@ TEST_CASE("edge_responses: settle lag of exponential approach equals T ln(|Δ|/b
     const double level = std::fmod(t, period) < 10.0 ? 2.0 : -2.0;
     const double te = std::floor(t / 10.0) * 10.0;
     y = (t < 10.0) ? 2.0 : level - (level - (-level)) * std::exp(-(t - te) / T);
-    LoopState<double> x = LoopState<double>::Zero();
-    x[0] = y;
-    tr.t.push_back(t);
-    tr.ref.push_back(level);
-    tr.tau.push_back(0.0);
-    tr.x.push_back(x);
+    push_sample(tr, t, level, y);
   }
   const auto er = edge_responses(tr, band);
   REQUIRE(er.size() == 3);
@@ -48,12 +55,7 @@ TEST_CASE("edge_responses: overshoot of a constructed bump and a run that never 
     double y = 0.0;
     if (t >= 1.0 && t <= 2.0) y = 1.0 + 0.3 * std::sin(M_PI * (t - 1.0));
     if (t > 2.0) y = 1.5;
-    LoopState<double> x = LoopState<double>::Zero();
-    x[0] = y;
-    tr.t.push_back(t);
-    tr.ref.push_back(level);
-    tr.tau.push_back(0.0);
-    tr.x.push_back(x);
+    push_sample(tr, t, level, y);
   }
   const auto er = edge_responses(tr, 0.1);
   REQUIRE(er.size() == 1);

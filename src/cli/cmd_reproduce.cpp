@@ -43,12 +43,18 @@ std::vector<double> column(const Run& r, const std::string& what, size_t every) 
   const Trajectory& tr = r.res.traj;
   std::vector<double> v;
   for (size_t i = 0; i < tr.t.size(); i += every) {
-    if (what == "t") v.push_back(tr.t[i]);
-    else if (what == "ref") v.push_back(tr.ref[i]);
-    else if (what == "tau") v.push_back(tr.tau[i]);
-    else if (what == "theta_l") v.push_back(tr.x[i][0]);
-    else if (what == "omega_l") v.push_back(tr.x[i][1]);
-    else if (what == "theta") v.push_back(tr.theta(i, r.pf.sim.plant.N0));
+    if (what == "t")
+      v.push_back(tr.t[i]);
+    else if (what == "ref")
+      v.push_back(tr.ref[i]);
+    else if (what == "tau")
+      v.push_back(tr.tau[i]);
+    else if (what == "theta_l")
+      v.push_back(tr.x[i][0]);
+    else if (what == "omega_l")
+      v.push_back(tr.x[i][1]);
+    else if (what == "theta")
+      v.push_back(tr.theta(i, r.pf.sim.plant.N0));
   }
   return v;
 }
@@ -61,6 +67,25 @@ PlotSeries line(const std::string& x, const std::string& y, const std::string& t
   s.title = title;
   s.color = color;
   s.dash = dash;
+  return s;
+}
+
+PlotPanel panel(const std::string& xlabel, const std::string& ylabel,
+                std::vector<PlotSeries> series) {
+  PlotPanel p;
+  p.xlabel = xlabel;
+  p.ylabel = ylabel;
+  p.series = std::move(series);
+  return p;
+}
+
+PlotSpec figure(const std::string& name, const std::string& title, const std::string& data,
+                std::vector<PlotPanel> panels) {
+  PlotSpec s;
+  s.name = name;
+  s.title = title;
+  s.data = data;
+  s.panels = std::move(panels);
   return s;
 }
 
@@ -117,7 +142,10 @@ class Reproduction {
   bool all_ok_ = true;
   static constexpr size_t kEvery = 10;  // figure CSVs at 10 ms (metrics use 1 ms)
 
-  void plot(const PlotSpec& s) { write_plot(out_, s); }
+  void plot(PlotSpec s) {
+    if (s.panels.size() > 1) s.height = 800;  // stacked panels
+    write_plot(out_, s);
+  }
 
   // Fig. 1: Dead and T_s for several soft degrees, k_l = 1, k_r = 2, α_l = 0.5, α_r = 1.5.
   void fig1() {
@@ -153,8 +181,8 @@ class Reproduction {
     pn.series.push_back(line("theta", "dead", "Dead[θ] (2)", "#000000"));
     const char* colors[] = {kBlue, kOrange, kGreen};
     for (int j = 0; j < 3; ++j)
-      pn.series.push_back(line("theta", "ts_rho" + fmt(rhos[j]), "T_s, ϱ = " + fmt(rhos[j]),
-                               colors[j], "2"));
+      pn.series.push_back(
+          line("theta", "ts_rho" + fmt(rhos[j]), "T_s, ϱ = " + fmt(rhos[j]), colors[j], "2"));
     s.panels.push_back(pn);
     plot(s);
     bool decreasing = eta_sup[0] > eta_sup[1] && eta_sup[1] > eta_sup[2];
@@ -188,16 +216,13 @@ class Reproduction {
                                 {"tau_printed_rho20", column(pr, "tau", kEvery)}};
     write_csv(out_ + "/fig2_4_step.csv", cols);
 
-    PlotSpec f2;
-    f2.name = "fig2_output_step";
-    f2.title = "Fig. 2: system output, step r = 2 rad (FL law, poles −3)";
-    f2.data = "fig2_4_step.csv";
-    PlotPanel p2;
-    p2.xlabel = "t [s]";
-    p2.ylabel = "θ_l [rad]";
-    p2.series = {line("t", "ref", "r", kGrey, "2"), line("t", "y_rho2", "ϱ = 2", kBlue),
-                 line("t", "y_rho20", "ϱ = 20", kOrange),
-                 line("t", "y_printed_rho20", "printed (17), ϱ = 20", kRed, "3")};
+    PlotSpec f2 =
+        figure("fig2_output_step", "Fig. 2: system output, step r = 2 rad (FL law, poles −3)",
+               "fig2_4_step.csv", {});
+    PlotPanel p2 = panel("t [s]", "θ_l [rad]",
+                         {line("t", "ref", "r", kGrey, "2"), line("t", "y_rho2", "ϱ = 2", kBlue),
+                          line("t", "y_rho20", "ϱ = 20", kOrange),
+                          line("t", "y_printed_rho20", "printed (17), ϱ = 20", kRed, "3")});
     f2.panels.push_back(p2);
     PlotPanel p2z = p2;  // zoom on the steady state
     p2z.title = "zoom: last 5 s";
@@ -206,30 +231,23 @@ class Reproduction {
     p2z.hlines.push_back({a.res.traj.ref.back(), "r", kGrey, "2"});
     p2z.yrange.reset();
     f2.panels.push_back(p2z);
-    f2.height = 800;
     plot(f2);
 
-    PlotSpec f3;
-    f3.name = "fig3_torque_step";
-    f3.title = "Fig. 3: control torque, step r = 2 rad";
-    f3.data = "fig2_4_step.csv";
-    PlotPanel p3;
-    p3.xlabel = "t [s]";
-    p3.ylabel = "τ [N·m]";
-    p3.series = {line("t", "tau_rho2", "ϱ = 2", kBlue), line("t", "tau_rho20", "ϱ = 20", kOrange),
-                 line("t", "tau_printed_rho20", "printed (17), ϱ = 20", kRed, "3")};
+    PlotSpec f3 =
+        figure("fig3_torque_step", "Fig. 3: control torque, step r = 2 rad", "fig2_4_step.csv", {});
+    PlotPanel p3 =
+        panel("t [s]", "τ [N·m]",
+              {line("t", "tau_rho2", "ϱ = 2", kBlue), line("t", "tau_rho20", "ϱ = 20", kOrange),
+               line("t", "tau_printed_rho20", "printed (17), ϱ = 20", kRed, "3")});
     p3.xrange = std::make_pair(0.0, 5.0);
     f3.panels.push_back(p3);
     plot(f3);
 
-    PlotSpec f4;
-    f4.name = "fig4_phase_step";
-    f4.title = "Fig. 4: load phase portrait, step r = 2 rad";
-    f4.data = "fig2_4_step.csv";
-    PlotPanel p4;
-    p4.xlabel = "θ_l [rad]";
-    p4.ylabel = "ω_l [rad/s]";
-    p4.series = {line("y_rho2", "w_rho2", "ϱ = 2", kBlue), line("y_rho20", "w_rho20", "ϱ = 20", kOrange)};
+    PlotSpec f4 = figure("fig4_phase_step", "Fig. 4: load phase portrait, step r = 2 rad",
+                         "fig2_4_step.csv", {});
+    PlotPanel p4 = panel(
+        "θ_l [rad]", "ω_l [rad/s]",
+        {line("y_rho2", "w_rho2", "ϱ = 2", kBlue), line("y_rho20", "w_rho20", "ϱ = 20", kOrange)});
     f4.panels.push_back(p4);
     plot(f4);
 
@@ -239,19 +257,19 @@ class Reproduction {
     const double s20 = b.m.steady_state_error_worst.value_or(NAN);
     std::ostringstream ev2;
     ev2 << "|r − y(10 s)|: ϱ = 2: " << fmt(e2) << " rad, ϱ = 20: " << fmt(e20)
-        << " rad; worst steady-state error over the equilibrium set θ ∈ [−α_l, α_r]: "
-        << fmt(s2) << " vs " << fmt(s20) << " rad (ratio " << fmt(s2 / s20) << ").";
+        << " rad; worst steady-state error over the equilibrium set θ ∈ [−α_l, α_r]: " << fmt(s2)
+        << " vs " << fmt(s20) << " rad (ratio " << fmt(s2 / s20) << ").";
     const bool better = e20 < e2 && s20 < s2;
     const bool much_better = s2 / s20 > 2.0;
-    claims_.push_back({"[Fig. 2](fig2_output_step.png)",
-                       "the tracking accuracy is improved by a larger ϱ",
-                       !better ? "fails" : (much_better ? "holds" : "holds only marginally"),
-                       ev2.str() + (much_better ? "" :
-                                    " With this plant ϱ k (α_l + α_r) ≈ " +
-                                        fmt(20 * 0.3 * 0.003, 2) +
-                                        " at ϱ = 20: both soft degrees are in the very soft regime "
-                                        "where T_s is nearly linear across the gap, so the error "
-                                        "barely depends on ϱ; see the ϱ sweep below.")});
+    claims_.push_back(
+        {"[Fig. 2](fig2_output_step.png)", "the tracking accuracy is improved by a larger ϱ",
+         !better ? "fails" : (much_better ? "holds" : "holds only marginally"),
+         ev2.str() + (much_better
+                          ? ""
+                          : " With this plant ϱ k (α_l + α_r) ≈ " + fmt(20 * 0.3 * 0.003, 2) +
+                                " at ϱ = 20: both soft degrees are in the very soft regime "
+                                "where T_s is nearly linear across the gap, so the error "
+                                "barely depends on ϱ; see the ϱ sweep below.")});
     const double t2 = a.m.torque_peak, t20 = b.m.torque_peak;
     std::ostringstream ev3;
     ev3 << "torque peak max|τ|: ϱ = 2: " << fmt(t2, 4) << " N·m, ϱ = 20: " << fmt(t20, 4)
@@ -265,31 +283,26 @@ class Reproduction {
     std::ostringstream ev4;
     ev4 << "limit cycle on the last " << fmt(100 * a.pf.metrics.tail_fraction, 2)
         << " % of the run: ϱ = 2: " << (a.m.limit_cycle.detected ? "detected" : "none")
-        << " (amplitude of y " << fmt(a.m.limit_cycle.amplitude_y) << " rad), ϱ = 20: "
-        << (b.m.limit_cycle.detected ? "detected" : "none") << " (amplitude "
+        << " (amplitude of y " << fmt(a.m.limit_cycle.amplitude_y)
+        << " rad), ϱ = 20: " << (b.m.limit_cycle.detected ? "detected" : "none") << " (amplitude "
         << fmt(b.m.limit_cycle.amplitude_y) << " rad); gear impacts: " << a.m.contact_switches
         << " and " << b.m.contact_switches << ".";
-    claims_.push_back({"[Fig. 4](fig4_phase_step.png)",
-                       "no limit cycle occurs with the FL controller",
-                       !a.m.limit_cycle.detected && !b.m.limit_cycle.detected ? "holds" : "fails",
-                       ev4.str()});
+    claims_.push_back(
+        {"[Fig. 4](fig4_phase_step.png)", "no limit cycle occurs with the FL controller",
+         !a.m.limit_cycle.detected && !b.m.limit_cycle.detected ? "holds" : "fails", ev4.str()});
 
     // PD, Figs 5–6.
     const Run& pd = run("paper_pd_step");
-    write_csv(out_ + "/fig5_6_pd_step.csv",
-              {{"t", column(pd, "t", kEvery)},
-               {"ref", column(pd, "ref", kEvery)},
-               {"y", column(pd, "theta_l", kEvery)},
-               {"w", column(pd, "omega_l", kEvery)},
-               {"theta", column(pd, "theta", kEvery)}});
-    PlotSpec f5;
-    f5.name = "fig5_pd_output_step";
-    f5.title = "Fig. 5: system output, PD (25) kp = 0.5, kd = 0.05, step r = 2 rad";
-    f5.data = "fig5_6_pd_step.csv";
-    PlotPanel p5;
-    p5.xlabel = "t [s]";
-    p5.ylabel = "θ_l [rad]";
-    p5.series = {line("t", "ref", "r", kGrey, "2"), line("t", "y", "PD", kGreen)};
+    write_csv(out_ + "/fig5_6_pd_step.csv", {{"t", column(pd, "t", kEvery)},
+                                             {"ref", column(pd, "ref", kEvery)},
+                                             {"y", column(pd, "theta_l", kEvery)},
+                                             {"w", column(pd, "omega_l", kEvery)},
+                                             {"theta", column(pd, "theta", kEvery)}});
+    PlotSpec f5 = figure("fig5_pd_output_step",
+                         "Fig. 5: system output, PD (25) kp = 0.5, kd = 0.05, step r = 2 rad",
+                         "fig5_6_pd_step.csv", {});
+    PlotPanel p5 = panel("t [s]", "θ_l [rad]",
+                         {line("t", "ref", "r", kGrey, "2"), line("t", "y", "PD", kGreen)});
     f5.panels.push_back(p5);
     PlotPanel p5b;
     p5b.xlabel = "t [s]";
@@ -300,23 +313,17 @@ class Reproduction {
     p5b.band_title = "gap [−α_l, α_r]";
     p5b.yrange = std::make_pair(-0.02, 0.02);
     f5.panels.push_back(p5b);
-    f5.height = 800;
     plot(f5);
-    PlotSpec f6;
-    f6.name = "fig6_pd_phase_step";
-    f6.title = "Fig. 6: load phase portrait, PD, step r = 2 rad";
-    f6.data = "fig5_6_pd_step.csv";
-    PlotPanel p6;
-    p6.xlabel = "θ_l [rad]";
-    p6.ylabel = "ω_l [rad/s]";
-    p6.series = {line("y", "w", "PD", kGreen)};
+    PlotSpec f6 = figure("fig6_pd_phase_step", "Fig. 6: load phase portrait, PD, step r = 2 rad",
+                         "fig5_6_pd_step.csv", {});
+    PlotPanel p6 = panel("θ_l [rad]", "ω_l [rad/s]", {line("y", "w", "PD", kGreen)});
     f6.panels.push_back(p6);
     plot(f6);
     const LimitCycle& lc = pd.m.limit_cycle;
     std::ostringstream ev5;
     ev5 << "on the last " << fmt(100 * pd.pf.metrics.tail_fraction, 2) << " % of a "
-        << fmt(pd.pf.sim.t_final) << " s run: "
-        << (lc.detected ? "limit cycle detected" : "no limit cycle detected")
+        << fmt(pd.pf.sim.t_final)
+        << " s run: " << (lc.detected ? "limit cycle detected" : "no limit cycle detected")
         << ", period " << fmt(lc.period, 4) << " s, amplitude of y " << fmt(lc.amplitude_y)
         << " rad, of θ " << fmt(lc.amplitude_theta) << " rad (gap width "
         << fmt(pd.pf.sim.plant.alpha_l + pd.pf.sim.plant.alpha_r) << " rad), "
@@ -332,49 +339,37 @@ class Reproduction {
     const Run& b = run("paper_fl_square_rho20");
     const Run& pd = run("paper_pd_square");
     const Run& po = run("paper_pd_observer_square");
-    write_csv(out_ + "/fig7_9_square.csv",
-              {{"t", column(a, "t", kEvery)},
-               {"ref", column(a, "ref", kEvery)},
-               {"y_rho2", column(a, "theta_l", kEvery)},
-               {"y_rho20", column(b, "theta_l", kEvery)},
-               {"tau_rho2", column(a, "tau", kEvery)},
-               {"tau_rho20", column(b, "tau", kEvery)},
-               {"y_pd", column(pd, "theta_l", kEvery)},
-               {"y_pd_observer", column(po, "theta_l", kEvery)}});
+    write_csv(out_ + "/fig7_9_square.csv", {{"t", column(a, "t", kEvery)},
+                                            {"ref", column(a, "ref", kEvery)},
+                                            {"y_rho2", column(a, "theta_l", kEvery)},
+                                            {"y_rho20", column(b, "theta_l", kEvery)},
+                                            {"tau_rho2", column(a, "tau", kEvery)},
+                                            {"tau_rho20", column(b, "tau", kEvery)},
+                                            {"y_pd", column(pd, "theta_l", kEvery)},
+                                            {"y_pd_observer", column(po, "theta_l", kEvery)}});
     const Reference& ref = a.pf.sim.reference;
-    const std::string sq = "square wave ±" + fmt(ref.amplitude) + " rad, period " +
-                           fmt(ref.period) + " s";
-    PlotSpec f7;
-    f7.name = "fig7_output_square";
-    f7.title = "Fig. 7: system output, " + sq + " (FL law)";
-    f7.data = "fig7_9_square.csv";
-    PlotPanel p7;
-    p7.xlabel = "t [s]";
-    p7.ylabel = "θ_l [rad]";
-    p7.series = {line("t", "ref", "r", kGrey, "2"), line("t", "y_rho2", "ϱ = 2", kBlue),
-                 line("t", "y_rho20", "ϱ = 20", kOrange)};
+    const std::string sq =
+        "square wave ±" + fmt(ref.amplitude) + " rad, period " + fmt(ref.period) + " s";
+    PlotSpec f7 = figure("fig7_output_square", "Fig. 7: system output, " + sq + " (FL law)",
+                         "fig7_9_square.csv", {});
+    PlotPanel p7 = panel("t [s]", "θ_l [rad]",
+                         {line("t", "ref", "r", kGrey, "2"), line("t", "y_rho2", "ϱ = 2", kBlue),
+                          line("t", "y_rho20", "ϱ = 20", kOrange)});
     f7.panels.push_back(p7);
     plot(f7);
-    PlotSpec f8;
-    f8.name = "fig8_torque_square";
-    f8.title = "Fig. 8: control torque, " + sq + " (FL law)";
-    f8.data = "fig7_9_square.csv";
-    PlotPanel p8;
-    p8.xlabel = "t [s]";
-    p8.ylabel = "τ [N·m]";
-    p8.series = {line("t", "tau_rho2", "ϱ = 2", kBlue), line("t", "tau_rho20", "ϱ = 20", kOrange)};
+    PlotSpec f8 = figure("fig8_torque_square", "Fig. 8: control torque, " + sq + " (FL law)",
+                         "fig7_9_square.csv", {});
+    PlotPanel p8 =
+        panel("t [s]", "τ [N·m]",
+              {line("t", "tau_rho2", "ϱ = 2", kBlue), line("t", "tau_rho20", "ϱ = 20", kOrange)});
     f8.panels.push_back(p8);
     plot(f8);
-    PlotSpec f9;
-    f9.name = "fig9_pd_square";
-    f9.title = "Fig. 9: PD (25) and PD + load observer (26), " + sq;
-    f9.data = "fig7_9_square.csv";
-    PlotPanel p9;
-    p9.xlabel = "t [s]";
-    p9.ylabel = "θ_l [rad]";
-    p9.series = {line("t", "ref", "r", kGrey, "2"), line("t", "y_pd", "PD", kGreen),
-                 line("t", "y_pd_observer", "PD + observer (k_o = 1, k_s = 0.6)", kRed),
-                 line("t", "y_rho20", "FL, ϱ = 20", kOrange, "3")};
+    PlotSpec f9 = figure("fig9_pd_square", "Fig. 9: PD (25) and PD + load observer (26), " + sq,
+                         "fig7_9_square.csv", {});
+    PlotPanel p9 = panel("t [s]", "θ_l [rad]",
+                         {line("t", "ref", "r", kGrey, "2"), line("t", "y_pd", "PD", kGreen),
+                          line("t", "y_pd_observer", "PD + observer (k_o = 1, k_s = 0.6)", kRed),
+                          line("t", "y_rho20", "FL, ϱ = 20", kOrange, "3")});
     f9.panels.push_back(p9);
     plot(f9);
 
@@ -402,9 +397,9 @@ class Reproduction {
     };
     std::ostringstream ev7;
     ev7 << ne << " reference jumps; worst time to enter and stay in ±" << fmt(band)
-        << " rad of the new level: ϱ = 2: " << lagtxt(s2, lag2) << ", ϱ = 20: "
-        << lagtxt(s20, lag20) << "; worst overshoot " << fmt(100 * ov2, 2) << " % and "
-        << fmt(100 * ov20, 2) << " % of the jump; limit cycle on the tail: "
+        << " rad of the new level: ϱ = 2: " << lagtxt(s2, lag2)
+        << ", ϱ = 20: " << lagtxt(s20, lag20) << "; worst overshoot " << fmt(100 * ov2, 2)
+        << " % and " << fmt(100 * ov20, 2) << " % of the jump; limit cycle on the tail: "
         << (a.m.limit_cycle.detected || b.m.limit_cycle.detected ? "detected" : "none") << ".";
     const bool ok7 = s2 && s20 && ov2 < 0.1 && ov20 < 0.1 && !a.m.limit_cycle.detected &&
                      !b.m.limit_cycle.detected;
@@ -418,7 +413,11 @@ class Reproduction {
       int worst = 0, count = 0;
       double last = 0;
       for (size_t i = 1; i < tr.t.size(); ++i) {
-        if (tr.ref[i] != tr.ref[i - 1]) { worst = std::max(worst, count); count = 0; last = 0; }
+        if (tr.ref[i] != tr.ref[i - 1]) {
+          worst = std::max(worst, count);
+          count = 0;
+          last = 0;
+        }
         const double tau = tr.tau[i];
         if (std::abs(tau) < 1e-9) continue;
         if (last != 0 && (tau > 0) != (last > 0)) ++count;
@@ -428,8 +427,9 @@ class Reproduction {
     };
     const int sc2 = max_sign_changes(a), sc20 = max_sign_changes(b);
     std::ostringstream ev8;
-    ev8 << "torque peak on the square wave: ϱ = 2: " << fmt(a.m.torque_peak, 4) << " N·m, ϱ = 20: "
-        << fmt(b.m.torque_peak, 4) << " N·m, at the jumps (the feedforward k_g Δr through the law); "
+    ev8 << "torque peak on the square wave: ϱ = 2: " << fmt(a.m.torque_peak, 4)
+        << " N·m, ϱ = 20: " << fmt(b.m.torque_peak, 4)
+        << " N·m, at the jumps (the feedforward k_g Δr through the law); "
         << "most sign changes of τ between two jumps (|τ| > 1e-9 N·m): " << sc2 << " and " << sc20
         << " (no chattering while the gap is crossed).";
     claims_.push_back({"[Fig. 8](fig8_torque_square.png)",
@@ -437,11 +437,11 @@ class Reproduction {
                        (sc2 <= 3 && sc20 <= 3) ? "holds" : "fails", ev8.str()});
     std::ostringstream ev9;
     ev9 << "IAE over " << fmt(a.pf.sim.t_final) << " s: PD " << fmt(pd.m.iae, 4)
-        << " rad·s, PD + observer " << fmt(po.m.iae, 4) << " rad·s, FL (ϱ = 20) "
-        << fmt(b.m.iae, 4) << " rad·s; worst lag to ±" << fmt(band) << " rad: PD "
-        << lagtxt(spd, lagpd) << ", PD + observer " << lagtxt(spo, lagpo) << ", FL "
-        << lagtxt(s20, lag20) << "; worst overshoot: PD " << fmt(100 * ovpd, 3)
-        << " %, PD + observer " << fmt(100 * ovpo, 3) << " %, FL " << fmt(100 * ov20, 3) << " %.";
+        << " rad·s, PD + observer " << fmt(po.m.iae, 4) << " rad·s, FL (ϱ = 20) " << fmt(b.m.iae, 4)
+        << " rad·s; worst lag to ±" << fmt(band) << " rad: PD " << lagtxt(spd, lagpd)
+        << ", PD + observer " << lagtxt(spo, lagpo) << ", FL " << lagtxt(s20, lag20)
+        << "; worst overshoot: PD " << fmt(100 * ovpd, 3) << " %, PD + observer "
+        << fmt(100 * ovpo, 3) << " %, FL " << fmt(100 * ov20, 3) << " %.";
     const bool obs_better = po.m.iae < pd.m.iae && (!spd || (spo && lagpo <= lagpd));
     claims_.push_back({"[Fig. 9](fig9_pd_square.png)",
                        "PD with the load observer is superior to pure PD",
@@ -461,9 +461,11 @@ class Reproduction {
        << fmt(base.pf.sim.t_final) << " s. The worst steady-state error is over the whole "
        << "equilibrium set θ ∈ [−α_l, α_r] (every θ in the gap is an equilibrium for a constant "
        << "reference; see README \"Metrics\").\n\n"
-       << "| ϱ | ϱ·k_r·(α_l+α_r) | worst steady-state error [rad] | ϱ × worst | |r − y(t_f)| [rad] | torque peak [N·m] | status |\n"
+       << "| ϱ | ϱ·k_r·(α_l+α_r) | worst steady-state error [rad] | ϱ × worst | |r − y(t_f)| [rad] "
+          "| torque peak [N·m] | status |\n"
        << "|---|---|---|---|---|---|---|\n";
-    std::vector<CsvColumn> cols{{"rho", {}}, {"sse_worst", {}}, {"final_error", {}}, {"torque_peak", {}}};
+    std::vector<CsvColumn> cols{
+        {"rho", {}}, {"sse_worst", {}}, {"final_error", {}}, {"torque_peak", {}}};
     const double rhos[] = {2, 20, 200, 2000, 20000, 200000};
     for (double rho : rhos) {
       SimulationProblem pb = base.pf.sim;
@@ -536,9 +538,10 @@ class Reproduction {
     md << "## The law as printed (17) against the derived law\n\n"
        << "Same case (ϱ = 20, poles −3, step): derived law: |r − y(t_f)| = "
        << fmt(std::abs(d.m.final_error)) << " rad, torque peak " << fmt(d.m.torque_peak, 4)
-       << " N·m, settling " << fmt(d.m.settling_time) << " s; printed (17): |r − y(t_f)| = "
-       << fmt(std::abs(p.m.final_error)) << " rad, torque peak " << fmt(p.m.torque_peak, 4)
-       << " N·m, settling " << fmt(p.m.settling_time) << " s. The printed law does not "
+       << " N·m, settling " << fmt(d.m.settling_time)
+       << " s; printed (17): |r − y(t_f)| = " << fmt(std::abs(p.m.final_error))
+       << " rad, torque peak " << fmt(p.m.torque_peak, 4) << " N·m, settling "
+       << fmt(p.m.settling_time) << " s. The printed law does not "
        << "linearise the model (J_l = " << fmt(d.pf.sim.plant.J_l) << " ≠ 1; see the top-level "
        << "README), so its closed loop is not the designed A − bkᵀ.\n";
     extra_.push_back(md.str());
@@ -560,11 +563,14 @@ class Reproduction {
        << "adaptive Dormand–Prince 5(4), rtol 1e-8, events at the break points.\n\n"
        << "**Square wave (our choice, the paper gives neither):** r = ±2 rad, period 20 s "
        << "(starts at +2, first jump at 10 s), 40 s runs. Metric conventions: see the top-level "
-       << "README (\"Metrics\"); the settling band is ±" << fmt(run("paper_fl_step_rho20").pf.metrics.settling_band)
+       << "README (\"Metrics\"); the settling band is ±"
+       << fmt(run("paper_fl_step_rho20").pf.metrics.settling_band)
        << " rad; for the step runs y(0) = r, so overshoot and rise time are undefined (–).\n\n"
-       << "## The paper's statements\n\n| figure | statement | verdict here | evidence |\n|---|---|---|---|\n";
+       << "## The paper's statements\n\n| figure | statement | verdict here | evidence "
+          "|\n|---|---|---|---|\n";
     for (const auto& c : claims_)
-      md << "| " << c.figure << " | " << c.statement << " | **" << c.verdict << "** | " << c.evidence << " |\n";
+      md << "| " << c.figure << " | " << c.statement << " | **" << c.verdict << "** | "
+         << c.evidence << " |\n";
     md << "\n## Runs\n\n"
        << "| run | controller | ϱ | t_f [s] | status | r − y(t_f) [rad] | worst s.s. error [rad] | "
           "torque peak [N·m] | settling [s] | IAE [rad·s] | impacts | max impact speed [rad/s] | "
@@ -577,25 +583,24 @@ class Reproduction {
          << fmt(r.m.final_error) << " | " << fmt(r.m.steady_state_error_worst) << " | "
          << fmt(r.m.torque_peak, 4) << " | " << fmt(r.m.settling_time) << " | " << fmt(r.m.iae, 4)
          << " | " << r.m.contact_switches << " | " << fmt(r.m.impact_speed_max) << " | "
-         << (r.m.limit_cycle.detected
-                 ? "yes (" + fmt(r.m.limit_cycle.period, 4) + " s, " + fmt(r.m.limit_cycle.amplitude_y) + " rad)"
-                 : std::string("no"))
+         << (r.m.limit_cycle.detected ? "yes (" + fmt(r.m.limit_cycle.period, 4) + " s, " +
+                                            fmt(r.m.limit_cycle.amplitude_y) + " rad)"
+                                      : std::string("no"))
          << " |\n";
     }
     md << "\nMetrics of every run as JSON: [runs.json](runs.json).\n\n";
     for (const auto& e : extra_) md << e << "\n";
     md << "## Figures\n\n";
-    for (const char* f : {"fig1_deadzone", "fig2_output_step", "fig3_torque_step", "fig4_phase_step",
-                          "fig5_pd_output_step", "fig6_pd_phase_step", "fig7_output_square",
-                          "fig8_torque_square", "fig9_pd_square"})
+    for (const char* f : {"fig1_deadzone", "fig2_output_step", "fig3_torque_step",
+                          "fig4_phase_step", "fig5_pd_output_step", "fig6_pd_phase_step",
+                          "fig7_output_square", "fig8_torque_square", "fig9_pd_square"})
       md << "![" << f << "](" << f << ".png)\n\n";
     write_file_atomic(out_ + "/README.md", md.str());
   }
 };
 
 const RegisterCommand kReproduce{Command{
-    "reproduce",
-    "Re-run the paper's cases (Figs 1-9) and check its statements → results/paper/",
+    "reproduce", "Re-run the paper's cases (Figs 1-9) and check its statements → results/paper/",
     [](CLI::App& sub) -> std::function<int()> {
       auto out = std::make_shared<std::string>("results/paper");
       sub.add_option("--out", *out, "output folder (default results/paper)");
