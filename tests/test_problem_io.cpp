@@ -68,6 +68,7 @@ fs::path temp_dir(const std::string& tag) {
 TEST_CASE("embedded paper problems parse to the values of their YAML text", "[io]") {
   REQUIRE(embedded_problems().size() >= 8);
   for (const auto& ep : embedded_problems()) {
+    if (ep.name.rfind("tune_", 0) == 0) continue;  // tuning problems: gts tune's own format
     INFO(ep.name);
     const ProblemFile pf = load_problem("embedded:" + ep.name);
     const YAML::Node raw = YAML::Load(ep.yaml);  // independent reading of the same text

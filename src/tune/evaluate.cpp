@@ -207,6 +207,34 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
   return ev;
 }
 
+RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, double t_final) {
+  RestCheck rc;
+  rc.t_final = t_final;
+  SimulationProblem pb = scenario_problem(p, s, d);
+  pb.t_final = t_final;
+  pb.integrator.output_dt = std::max(pb.integrator.output_dt, t_final / 20000.0);
+  const SimulationResult res = simulate(pb);
+  MetricsOptions mo;
+  mo.settling_band = p.settling_band;
+  const Metrics m = compute_metrics(pb, res, mo);
+  rc.status = res.stats.status;
+  rc.final_error = m.final_error;
+  rc.limit_cycle = m.limit_cycle.detected;
+  rc.steady_state_error_worst = m.steady_state_error_worst ? *m.steady_state_error_worst : kInf;
+  const Trajectory& tr = res.traj;
+  if (!tr.t.empty()) {
+    const double N0 = s.plant.N0;
+    const size_t n = tr.t.size();
+    for (size_t i = 0; i < n; ++i)
+      if (tr.t[i] >= 0.7 * t_final)
+        rc.tail_motion = std::max(rc.tail_motion, std::hypot(tr.x[i][0] - tr.x[n - 1][0],
+                                                             (tr.theta(i, N0) - tr.theta(n - 1, N0)) / N0));
+  }
+  rc.inside = rc.status == Status::ok &&
+              std::abs(rc.final_error) <= rc.steady_state_error_worst * (1.0 + 1e-3);
+  return rc;
+}
+
 double solver_objective(const DesignEvaluation& e) {
   if (!(e.objective > 0) || !std::isfinite(e.objective)) return e.objective == 0.0 ? -700.0 : 1e3;
   return std::log(e.objective);

@@ -53,6 +53,20 @@ int num_constraint_functions(const TuneProblem& p);
 
 DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d);
 
+// A long run of scenario `s` (horizon `t_final`): does the loop come to rest inside the
+// equilibrium set? (A small equilibrium set can be left by a coasting load: the loop then
+// hunts, a limit cycle, and the steady-state error is never reached.)
+struct RestCheck {
+  double t_final = 0.0;          // [s]
+  Status status = Status::ok;
+  double final_error = 0.0;      // r - y(t_final)                                  [rad]
+  double tail_motion = 0.0;      // over the last 30 % of the long run               [rad]
+  bool limit_cycle = false;      // analysis/metrics.hpp detector on the long run
+  double steady_state_error_worst = 0.0;  // the equilibrium set's bound              [rad]
+  bool inside = false;           // |final_error| ≤ steady_state_error_worst (1e-3 slack)
+};
+RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, double t_final);
+
 // log of the objective, or a large finite value when the simulation failed (solvers).
 double solver_objective(const DesignEvaluation& e);
 

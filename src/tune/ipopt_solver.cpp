@@ -179,7 +179,11 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  app->Options()->SetStringValue("mu_strategy", "monotone");
+  // Hundreds of rows share each epigraph variable: with the default initial barrier
+  // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
+  // to large s first; start with a small one.
+  app->Options()->SetNumericValue("mu_init", 1e-4);
   app->Options()->SetNumericValue("tol", p.solver.tol);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetNumericValue("acceptable_tol", 1e-5);

@@ -102,7 +102,7 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   if (local) {
     opt.set_xtol_rel(p.solver.xtol_rel);
     opt.set_ftol_rel(p.solver.ftol_rel);
-    opt.set_initial_step(std::vector<double>(n, 0.05));
+    opt.set_initial_step(std::vector<double>(n, 0.02));
   }
   double f = 0;
   try {
@@ -164,18 +164,34 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       if (b) u = p.design.unit_from_values(b->design.values);
     }
     if (!interrupted) {
+      // Local stage, restarted from its best point while a run still improves the objective
+      // by more than 1e-4 (relative) and budget remains: a fresh trust region crosses curved
+      // valleys along active constraints much faster than one long COBYLA run.
       const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
       ctx.stage = "local";
       ctx.iteration = 0;
       ctx.report_every = 1;
       ctx.stage_evals = 0;
       std::string text;
-      const nlopt::result r =
-          run_stage(l, p.solver.local_algorithm, ctx, p, u, p.solver.local_max_evals, true, text);
+      nlopt::result r = nlopt::FAILURE;
+      int runs = 0;
+      while (true) {
+        const long left = p.solver.local_max_evals - ctx.stage_evals;
+        if (left <= 0) break;
+        const double before = tracker.best_objective();
+        r = run_stage(l, p.solver.local_algorithm, ctx, p, u, left, true, text);
+        ++runs;
+        if (const DesignEvaluation* b = tracker.best()) u = p.design.unit_from_values(b->design.values);
+        if (r == nlopt::FORCED_STOP) break;
+        const double after = tracker.best_objective();
+        const bool improved = std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
+        if (!improved) break;
+      }
       out.iterations += ctx.iteration;
-      desc << text << " (" << ctx.stage_evals << " evaluations)";
+      desc << text << " (" << runs << " run" << (runs > 1 ? "s" : "") << ", " << ctx.stage_evals
+           << " evaluations)";
       interrupted = r == nlopt::FORCED_STOP;
-      if (r == nlopt::MAXEVAL_REACHED) {
+      if (ctx.stage_evals >= p.solver.local_max_evals) {
         out.status = Status::not_converged;
         out.message = "local stage used up its budget of " + std::to_string(p.solver.local_max_evals) +
                       " evaluations (solver.local_max_evals)";

@@ -80,7 +80,7 @@ std::vector<double> SmoothNlp::lower() const {
 }
 std::vector<double> SmoothNlp::upper() const {
   std::vector<double> u(size_t(n()), 1.0);
-  for (int j = 0; j < n_epi_; ++j) u[size_t(n_design_ + j)] = 1e8;
+  for (int j = 0; j < n_epi_; ++j) u[size_t(n_design_ + j)] = 1e3;  // 1000 × the baseline
   return u;
 }
 

@@ -1,0 +1,59 @@
+# gts tune: the paper's plant and scenario (Table I, x0 of Sec. IV, r = 2 rad, 10 s), tuned for
+# the smallest worst-case steady-state error the actuator affords:
+#   torque peak <= 0.15 N·m, settling time <= 4 s (band ±0.02 rad around r),
+# and two conditions without which the "steady-state error" of the hard plant is not reached
+# (see results/tuning/README.md):
+#   rest_decay_rate >= 0.01 1/s: every rest point in the gap attracts (a design driving the
+#     error to zero drives the motor's restoring stiffness in the gap to zero, then negative);
+#   tail_motion <= 1e-5 rad over the last 3 s: the loop has come to rest (no hunting: a load
+#     coasting through a small equilibrium set makes a limit cycle).
+# Compare: the paper's design (poles -3 x4, rho = 20), baseline below.
+name: tune_paper
+description: "paper plant and x0, r = 2, 10 s; min worst-case steady-state error s.t. torque <= 0.15 N·m, settling <= 4 s, at rest"
+plant:            # Table I (SI units): the law's model and the simulated plant
+  J_m: 0.01       # kg·m²
+  J_l: 0.5        # kg·m²
+  c_m: 0.1        # N·m·s/rad
+  c_l: 0.12       # N·m·s/rad
+  N0: 5           # -
+  k_l: 0.2        # N·m/rad
+  k_r: 0.3        # N·m/rad
+  alpha_l: 0.002  # rad
+  alpha_r: 0.001  # rad
+initial_state: {theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}   # Sec. IV
+reference: {type: step, value: 2.0}
+simulation: {t_final: 10, rtol: 1.0e-8, atol: 1.0e-10, output_dt: 0.001}
+law: fl
+settling_band: 0.02
+tail_window: 3.0
+design:
+  poles:                                   # two pairs s² + 2ζω_n s + ω_n² (ζ ≥ 1: two real poles)
+    - {type: complex, omega_n: [0.5, 10], zeta: [0.2, 3]}
+    - {type: complex, omega_n: [0.5, 10], zeta: [0.2, 3]}
+  log10_rho: [-1, 4]                       # 0.1 ≤ ϱ ≤ 10⁴
+objective:
+  steady_state_error_worst: 1.0
+constraints:
+  torque_peak: {max: 0.15}                 # N·m
+  settling_time: {max: 4.0}                # s
+  rest_decay_rate: {min: 0.01}             # 1/s
+  tail_motion: {max: 1.0e-5}               # rad
+solver:
+  name: nlopt
+  seed: 1
+  global_algorithm: GN_ISRES
+  local_algorithm: LN_COBYLA
+  global_max_evals: 3000
+  local_max_evals: 1500
+  xtol_rel: 1.0e-5
+  ftol_rel: 1.0e-5
+  # Ipopt (--solver ipopt)
+  multistart: 4
+  max_iter: 150
+  rk4_dt: 0.001
+  sample_dt: 0.02
+pareto:
+  levels: 15
+  torque_min: 0.05
+  torque_max: 0.5
+baseline: {rho: 20, poles: [-3, -3, -3, -3]}

@@ -1,0 +1,155 @@
+// gts tune [PROBLEM.yaml] [--solver nlopt|ipopt] [--pareto] [--set key.path=value]... [--out DIR]
+//
+// Tunes the closed-loop poles of (21) and the soft degree ϱ of (3) for a spec (objective and
+// constraints over one or more plant scenarios) with NLopt or Ipopt (src/tune), or sweeps the
+// Pareto front of the objective against the torque peak. Everything is parsed and checked
+// before anything is written (bad input: exit 2, nothing written). A run that ends
+// infeasible, not converged or interrupted (Ctrl-C keeps the best design so far) still
+// writes its results with that status and exits 3.
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "cli/command.hpp"
+#include "io/tune_problem_file.hpp"
+#include "io/tune_report.hpp"
+#include "model/errors.hpp"
+#include "tune/nlopt_solver.hpp"
+#include "tune/tuner.hpp"
+
+namespace gts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TuneArgs {
+  std::string problem = "embedded:tune_paper";
+  std::string solver;
+  bool pareto = false;
+  std::vector<std::string> sets;
+  std::string out;
+  bool no_plots = false;
+};
+
+std::atomic<bool> g_interrupt{false};
+extern "C" void on_sigint(int) { g_interrupt.store(true); }
+
+// SIGINT sets the interrupt flag for the duration of the run (a second Ctrl-C kills).
+class SigintScope {
+ public:
+  SigintScope() { prev_ = std::signal(SIGINT, on_sigint); }
+  ~SigintScope() { std::signal(SIGINT, prev_ == SIG_ERR ? SIG_DFL : prev_); }
+
+ private:
+  void (*prev_)(int) = SIG_DFL;
+};
+
+void print_progress(const tune::Progress& pr) {
+  std::ostringstream os;
+  os << "gts tune: " << pr.stage << " it " << pr.iteration << ", " << pr.evaluations
+     << " evaluations, best " << std::setprecision(6) << pr.objective << ", current " << pr.current
+     << ", violation " << std::setprecision(3) << pr.violation << ", " << std::fixed
+     << std::setprecision(1) << pr.elapsed << " s";
+  std::cerr << os.str() << "\n";
+}
+
+int run_tune_cmd(const TuneArgs& a) {
+  // 1. Parse and check.
+  std::vector<std::string> sets = a.sets;
+  if (!a.solver.empty()) {
+    if (a.solver != "nlopt" && a.solver != "ipopt")
+      throw InputError("--solver " + a.solver + ": expected nlopt or ipopt");
+    sets.push_back("solver.name=" + a.solver);
+  }
+  if (a.pareto) sets.push_back("pareto.enabled=true");
+  const TuneProblemFile f = load_tune_problem(a.problem, sets);
+  const tune::TuneProblem& p = f.problem;
+  if (p.solver.solver == tune::SolverKind::nlopt) tune::check_nlopt_algorithms(p.solver);
+  if (p.solver.solver == tune::SolverKind::ipopt)
+    for (const auto& c : p.constraints)
+      if (c.metric == tune::TuneMetric::impacts)
+        throw InputError("constraints.impacts: not differentiable; use --solver nlopt");
+  const std::string out =
+      a.out.empty() ? (fs::path("results") / "tuning" / (p.name + (p.pareto.enabled ? "_pareto" : ""))).string()
+                    : a.out;
+  {
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw InputError("--out " + out + ": exists and is not a folder");
+  }
+
+  // 2. Tune.
+  std::cerr << "gts tune: " << p.name << ": " << p.design.num_free() << " design variables, "
+            << p.scenarios.size() << " scenario(s), " << p.constraints.size() << " constraint(s), solver "
+            << to_string(p.solver.solver) << ", seed " << p.solver.seed
+            << (p.pareto.enabled ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels" : "")
+            << " (Ctrl-C stops and keeps the best design)" << std::endl;
+  tune::SolverControl control;
+  control.progress = print_progress;
+  g_interrupt.store(false);
+  control.interrupt = &g_interrupt;
+  SigintScope sigint;
+  if (p.pareto.enabled) {
+    const tune::ParetoResult r = tune::run_pareto(p, control);
+    write_pareto_outputs(out, p, r, f.source, !a.no_plots);
+    int kept = 0;
+    for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+    std::cerr << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept << " of "
+              << r.points.size() << " points on the front, " << r.wall_time << " s; wrote " << out
+              << "/{pareto.csv,report.json,pareto/point_NN.yaml" << (a.no_plots ? "" : ",pareto.png") << "}"
+              << std::endl;
+    return r.status == Status::ok ? 0 : 3;
+  }
+  const tune::TuneResult r = tune::run_tune(p, control);
+  write_tune_outputs(out, p, r, f.source, !a.no_plots);
+  std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
+            << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
+            << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations << " evaluations, "
+            << r.wall_time << " s; wrote " << out << "/{design.yaml,report.json,tuned.csv,baseline.csv"
+            << (a.no_plots ? "" : ",response.png") << "}" << std::endl;
+  if (r.status != Status::ok) {
+    std::cerr << "gts tune: " << p.name << ": did not succeed: " << to_string(r.status)
+              << (r.message.empty() ? "" : ": " + r.message) << std::endl;
+    return 3;
+  }
+  return 0;
+}
+
+const RegisterCommand reg{Command{
+    "tune",
+    "Tune poles and soft degree for a spec (NLopt or Ipopt), or sweep a Pareto front",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<TuneArgs>();
+      sub.add_option("problem", args->problem,
+                     "tuning problem (YAML), or embedded:NAME (default embedded:tune_paper; "
+                     "also embedded:tune_robust)");
+      sub.add_option("--solver", args->solver, "nlopt or ipopt (overrides solver.name)");
+      sub.add_flag("--pareto", args->pareto,
+                   "sweep the ε-constraint on the torque peak (pareto.* keys) instead of one tune");
+      sub.add_option("--set", args->sets,
+                     "override a problem key, e.g. --set solver.seed=3, --set constraints.tail_motion=~ "
+                     "(removes it); repeatable, the value is YAML")
+          ->allow_extra_args(false);
+      sub.add_option("--out", args->out,
+                     "output folder (default results/tuning/<name>, results/tuning/<name>_pareto)");
+      sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
+      sub.footer(
+          "Writes DIR/design.yaml (a gts simulate problem with the tuned controller block),\n"
+          "DIR/report.json (status ok|infeasible|not_converged|interrupted, objective, metrics,\n"
+          "constraint margins, solver, iterations, evaluations, wall_time, seed, the baseline design,\n"
+          "a long-horizon rest check), DIR/tuned.csv, DIR/baseline.csv and DIR/response.png; with\n"
+          "--pareto DIR/pareto.csv, DIR/pareto.png, DIR/pareto/point_NN.yaml, DIR/report.json.\n"
+          "Progress goes to stderr, one line per iteration. Exit codes: 0 ok, 2 bad input (nothing\n"
+          "written), 3 infeasible / not converged / interrupted (results written with that status).\n\n" +
+          tune_problem_keys_help());
+      return [args]() { return run_tune_cmd(*args); };
+    }}};
+
+}  // namespace
+
+}  // namespace gts::cli

@@ -1,0 +1,364 @@
+#include "io/tune_problem_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "io/embedded_problems.hpp"
+#include "io/files.hpp"
+#include "io/problem.hpp"
+#include "model/errors.hpp"
+
+namespace gts {
+
+using namespace gts::tune;
+
+namespace {
+
+struct TuneKey {
+  const char* path;
+  const char* def;
+  const char* unit;
+  const char* meaning;
+};
+
+const std::vector<TuneKey>& tune_keys() {
+  static const std::vector<TuneKey> k = {
+      {"name", "file stem", "", "problem name (results/tuning/<name>)"},
+      {"description", "\"\"", "", "free text, copied into report.json"},
+      {"plant", "required", "", "nominal plant, Table I keys (J_m, J_l, c_m, c_l, N0, k_l, k_r, alpha_l, alpha_r): the law's model"},
+      {"initial_state", "paper x0", "", "{theta_l, omega_l, theta_m, omega_m}: x(0) of every scenario without its own"},
+      {"reference", "{type: step, value: 2}", "rad", "constant reference r: a step at t = 0 (type step, value)"},
+      {"simulation", "t_final 10", "", "t_final [s] and DOPRI5 options (rtol, atol, output_dt, ...) of every evaluation, as in gts simulate"},
+      {"law", "fl", "", "fl (law derived from (14)-(16)) | fl_printed ((17) as printed)"},
+      {"settling_band", "0.02", "rad", "band |y - r| of the settling time"},
+      {"tail_window", "3", "s", "tail [t_final - tail_window, t_final] of the tail_motion metric"},
+      {"design", "required", "", "the design variables: poles (groups) and log10_rho, with bounds"},
+      {"design.poles", "required", "", "list of pole groups adding up to 4 poles"},
+      {"design.poles[].type", "required", "", "real: (s + a)^multiplicity | complex: s² + 2ζω_n s + ω_n²"},
+      {"design.poles[].multiplicity", "1", "-", "real groups: number of coincident poles at -a"},
+      {"design.poles[].rate", "required (real)", "1/s", "[lo, hi] bounds of a (the pole is -a), or one number (fixed)"},
+      {"design.poles[].omega_n", "required (complex)", "rad/s", "[lo, hi] bounds of ω_n, or one number"},
+      {"design.poles[].zeta", "required (complex)", "-", "[lo, hi] bounds of ζ (ζ ≥ 1 gives two real poles), or one number"},
+      {"design.log10_rho", "[-1, 4]", "-", "[lo, hi] bounds of log10 ϱ (soft degree of (3) in the law), or one number"},
+      {"design.initial", "box centre", "", "starting values of every variable (poles' rate/omega_n/zeta in order, then log10_rho)"},
+      {"objective", "required", "", "metric: weight — minimise Σ weight·metric (worst case over scenarios); metrics: steady_state_error_worst [rad], final_error [rad], torque_peak [N·m], overshoot [%], iae [rad·s]"},
+      {"constraints", "none", "", "metric: {max: L} or {min: L}; metrics: the objective's, settling_time [s], tail_motion [rad], impacts [-] (nlopt only), rest_decay_rate [1/s] (min)"},
+      {"scenarios", "one: nominal", "", "list of true plants and initial states; metrics are worst cases over them"},
+      {"scenarios[].name", "scenario<i>", "", "label in report.json"},
+      {"scenarios[].plant", "nominal", "", "full plant of this scenario (all nine keys)"},
+      {"scenarios[].plant_scale", "none", "-", "factors on nominal parameters, e.g. {alpha_l: 2, alpha_r: 2, k_l: 0.8}"},
+      {"scenarios[].initial_state", "problem's", "", "x(0) of this scenario"},
+      {"solver", "nlopt defaults", "", "solver and its options"},
+      {"solver.name", "nlopt", "", "nlopt (global + local, derivative-free, DOPRI5) | ipopt (forward-sensitivity gradients, RK4)"},
+      {"solver.seed", "1", "-", "random seed (NLopt's generator, Ipopt's multistart points)"},
+      {"solver.feasibility_tol", "0.001", "-", "a constraint counts as met within this fraction of its limit"},
+      {"solver.theta_grid", "41", "-", "points of the equilibrium grid over each gap (rest analysis)"},
+      {"solver.global_algorithm", "GN_ISRES", "", "NLopt global stage (GN_ISRES; GN_DIRECT_L, GN_CRS2_LM run inside AUGLAG)"},
+      {"solver.local_algorithm", "LN_COBYLA", "", "NLopt local stage (LN_COBYLA; LN_BOBYQA runs inside AUGLAG)"},
+      {"solver.global_max_evals", "1500", "-", "evaluations of the global stage (0: skip it)"},
+      {"solver.local_max_evals", "1500", "-", "evaluations of the local stage"},
+      {"solver.population", "0", "-", "ISRES/CRS population (0: NLopt's default)"},
+      {"solver.xtol_rel", "1e-7", "-", "local stage: relative tolerance on the unit-box variables"},
+      {"solver.ftol_rel", "1e-9", "-", "local stage: relative tolerance on the objective"},
+      {"solver.multistart", "4", "-", "Ipopt: starting points (first: design.initial or the box centre)"},
+      {"solver.max_iter", "150", "-", "Ipopt: iterations per start"},
+      {"solver.tol", "1e-7", "-", "Ipopt: convergence tolerance"},
+      {"solver.rk4_dt", "0.001", "s", "Ipopt: RK4 step of the sensitivity simulation"},
+      {"solver.sample_dt", "0.02", "s", "Ipopt: spacing of the per-sample constraints"},
+      {"solver.print_level", "0", "-", "Ipopt: its own iteration output on stdout (5: per iteration)"},
+      {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
+      {"pareto.enabled", "false", "", "run the ε-constraint sweep on the torque peak (also: --pareto)"},
+      {"pareto.levels", "15", "-", "number of torque-peak limits"},
+      {"pareto.torque_min", "0.05", "N·m", "smallest limit"},
+      {"pareto.torque_max", "0.5", "N·m", "largest limit"},
+      {"pareto.log_spacing", "true", "", "geometric (true) or even spacing of the limits"},
+      {"baseline", "the paper's", "", "the design compared against in reports and plots"},
+      {"baseline.rho", "20", "-", "ϱ of the design compared against (the paper's)"},
+      {"baseline.poles", "[-3,-3,-3,-3]", "1/s", "its poles (as controller.poles of gts simulate)"},
+  };
+  return k;
+}
+
+std::vector<std::string> keys_of(const std::string& section) {
+  std::vector<std::string> out;
+  const std::string pre = section.empty() ? "" : section + ".";
+  for (const auto& k : tune_keys()) {
+    std::string p = k.path;
+    if (p.rfind(pre, 0) != 0) continue;
+    p = p.substr(pre.size());
+    if (p.find('.') != std::string::npos || p.find('[') != std::string::npos) continue;
+    out.push_back(p);
+  }
+  return out;
+}
+
+void check(const YNode& n, const std::string& section) {
+  n.check_keys(keys_of(section));
+  std::set<std::string> seen;
+  for (const auto& kv : n.node) {
+    const std::string k = kv.first.as<std::string>();
+    if (!seen.insert(k).second) {
+      YNode dup{kv.first, n.file, n.path.empty() ? k : n.path + "." + k};
+      dup.fail("key '" + k + "' appears twice");
+    }
+  }
+}
+
+// [lo, hi] or a single number (fixed variable).
+Bounds read_bounds(const YNode& n) {
+  if (n.is_seq()) {
+    const std::vector<double> v = n.as_double_list();
+    if (v.size() != 2) n.fail("expected [lo, hi] or one number");
+    if (v[0] > v[1]) n.fail("lower bound " + format_shortest(v[0]) + " above upper bound " + format_shortest(v[1]));
+    return {v[0], v[1]};
+  }
+  const double v = n.as_double();
+  return {v, v};
+}
+
+PoleGroup read_group(const YNode& n) {
+  if (!n.is_map()) n.fail("expected a mapping {type: real|complex, ...}");
+  PoleGroup g;
+  if (!n.has("type")) n.fail("missing required key 'type' (real or complex)");
+  const std::string type = n.child("type").as_string();
+  if (type == "real") {
+    n.check_keys({"type", "multiplicity", "rate"});
+    g.kind = PoleGroup::Kind::real;
+    long m = 1;
+    n.get("multiplicity", m);
+    if (m < 1 || m > 4) n.child("multiplicity").fail("got " + std::to_string(m) + ": must be 1..4");
+    g.multiplicity = int(m);
+    if (!n.has("rate")) n.fail("missing required key 'rate' ([lo, hi] of a, pole -a)");
+    g.rate = read_bounds(n.child("rate"));
+    if (!(g.rate.lo > 0)) n.child("rate").fail("must be > 0 (the pole -a is in the left half-plane)");
+  } else if (type == "complex") {
+    n.check_keys({"type", "omega_n", "zeta"});
+    g.kind = PoleGroup::Kind::complex;
+    if (!n.has("omega_n") || !n.has("zeta")) n.fail("complex groups need omega_n and zeta");
+    g.omega_n = read_bounds(n.child("omega_n"));
+    g.zeta = read_bounds(n.child("zeta"));
+    if (!(g.omega_n.lo > 0)) n.child("omega_n").fail("must be > 0");
+    if (!(g.zeta.lo > 0)) n.child("zeta").fail("must be > 0 (A_c Hurwitz)");
+  } else {
+    n.child("type").fail("got '" + type + "': expected real or complex");
+  }
+  return g;
+}
+
+double read_positive(const YNode& n, const std::string& what) {
+  const double v = n.as_double();
+  if (!(v > 0)) n.fail("got " + format_shortest(v) + ": " + what + " must be > 0");
+  return v;
+}
+
+PlantParams scaled_plant(const PlantParams& nominal, const YNode& n) {
+  if (!n.is_map()) n.fail("expected a mapping of factors, e.g. {alpha_l: 2}");
+  PlantParams p = nominal;
+  for (const auto& kv : n.node) {
+    const std::string k = kv.first.as<std::string>();
+    const int i = plant_param_index(k);
+    if (i < 0) n.child(k).fail("unknown plant parameter '" + k + "'");
+    plant_param(p, i) *= read_positive(n.child(k), "a scale factor");
+  }
+  validate(p, n.file + ": " + n.path);
+  return p;
+}
+
+}  // namespace
+
+TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) {
+  check(root, "");
+  TuneProblem p;
+  p.name = file_stem;
+  root.get("name", p.name);
+  root.get("description", p.description);
+  if (!root.has("plant")) root.fail("missing required block 'plant'");
+  p.plant = parse_plant(root.child("plant"));
+  const PlantState<double> x0 = parse_initial_state(root.child("initial_state"));
+  if (root.has("reference")) {
+    const YNode ref = root.child("reference");
+    const Reference r = parse_reference(ref, ".");
+    if (r.type != Reference::Type::step || r.time != 0.0)
+      ref.fail("tuning needs a constant reference: type step at time 0");
+    p.reference = r.value;
+  }
+  SimulationProblem sp;
+  parse_simulation(root.child("simulation"), sp);
+  if (sp.method != IntegrationMethod::dopri5)
+    root.child("simulation").child("method").fail("tuning evaluates designs with dopri5");
+  p.t_final = sp.t_final;
+  p.integrator = sp.integrator;
+  if (root.has("law")) {
+    const std::string law = root.child("law").as_string();
+    if (law == "fl") p.law = ControllerType::fl;
+    else if (law == "fl_printed") p.law = ControllerType::fl_printed;
+    else root.child("law").fail("got '" + law + "': expected fl or fl_printed");
+  }
+  if (root.has("settling_band")) p.settling_band = read_positive(root.child("settling_band"), "settling_band");
+  if (root.has("tail_window")) p.tail_window = read_positive(root.child("tail_window"), "tail_window");
+
+  // design
+  if (!root.has("design")) root.fail("missing required block 'design'");
+  const YNode d = root.child("design");
+  check(d, "design");
+  if (!d.has("poles") || !d.child("poles").is_seq()) d.fail("design.poles: a list of pole groups is required");
+  std::vector<PoleGroup> groups;
+  const YNode gl = d.child("poles");
+  for (size_t i = 0; i < gl.size(); ++i) groups.push_back(read_group(gl.at(i)));
+  Bounds lr{-1.0, 4.0};
+  if (d.has("log10_rho")) lr = read_bounds(d.child("log10_rho"));
+  try {
+    p.design = DesignSpace(groups, lr, d.file + ": design");
+  } catch (const InputError& e) {
+    d.fail(e.what());
+  }
+  if (d.has("initial")) {
+    const std::vector<double> v = d.child("initial").as_double_list();
+    if (v.size() != p.design.variables().size())
+      d.child("initial").fail("expected " + std::to_string(p.design.variables().size()) +
+                              " values (one per design variable)");
+    p.initial_values = v;
+  }
+
+  // objective
+  if (!root.has("objective")) root.fail("missing required block 'objective'");
+  const YNode ob = root.child("objective");
+  if (!ob.is_map()) ob.fail("expected a mapping metric: weight");
+  for (const auto& kv : ob.node) {
+    const std::string k = kv.first.as<std::string>();
+    const auto m = tune_metric_from_string(k);
+    if (!m) ob.child(k).fail("unknown metric '" + k + "'");
+    p.objective.push_back({*m, read_positive(ob.child(k), "a weight")});
+  }
+
+  // constraints
+  if (root.has("constraints")) {
+    const YNode cs = root.child("constraints");
+    if (!cs.is_map()) cs.fail("expected a mapping metric: {max: L} or {min: L}");
+    for (const auto& kv : cs.node) {
+      const std::string k = kv.first.as<std::string>();
+      const YNode c = cs.child(k);
+      if (!c.defined()) continue;  // removed with --set constraints.<metric>=~
+      const auto m = tune_metric_from_string(k);
+      if (!m) c.fail("unknown metric '" + k + "'");
+      c.check_keys({"max", "min"});
+      if (c.has("max") == c.has("min")) c.fail("give exactly one of max or min");
+      Constraint cn;
+      cn.metric = *m;
+      cn.upper = c.has("max");
+      cn.limit = c.child(cn.upper ? "max" : "min").as_double();
+      p.constraints.push_back(cn);
+    }
+  }
+
+  // scenarios
+  if (root.has("scenarios")) {
+    const YNode sl = root.child("scenarios");
+    if (!sl.is_seq() || sl.size() == 0) sl.fail("expected a non-empty list of scenarios");
+    for (size_t i = 0; i < sl.size(); ++i) {
+      const YNode s = sl.at(i);
+      if (!s.is_map()) s.fail("expected a mapping {name, plant | plant_scale, initial_state}");
+      check(s, "scenarios[]");
+      Scenario sc;
+      sc.name = "scenario" + std::to_string(i);
+      s.get("name", sc.name);
+      sc.plant = p.plant;
+      if (s.has("plant") && s.has("plant_scale")) s.fail("give plant or plant_scale, not both");
+      if (s.has("plant")) sc.plant = parse_plant(s.child("plant"));
+      if (s.has("plant_scale")) sc.plant = scaled_plant(p.plant, s.child("plant_scale"));
+      sc.x0 = s.has("initial_state") ? parse_initial_state(s.child("initial_state")) : x0;
+      p.scenarios.push_back(sc);
+    }
+  } else {
+    Scenario sc;
+    sc.name = "nominal";
+    sc.plant = p.plant;
+    sc.x0 = x0;
+    p.scenarios.push_back(sc);
+  }
+
+  // solver
+  if (root.has("solver")) {
+    const YNode s = root.child("solver");
+    check(s, "solver");
+    SolverOptions& o = p.solver;
+    if (s.has("name")) {
+      const std::string nm = s.child("name").as_string();
+      if (nm == "nlopt") o.solver = SolverKind::nlopt;
+      else if (nm == "ipopt") o.solver = SolverKind::ipopt;
+      else s.child("name").fail("got '" + nm + "': expected nlopt or ipopt");
+    }
+    long seed = long(o.seed);
+    s.get("seed", seed);
+    if (seed < 0) s.child("seed").fail("must be >= 0");
+    o.seed = (unsigned long)seed;
+    s.get("feasibility_tol", o.feasibility_tol);
+    s.get("theta_grid", o.theta_grid);
+    s.get("global_algorithm", o.global_algorithm);
+    s.get("local_algorithm", o.local_algorithm);
+    s.get("global_max_evals", o.global_max_evals);
+    s.get("local_max_evals", o.local_max_evals);
+    s.get("population", o.population);
+    s.get("xtol_rel", o.xtol_rel);
+    s.get("ftol_rel", o.ftol_rel);
+    s.get("multistart", o.multistart);
+    s.get("max_iter", o.max_iter);
+    s.get("tol", o.tol);
+    s.get("rk4_dt", o.rk4_dt);
+    s.get("sample_dt", o.sample_dt);
+    s.get("print_level", o.print_level);
+  }
+  if (root.has("pareto")) {
+    const YNode s = root.child("pareto");
+    check(s, "pareto");
+    s.get("enabled", p.pareto.enabled);
+    s.get("levels", p.pareto.levels);
+    s.get("torque_min", p.pareto.torque_min);
+    s.get("torque_max", p.pareto.torque_max);
+    s.get("log_spacing", p.pareto.log_spacing);
+  }
+  if (root.has("baseline")) {
+    const YNode s = root.child("baseline");
+    check(s, "baseline");
+    if (s.has("rho")) p.baseline_rho = read_positive(s.child("rho"), "baseline.rho");
+    if (s.has("poles")) {
+      p.baseline_poles = parse_pole_list(s.child("poles"));
+      place_poles(p.baseline_poles, s.file + ": baseline.poles");
+    }
+  }
+  validate(p, root.file);
+  return p;
+}
+
+TuneProblemFile load_tune_problem_text(const std::string& text, const std::string& name,
+                                       const std::vector<std::string>& overrides) {
+  std::string stem = std::filesystem::path(name).stem().string();
+  if (name.rfind("embedded:", 0) == 0) stem = name.substr(9);
+  const YNode root = load_yaml_with_overrides(text, name, overrides);
+  TuneProblemFile f;
+  f.problem = parse_tune_problem(root, stem);
+  f.source = name;
+  return f;
+}
+
+TuneProblemFile load_tune_problem(const std::string& path, const std::vector<std::string>& overrides) {
+  if (path.rfind("embedded:", 0) == 0)
+    return load_tune_problem_text(embedded_problem(path.substr(9)), path, overrides);
+  return load_tune_problem_text(read_text_file(path, "tuning problem file"), path, overrides);
+}
+
+std::string tune_problem_keys_help() {
+  std::ostringstream os;
+  os << "Keys of a tuning problem file (problems/tune_*.yaml):\n";
+  for (const auto& k : tune_keys()) {
+    os << "  " << k.path << "  [default " << k.def;
+    if (*k.unit) os << "; " << k.unit;
+    os << "]\n      " << k.meaning << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace gts

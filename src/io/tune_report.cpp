@@ -1,0 +1,340 @@
+#include "io/tune_report.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "io/csv.hpp"
+#include "io/files.hpp"
+#include "io/plot.hpp"
+#include "io/report.hpp"
+#include "io/trajectory_io.hpp"
+#include "sim/simulate.hpp"
+
+namespace gts {
+
+using namespace gts::tune;
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+std::string num(double v) { return format_shortest(v); }
+// Four significant digits, for legends.
+std::string short_num(double v) {
+  std::ostringstream os;
+  os << std::setprecision(4) << v;
+  return os.str();
+}
+
+std::string poles_yaml(const std::vector<std::complex<double>>& poles) {
+  // Real poles as numbers; a conjugate pair once, as {re, im} with im > 0.
+  std::ostringstream os;
+  os << "[";
+  bool first = true;
+  for (const auto& z : poles) {
+    if (z.imag() < 0) continue;
+    os << (first ? "" : ", ");
+    first = false;
+    if (z.imag() == 0.0) os << num(z.real());
+    else os << "{re: " << num(z.real()) << ", im: " << num(z.imag()) << "}";
+  }
+  os << "]";
+  return os.str();
+}
+
+std::string plant_yaml(const PlantParams& p, const std::string& indent) {
+  std::ostringstream os;
+  for (int i = 0; i < kNumPlantParams; ++i)
+    os << indent << plant_param_names()[i] << ": " << num(plant_param(p, i)) << "\n";
+  return os.str();
+}
+
+json plant_json(const PlantParams& p) {
+  json j;
+  for (int i = 0; i < kNumPlantParams; ++i) j[plant_param_names()[i]] = plant_param(p, i);
+  return j;
+}
+
+json metrics_of(const DesignEvaluation& e) {
+  json j;
+  for (int m = 0; m < kNumTuneMetrics; ++m) j[to_string(TuneMetric(m))] = json_number(e.worst[size_t(m)]);
+  if (!e.settled) j["settling_time"] = nullptr;
+  return j;
+}
+
+json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
+  json a = json::array();
+  const double tol = p.solver.feasibility_tol;
+  for (size_t i = 0; i < p.constraints.size(); ++i) {
+    const Constraint& c = p.constraints[i];
+    const double margin = i < e.margins.size() ? e.margins[i] : -INFINITY;
+    a.push_back({{"metric", to_string(c.metric)},
+                 {"kind", c.upper ? "max" : "min"},
+                 {"limit", c.limit},
+                 {"value", json_number(e.metric(c.metric))},
+                 {"margin", json_number(margin)},
+                 {"met", margin >= -tol * std::max(std::abs(c.limit), 1e-12)}});
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string design_yaml(const TuneProblem& p, const Design& d, const std::string& name,
+                        const std::string& comment) {
+  const Scenario& s = p.scenarios.front();
+  const IntegratorOptions& o = p.integrator;
+  std::ostringstream os;
+  os << "# " << comment << "\n";
+  os << "# Simulate it: gts simulate design.yaml (the controller block can be copied into any\n";
+  os << "# gts simulate problem).\n";
+  os << "name: " << name << "\n";
+  os << "description: \"design tuned by gts tune from " << p.name << "\"\n";
+  os << "plant:   # nominal plant: the law's model and the simulated plant\n" << plant_yaml(p.plant, "  ");
+  os << "initial_state: {theta_l: " << num(s.x0[0]) << ", omega_l: " << num(s.x0[1])
+     << ", theta_m: " << num(s.x0[2]) << ", omega_m: " << num(s.x0[3]) << "}\n";
+  os << "reference: {type: step, value: " << num(p.reference) << "}\n";
+  os << "controller:\n";
+  os << "  type: " << to_string(p.law) << "\n";
+  os << "  rho: " << num(d.rho) << "\n";
+  os << "  poles: " << poles_yaml(d.poles) << "\n";
+  os << "  k: [" << num(d.k[0]) << ", " << num(d.k[1]) << ", " << num(d.k[2]) << ", " << num(d.k[3])
+     << "]   # coefficients of the pole polynomial (reference; agree with poles)\n";
+  os << "  k_g: " << num(d.k_g) << "   # = k1, unit DC gain\n";
+  os << "simulation: {t_final: " << num(p.t_final) << ", rtol: " << num(o.rtol) << ", atol: " << num(o.atol)
+     << ", output_dt: " << num(o.output_dt) << ", h_init: " << num(o.h_init) << ", h_min: " << num(o.h_min);
+  if (std::isfinite(o.h_max)) os << ", h_max: " << num(o.h_max);
+  os << ", max_steps: " << o.max_steps << ", event_tol: " << num(o.event_tol)
+     << ", event_probes: " << o.event_probes << "}\n";
+  os << "metrics: {settling_band: " << num(p.settling_band) << "}\n";
+  return os.str();
+}
+
+json design_json(const TuneProblem& p, const Design& d) {
+  json j;
+  j["rho"] = d.rho;
+  j["log10_rho"] = std::log10(d.rho);
+  json poles = json::array();
+  for (const auto& z : d.poles) poles.push_back({{"re", z.real()}, {"im", z.imag()}});
+  j["poles"] = poles;
+  j["k"] = {d.k[0], d.k[1], d.k[2], d.k[3]};
+  j["k_g"] = d.k_g;
+  json vars;
+  const auto& vs = p.design.variables();
+  for (size_t i = 0; i < vs.size() && i < d.values.size(); ++i) vars[vs[i].name] = d.values[i];
+  if (!vars.is_null()) j["variables"] = vars;
+  return j;
+}
+
+json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
+  json j;
+  j["status"] = to_string(e.status);
+  if (!e.message.empty()) j["message"] = e.message;
+  j["feasible"] = e.feasible;
+  j["objective"] = json_number(e.objective);
+  j["metrics"] = metrics_of(e);
+  j["constraints"] = constraints_of(p, e);
+  j["design"] = design_json(p, e.design);
+  json sc = json::array();
+  for (size_t i = 0; i < e.scenarios.size(); ++i) {
+    const ScenarioEvaluation& s = e.scenarios[i];
+    json m = metrics_json(s.metrics, IntegratorStats{}, p.name);
+    m.erase("integrator");
+    m.erase("problem");
+    m["rest_decay_rate"] = json_number(s.rest_decay_rate);
+    m["tail_motion"] = json_number(s.tail_motion);
+    sc.push_back({{"name", s.name}, {"plant", plant_json(p.scenarios[i].plant)},
+                  {"initial_state", {p.scenarios[i].x0[0], p.scenarios[i].x0[1], p.scenarios[i].x0[2],
+                                     p.scenarios[i].x0[3]}},
+                  {"metrics", m}});
+  }
+  j["scenarios"] = sc;
+  return j;
+}
+
+json tune_report_json(const TuneProblem& p, const TuneResult& r, const std::string& source,
+                      const RestCheck& rest) {
+  json j;
+  j["status"] = to_string(r.status);
+  j["message"] = r.message;
+  j["problem"] = p.name;
+  j["description"] = p.description;
+  j["source"] = source;
+  j["solver"] = {{"name", to_string(p.solver.solver)},
+                 {"description", r.solver.solver},
+                 {"seed", p.solver.seed},
+                 {"status", to_string(r.solver.status)},
+                 {"iterations", r.solver.iterations},
+                 {"evaluations", r.solver.evaluations},
+                 {"gradient_evaluations", r.solver.gradient_evaluations}};
+  j["seed"] = p.solver.seed;
+  j["iterations"] = r.solver.iterations;
+  j["evaluations"] = r.solver.evaluations;
+  j["wall_time"] = r.wall_time;
+  j["objective"] = json_number(r.best.objective);
+  json terms = json::array();
+  for (const auto& t : p.objective)
+    terms.push_back({{"metric", to_string(t.metric)}, {"weight", t.weight},
+                     {"value", json_number(r.best.metric(t.metric))}});
+  j["objective_terms"] = terms;
+  j["metrics"] = metrics_of(r.best);
+  j["constraints"] = constraints_of(p, r.best);
+  j["design"] = design_json(p, r.best.design);
+  j["tuned"] = evaluation_json(p, r.best);
+  j["baseline"] = evaluation_json(p, r.baseline);
+  j["improvement"] = json_number(r.baseline.objective / r.best.objective);
+  j["rest_check"] = {{"scenario", p.scenarios.front().name},
+                     {"t_final", rest.t_final},
+                     {"status", to_string(rest.status)},
+                     {"final_error", json_number(rest.final_error)},
+                     {"tail_motion", json_number(rest.tail_motion)},
+                     {"limit_cycle", rest.limit_cycle},
+                     {"steady_state_error_worst", json_number(rest.steady_state_error_worst)},
+                     {"inside_equilibrium_set", rest.inside}};
+  return j;
+}
+
+namespace {
+
+void write_response(const std::string& dir, const TuneProblem& p, const Design& tuned,
+                    const Design& base, bool plots) {
+  const Scenario& s = p.scenarios.front();
+  const SimulationProblem pt = scenario_problem(p, s, tuned), pbase = scenario_problem(p, s, base);
+  write_trajectory_csv((fs::path(dir) / "tuned.csv").string(), simulate(pt).traj, s.plant);
+  write_trajectory_csv((fs::path(dir) / "baseline.csv").string(), simulate(pbase).traj, s.plant);
+  if (!plots) return;
+  std::ostringstream bl;
+  bl << "baseline (poles " << poles_yaml(base.poles) << ", ϱ = " << short_num(base.rho) << ")";
+  std::ostringstream tls;
+  tls << "tuned (ϱ = " << short_num(tuned.rho) << ", poles";
+  for (const auto& z : tuned.poles)
+    if (z.imag() >= 0) tls << " " << short_num(z.real()) << (z.imag() > 0 ? "±" + short_num(z.imag()) + "i" : "");
+  tls << ")";
+  const std::string tl = tls.str();
+  PlotSpec spec{"response", "Tuned design against the baseline — " + plot_literal(p.name) + ", scenario " +
+                                plot_literal(s.name),
+                "tuned.csv", {}, 900, 1000};
+  PlotPanel y;
+  y.xlabel = "t [s]";
+  y.ylabel = "y = θ_l [rad]";
+  y.series.push_back({"t", "ref", "reference r", "lines", 1.2, "#555555", "2", ""});
+  y.series.push_back({"t", "theta_l", plot_literal(bl.str()), "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
+  y.series.push_back({"t", "theta_l", plot_literal(tl), "lines", 1.8, "#1f77b4", "", ""});
+  PlotPanel e;
+  e.xlabel = "t [s]";
+  e.ylabel = "|r − y| [rad] (log)";
+  e.logy = true;
+  const std::string err = "(abs(column(\"ref\") - column(\"theta_l\")))";
+  e.series.push_back({"t", err, "baseline", "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
+  e.series.push_back({"t", err, "tuned", "lines", 1.8, "#1f77b4", "", ""});
+  e.key = "bottom left";
+  PlotPanel tq;
+  tq.xlabel = "t [s]";
+  tq.ylabel = "τ [N·m]";
+  tq.series.push_back({"t", "tau", "baseline", "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
+  tq.series.push_back({"t", "tau", "tuned", "lines", 1.8, "#1f77b4", "", ""});
+  for (const auto& c : p.constraints)
+    if (c.metric == TuneMetric::torque_peak && c.upper) {
+      tq.hlines.push_back({c.limit, "torque limit ±" + num(c.limit) + " N·m", "#d62728", "2"});
+      tq.hlines.push_back({-c.limit, "", "#d62728", "2"});
+      tq.yrange = std::make_pair(-1.2 * c.limit, 1.2 * c.limit);
+    }
+  spec.panels = {y, e, tq};
+  write_plot(dir, spec);
+}
+
+}  // namespace
+
+void write_tune_outputs(const std::string& dir, const TuneProblem& p, const TuneResult& r,
+                        const std::string& source, bool plots) {
+  make_dirs(dir);
+  const RestCheck rest = rest_check(p, p.scenarios.front(), r.best.design, 100.0 * p.t_final);
+  std::ostringstream c;
+  c << "gts tune " << p.name << ": status " << to_string(r.status) << ", objective "
+    << num(r.best.objective) << " (baseline " << num(r.baseline.objective) << ")";
+  write_file_atomic((fs::path(dir) / "design.yaml").string(),
+                    design_yaml(p, r.best.design, p.name + "_design", c.str()));
+  write_json((fs::path(dir) / "report.json").string(), tune_report_json(p, r, source, rest));
+  write_response(dir, p, r.best.design, r.baseline.design, plots);
+}
+
+void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const ParetoResult& r,
+                          const std::string& source, bool plots) {
+  make_dirs(dir);
+  make_dirs((fs::path(dir) / "pareto").string());
+  std::vector<CsvColumn> cols = {{"torque_limit", {}}, {"torque_peak", {}}, {"objective", {}},
+                                 {"steady_state_error_worst", {}}, {"settling_time", {}},
+                                 {"feasible", {}}, {"dominated", {}}, {"rho", {}}};
+  for (int i = 0; i < 4; ++i) {
+    cols.push_back({"pole" + std::to_string(i + 1) + "_re", {}});
+    cols.push_back({"pole" + std::to_string(i + 1) + "_im", {}});
+  }
+  json pts = json::array();
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const ParetoPoint& q = r.points[i];
+    const DesignEvaluation& e = q.result.best;
+    const double vals[8] = {q.torque_limit, e.metric(TuneMetric::torque_peak), e.objective,
+                            e.metric(TuneMetric::steady_state_error_worst),
+                            e.metric(TuneMetric::settling_time), e.feasible ? 1.0 : 0.0,
+                            q.dominated ? 1.0 : 0.0, e.design.rho};
+    for (int k = 0; k < 8; ++k) cols[size_t(k)].values.push_back(vals[k]);
+    for (int k = 0; k < 4; ++k) {
+      const auto z = k < int(e.design.poles.size()) ? e.design.poles[size_t(k)] : std::complex<double>();
+      cols[size_t(8 + 2 * k)].values.push_back(z.real());
+      cols[size_t(9 + 2 * k)].values.push_back(z.imag());
+    }
+    std::ostringstream nm;
+    nm << "point_" << std::setw(2) << std::setfill('0') << i;
+    TuneProblem pi = p;
+    for (auto& c : pi.constraints)
+      if (c.metric == TuneMetric::torque_peak) c.limit = q.torque_limit;
+    std::ostringstream cm;
+    cm << "Pareto point " << i << " of " << p.name << ": torque_peak ≤ " << num(q.torque_limit)
+       << " N·m, status " << to_string(q.result.status) << (q.dominated ? " (dominated)" : "");
+    write_file_atomic((fs::path(dir) / "pareto" / (nm.str() + ".yaml")).string(),
+                      design_yaml(pi, e.design, p.name + "_" + nm.str(), cm.str()));
+    pts.push_back({{"file", "pareto/" + nm.str() + ".yaml"},
+                   {"torque_limit", q.torque_limit},
+                   {"status", to_string(q.result.status)},
+                   {"dominated", q.dominated},
+                   {"wall_time", q.result.wall_time},
+                   {"evaluations", q.result.solver.evaluations},
+                   {"result", evaluation_json(pi, e)}});
+  }
+  write_csv((fs::path(dir) / "pareto.csv").string(), cols,
+            {"Pareto front of " + p.name + ": minimal objective under torque_peak <= torque_limit",
+             "dominated = 1: dropped from the front (dominated, duplicate or infeasible)"});
+  json j;
+  j["status"] = to_string(r.status);
+  j["problem"] = p.name;
+  j["source"] = source;
+  j["solver"] = to_string(p.solver.solver);
+  j["seed"] = p.solver.seed;
+  j["wall_time"] = r.wall_time;
+  j["levels"] = r.points.size();
+  j["points"] = pts;
+  write_json((fs::path(dir) / "report.json").string(), j);
+  if (!plots) return;
+  // The kept points as their own data file, so the front line joins only them.
+  std::vector<CsvColumn> front = {{"torque_peak", {}}, {"objective", {}}};
+  for (size_t i = 0; i < r.points.size(); ++i)
+    if (!r.points[i].dominated) {
+      front[0].values.push_back(r.points[i].result.best.metric(TuneMetric::torque_peak));
+      front[1].values.push_back(r.points[i].result.best.objective);
+    }
+  write_csv((fs::path(dir) / "pareto_front.csv").string(), front);
+  PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name), "pareto.csv", {}, 900, 600};
+  PlotPanel pn;
+  pn.xlabel = "torque peak [N·m]";
+  pn.ylabel = "objective (worst-case steady-state error) [rad]";
+  pn.logx = pn.logy = true;
+  pn.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
+  pn.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
+                       "", "pareto_front.csv"});
+  spec.panels = {pn};
+  write_plot(dir, spec);
+}
+
+}  // namespace gts
