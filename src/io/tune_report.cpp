@@ -121,10 +121,12 @@ json design_json(const TuneProblem& p, const Design& d) {
   j["poles"] = poles;
   j["k"] = {d.k[0], d.k[1], d.k[2], d.k[3]};
   j["k_g"] = d.k_g;
-  json vars;
+  // In the design's variable order (the order of design.initial).
+  json vars = json::array();
   const auto& vs = p.design.variables();
-  for (size_t i = 0; i < vs.size() && i < d.values.size(); ++i) vars[vs[i].name] = d.values[i];
-  if (!vars.is_null()) j["variables"] = vars;
+  for (size_t i = 0; i < vs.size() && i < d.values.size(); ++i)
+    vars.push_back({{"name", vs[i].name}, {"value", d.values[i]}, {"lo", vs[i].bounds.lo}, {"hi", vs[i].bounds.hi}});
+  j["variables"] = vars;
   return j;
 }
 

@@ -1,0 +1,27 @@
+#pragma once
+// Shared set-up of the gts tune tests: the embedded tune_paper problem, shortened so that a
+// tune takes about a second — one repeated real pole (s + a)^4 and ϱ, without the
+// tail_motion constraint (its late-trajectory rows are not smooth enough for Ipopt).
+#include <string>
+#include <vector>
+
+#include "io/tune_problem_file.hpp"
+
+namespace gts::test {
+
+inline std::vector<std::string> short_paper_overrides() {
+  return {"constraints.tail_motion=~",
+          "design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]",
+          "design.log10_rho=[-1, 2]",
+          "solver.global_max_evals=300",
+          "solver.local_max_evals=600",
+          "solver.multistart=1"};
+}
+
+inline tune::TuneProblem short_paper(std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = short_paper_overrides();
+  o.insert(o.end(), extra.begin(), extra.end());
+  return load_tune_problem("embedded:tune_paper", o).problem;
+}
+
+}  // namespace gts::test

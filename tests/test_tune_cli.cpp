@@ -1,0 +1,137 @@
+// `gts tune` through the real binary (GTS_CLI): a short tune writes design.yaml and
+// report.json whose every metric `gts simulate design.yaml` reproduces; bad input exits 2
+// with a message naming the key and writes nothing; an infeasible spec exits 3 with status
+// infeasible and the least-violating design.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "support/tune_support.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Run {
+  int rc = -1;
+  std::string err;
+};
+
+Run run(const std::string& args, const fs::path& dir) {
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = std::string(GTS_CLI) + " " + args + " 2> '" + err.string() + "' > /dev/null";
+  const int st = std::system(cmd.c_str());
+  Run r;
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::ifstream in(err);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return json::parse(in);
+}
+
+std::string sets(const std::vector<std::string>& extra = {}) {
+  std::string s;
+  auto o = gts::test::short_paper_overrides();
+  o.insert(o.end(), extra.begin(), extra.end());
+  for (const auto& a : o) s += " --set '" + a + "'";
+  return s;
+}
+
+struct Scratch {
+  fs::path dir;
+  explicit Scratch(const std::string& tag)
+      : dir(fs::temp_directory_path() / ("gts_tune_cli_" + tag + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~Scratch() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+};
+
+}  // namespace
+
+TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric", "[tune][cli]") {
+  Scratch s("ok");
+  const fs::path out = s.dir / "out";
+  const Run r = run("tune" + sets() + " --no-plots --out '" + out.string() + "'", s.dir);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  CHECK(r.err.find("global it 1,") != std::string::npos);  // progress lines on stderr
+  const json rep = read_json(out / "report.json");
+  CHECK(rep["status"] == "ok");
+  for (const char* k : {"objective", "metrics", "constraints", "solver", "iterations", "evaluations",
+                        "wall_time", "seed", "design", "baseline", "rest_check"})
+    CHECK(rep.contains(k));
+  CHECK(rep["seed"] == 1);
+  for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
+  const Run sim = run("simulate '" + (out / "design.yaml").string() + "' --no-plots --out '" +
+                          (s.dir / "sim").string() + "'",
+                      s.dir);
+  INFO(sim.err);
+  REQUIRE(sim.rc == 0);
+  const json m = read_json(s.dir / "sim" / "metrics.json");
+  const json& t = rep["tuned"]["scenarios"][0]["metrics"];
+  for (const char* k : {"steady_state_error_worst", "final_error", "torque_peak", "settling_time", "iae",
+                        "contact_switches", "peak_deviation"}) {
+    INFO(k);
+    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-9));
+  }
+  CHECK(m["steady_state_error_worst"].get<double>() ==
+        Approx(rep["objective"].get<double>()).epsilon(1e-9));
+  CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
+}
+
+TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][cli]") {
+  Scratch s("bad");
+  const fs::path out = s.dir / "out";
+  struct Case {
+    std::string args, needle;
+  };
+  const std::vector<Case> cases = {
+      {sets({"constraints.torque_peak={maxx: 0.1}"}), "constraints.torque_peak.maxx: unknown key 'maxx'"},
+      {sets({"objective={settle: 1}"}), "unknown metric 'settle'"},
+      {sets({"design.poles=[{type: real, multiplicity: 3, rate: [1, 5]}]"}), "exactly 4"},
+      {sets({"solver.global_algorithm=GN_NOPE"}), "unknown NLopt algorithm"},
+      {sets({"plant.k_l=-1"}), "plant.k_l"},
+      {sets() + " --solver cplex", "--solver cplex"},
+  };
+  for (const auto& c : cases) {
+    const Run r = run("tune" + c.args + " --out '" + out.string() + "'", s.dir);
+    INFO(c.args << "\n" << r.err);
+    CHECK(r.rc == 2);
+    CHECK(r.err.find(c.needle) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("gts tune: an infeasible spec exits 3 with the least-violating design", "[tune][cli]") {
+  Scratch s("infeasible");
+  const fs::path out = s.dir / "out";
+  const Run r = run("tune" + sets({"constraints.torque_peak={max: 0.02}"}) + " --no-plots --out '" +
+                        out.string() + "'",
+                    s.dir);
+  INFO(r.err);
+  CHECK(r.rc == 3);
+  const json rep = read_json(out / "report.json");
+  CHECK(rep["status"] == "infeasible");
+  CHECK(rep["tuned"]["feasible"] == false);
+  CHECK(fs::exists(out / "design.yaml"));
+  bool torque_violated = false;
+  for (const auto& c : rep["constraints"])
+    if (c["metric"] == "torque_peak") torque_violated = c["met"] == false && c["margin"].get<double>() < 0;
+  CHECK(torque_violated);
+}

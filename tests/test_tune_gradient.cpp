@@ -1,0 +1,185 @@
+// Forward sensitivities of gts tune (tune/sensitivity.hpp, tune/smooth_nlp.hpp): the Jet
+// derivatives of the sampled trajectory and of the Ipopt constraint rows must agree with
+// central finite differences of the same double-precision computation to 1e-5 relative; and
+// the fixed-step RK4 trajectory must agree with the adaptive DOPRI5 simulation.
+//
+// Where the comparison holds: the RK4 map of the hard plant is piecewise smooth, with a kink
+// wherever a stage lands on a break point θ = α_r or -α_l. Fast (transversal) contact
+// crossings move little with the design, but the slow crossings near rest are extremely
+// sensitive (crossing times shift by ~50 s per unit of the design variable), so after the
+// transient the kinks lie ~1e-5 apart in the design and a difference quotient with h = 1e-6
+// straddles them, and they become so dense that the quotient measures the average slope over
+// many branches while the Jet gives the slope of the branch taken: the two then differ by
+// O(RK4 step) (4e-5 relative at t = 10 s with dt = 1 ms; both approach the flow's sensitivity
+// as dt → 0). The 1e-5 comparison is therefore made on the transient (t ≤ 4 s), on the
+// closed-form rest rows, and on the torque rows of the transient, near the paper's design.
+#include <catch2/catch.hpp>
+
+#include <ceres/jet.h>
+
+#include "sim/simulate.hpp"
+#include "tune/evaluate.hpp"
+#include "tune/sensitivity.hpp"
+#include "tune/smooth_nlp.hpp"
+
+using namespace gts;
+using namespace gts::tune;
+
+namespace {
+
+PoleGroup complex_group() {
+  PoleGroup g;
+  g.kind = PoleGroup::Kind::complex;
+  g.omega_n = {0.5, 10};
+  g.zeta = {0.2, 3};
+  return g;
+}
+
+TuneProblem paper_like() {
+  TuneProblem p;
+  Scenario s;
+  s.name = "nominal";
+  s.plant = p.plant;
+  p.scenarios = {s};
+  p.design = DesignSpace({complex_group(), complex_group()}, {-1, 4});
+  p.objective = {{TuneMetric::steady_state_error_worst, 1.0}};
+  p.constraints = {{TuneMetric::torque_peak, 0.15, true},
+                   {TuneMetric::settling_time, 4.0, true},
+                   {TuneMetric::rest_decay_rate, 0.01, false}};
+  p.solver.sample_dt = 0.02;
+  return p;
+}
+
+template <class T>
+void run_design(const TuneProblem& p, const T* u, SampledRun<T>& run) {
+  Eigen::Matrix<T, 4, 1> k;
+  T rho;
+  p.design.gains(u, k, rho);
+  ControllerParamsT<T> c;
+  c.rho = rho;
+  c.k = k;
+  c.k_g = k[0];
+  c.kp = c.kd = c.ks = T(0.0);
+  ControllerSpec spec;
+  simulate_sampled<T>(p.plant, p.plant, spec, c, p.scenarios[0].x0, p.reference, p.t_final,
+                      p.solver.rk4_dt, 20, run);
+}
+
+}  // namespace
+
+TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gradient]") {
+  const TuneProblem p = paper_like();
+  constexpr int N = 5;
+  using J = ceres::Jet<double, N>;
+  const double u0[N] = {0.26, 0.29, 0.27, 0.28, 0.46};  // near the paper's: ω_n ≈ 3, ζ ≈ 1, ϱ ≈ 20
+  J uj[N];
+  for (int i = 0; i < N; ++i) uj[i] = J(u0[i], i);
+  SampledRun<J> rj;
+  run_design<J>(p, uj, rj);
+  REQUIRE(rj.finite);
+  REQUIRE_FALSE(rj.singular);
+  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200};  // t = 0.06 … 4 s
+  double worst = 0.0;
+  int checked = 0;
+  for (int i = 0; i < N; ++i) {
+    const double h = 1e-6;
+    double up[N], um[N];
+    for (int j = 0; j < N; ++j) up[j] = um[j] = u0[j];
+    up[i] += h;
+    um[i] -= h;
+    SampledRun<double> rp, rm;
+    run_design<double>(p, up, rp);
+    run_design<double>(p, um, rm);
+    for (size_t s : samples) {
+      const double series[2][3] = {{rj.y[s].v[i], (rp.y[s] - rm.y[s]) / (2 * h), std::abs(rj.y[s].a - 2.0)},
+                                   {rj.tau[s].v[i], (rp.tau[s] - rm.tau[s]) / (2 * h), std::abs(rj.tau[s].a)}};
+      for (const auto& q : series) {
+        const double jet = q[0], fd = q[1];
+        if (std::abs(jet) < 1e-4) continue;  // rounding in the quotient ~4e-10 absolute
+        worst = std::max(worst, std::abs(jet - fd) / std::abs(jet));
+        ++checked;
+        CHECK(fd == Approx(jet).epsilon(1e-5));
+      }
+    }
+  }
+  CHECK(checked > 40);
+  INFO("worst relative difference " << worst);
+}
+
+TEST_CASE("Ipopt rows: Jacobian agrees with central differences", "[tune][gradient]") {
+  const TuneProblem p = paper_like();
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
+  const int n = nlp.n(), m = nlp.m();
+  double f = 0;
+  std::vector<double> g(static_cast<size_t>(m)), grad(static_cast<size_t>(n)), jac(static_cast<size_t>(m * n));
+  REQUIRE(nlp.eval_derivatives(x.data(), f, grad.data(), g.data(), jac.data()));
+  // Values agree with the double-precision evaluation.
+  std::vector<double> g0(static_cast<size_t>(m));
+  double f0 = 0;
+  REQUIRE(nlp.eval(x.data(), f0, g0.data()));
+  CHECK(f == Approx(f0).epsilon(1e-14));
+  for (int r = 0; r < m; r += 37) CHECK(g[size_t(r)] == Approx(g0[size_t(r)]).epsilon(1e-9).margin(1e-12));
+  // Row layout (smooth_nlp.cpp): 2·41 steady-state rows, one torque row per 20 ms sample,
+  // settling rows (t ≥ 4 s), 2·41 rest-decay rows. Compare the closed-form rows and the torque
+  // rows of the transient (t ≤ 2 s), see the header.
+  const int nth = 41, ns = 501;
+  std::vector<int> rows;
+  for (int r = 0; r < 2 * nth; ++r) rows.push_back(r);
+  for (int i = 0; i <= 200; ++i) rows.push_back(2 * nth + i);
+  for (int r = m - 2 * nth; r < m; ++r) rows.push_back(r);
+  REQUIRE(m == 2 * nth + ns + 301 + 2 * nth);
+  // Step of the quotient: 1e-5 on the trajectory rows; 1e-4 on the rest rows, whose values
+  // carry the rounding of an inner difference quotient in θ (noise ~1e-9 of the row; the
+  // truncation at 1e-4 is below 1e-7 relative).
+  int checked = 0;
+  for (int i = 0; i < nlp.n_design(); ++i) {
+    std::vector<double> fd_of_h[2];
+    const double hs[2] = {1e-5, 1e-4};
+    for (int k = 0; k < 2; ++k) {
+      const double h = hs[k];
+      std::vector<double> xp = x, xm = x;
+      xp[size_t(i)] += h;
+      xm[size_t(i)] -= h;
+      std::vector<double> gp(static_cast<size_t>(m)), gm(static_cast<size_t>(m));
+      double fp, fm;
+      REQUIRE(nlp.eval(xp.data(), fp, gp.data()));
+      REQUIRE(nlp.eval(xm.data(), fm, gm.data()));
+      if (k == 0) CHECK((fp - fm) / (2 * h) == Approx(grad[size_t(i)]).margin(1e-12));
+      fd_of_h[k].resize(size_t(m));
+      for (int r = 0; r < m; ++r) fd_of_h[k][size_t(r)] = (gp[size_t(r)] - gm[size_t(r)]) / (2 * h);
+    }
+    for (int r : rows) {
+      const double jet = jac[size_t(r) * size_t(n) + size_t(i)];
+      if (std::abs(jet) < 1e-3) continue;  // rows barely moved by this variable
+      const bool trajectory_row = r >= 2 * nth && r < 2 * nth + ns;
+      const double fd = fd_of_h[trajectory_row ? 0 : 1][size_t(r)];
+      INFO("row " << r << ", variable " << i);
+      // Rest rows: the noise of their inner quotient in θ (~1e-9 absolute on rows ~10) limits
+      // the outer quotient to ~1e-5; they are held to 1e-4.
+      CHECK(fd == Approx(jet).epsilon(trajectory_row ? 1e-5 : 1e-4));
+      ++checked;
+    }
+  }
+  CHECK(checked > 300);
+}
+
+TEST_CASE("RK4 sensitivity run agrees with the adaptive simulation", "[tune][gradient]") {
+  const TuneProblem p = paper_like();
+  const std::vector<double> u = {0.3, 0.3, 0.4, 0.1, 0.35};
+  SampledRun<double> run;
+  run_design<double>(p, u.data(), run);
+  const Design d = p.design.decode_unit(u);
+  const SimulationResult res = simulate(scenario_problem(p, p.scenarios[0], d));
+  // Same output grid: DOPRI5 samples every 1 ms, RK4 records every 20 ms.
+  double worst_y = 0.0, worst_tau = 0.0;
+  for (size_t i = 0; i < run.t.size(); ++i) {
+    const size_t j = size_t(std::llround(run.t[i] / 1e-3));
+    REQUIRE(res.traj.t[j] == Approx(run.t[i]).margin(1e-12));
+    worst_y = std::max(worst_y, std::abs(res.traj.x[j][0] - run.y[i]));
+    worst_tau = std::max(worst_tau, std::abs(res.traj.tau[j] - run.tau[i]));
+  }
+  CHECK(worst_y < 1e-6);    // rad
+  CHECK(worst_tau < 1e-5);  // N·m
+}

@@ -1,0 +1,75 @@
+// Pareto sweep of gts tune (ε-constraint on the torque peak): the kept points are mutually
+// non-dominated and monotone (a larger torque allowance never gives a larger error), and
+// every point's written problem file reruns, through the simulate parser and simulator, to
+// the metrics the sweep reported.
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "analysis/metrics.hpp"
+#include "io/problem.hpp"
+#include "io/tune_report.hpp"
+#include "support/tune_support.hpp"
+#include "tune/tuner.hpp"
+
+using namespace gts;
+using namespace gts::tune;
+namespace fs = std::filesystem;
+
+TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][pareto]") {
+  const TuneProblem p = test::short_paper(
+      {"pareto.enabled=true", "pareto.levels=15", "pareto.torque_min=0.06", "pareto.torque_max=0.4"});
+  const ParetoResult r = run_pareto(p, {});
+  REQUIRE(r.points.size() == 15);
+  CHECK(r.status == Status::ok);
+  // Levels increase geometrically from 0.06 to 0.4 N·m.
+  CHECK(r.points.front().torque_limit == Approx(0.06));
+  CHECK(r.points.back().torque_limit == Approx(0.4));
+  std::vector<const ParetoPoint*> kept;
+  for (const auto& q : r.points) {
+    CHECK(q.result.best.metric(TuneMetric::torque_peak) <=
+          q.torque_limit * (1 + p.solver.feasibility_tol));
+    if (!q.dominated) kept.push_back(&q);
+  }
+  REQUIRE(kept.size() >= 3);
+  // Warm starts from the previous (still feasible) design: objective non-increasing in ε.
+  for (size_t i = 1; i < r.points.size(); ++i)
+    if (r.points[i].result.best.feasible && r.points[i - 1].result.best.feasible)
+      CHECK(r.points[i].result.best.objective <= r.points[i - 1].result.best.objective);
+  // Mutually non-dominated, and monotone once sorted by torque peak.
+  for (const auto* a : kept)
+    for (const auto* b : kept) {
+      if (a == b) continue;
+      const double ta = a->result.best.metric(TuneMetric::torque_peak), tb = b->result.best.metric(TuneMetric::torque_peak);
+      const bool dominates = tb <= ta && b->result.best.objective <= a->result.best.objective &&
+                             (tb < ta || b->result.best.objective < a->result.best.objective);
+      CHECK_FALSE(dominates);
+      if (ta < tb) CHECK(a->result.best.objective > b->result.best.objective);
+    }
+  // The front spans a real trade-off.
+  CHECK(kept.front()->result.best.objective > 1.5 * kept.back()->result.best.objective);
+
+  // Files: every point as a gts simulate problem; rerun and compare.
+  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_pareto_outputs(dir.string(), p, r, "test", false);
+  CHECK(fs::exists(dir / "pareto.csv"));
+  CHECK(fs::exists(dir / "report.json"));
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    std::ostringstream nm;
+    nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
+    const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
+    const SimulationResult res = simulate(pf.sim);
+    const Metrics m = compute_metrics(pf.sim, res, pf.metrics);
+    const DesignEvaluation& e = r.points[i].result.best;
+    INFO(nm.str());
+    CHECK(m.torque_peak == Approx(e.metric(TuneMetric::torque_peak)).epsilon(1e-9));
+    CHECK(m.steady_state_error_worst.value() ==
+          Approx(e.metric(TuneMetric::steady_state_error_worst)).epsilon(1e-9));
+    CHECK(m.settling_time.value() == Approx(e.metric(TuneMetric::settling_time)).epsilon(1e-9));
+  }
+  fs::remove_all(dir);
+}
