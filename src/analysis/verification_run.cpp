@@ -1,0 +1,143 @@
+#include "analysis/verification_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+
+#include "analysis/linear_response.hpp"
+#include "analysis/theorem4_bounds.hpp"
+
+namespace gts {
+
+std::vector<VerificationScenario> design_scenarios(const VerifyInputs& in, int random_states,
+                                                   std::uint64_t seed) {
+  std::vector<VerificationScenario> out;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
+  std::vector<std::pair<std::string, PlantState<double>>> x0s{{"problem", in.x0}};
+  for (int k = 0; k < random_states; ++k) {
+    const double thl = uni(-1.0, 3.0), oml = uni(-1.0, 1.0);
+    const double th = uni(-0.05, 0.05), thd = uni(-1.0, 1.0);
+    x0s.push_back({"random" + std::to_string(k),
+                   PlantState<double>(thl, oml, in.plant.N0 * thl + th, in.plant.N0 * oml + thd)});
+  }
+  std::vector<std::tuple<std::string, Reference, double>> refs;
+  if (piecewise_constant(in.reference)) refs.push_back({"problem", in.reference, in.t_final});
+  Reference step;
+  step.type = Reference::Type::step;
+  step.value = 2.0;
+  Reference square;
+  square.type = Reference::Type::square;
+  square.amplitude = 1.0;
+  square.period = 10.0;
+  refs.push_back({"step", step, 15.0});
+  refs.push_back({"square", square, 20.0});
+  int id = 0;
+  for (const auto& [xn, x0] : x0s)
+    for (const auto& [rn, r, T] : refs) {
+      VerificationScenario sc;
+      sc.id = id++;
+      sc.plant_name = "design";
+      sc.plant = in.plant;
+      sc.pole_set = "design";
+      sc.poles = in.design.poles;
+      sc.gains = in.design.gains;
+      sc.rho = in.design.rho;
+      sc.x0_name = xn;
+      sc.x0 = x0;
+      sc.reference_name = rn;
+      sc.reference = r;
+      sc.t_final = T;
+      out.push_back(sc);
+    }
+  return out;
+}
+
+std::vector<VerificationScenario> scenario_subset(const std::vector<VerificationScenario>& all,
+                                                  int n, std::uint64_t seed) {
+  if (n <= 0 || size_t(n) >= all.size()) return all;
+  std::vector<size_t> idx(all.size());
+  std::iota(idx.begin(), idx.end(), size_t(0));
+  std::mt19937_64 rng(seed);
+  std::shuffle(idx.begin(), idx.end(), rng);
+  idx.resize(size_t(n));
+  std::sort(idx.begin(), idx.end());
+  std::vector<VerificationScenario> out;
+  for (size_t i : idx) out.push_back(all[i]);
+  return out;
+}
+
+namespace {
+// Runs one scenario set, logging progress at most every 2 s.
+ScenarioSetResult run_set(const std::vector<VerificationScenario>& sc, const VerifyOptions& o,
+                          const std::string& what) {
+  auto last = std::chrono::steady_clock::now();
+  const auto start = last;
+  auto progress = [&](int done, int total) {
+    if (!o.log) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done == total || std::chrono::duration<double>(now - last).count() > 2.0) {
+      last = now;
+      std::ostringstream os;
+      os.precision(3);
+      os << what << ": " << done << "/" << total << " scenarios ("
+         << std::chrono::duration<double>(now - start).count() << " s)";
+      o.log(os.str());
+    }
+  };
+  return run_scenario_set(sc, o.sim, o.workers, progress);
+}
+}  // namespace
+
+VerificationReport run_verification(const VerifyInputs& in, const VerifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  VerificationReport rep;
+  auto log = [&](const std::string& s) {
+    if (o.log) o.log(s);
+  };
+  // ϱ grid of the sweeps: log-spaced 1 … 1e4 plus the design's ϱ.
+  std::vector<double> grid;
+  for (int i = 0; i < in.n_rho_sweep; ++i)
+    grid.push_back(std::pow(10.0, 4.0 * double(i) / double(std::max(1, in.n_rho_sweep - 1))));
+  grid.push_back(in.design.rho);
+  std::sort(grid.begin(), grid.end());
+  grid.erase(std::unique(grid.begin(), grid.end(),
+                         [](double a, double b) { return std::abs(a - b) <= 1e-12 * b; }),
+             grid.end());
+
+  const double r_inf = reference_sup_norm(in.reference, in.t_final);
+  rep.design_bound = evaluate_bound(in.plant, in.design, in.x0, r_inf);
+
+  const auto all = default_scenario_set(o.set);
+  const auto chosen = scenario_subset(all, o.max_scenarios, o.subset_seed);
+  log("scenario set: " + std::to_string(chosen.size()) + " of " + std::to_string(all.size()) +
+      " scenarios, " + std::to_string(o.workers) + " workers");
+  rep.scenarios = run_set(chosen, o, "scenario set");
+  if (rep.design_bound.applicable) {
+    const auto ds = design_scenarios(in, o.design_random_states, o.set.seed + 17);
+    log("design: " + std::to_string(ds.size()) + " scenarios");
+    rep.design_set = run_set(ds, o, "design scenarios");
+  }
+  ClaimContext ctx{in, rep.scenarios, rep.design_set, grid};
+  log("claims 1-3: softening error, iota range, Theorem 3");
+  claims_deadzone(ctx, rep.rows, rep.tables);
+  log("claims 4-6: linearisation, sigma of (18), Lemma 1");
+  claims_linearisation(ctx, rep.rows, rep.tables);
+  log("claim 7: Theorem 4");
+  claims_theorem4(ctx, rep.rows, rep.tables);
+  log("claim 8: steady state against rho");
+  claims_steady_state(ctx, rep.rows, rep.tables);
+  for (const auto& r : rep.rows)
+    if (r.must_hold) {
+      ++rep.must_hold;
+      if (!r.passed) ++rep.must_hold_failed;
+    }
+  rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return rep;
+}
+
+}  // namespace gts
