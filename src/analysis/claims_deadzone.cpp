@@ -47,6 +47,8 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   const PlantParams& p = ctx.in.plant;
   const double rho_d = ctx.in.design.rho;
   const double w = p.alpha_l + p.alpha_r;
+  // Length used for views and for ϱ(α_l+α_r) = 1 when there is no gap at all.
+  const double w_eff = w > 0 ? w : 1.0 / (rho_d * std::max(p.k_l, p.k_r));
   const double km = std::min(p.k_l, p.k_r), kM = std::max(p.k_l, p.k_r);
   const double ln2 = std::log(2.0);
   const bool equal_k = p.k_l == p.k_r;
@@ -81,7 +83,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   // η(θ) at the design ϱ: a wide view and a zoom on the gap.
   {
     const double R = std::max({std::abs(Sd.theta_sup_abs), std::abs(Sd.theta_piece_max[2]),
-                               std::abs(Sd.theta_piece_min[0]), 8.0 / (rho_d * km), 4 * w});
+                               std::abs(Sd.theta_piece_min[0]), 8.0 / (rho_d * km), 4 * w_eff});
     const double span = std::isfinite(R) ? 2.0 * R : 8.0 / (rho_d * km);
     for (int zoom = 0; zoom < 2; ++zoom) {
       DataTable t{zoom ? "eta_vs_theta_zoom" : "eta_vs_theta",
@@ -89,7 +91,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                    "paper8_lower_repaired", "paper8_upper_repaired", "sup_abs_eta",
                    "ln2_over_rho"},
                   {}};
-      const double a = zoom ? -p.alpha_l - 2 * w : -span, b = zoom ? p.alpha_r + 2 * w : span;
+      const double a = zoom ? -p.alpha_l - 2 * w_eff : -span, b = zoom ? p.alpha_r + 2 * w_eff : span;
       const int n = 2000;
       for (int i = 0; i <= n; ++i) {
         const double th = a + (b - a) * i / n;
@@ -149,7 +151,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                 "], on θ ≤ −α_l η ∈ [" + fmt(Sd.piece_min[0]) + ", " + fmt(Sd.piece_max[0]) + "]";
     r.verdict = "fails";
     std::ostringstream ev;
-    ev << "signs reversed at both break points (η(α_r) < 0 < η(−α_l)) at every ϱ";
+    ev << "(7) puts η > 0 on θ ≥ α_r and η < 0 on θ ≤ −α_l, but η(α_r) < 0 < η(−α_l) at every ϱ";
     if (Sd.piece_max[2] > 0)
       ev << "; η changes sign on θ ≥ α_r: η(" << fmt(Sd.theta_piece_max[2]) << ") = " << fmt(Sd.piece_max[2]) << " > 0";
     if (Sd.piece_min[0] < 0)
@@ -337,7 +339,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     double worst = 0;
     for (int i = 0; i < 500; ++i) {
-      const double thl = 2 * U(rng), th = 3 * w * U(rng) + 0.5 * (p.alpha_r - p.alpha_l);
+      const double thl = 2 * U(rng), th = 3 * w_eff * U(rng) + 0.5 * (p.alpha_r - p.alpha_l);
       PlantState<double> x(thl, U(rng), p.N0 * thl + th, U(rng));
       const double io = iota(th, p, rho_d);
       const double det = fl_jacobian(x, p, rho_d).determinant();
@@ -359,7 +361,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   }
 
   // ---- 3 Theorem 3 and (11)-(13) ---------------------------------------------------------------
-  const double rho3 = 1.0 / w;  // ϱ with ϱ(α_l+α_r) = 1: the models differ visibly
+  const double rho3 = 1.0 / w_eff;  // ϱ with ϱ(α_l+α_r) = 1: the models differ visibly
   {
     double diff_k2 = 0, diff_min_other = INFINITY, reparam = 0;
     for (double k : {0.5, 1.0, 2.0, 3.0}) {

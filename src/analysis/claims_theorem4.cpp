@@ -146,7 +146,9 @@ void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows, std::
                          " while sup|y_free| = " + fmt(bd.free_response_sup) + ")"
                    : "no design simulation";
     const bool holds = d0 && d0->y_inf <= bd.paper_bound_22;
-    r.verdict = holds ? "holds for the design (as read)" : "fails";
+    const bool holds_abs = d0 && d0->y_inf <= bd.paper_bound_22_abs_sigma;
+    r.verdict = holds ? "holds for the design (as read)"
+                      : holds_abs ? "fails as printed; holds for this design with |σ*| (but see 7.3)" : "fails";
     r.evidence = "ρ_in = ‖sH_b‖₁‖z0‖ does not bound the free response cᵀe^{A_c t}z0 (which starts at z0_1 = θ_l(0))";
     r.numbers = {{"paper_bound_22", bd.paper_bound_22}, {"paper_bound_22_abs_sigma", bd.paper_bound_22_abs_sigma},
                  {"paper_rho_in", bd.paper_rho_in}, {"free_response_sup", bd.free_response_sup}};

@@ -37,7 +37,7 @@ struct VerificationScenario {
 };
 
 struct ScenarioSetOptions {
-  int n_rho = 13;                 // ϱ log-spaced over [rho_min, rho_max]              [-]
+  int n_rho = 17;                 // ϱ log-spaced over [rho_min, rho_max]              [-]
   double rho_min = 1.0, rho_max = 1e4;
   int random_states = 2;          // seeded random initial states per combination      [-]
   std::uint64_t seed = 20240611;  // std::mt19937_64 seed of the random initial states

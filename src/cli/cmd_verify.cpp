@@ -1,0 +1,138 @@
+// gts verify [PROBLEM.yaml] [--design FILE] [--set key.path=value]... [--out DIR]
+//            [--scenarios N] [--workers N] [--no-plots]
+//
+// Checks the paper's claims (Theorems 1-4, (4), (7), (8), the ι range, (17), (18), Lemma 1,
+// (22), (23)) for the problem's plant and FL design, runs the scenario set against the
+// corrected Theorem-4 bounds and writes README.md, verification.json, CSVs and plots.
+// Exit 0 when every toolkit check ("must hold") passes, 3 when one fails, 2 on bad input
+// (nothing written).
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "analysis/verification_run.hpp"
+#include "cli/command.hpp"
+#include "cli/verify_report.hpp"
+#include "io/design_file.hpp"
+#include "io/problem.hpp"
+#include "model/errors.hpp"
+
+namespace gts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct VerifyArgs {
+  std::string problem = "embedded:paper_fl_step_rho20";
+  std::string design;
+  std::vector<std::string> sets;
+  std::string out = "results/verification";
+  int scenarios = 0;
+  int workers = 2;
+  bool no_plots = false;
+};
+
+int run_verify(const VerifyArgs& a) {
+  // 1. Parse and check everything before writing anything.
+  const ProblemFile pf = load_problem(a.problem, a.sets);
+  VerifyInputs in;
+  in.plant = pf.sim.plant;
+  in.design = pf.sim.controller;
+  in.x0 = pf.sim.x0;
+  in.reference = pf.sim.reference;
+  in.t_final = pf.sim.t_final;
+  std::string design_source;
+  if (!a.design.empty()) {
+    const DesignFile d = load_design(a.design);
+    design_source = a.design;
+    if (d.plant) in.plant = *d.plant;
+    in.design = d.controller;
+    if (d.x0) in.x0 = *d.x0;
+    if (d.reference) in.reference = *d.reference;
+  }
+  const std::string where = a.design.empty() ? pf.source + ": controller.type" : a.design + ": controller.type";
+  if (in.design.type != ControllerType::fl)
+    throw InputError(where + " = " + to_string(in.design.type) +
+                     ": gts verify checks the feedback-linearising law of Theorem 4; use type fl "
+                     "(the derived law; the printed (17) is compared inside the report)");
+  if (a.scenarios < 0) throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
+  if (a.workers < 1 || a.workers > 64)
+    throw InputError("--workers " + std::to_string(a.workers) + ": must be in [1, 64]");
+  {
+    std::error_code ec;
+    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
+      throw InputError("--out " + a.out + ": exists and is not a folder");
+  }
+
+  // 2. Verify.
+  VerifyOptions o;
+  o.max_scenarios = a.scenarios;
+  o.workers = a.workers;
+  o.log = [](const std::string& s) { std::cerr << "gts verify: " << s << std::endl; };
+  std::cerr << "gts verify: problem " << pf.name << (design_source.empty() ? "" : ", design " + design_source)
+            << ", rho " << in.design.rho << std::endl;
+  const VerificationReport rep = run_verification(in, o);
+
+  // 3. Write.
+  VerifyReportInfo info;
+  info.problem_name = pf.name;
+  info.problem_source = pf.source;
+  info.design_source = design_source;
+  info.plots = !a.no_plots;
+  std::ostringstream cmd;
+  cmd << "gts verify";
+  if (a.problem != VerifyArgs{}.problem) cmd << " " << a.problem;
+  if (!a.design.empty()) cmd << " --design " << a.design;
+  for (const auto& s : a.sets) cmd << " --set " << s;
+  if (a.scenarios > 0) cmd << " --scenarios " << a.scenarios;
+  cmd << " --out " << a.out;
+  info.command = cmd.str();
+  const auto files = write_verification_report(a.out, rep, in, info);
+  std::cerr << "gts verify: " << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
+            << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; " << rep.seconds
+            << " s; wrote " << a.out << " (" << files.size() << " files)" << std::endl;
+  if (!rep.passed()) {
+    for (const auto& r : rep.rows)
+      if (r.must_hold && !r.passed) std::cerr << "gts verify: FAILED check " << r.id << ": " << r.claim << " — " << r.toolkit << std::endl;
+    return 3;
+  }
+  return 0;
+}
+
+const RegisterCommand reg{Command{
+    "verify",
+    "Check the paper's claims and a design against corrected Theorem-4 bounds (README.md, verification.json, plots)",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<VerifyArgs>();
+      sub.add_option("problem", args->problem,
+                     "problem file (YAML) or embedded:NAME whose plant, FL design (controller.type fl), "
+                     "initial_state and reference are verified (default embedded:paper_fl_step_rho20)");
+      sub.add_option("--design", args->design,
+                     "design.yaml (as written by gts tune): controller: block (type fl, rho, poles or k [, k_g]), "
+                     "optional plant:, initial_state:, reference:, name:, description:, tune: (free-form, not read); "
+                     "replaces the problem's");
+      sub.add_option("--set", args->sets, "override a problem key, e.g. --set controller.rho=200 (repeatable)")
+          ->allow_extra_args(false);
+      sub.add_option("--out", args->out, "output folder (default results/verification)");
+      sub.add_option("--scenarios", args->scenarios,
+                     "run a seeded subset of N scenarios of the scenario set (default 0: all)");
+      sub.add_option("--workers", args->workers, "threads for the scenario sets (default 2)");
+      sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
+      sub.footer(
+          "Writes DIR/README.md (one row per claim: claim, paper's number, toolkit's number, verdict,\n"
+          "evidence; then the toolkit checks), DIR/verification.json (status, every claim and check,\n"
+          "the design's bound, every scenario), DIR/*.csv and DIR/{eta_vs_theta, eta_sup_vs_rho,\n"
+          "iota_range, sigma_bound, scenario_bounds, steady_state_vs_rho}.png with their .gp scripts.\n"
+          "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's claims),\n"
+          "2 bad input (nothing written), 3 a toolkit check failed (the report says which).\n\n"
+          "Problem keys used: plant.*, controller.{type, rho, poles | k, k_g, torque_limit, sample_time,\n"
+          "iota_min}, initial_state.*, reference.*, simulation.t_final (see gts simulate --help).");
+      return [args]() { return run_verify(*args); };
+    }}};
+
+}  // namespace
+
+}  // namespace gts::cli
