@@ -217,8 +217,10 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   CHECK(e.find("controller.poles: complex pole without its conjugate") != std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, {re: -2, im: 0}, -1]}\n"));
   CHECK(e.find("controller.poles[1].im: got 0 1/s: must be > 0") != std::string::npos);
-  e = error_of(with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12]}\n"));
-  CHECK(e.find("controller.k: give either poles or k") != std::string::npos);
+  e = error_of(with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 13]}\n"));
+  CHECK(e.find("controller.k: k4 = 13 disagrees with the poles, which give 12") != std::string::npos);
+  e = error_of(with_plant("controller: {k: [81, 108, 54]}\n"));
+  CHECK(e.find("controller.k: expected 4 gains") != std::string::npos);
   e = error_of(with_plant("controller: {k: [1, 1, 1, 1]}\n"));  // s^4+s^3+s^2+s+1: roots on |s|=1, Re>0 for two
   CHECK(e.find("controller.k: A_c = A - b k' is not Hurwitz") != std::string::npos);
   e = error_of(with_plant("controller: {type: lqr}\n"));
@@ -260,6 +262,25 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   CHECK(e.find("expected a mapping of top-level keys") != std::string::npos);
 }
 
+TEST_CASE("a sensor block sets a trajectory grid that divides the sensor period", "[io]") {
+  // No output_dt given: the grid is 1/(rate·m), the coarsest not above 1 ms.
+  CHECK(load_problem_text(with_plant("sensor: {rate: 1000}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1e-3).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 2000}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(5e-4).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 300}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1.0 / 1200).epsilon(1e-15));
+  CHECK(load_problem_text(with_plant("sensor: {rate: 10}\n"), "s.yaml").sim.integrator.output_dt ==
+        Approx(1e-3).epsilon(1e-12));
+  // Given explicitly, it is kept, and must not be coarser than the sensor.
+  CHECK(load_problem_text(with_plant("sensor: {rate: 100}\nsimulation: {output_dt: 0.01}\n"), "s.yaml")
+            .sim.integrator.output_dt == 0.01);
+  CHECK_THROWS_AS(load_problem_text(with_plant("sensor: {rate: 101}\nsimulation: {output_dt: 0.01}\n"), "s.yaml"),
+                  InputError);
+  // Without a sensor block the grid is the simulation's.
+  CHECK(load_problem_text(with_plant("simulation: {output_dt: 0.02}\n"), "s.yaml").sim.integrator.output_dt == 0.02);
+}
+
 TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   const ProblemFile pf = load_problem_text(
       with_plant("controller: {poles: [-3, {re: -2, im: 1.5}, -4]}\n"), "p.yaml");
@@ -281,9 +302,14 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   const ProblemFile pg =
       load_problem_text(with_plant("controller: {k: [81, 108, 54, 12], k_g: 70}\n"), "k.yaml");
   CHECK(pg.sim.controller.gains.k_g == 70);
+  // Both poles and k (as `gts tune` writes a design) are accepted when they agree.
+  const ProblemFile pb = load_problem_text(
+      with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12], k_g: 81}\n"), "d.yaml");
+  CHECK(pb.sim.controller.gains.k[3] == 12);
+  CHECK(pb.sim.controller.gains.k_g == 81);
 }
 
-TEST_CASE("--set overrides apply before the strict parse", "[io]") {
+TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {
   const std::string text = with_plant("controller: {type: fl, rho: 20}\n");
   const ProblemFile a = load_problem_text(
       text, "o.yaml", {"controller.rho=2", "controller.poles=[-2,-2,-3,-3]", "simulation.t_final=3"});
