@@ -92,7 +92,7 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                    "ln2_over_rho"},
                   {}};
       const double a = zoom ? -p.alpha_l - 2 * w_eff : -span, b = zoom ? p.alpha_r + 2 * w_eff : span;
-      const int n = 2000;
+      const int n = 1000;
       for (int i = 0; i <= n; ++i) {
         const double th = a + (b - a) * i / n;
         t.rows.push_back({th, softening_error_stable(th, p, rho_d), B8d.lower_printed,

@@ -1,6 +1,8 @@
 #include "cli/verify_report.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -71,34 +73,43 @@ json claim_json(const ClaimRow& r) {
           {"numbers", n}};
 }
 
+// A finite number rounded to 9 significant digits (keeps verification.json readable), or null.
+json num9(double v) {
+  if (!std::isfinite(v)) return nullptr;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return std::strtod(buf, nullptr);
+}
+
 json scenario_json(const VerificationScenario& s, const ScenarioOutcome& o) {
   return {{"id", s.id},
           {"plant", s.plant_name},
           {"poles", s.pole_set},
-          {"rho", s.rho},
+          {"rho", num9(s.rho)},
           {"x0", s.x0_name},
           {"reference", s.reference_name},
           {"status", to_string(o.status)},
-          {"t_reached", json_number(o.t_reached)},
-          {"y_inf", json_number(o.y_inf)},
-          {"deviation_inf", json_number(o.deviation_inf)},
-          {"bound_deviation", json_number(o.bound_deviation)},
-          {"bound_deviation_posterior", json_number(o.bound_deviation_posterior)},
-          {"bound_output", json_number(o.bound_output)},
-          {"paper_22", json_number(o.paper_22)},
-          {"paper_22_abs_sigma", json_number(o.paper_22_abs_sigma)},
-          {"ratio_deviation", json_number(o.ratio_deviation)},
-          {"ratio_output", json_number(o.ratio_output)},
+          {"message", o.message},
+          {"t_reached", num9(o.t_reached)},
+          {"y_inf", num9(o.y_inf)},
+          {"deviation_inf", num9(o.deviation_inf)},
+          {"bound_deviation", num9(o.bound_deviation)},
+          {"bound_deviation_posterior", num9(o.bound_deviation_posterior)},
+          {"bound_output", num9(o.bound_output)},
+          {"paper_22", num9(o.paper_22)},
+          {"paper_22_abs_sigma", num9(o.paper_22_abs_sigma)},
+          {"ratio_deviation", num9(o.ratio_deviation)},
+          {"ratio_output", num9(o.ratio_output)},
           {"violates_deviation", o.violates_deviation},
           {"violates_output", o.violates_output},
           {"violates_paper_22", o.violates_paper_22},
           {"violates_paper_22_abs_sigma", o.violates_paper_22_abs},
-          {"sigma_measured_norm_sup", json_number(o.sigma_measured_norm_sup)},
-          {"sigma_mismatch_derived", json_number(o.sigma_mismatch_derived)},
-          {"sigma_mismatch_paper", json_number(o.sigma_mismatch_paper)},
-          {"torque_peak", json_number(o.torque_peak)},
-          {"theta_min", json_number(o.theta_min)},
-          {"theta_max", json_number(o.theta_max)}};
+          {"sigma_measured_norm_sup", num9(o.sigma_measured_norm_sup)},
+          {"sigma_mismatch_derived", num9(o.sigma_mismatch_derived)},
+          {"sigma_mismatch_paper", num9(o.sigma_mismatch_paper)},
+          {"torque_peak", num9(o.torque_peak)},
+          {"theta_min", num9(o.theta_min)},
+          {"theta_max", num9(o.theta_max)}};
 }
 
 json set_json(const ScenarioSetResult& R) {
@@ -199,9 +210,9 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
     PlotSpec s{"scenario_bounds", "Scenario set: simulated against bounds (points above 1 violate a bound)",
                "scenario_bounds.csv", {}, 950, 900};
     PlotPanel a;
-    a.title = "|y − y_lin| (simulated) against the corrected deviation bound";
+    a.title = "|y − y_{lin}| (simulated) against the corrected deviation bound";
     a.xlabel = "corrected bound Σ‖H_i‖₁ sup|σ_i| [rad]";
-    a.ylabel = "sup_t |y − y_lin| [rad]";
+    a.ylabel = "sup_t |y − y_{lin}| [rad]";
     a.logx = a.logy = true;
     a.series.push_back({"deviation_bound", "deviation_simulated", "scenarios", "points pointtype 7 pointsize 0.5", 1.0,
                         "#1f77b4", "", ""});
