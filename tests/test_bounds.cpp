@@ -29,10 +29,10 @@ std::vector<PlantParams> plants() {
   const PlantParams paper = test::paper_plant();
   return {paper,
           test::generic_plant(),
-          with(paper, 0.3, 0.2, 0.002, 0.001),   // k_l > k_r
+          with(paper, 0.3, 0.2, 0.002, 0.001),      // k_l > k_r
           with(paper, 0.25, 0.25, 0.0015, 0.0015),  // equal rigidities, symmetric gap
-          with(paper, 0.2, 0.3, 0.0, 0.0),        // no gap at all
-          with(paper, 20.0, 30.0, 0.02, 0.01)};   // stiff, wide
+          with(paper, 0.2, 0.3, 0.0, 0.0),          // no gap at all
+          with(paper, 20.0, 30.0, 0.02, 0.01)};     // stiff, wide
 }
 
 // max, min, max|·| of f on n uniform samples over [a, b] plus the given extra points.
@@ -63,12 +63,13 @@ TEST_CASE("sup|η| is at least every dense sample and is attained", "[bounds]") 
       const double L = 30.0 / (rho * km), w = p.alpha_l + p.alpha_r;
       // The model's η = dead_hard - dead_smooth (deadzone.hpp), not the stable form.
       auto eta = [&](double th) { return softening_error(th, p, rho); };
-      const Samples wide = sample(eta, -p.alpha_l - L, p.alpha_r + L, 400000, {-p.alpha_l, p.alpha_r});
+      const Samples wide =
+          sample(eta, -p.alpha_l - L, p.alpha_r + L, 400000, {-p.alpha_l, p.alpha_r});
       const Samples gap = sample(eta, -p.alpha_l - 2 * w, p.alpha_r + 2 * w, 20000, {});
       const double best = std::max(wide.max_abs, gap.max_abs);
       CAPTURE(p.k_l, p.k_r, p.alpha_l, p.alpha_r, rho, s.sup_abs, s.theta_sup_abs, best);
-      CHECK(best <= s.sup_abs * (1 + 1e-9) + 1e-16);   // no sample above the sup
-      CHECK(s.sup_abs <= best * (1 + 2e-5) + 1e-16);   // and the sup is (nearly) sampled
+      CHECK(best <= s.sup_abs * (1 + 1e-9) + 1e-16);  // no sample above the sup
+      CHECK(s.sup_abs <= best * (1 + 2e-5) + 1e-16);  // and the sup is (nearly) sampled
       CHECK(std::max(wide.max, gap.max) <= s.max_value * (1 + 1e-9) + 1e-16);
       CHECK(std::min(wide.min, gap.min) >= s.min_value * (1 + 1e-9) - 1e-16);
       // The rigorous bound |η| < ln2/ϱ (equality only to rounding when ϱ k (α_l+α_r) ≫ 1).
@@ -93,7 +94,8 @@ TEST_CASE("η at the break points: k_l at α_r, k_r at -α_l (not as in (4)/(7))
     }
 }
 
-TEST_CASE("the stable η agrees with the model's η where the latter has no cancellation", "[bounds]") {
+TEST_CASE("the stable η agrees with the model's η where the latter has no cancellation",
+          "[bounds]") {
   const PlantParams p = test::generic_plant();
   for (double rho : {2.0, 200.0})
     for (int i = -200; i <= 200; ++i) {
@@ -141,7 +143,7 @@ TEST_CASE("ι range contains every dense sample and violates k_m ≤ ι ≤ k_M"
       CHECK(std::max(a.max, g.max) <= r.sup + 1e-14 * kM);
       CHECK(r.inf >= 0.0);
       CHECK(r.sup < p.k_l + p.k_r);
-      if (w > 0 || p.k_l != p.k_r) CHECK(r.inf < km);       // below k_m
+      if (w > 0 || p.k_l != p.k_r) CHECK(r.inf < km);  // below k_m
       CHECK(r.sup >= kM);
       if (p.k_l < p.k_r) {
         // Mathematically ι > k_r far right (the excess may be below double resolution of ι
@@ -150,11 +152,13 @@ TEST_CASE("ι range contains every dense sample and violates k_m ≤ ι ≤ k_M"
         const double ts = (p.k_l * p.alpha_l + p.k_r * p.alpha_r + std::log(p.k_r / p.k_l) / rho) /
                           (p.k_r - p.k_l);
         const double th = 2 * ts + 1.0 / (rho * km);
-        auto sp = [](double x) { return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x)); };
+        auto sp = [](double x) {
+          return x > 0 ? x + std::log1p(std::exp(-x)) : std::log1p(std::exp(x));
+        };
         const double a_ = rho * p.k_r * (th - p.alpha_r), b_ = -rho * p.k_l * (th + p.alpha_l);
         CHECK(std::log(p.k_l / p.k_r) - sp(-b_) + sp(a_) > 0.0);
       }
-      if (p.k_l == p.k_r) CHECK(r.sup <= kM);              // equal k: ι < k everywhere
+      if (p.k_l == p.k_r) CHECK(r.sup <= kM);  // equal k: ι < k everywhere
     }
   // ι → 0 inside the gap as ϱ grows: ι(centre) ≈ k_r e^{-ϱ k_r α_r'} + k_l e^{-ϱ k_l α_l'}.
   const PlantParams p = test::paper_plant();
@@ -216,7 +220,8 @@ TEST_CASE("evaluate_bound: ingredients, 1/ϱ scaling, applicability and bad inpu
   double dev = 0;
   for (int i = 1; i < 4; ++i) dev += b.l1_H[i] * b.sigma_sup[i];
   CHECK(std::abs(b.deviation_bound - dev) < 1e-15 * dev + 1e-300);
-  CHECK(std::abs(b.output_bound - (b.forced_bound + b.free_response_sup + b.deviation_bound)) < 1e-12);
+  CHECK(std::abs(b.output_bound - (b.forced_bound + b.free_response_sup + b.deviation_bound)) <
+        1e-12);
   // O(1/ϱ): ϱ · deviation bound stays within a factor 10 over four decades.
   double lo = INFINITY, hi = 0;
   for (double rho : test::logspace(1, 1e4, 9)) {

@@ -51,7 +51,7 @@ TEST_CASE("L1 norm of 1/(s+a)^n is 1/a^n", "[l1]") {
       const double exact = std::pow(a, -n);
       CHECK(std::abs(r.value - exact) <= 1e-10 * exact);
       CHECK(r.upper() >= exact * (1 - 1e-13));  // the tail bound makes it an upper bound
-      CHECK(r.sign_changes == 0);                // t^{n-1} e^{-at} never changes sign
+      CHECK(r.sign_changes == 0);               // t^{n-1} e^{-at} never changes sign
     }
 }
 
@@ -61,8 +61,8 @@ TEST_CASE("L1 norm of the paper's closed loop (-3)^4 in companion form", "[l1]")
   const L1Result hb = l1_norm_impulse(Ac, Eigen::VectorXd(chain_b()), Eigen::VectorXd(chain_c()));
   CHECK(std::abs(hb.value - 1.0 / 81.0) <= 1e-12);
   // s·H_b: h' of h = t³e^{-3t}/6, unimodal from 0 to 0: total variation 2·max = 2·e^{-3}/6.
-  const L1Result sh = l1_norm_impulse(Ac, Eigen::VectorXd(chain_b()),
-                                      Eigen::VectorXd(Ac.transpose() * chain_c()));
+  const L1Result sh =
+      l1_norm_impulse(Ac, Eigen::VectorXd(chain_b()), Eigen::VectorXd(Ac.transpose() * chain_c()));
   CHECK(std::abs(sh.value - 2.0 * std::exp(-3.0) / 6.0) <= 1e-12);
   CHECK(sh.sign_changes == 1);
   // Free-response sup of h itself: max at t = 1.

@@ -13,7 +13,8 @@
 using namespace gts;
 namespace fs = std::filesystem;
 
-TEST_CASE("gts verify: a short run writes the verdict table and a consistent JSON", "[verify][cli]") {
+TEST_CASE("gts verify: a short run writes the verdict table and a consistent JSON",
+          "[verify][cli]") {
   test::ScratchDir s("verify_short");
   const test::CliRun r = test::run_cli("verify --scenarios 12 --no-plots --out out", s);
   INFO(r.err);
@@ -39,15 +40,18 @@ TEST_CASE("gts verify: a short run writes the verdict table and a consistent JSO
   ControllerSpec c;
   c.rho = 20.0;
   c.gains = place_poles({-3.0, -3.0, -3.0, -3.0});
-  const Theorem4Bound b = evaluate_bound(test::paper_plant(), c, PlantState<double>(2.0, 0.5, 10.0, 1.0), 2.0);
-  CHECK(j["design_bound"]["deviation_bound"].get<double>() == Approx(b.deviation_bound).epsilon(1e-12));
+  const Theorem4Bound b =
+      evaluate_bound(test::paper_plant(), c, PlantState<double>(2.0, 0.5, 10.0, 1.0), 2.0);
+  CHECK(j["design_bound"]["deviation_bound"].get<double>() ==
+        Approx(b.deviation_bound).epsilon(1e-12));
   CHECK(j["design_bound"]["output_bound"].get<double>() == Approx(b.output_bound).epsilon(1e-12));
   // The CSV behind each plot is there (plots were skipped).
   CHECK(fs::exists(s.dir / "out" / "scenario_bounds.csv"));
   CHECK_FALSE(fs::exists(s.dir / "out" / "scenario_bounds.gp"));
 }
 
-TEST_CASE("gts verify --design verifies a design.yaml with its own plant and gains", "[verify][cli]") {
+TEST_CASE("gts verify --design verifies a design.yaml with its own plant and gains",
+          "[verify][cli]") {
   test::ScratchDir s("verify_design");
   const PlantParams p = test::generic_plant();
   s.write("design.yaml",
@@ -56,7 +60,8 @@ TEST_CASE("gts verify --design verifies a design.yaml with its own plant and gai
           "        alpha_l: 0.0031, alpha_r: 0.0014}\n"
           "controller: {type: fl, rho: 150, k: [24, 50, 35, 10]}\n"
           "tune: {solver: nlopt, objective: 0.123}\n");
-  const test::CliRun r = test::run_cli("verify --design design.yaml --scenarios 6 --no-plots --out out", s);
+  const test::CliRun r =
+      test::run_cli("verify --design design.yaml --scenarios 6 --no-plots --out out", s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   const auto j = nlohmann::json::parse(test::slurp(s.dir / "out" / "verification.json"));
@@ -69,7 +74,8 @@ TEST_CASE("gts verify --design verifies a design.yaml with its own plant and gai
   c.gains.k_g = feedforward_gain(c.gains.k);
   const Theorem4Bound b = evaluate_bound(p, c, PlantState<double>(2.0, 0.5, 10.0, 1.0), 2.0);
   CHECK(j["design_bound"]["sup_eta"].get<double>() == Approx(b.sup_eta).epsilon(1e-12));
-  CHECK(j["design_bound"]["deviation_bound"].get<double>() == Approx(b.deviation_bound).epsilon(1e-12));
+  CHECK(j["design_bound"]["deviation_bound"].get<double>() ==
+        Approx(b.deviation_bound).epsilon(1e-12));
   CHECK(j["design_set"]["violations_of_corrected_bounds"] == 0);
   CHECK(j["design_set"]["count"].get<int>() == 33);
 }

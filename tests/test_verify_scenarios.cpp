@@ -12,7 +12,8 @@
 
 using namespace gts;
 
-TEST_CASE("a seeded subset of the scenario set never exceeds the corrected bounds", "[verify][scenarios]") {
+TEST_CASE("a seeded subset of the scenario set never exceeds the corrected bounds",
+          "[verify][scenarios]") {
   const auto all = default_scenario_set();
   REQUIRE(all.size() >= 1000);
   const auto sub = scenario_subset(all, 30, 5);
@@ -42,8 +43,8 @@ TEST_CASE("a seeded subset of the scenario set never exceeds the corrected bound
   }
   CHECK(checked == 30);
   CHECK(ok >= 20);
-  CHECK(paper_viol >= 1);   // the same test would catch a wrong bound
-  CHECK(max_ratio > 0.1);   // and the corrected bound is not vacuous
+  CHECK(paper_viol >= 1);  // the same test would catch a wrong bound
+  CHECK(max_ratio > 0.1);  // and the corrected bound is not vacuous
 }
 
 TEST_CASE("design scenarios start from the problem's x0 and reference", "[verify][scenarios]") {
@@ -62,8 +63,10 @@ TEST_CASE("design scenarios start from the problem's x0 and reference", "[verify
   CHECK(design_scenarios(in, 4, 9)[4].x0 == ds[4].x0);
 }
 
-TEST_CASE("linear_response is the exact solution of ż = A_c z + b k_g r (square wave)", "[verify][scenarios]") {
-  const StateFeedbackGains g = place_poles({std::complex<double>(-1, 2), std::complex<double>(-1, -2), -3.0, -0.7});
+TEST_CASE("linear_response is the exact solution of ż = A_c z + b k_g r (square wave)",
+          "[verify][scenarios]") {
+  const StateFeedbackGains g =
+      place_poles({std::complex<double>(-1, 2), std::complex<double>(-1, -2), -3.0, -0.7});
   Reference r;
   r.type = Reference::Type::square;
   r.amplitude = 1.3;
@@ -88,5 +91,7 @@ TEST_CASE("linear_response is the exact solution of ż = A_c z + b k_g r (square
     if ((i + 1) % 100 == 0) err = std::max(err, std::abs(z[0] - y[size_t((i + 1) / 100)]));
   }
   CHECK(err < 1e-9);
-  CHECK_THROWS(linear_response(g.k, g.k_g, z0, Reference{Reference::Type::sine}, t));
+  Reference sine;
+  sine.type = Reference::Type::sine;
+  CHECK_THROWS(linear_response(g.k, g.k_g, z0, sine, t));
 }

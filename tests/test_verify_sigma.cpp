@@ -75,8 +75,10 @@ TEST_CASE("∂z/∂x of (15) equals the Jacobian by automatic differentiation", 
       }
 }
 
-TEST_CASE("σ of (18): the derived formula matches ż − (Az + bu) on the hard plant, the printed one does not",
-          "[verify][sigma]") {
+TEST_CASE(
+    "σ of (18): the derived formula matches ż − (Az + bu) on the hard plant, the printed one does "
+    "not",
+    "[verify][sigma]") {
   const PlantParams p = test::generic_plant();  // J_l ≠ 1, N0 ≠ 1, k_l ≠ k_r
   for (double rho : {5.0, 500.0}) {
     const SimulationProblem pb = hard_problem(p, rho, ControllerType::fl);
@@ -119,8 +121,10 @@ TEST_CASE("with N0 = 1 the printed σ equals the derived one", "[verify][sigma]"
   }
 }
 
-TEST_CASE("linearisation residual on the smooth plant: zero for the derived law, not for (17) unless J_l = 1",
-          "[verify][sigma]") {
+TEST_CASE(
+    "linearisation residual on the smooth plant: zero for the derived law, not for (17) unless J_l "
+    "= 1",
+    "[verify][sigma]") {
   for (double Jl : {0.73, 1.0}) {
     PlantParams p = test::generic_plant();
     p.J_l = Jl;
@@ -134,14 +138,18 @@ TEST_CASE("linearisation residual on the smooth plant: zero for the derived law,
       for (size_t i = 0; i < res.traj.t.size(); ++i) {
         const PlantState<double> x = res.traj.x[i].head<4>();
         const FlCoordinates<double> c = fl_coordinates(x, p, 50.0);
-        const double u = -pb.controller.gains.k.dot(c.z) + pb.controller.gains.k_g * res.traj.ref[i];
-        const Eigen::Vector4d r = linearisation_residual(x, res.traj.tau[i], u, p, 50.0, pb.plant_model);
+        const double u =
+            -pb.controller.gains.k.dot(c.z) + pb.controller.gains.k_g * res.traj.ref[i];
+        const Eigen::Vector4d r =
+            linearisation_residual(x, res.traj.tau[i], u, p, 50.0, pb.plant_model);
         resid = std::max(resid, r.cwiseAbs().maxCoeff());
         zscale = std::max(zscale, std::abs(u));
       }
       CAPTURE(Jl, to_string(type), resid, zscale);
-      if (type == ControllerType::fl || Jl == 1.0) CHECK(resid <= 1e-11 * std::max(1.0, zscale));
-      else CHECK(resid >= 1e-2 * zscale);
+      if (type == ControllerType::fl || Jl == 1.0)
+        CHECK(resid <= 1e-11 * std::max(1.0, zscale));
+      else
+        CHECK(resid >= 1e-2 * zscale);
     }
   }
 }

@@ -18,12 +18,12 @@
 namespace gts {
 
 struct ClaimRow {
-  std::string id;        // "1.4"
-  std::string claim;     // what is claimed (paper) or checked (toolkit)
-  std::string paper;     // the paper's number or statement
-  std::string toolkit;   // the toolkit's number
-  std::string verdict;   // "holds" | "fails" | "holds only when …"
-  std::string evidence;  // counterexample θ, time, parameter set, scenario id …
+  std::string id;          // "1.4"
+  std::string claim;       // what is claimed (paper) or checked (toolkit)
+  std::string paper;       // the paper's number or statement
+  std::string toolkit;     // the toolkit's number
+  std::string verdict;     // "holds" | "fails" | "holds only when …"
+  std::string evidence;    // counterexample θ, time, parameter set, scenario id …
   bool must_hold = false;  // a toolkit check (exit 3 when it fails)
   bool passed = true;      // for must_hold rows: the check passed
   std::vector<std::pair<std::string, double>> numbers;  // machine-readable values (SI)
@@ -43,9 +43,9 @@ struct VerifyInputs {
   ControllerSpec design;
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};
   Reference reference;
-  double t_final = 10.0;           // horizon of the design simulations          [s]
-  int n_rho_sweep = 41;            // ϱ grid of the sweeps, log-spaced 1 … 1e4    [-]
-  double t_steady = 60.0;          // horizon of the steady-state simulations     [s]
+  double t_final = 10.0;   // horizon of the design simulations          [s]
+  int n_rho_sweep = 41;    // ϱ grid of the sweeps, log-spaced 1 … 1e4    [-]
+  double t_steady = 60.0;  // horizon of the steady-state simulations     [s]
 };
 
 struct ClaimContext {

@@ -11,12 +11,14 @@
 
 namespace gts {
 
-void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, std::vector<DataTable>& tables) {
+void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
+                         std::vector<DataTable>& tables) {
   const VerifyInputs& in = ctx.in;
   const PlantParams& p = in.plant;
   const double r_star = in.reference.type == Reference::Type::step ? in.reference.value : 2.0;
   const double sq_amp = in.reference.type == Reference::Type::square ? in.reference.amplitude : 2.0;
-  const double sq_period = in.reference.type == Reference::Type::square ? in.reference.period : 20.0;
+  const double sq_period =
+      in.reference.type == Reference::Type::square ? in.reference.period : 20.0;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const ClosedLoopNorms nrm = closed_loop_norms(in.design.gains.k);
 
@@ -35,7 +37,10 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     pt.worst = es.singular ? nan : es.worst;
     pt.emin = INFINITY;
     pt.emax = -INFINITY;
-    for (double e : es.error) { pt.emin = std::min(pt.emin, e); pt.emax = std::max(pt.emax, e); }
+    for (double e : es.error) {
+      pt.emin = std::min(pt.emin, e);
+      pt.emax = std::max(pt.emax, e);
+    }
     SimulationProblem pb;
     pb.plant = p;
     pb.controller = c;
@@ -64,15 +69,18 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     pq.t_final = 2.0 * sq_period;
     const SimulationResult rq = simulate(pq);
     pt.tau_square = rq.stats.status == Status::ok ? rq.traj.torque_peak_all_steps : nan;
-    pt.dev_bound = combine_bound(p, c, softening_ingredients(p, rho), nrm, in.x0, std::abs(r_star)).deviation_bound;
+    pt.dev_bound = combine_bound(p, c, softening_ingredients(p, rho), nrm, in.x0, std::abs(r_star))
+                       .deviation_bound;
     pts.push_back(pt);
   }
-  DataTable t{"steady_state_vs_rho",
-              {"rho", "worst_equilibrium_error", "equilibrium_error_min", "equilibrium_error_max", "simulated_final_error",
-               "deviation_bound", "torque_peak_step", "torque_peak_square"},
-              {}};
+  DataTable t{
+      "steady_state_vs_rho",
+      {"rho", "worst_equilibrium_error", "equilibrium_error_min", "equilibrium_error_max",
+       "simulated_final_error", "deviation_bound", "torque_peak_step", "torque_peak_square"},
+      {}};
   for (const auto& q : pts)
-    t.rows.push_back({q.rho, q.worst, q.emin, q.emax, q.e_sim, q.dev_bound, q.tau_step, q.tau_square});
+    t.rows.push_back(
+        {q.rho, q.worst, q.emin, q.emax, q.e_sim, q.dev_bound, q.tau_step, q.tau_square});
   tables.push_back(t);
 
   auto at = [&](double rho) -> const Point& {
@@ -85,13 +93,19 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
   size_t i_peak = 0;
   int increases = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
-    if (std::isfinite(pts[i].worst) && (!std::isfinite(pts[i_peak].worst) || pts[i].worst > pts[i_peak].worst)) i_peak = i;
+    if (std::isfinite(pts[i].worst) &&
+        (!std::isfinite(pts[i_peak].worst) || pts[i].worst > pts[i_peak].worst))
+      i_peak = i;
     if (i > 0 && pts[i].worst > pts[i - 1].worst) ++increases;
   }
   double rho_regime = nan;
   for (size_t i = i_peak + 1; i < pts.size(); ++i) {
-    const double s = std::log(pts[i].worst / pts[i - 1].worst) / std::log(pts[i].rho / pts[i - 1].rho);
-    if (s < -0.5) { rho_regime = pts[i - 1].rho; break; }
+    const double s =
+        std::log(pts[i].worst / pts[i - 1].worst) / std::log(pts[i].rho / pts[i - 1].rho);
+    if (s < -0.5) {
+      rho_regime = pts[i - 1].rho;
+      break;
+    }
   }
   const Point& first = pts.front();
   const Point& last = pts.back();
@@ -103,13 +117,19 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     r.id = "8.1";
     r.claim = "(23): y_ss depends on ϱ and lim_{ϱ→∞} y_ss = r*";
     r.paper = "y_ss → r*";
-    r.toolkit = "worst steady-state error over the equilibrium set: " + fmt(first.worst, 3) + " rad at ϱ = " +
-                fmt(first.rho) + ", " + fmt(last.worst, 3) + " at ϱ = " + fmt(last.rho) + " (local slope " + fmt(slope_end, 3) +
+    r.toolkit = "worst steady-state error over the equilibrium set: " + fmt(first.worst, 3) +
+                " rad at ϱ = " + fmt(first.rho) + ", " + fmt(last.worst, 3) +
+                " at ϱ = " + fmt(last.rho) + " (local slope " + fmt(slope_end, 3) +
                 " in log-log); 1/ϱ regime from ϱ ≈ " + fmt(rho_regime, 3);
     r.verdict = last.worst < pts[i_peak].worst && slope_end < -0.5 ? "holds" : "fails";
-    r.evidence = "every θ ∈ [−α_l, α_r] is an equilibrium; e(θ) = r* − y*(θ) from the law at rest; ϱ k_m(α_l+α_r) = " +
-                 fmt(rho_regime * std::min(p.k_l, p.k_r) * (p.alpha_l + p.alpha_r), 3) + " where the regime starts";
-    r.numbers = {{"worst_first", first.worst}, {"worst_last", last.worst}, {"slope_end", slope_end},
+    r.evidence =
+        "every θ ∈ [−α_l, α_r] is an equilibrium; e(θ) = r* − y*(θ) from the law at rest; ϱ "
+        "k_m(α_l+α_r) = " +
+        fmt(rho_regime * std::min(p.k_l, p.k_r) * (p.alpha_l + p.alpha_r), 3) +
+        " where the regime starts";
+    r.numbers = {{"worst_first", first.worst},
+                 {"worst_last", last.worst},
+                 {"slope_end", slope_end},
                  {"rho_regime_start", rho_regime}};
     rows.push_back(r);
   }
@@ -118,14 +138,25 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     const Point& b = at(20.0);
     ClaimRow r;
     r.id = "8.2";
-    r.claim = "Fig. 2 / Remark 5: tracking accuracy improves with larger ϱ (ϱ = 20 better than ϱ = 2)";
+    r.claim =
+        "Fig. 2 / Remark 5: tracking accuracy improves with larger ϱ (ϱ = 20 better than ϱ = 2)";
     r.paper = "larger ϱ → smaller steady-state error";
-    r.toolkit = "worst error " + fmt(a.worst, 4) + " rad at ϱ = " + fmt(a.rho, 3) + " vs " + fmt(b.worst, 4) + " at ϱ = " +
-                fmt(b.rho, 3) + " (simulated from x0: " + fmt(a.e_sim, 4) + " vs " + fmt(b.e_sim, 4) + "); the worst error rises to " +
-                fmt(pts[i_peak].worst, 4) + " at ϱ = " + fmt(pts[i_peak].rho) + " (" + std::to_string(increases) + " increases along the sweep)";
-    r.verdict = increases == 0 ? "holds" : "holds only for ϱ ≥ " + fmt(pts[i_peak].rho, 3) + " (not monotone below)";
-    r.evidence = "ϱ k (α_l+α_r) ≪ 1 up to ϱ ~ 1/(k(α_l+α_r)): T_s barely changes with ϱ there, while ι in the gap falls";
-    r.numbers = {{"worst_rho2", a.worst}, {"worst_rho20", b.worst}, {"peak_rho", pts[i_peak].rho}, {"peak_worst", pts[i_peak].worst},
+    r.toolkit = "worst error " + fmt(a.worst, 4) + " rad at ϱ = " + fmt(a.rho, 3) + " vs " +
+                fmt(b.worst, 4) + " at ϱ = " + fmt(b.rho, 3) +
+                " (simulated from x0: " + fmt(a.e_sim, 4) + " vs " + fmt(b.e_sim, 4) +
+                "); the worst error rises to " + fmt(pts[i_peak].worst, 4) +
+                " at ϱ = " + fmt(pts[i_peak].rho) + " (" + std::to_string(increases) +
+                " increases along the sweep)";
+    r.verdict = increases == 0
+                    ? "holds"
+                    : "holds only for ϱ ≥ " + fmt(pts[i_peak].rho, 3) + " (not monotone below)";
+    r.evidence =
+        "ϱ k (α_l+α_r) ≪ 1 up to ϱ ~ 1/(k(α_l+α_r)): T_s barely changes with ϱ there, while ι in "
+        "the gap falls";
+    r.numbers = {{"worst_rho2", a.worst},
+                 {"worst_rho20", b.worst},
+                 {"peak_rho", pts[i_peak].rho},
+                 {"peak_worst", pts[i_peak].worst},
                  {"increases", double(increases)}};
     rows.push_back(r);
   }
@@ -138,15 +169,23 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     r.id = "8.3";
     r.claim = "Fig. 3: the control effort is proportional to the soft degree";
     r.paper = "τ ∝ ϱ";
-    r.toolkit = "torque peak (step from x0) " + fmt(a.tau_step, 3) + " N·m at ϱ = " + fmt(a.rho, 3) + ", " + fmt(b.tau_step, 3) +
-                " at " + fmt(b.rho, 3) + ", " + fmt(c.tau_step, 3) + " at " + fmt(c.rho, 3) + ", " + fmt(last.tau_step, 3) +
-                " at " + fmt(last.rho, 3) + " (square wave: " + fmt(last.tau_square, 3) + "); log-log slope " + fmt(slope_hi, 3) +
-                " over [" + fmt(c.rho, 3) + ", " + fmt(last.rho, 3) + "]";
-    const bool prop = std::abs(std::log(b.tau_step / a.tau_step) / std::log(b.rho / a.rho) - 1.0) < 0.25 &&
-                      std::abs(slope_hi - 1.0) < 0.25;
+    r.toolkit = "torque peak (step from x0) " + fmt(a.tau_step, 3) +
+                " N·m at ϱ = " + fmt(a.rho, 3) + ", " + fmt(b.tau_step, 3) + " at " +
+                fmt(b.rho, 3) + ", " + fmt(c.tau_step, 3) + " at " + fmt(c.rho, 3) + ", " +
+                fmt(last.tau_step, 3) + " at " + fmt(last.rho, 3) +
+                " (square wave: " + fmt(last.tau_square, 3) + "); log-log slope " +
+                fmt(slope_hi, 3) + " over [" + fmt(c.rho, 3) + ", " + fmt(last.rho, 3) + "]";
+    const bool prop =
+        std::abs(std::log(b.tau_step / a.tau_step) / std::log(b.rho / a.rho) - 1.0) < 0.25 &&
+        std::abs(slope_hi - 1.0) < 0.25;
     r.verdict = prop ? "holds" : "fails";
-    r.evidence = "at small ϱ the peak is set by the initial transient and hardly depends on ϱ; at large ϱ it grows faster than ϱ (the law divides by ι, which falls like e^{−ϱk·dist} in the gap)";
-    r.numbers = {{"tau_rho2", a.tau_step}, {"tau_rho20", b.tau_step}, {"tau_rho_max", last.tau_step}, {"slope_high", slope_hi}};
+    r.evidence =
+        "at small ϱ the peak is set by the initial transient and hardly depends on ϱ; at large ϱ "
+        "it grows faster than ϱ (the law divides by ι, which falls like e^{−ϱk·dist} in the gap)";
+    r.numbers = {{"tau_rho2", a.tau_step},
+                 {"tau_rho20", b.tau_step},
+                 {"tau_rho_max", last.tau_step},
+                 {"slope_high", slope_hi}};
     rows.push_back(r);
   }
   {
@@ -161,11 +200,15 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     }
     ClaimRow r;
     r.id = "8.4";
-    r.claim = "toolkit: the worst equilibrium error is below the corrected deviation bound (at rest y − r = −cᵀA_c⁻¹σ(θ))";
+    r.claim =
+        "toolkit: the worst equilibrium error is below the corrected deviation bound (at rest y − "
+        "r = −cᵀA_c⁻¹σ(θ))";
     r.paper = "—";
-    r.toolkit = "max over " + std::to_string(checked) + " ϱ of worst error / deviation bound = " + fmt(worst_ratio, 4);
+    r.toolkit = "max over " + std::to_string(checked) +
+                " ϱ of worst error / deviation bound = " + fmt(worst_ratio, 4);
     r.verdict = ok ? "holds" : "fails";
-    r.evidence = "two independent computations: equilibrium_set (law at rest) and the Theorem-4 bound";
+    r.evidence =
+        "two independent computations: equilibrium_set (law at rest) and the Theorem-4 bound";
     r.must_hold = true;
     r.passed = ok && checked > 0;
     r.numbers = {{"worst_ratio", worst_ratio}};
@@ -184,10 +227,13 @@ void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows, s
     }
     ClaimRow r;
     r.id = "8.5";
-    r.claim = "toolkit: the simulated final error (settled runs) lies in the equilibrium set's error range";
+    r.claim =
+        "toolkit: the simulated final error (settled runs) lies in the equilibrium set's error "
+        "range";
     r.paper = "—";
-    r.toolkit = std::to_string(checked) + " settled runs of " + fmt(in.t_steady) + " s; largest distance outside the range " +
-                fmt(worst_out, 3) + " rad (≤ 0 expected)";
+    r.toolkit = std::to_string(checked) + " settled runs of " + fmt(in.t_steady) +
+                " s; largest distance outside the range " + fmt(worst_out, 3) +
+                " rad (≤ 0 expected)";
     r.verdict = ok ? "holds" : "fails";
     r.evidence = "settled: |ω_l|, |ω_m| < 1e-6 rad/s at the end";
     r.must_hold = true;

@@ -22,14 +22,28 @@ IotaRange iota_range(const PlantParams& p, double rho, const ThetaGridOptions& g
   r.critical_points = int(roots.size());
   const double inf = std::numeric_limits<double>::infinity();
   // Limits: ι → k_l as θ → -∞ and ι → k_r as θ → +∞.
-  r.inf = p.k_l; r.theta_inf = -inf;
-  r.sup = p.k_l; r.theta_sup = -inf;
-  if (p.k_r < r.inf) { r.inf = p.k_r; r.theta_inf = inf; }
-  if (p.k_r > r.sup) { r.sup = p.k_r; r.theta_sup = inf; }
+  r.inf = p.k_l;
+  r.theta_inf = -inf;
+  r.sup = p.k_l;
+  r.theta_sup = -inf;
+  if (p.k_r < r.inf) {
+    r.inf = p.k_r;
+    r.theta_inf = inf;
+  }
+  if (p.k_r > r.sup) {
+    r.sup = p.k_r;
+    r.theta_sup = inf;
+  }
   for (double th : roots) {
     const double v = iota(th, p, rho);
-    if (v < r.inf) { r.inf = v; r.theta_inf = th; }
-    if (v > r.sup) { r.sup = v; r.theta_sup = th; }
+    if (v < r.inf) {
+      r.inf = v;
+      r.theta_inf = th;
+    }
+    if (v > r.sup) {
+      r.sup = v;
+      r.theta_sup = th;
+    }
   }
   return r;
 }

@@ -15,12 +15,12 @@ namespace gts {
 
 struct IotaRange {
   double rho = 0.0;
-  double inf = 0.0;           // inf_θ ι                                          [N·m/rad]
-  double theta_inf = 0.0;     // where (±inf when the infimum is a limit)         [rad]
-  double sup = 0.0;           // sup_θ ι                                          [N·m/rad]
-  double theta_sup = 0.0;     //                                                  [rad]
+  double inf = 0.0;             // inf_θ ι                                          [N·m/rad]
+  double theta_inf = 0.0;       // where (±inf when the infimum is a limit)         [rad]
+  double sup = 0.0;             // sup_θ ι                                          [N·m/rad]
+  double theta_sup = 0.0;       //                                                  [rad]
   double k_m = 0.0, k_M = 0.0;  // min and max of k_l, k_r                         [N·m/rad]
-  int critical_points = 0;    // roots of λ found
+  int critical_points = 0;      // roots of λ found
 };
 
 IotaRange iota_range(const PlantParams& p, double rho, const ThetaGridOptions& grid = {});

@@ -2,11 +2,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 namespace gts {
 
@@ -64,9 +64,7 @@ class ResponseWalker {
     return std::sqrt(std::max(0.0, c_Pinv_c_)) * std::sqrt(std::max(0.0, w.dot(P_ * w)));
   }
   double integral_tail(const Eigen::VectorXd& w) const { return 2.0 * lam_max_ * sup_tail(w); }
-  Eigen::VectorXd advance(const Eigen::VectorXd& w, double tau) const {
-    return expm(A_ * tau) * w;
-  }
+  Eigen::VectorXd advance(const Eigen::VectorXd& w, double tau) const { return expm(A_ * tau) * w; }
   // Root of f(τ) = g·e^{Aτ}w on [lo, hi] (f(lo), f(hi) of opposite signs), safeguarded Newton
   // with f' = (Aᵀg)·e^{Aτ}w.
   double root(const Eigen::VectorXd& w, const Eigen::VectorXd& g, const Eigen::VectorXd& gA,
@@ -77,11 +75,19 @@ class ResponseWalker {
       const Eigen::VectorXd wx = advance(w, x);
       const double fx = g.dot(wx), dfx = gA.dot(wx);
       if (fx == 0.0) return x;
-      if (std::signbit(fx) == std::signbit(flo)) { lo = x; flo = fx; } else { hi = x; }
+      if (std::signbit(fx) == std::signbit(flo)) {
+        lo = x;
+        flo = fx;
+      } else {
+        hi = x;
+      }
       if (hi - lo <= 4 * std::numeric_limits<double>::epsilon() * std::max(hi, dt_)) break;
       double xn = dfx != 0.0 ? x - fx / dfx : 0.5 * (lo + hi);
       if (!(xn > lo && xn < hi)) xn = 0.5 * (lo + hi);
-      if (std::abs(xn - x) <= 1e-16 * std::max(x, dt_)) { x = xn; break; }
+      if (std::abs(xn - x) <= 1e-16 * std::max(x, dt_)) {
+        x = xn;
+        break;
+      }
       x = xn;
     }
     return x;
@@ -101,8 +107,8 @@ class ResponseWalker {
 };
 
 // Zeros of h inside the cell [0, Δ] from state w (h(0)=ha, h(Δ)=hb, h'(0)=da, h'(Δ)=db).
-void cell_zeros(const ResponseWalker& rw, const Eigen::VectorXd& w, double ha, double hb,
-                double da, double db, std::vector<double>& out) {
+void cell_zeros(const ResponseWalker& rw, const Eigen::VectorXd& w, double ha, double hb, double da,
+                double db, std::vector<double>& out) {
   const double dt = rw.dt();
   out.clear();
   if (ha * hb < 0.0) {
@@ -197,9 +203,15 @@ SupResult sup_abs_response(const Eigen::MatrixXd& A, const Eigen::VectorXd& v,
     if (da * db < 0.0) {
       const double te = rw.root(w, rw.cA_, rw.cAA_, 0.0, dt);
       const double he = std::abs(rw.h(rw.advance(w, te)));
-      if (he > r.value) { r.value = he; r.t_at = double(k) * dt + te; }
+      if (he > r.value) {
+        r.value = he;
+        r.t_at = double(k) * dt + te;
+      }
     }
-    if (std::abs(hb) > r.value) { r.value = std::abs(hb); r.t_at = double(k + 1) * dt; }
+    if (std::abs(hb) > r.value) {
+      r.value = std::abs(hb);
+      r.t_at = double(k + 1) * dt;
+    }
     w.swap(wn);
     da = db;
   }

@@ -12,18 +12,19 @@ namespace gts {
 bool piecewise_constant(const Reference& r) {
   switch (r.type) {
     case Reference::Type::step:
-    case Reference::Type::square: return true;
+    case Reference::Type::square:
+      return true;
     case Reference::Type::pwl:
       for (size_t i = 1; i < r.pwl_r.size(); ++i)
         if (r.pwl_r[i] != r.pwl_r[i - 1]) return false;
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
-std::vector<double> linear_response(const Eigen::Vector4d& k, double k_g,
-                                    const Eigen::Vector4d& z0, const Reference& r,
-                                    const std::vector<double>& t) {
+std::vector<double> linear_response(const Eigen::Vector4d& k, double k_g, const Eigen::Vector4d& z0,
+                                    const Reference& r, const std::vector<double>& t) {
   if (!piecewise_constant(r))
     throw InputError(std::string("linear_response: reference type ") + to_string(r.type) +
                      " is not piecewise constant");

@@ -14,9 +14,8 @@
 namespace gts {
 
 // y_lin at the (non-decreasing) times `t`; `k` the gains, `k_g` the feedforward gain.
-std::vector<double> linear_response(const Eigen::Vector4d& k, double k_g,
-                                    const Eigen::Vector4d& z0, const Reference& r,
-                                    const std::vector<double>& t);
+std::vector<double> linear_response(const Eigen::Vector4d& k, double k_g, const Eigen::Vector4d& z0,
+                                    const Reference& r, const std::vector<double>& t);
 
 // True when r is piecewise constant (linear_response applies).
 bool piecewise_constant(const Reference& r);

@@ -48,8 +48,7 @@ Eigen::Matrix4d fl_jacobian(const PlantState<double>& x, const PlantParams& p, d
 }
 
 Eigen::Vector4d linearisation_residual(const PlantState<double>& x, double tau, double u,
-                                       const PlantParams& p, double rho,
-                                       const PlantModel& model) {
+                                       const PlantParams& p, double rho, const PlantModel& model) {
   const FlCoordinates<double> c = fl_coordinates(x, p, rho);
   const PlantState<double> xd = plant_rhs(x, tau, p, model);
   const Eigen::Vector4d zd = fl_jacobian(x, p, rho) * xd;

@@ -42,8 +42,7 @@ Eigen::Matrix4d fl_jacobian(const PlantState<double>& x, const PlantParams& p, d
 // ż - (A z + b u) at state x for applied torque τ and virtual input u: ż = (∂z/∂x) ẋ with ẋ
 // from (14) on the plant `model` (hard or smooth): the chain rule, exact, no differencing.
 Eigen::Vector4d linearisation_residual(const PlantState<double>& x, double tau, double u,
-                                       const PlantParams& p, double rho,
-                                       const PlantModel& model);
+                                       const PlantParams& p, double rho, const PlantModel& model);
 
 // sup over θ ∈ ℝ of |σ_i(θ)| (entry-wise) and of ‖σ(θ)‖ (derived σ).
 struct SigmaSup {
@@ -57,11 +56,11 @@ SigmaSup sigma_sup(const PlantParams& p, double rho, const SofteningErrorSup& et
 
 // Lemma 1 as printed and corrected.
 struct Lemma1Bound {
-  double sigma_star_paper = 0.0;   // σ* as printed (negative)
-  double bound_paper = 0.0;        // σ*/ϱ as printed
-  double g_max = 0.0;              // G = max |g(ι)| over the true ι range
-  double bound_corrected = 0.0;    // (N0 sup|η|/J_l) √(1 + c_l²/J_l² + G²)
-  double sup_norm_exact = 0.0;     // sup_θ ‖σ(θ)‖ (≤ bound_corrected)
+  double sigma_star_paper = 0.0;  // σ* as printed (negative)
+  double bound_paper = 0.0;       // σ*/ϱ as printed
+  double g_max = 0.0;             // G = max |g(ι)| over the true ι range
+  double bound_corrected = 0.0;   // (N0 sup|η|/J_l) √(1 + c_l²/J_l² + G²)
+  double sup_norm_exact = 0.0;    // sup_θ ‖σ(θ)‖ (≤ bound_corrected)
 };
 Lemma1Bound lemma1_bound(const PlantParams& p, double rho, const SofteningErrorSup& eta,
                          const IotaRange& iota, const SigmaSup& sig);

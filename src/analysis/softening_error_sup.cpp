@@ -47,10 +47,10 @@ SofteningErrorSup softening_error_sup(const PlantParams& p, double rho,
   // (η is strictly decreasing in the gap, so the gap has none).
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> cand[3];
-  cand[0] = sign_change_roots([&](double th) { return softening_error_slope(th, p, rho, -1); },
-                              g.left);
-  cand[2] = sign_change_roots([&](double th) { return softening_error_slope(th, p, rho, +1); },
-                              g.right);
+  cand[0] =
+      sign_change_roots([&](double th) { return softening_error_slope(th, p, rho, -1); }, g.left);
+  cand[2] =
+      sign_change_roots([&](double th) { return softening_error_slope(th, p, rho, +1); }, g.right);
   r.critical_points = int(cand[0].size() + cand[2].size());
   cand[0].push_back(-p.alpha_l);
   cand[0].push_back(g.left.front());
@@ -66,11 +66,26 @@ SofteningErrorSup softening_error_sup(const PlantParams& p, double rho,
     r.theta_piece_max[k] = r.theta_piece_min[k] = k == 0 ? -inf : inf;
     for (double th : cand[k]) {
       const double e = eta(th);
-      if (e > r.piece_max[k]) { r.piece_max[k] = e; r.theta_piece_max[k] = th; }
-      if (e < r.piece_min[k]) { r.piece_min[k] = e; r.theta_piece_min[k] = th; }
-      if (e > r.max_value) { r.max_value = e; r.theta_max = th; }
-      if (e < r.min_value) { r.min_value = e; r.theta_min = th; }
-      if (std::abs(e) > r.sup_abs) { r.sup_abs = std::abs(e); r.theta_sup_abs = th; }
+      if (e > r.piece_max[k]) {
+        r.piece_max[k] = e;
+        r.theta_piece_max[k] = th;
+      }
+      if (e < r.piece_min[k]) {
+        r.piece_min[k] = e;
+        r.theta_piece_min[k] = th;
+      }
+      if (e > r.max_value) {
+        r.max_value = e;
+        r.theta_max = th;
+      }
+      if (e < r.min_value) {
+        r.min_value = e;
+        r.theta_min = th;
+      }
+      if (std::abs(e) > r.sup_abs) {
+        r.sup_abs = std::abs(e);
+        r.theta_sup_abs = th;
+      }
     }
   }
   return r;

@@ -27,22 +27,22 @@ double softening_error_stable(double theta, const PlantParams& p, double rho);
 double softening_error_slope(double theta, const PlantParams& p, double rho, int piece);
 
 struct SofteningErrorSup {
-  double rho = 0.0;              // soft degree ϱ                                  [1/(N·m)]
-  double sup_abs = 0.0;          // sup_θ |η(θ)|                                   [N·m]
-  double theta_sup_abs = 0.0;    // where it is attained                           [rad]
-  double max_value = 0.0;        // sup_θ η(θ) (≥ 0: η → 0 at ±∞)                 [N·m]
-  double theta_max = 0.0;        //                                                [rad]
-  double min_value = 0.0;        // inf_θ η(θ) (≤ 0)                               [N·m]
-  double theta_min = 0.0;        //                                                [rad]
-  double eta_at_alpha_r = 0.0;   // η(α_r)                                         [N·m]
+  double rho = 0.0;             // soft degree ϱ                                  [1/(N·m)]
+  double sup_abs = 0.0;         // sup_θ |η(θ)|                                   [N·m]
+  double theta_sup_abs = 0.0;   // where it is attained                           [rad]
+  double max_value = 0.0;       // sup_θ η(θ) (≥ 0: η → 0 at ±∞)                 [N·m]
+  double theta_max = 0.0;       //                                                [rad]
+  double min_value = 0.0;       // inf_θ η(θ) (≤ 0)                               [N·m]
+  double theta_min = 0.0;       //                                                [rad]
+  double eta_at_alpha_r = 0.0;  // η(α_r)                                         [N·m]
   double eta_at_minus_alpha_l = 0.0;  // η(-α_l)                                   [N·m]
-  double ln2_over_rho = 0.0;     // the rigorous bound ln2/ϱ                       [N·m]
-  double tail_bound = 0.0;       // |η| beyond the searched range is below this    [N·m]
-  double search_distance = 0.0;  // L, searched on both sides of the gap           [rad]
-  int critical_points = 0;       // roots of η' found on the outer pieces
+  double ln2_over_rho = 0.0;          // the rigorous bound ln2/ϱ                       [N·m]
+  double tail_bound = 0.0;            // |η| beyond the searched range is below this    [N·m]
+  double search_distance = 0.0;       // L, searched on both sides of the gap           [rad]
+  int critical_points = 0;            // roots of η' found on the outer pieces
   // Extremes of η on each piece: index 0 = left (θ ≤ -α_l), 1 = gap, 2 = right (θ ≥ α_r);
   // the outer pieces include their limit 0 at ±∞.
-  double piece_max[3] = {0, 0, 0}, piece_min[3] = {0, 0, 0};            // [N·m]
+  double piece_max[3] = {0, 0, 0}, piece_min[3] = {0, 0, 0};              // [N·m]
   double theta_piece_max[3] = {0, 0, 0}, theta_piece_min[3] = {0, 0, 0};  // [rad]
 };
 
@@ -54,8 +54,8 @@ SofteningErrorSup softening_error_sup(const PlantParams& p, double rho,
 // interval. The intended reading (signs repaired, k_l/k_r as in (7)) is
 // [-(1/ϱ)ln(2/(1+e^{-ϱ k_l w})), (1/ϱ)ln(2/(1+e^{-ϱ k_r w}))] = [η(α_r), η(-α_l)].
 struct PaperBound8 {
-  double lower_printed = 0.0, upper_printed = 0.0;      // [N·m]
-  double lower_repaired = 0.0, upper_repaired = 0.0;    // [N·m]
+  double lower_printed = 0.0, upper_printed = 0.0;    // [N·m]
+  double lower_repaired = 0.0, upper_repaired = 0.0;  // [N·m]
 };
 PaperBound8 paper_bound_8(const PlantParams& p, double rho);
 

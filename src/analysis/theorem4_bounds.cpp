@@ -78,8 +78,7 @@ Theorem4Bound combine_bound(const PlantParams& p, const ControllerSpec& spec,
   // σ_i ∝ η (or η·g with |g| ≤ G): the tail beyond the search adds at most factor·tail.
   const double tail_e2 = p.N0 * soft.eta.tail_bound / p.J_l;
   const double factors[4] = {0.0, 1.0, p.c_l / p.J_l, soft.lemma1.g_max};
-  for (int i = 0; i < 4; ++i)
-    b.sigma_sup[i] = soft.sigma.entry[i] * inflate + factors[i] * tail_e2;
+  for (int i = 0; i < 4; ++i) b.sigma_sup[i] = soft.sigma.entry[i] * inflate + factors[i] * tail_e2;
   b.sigma_norm_sup = soft.sigma.norm * inflate;
 
   b.l1_Hb = norms.Hb.upper();
@@ -88,8 +87,8 @@ Theorem4Bound combine_bound(const PlantParams& p, const ControllerSpec& spec,
 
   b.z0 = fl_coordinates(x0, p, spec.rho).z;
   const Eigen::MatrixXd Ac = closed_loop_matrix(spec.gains.k);
-  const SupResult fr = sup_abs_response(Ac, Eigen::VectorXd(b.z0), Eigen::VectorXd(chain_c()),
-                                        o.l1);
+  const SupResult fr =
+      sup_abs_response(Ac, Eigen::VectorXd(b.z0), Eigen::VectorXd(chain_c()), o.l1);
   if (b.status == Status::ok && fr.status != Status::ok) {
     b.status = fr.status;
     b.message = "free response: " + fr.message;
@@ -115,7 +114,8 @@ double reference_sup_norm(const Reference& r, double t_final) {
     case Reference::Type::step:
       return r.time > 0 ? std::max(std::abs(r.initial), std::abs(r.value)) : std::abs(r.value);
     case Reference::Type::square:
-    case Reference::Type::sine: return std::abs(r.offset) + std::abs(r.amplitude);
+    case Reference::Type::sine:
+      return std::abs(r.offset) + std::abs(r.amplitude);
     case Reference::Type::ramp:
       return std::max(std::abs(r.offset),
                       std::abs(r.offset + r.slope * std::max(0.0, t_final - r.time)));

@@ -36,9 +36,9 @@
 namespace gts {
 
 struct Theorem4Options {
-  L1Options l1;            // accuracy of the L1 norms and of sup|y_free|
-  ThetaGridOptions grid;   // the θ searches (sup|η|, ι range, sup|σ_i|)
-  double safety = 1e-9;    // relative inflation of the computed sups (search accuracy) [-]
+  L1Options l1;           // accuracy of the L1 norms and of sup|y_free|
+  ThetaGridOptions grid;  // the θ searches (sup|η|, ι range, sup|σ_i|)
+  double safety = 1e-9;   // relative inflation of the computed sups (search accuracy) [-]
 };
 
 // Ingredients that depend on the plant and ϱ only (cache them across pole sets).
@@ -64,9 +64,9 @@ struct ClosedLoopNorms {
 ClosedLoopNorms closed_loop_norms(const Eigen::Vector4d& k, const L1Options& o = {});
 
 struct Theorem4Bound {
-  Status status = Status::ok;   // ok, or the failure of an L1 computation
+  Status status = Status::ok;  // ok, or the failure of an L1 computation
   std::string message;
-  bool applicable = true;       // derived FL law, continuous time, no torque limit
+  bool applicable = true;  // derived FL law, continuous time, no torque limit
   std::string not_applicable_reason;
   bool law_may_be_singular = false;  // inf ι < iota_min·k_m: the law is singular somewhere
 
@@ -74,28 +74,28 @@ struct Theorem4Bound {
   double rho = 0.0;
   Eigen::Vector4d k = Eigen::Vector4d::Zero();
   double k_g = 0.0;
-  double r_inf_norm = 0.0;      // ‖r‖∞                                             [rad]
+  double r_inf_norm = 0.0;  // ‖r‖∞                                             [rad]
   Eigen::Vector4d z0 = Eigen::Vector4d::Zero();  // (15) at x0
 
   // Ingredients.
-  double sup_eta = 0.0;         // sup_θ |η|                                        [N·m]
-  double iota_inf = 0.0, iota_sup = 0.0;         //                               [N·m/rad]
-  std::array<double, 4> sigma_sup{};             // sup_θ |σ_i(θ)| (σ_1 = 0)
-  double sigma_norm_sup = 0.0;                   // sup_θ ‖σ(θ)‖
-  double l1_Hb = 0.0;           // ‖cᵀ(sI-A_c)⁻¹ b‖₁ (rigorous upper value)         [s⁴]
-  double l1_sHb = 0.0;          // ‖s cᵀ(sI-A_c)⁻¹ b‖₁
-  std::array<double, 4> l1_H{};  // ‖[cᵀ(sI-A_c)⁻¹]_i‖₁
+  double sup_eta = 0.0;  // sup_θ |η|                                        [N·m]
+  double iota_inf = 0.0, iota_sup = 0.0;  //                               [N·m/rad]
+  std::array<double, 4> sigma_sup{};      // sup_θ |σ_i(θ)| (σ_1 = 0)
+  double sigma_norm_sup = 0.0;            // sup_θ ‖σ(θ)‖
+  double l1_Hb = 0.0;   // ‖cᵀ(sI-A_c)⁻¹ b‖₁ (rigorous upper value)         [s⁴]
+  double l1_sHb = 0.0;  // ‖s cᵀ(sI-A_c)⁻¹ b‖₁
+  std::array<double, 4> l1_H{};    // ‖[cᵀ(sI-A_c)⁻¹]_i‖₁
   double free_response_sup = 0.0;  // sup_t |cᵀ e^{A_c t} z0|                       [rad]
 
   // Corrected bounds (rigorous).
-  double forced_bound = 0.0;     // ‖H_b‖₁ |k_g| ‖r‖∞                                [rad]
+  double forced_bound = 0.0;  // ‖H_b‖₁ |k_g| ‖r‖∞                                [rad]
   double deviation_bound = 0.0;  // sup_t |y - y_lin| ≤ Σ ‖H_i‖₁ sup|σ_i|            [rad]
   double output_bound = 0.0;     // sup_t |y| ≤ forced + free + deviation            [rad]
 
   // As printed.
-  double paper_sigma_star = 0.0;     // σ* of Lemma 1 (negative as printed)
-  double paper_rho_in = 0.0;         // ‖s H_b‖₁ ‖z0‖∞
-  double paper_bound_22 = 0.0;       // (22) with σ* as printed                     [rad]
+  double paper_sigma_star = 0.0;          // σ* of Lemma 1 (negative as printed)
+  double paper_rho_in = 0.0;              // ‖s H_b‖₁ ‖z0‖∞
+  double paper_bound_22 = 0.0;            // (22) with σ* as printed                     [rad]
   double paper_bound_22_abs_sigma = 0.0;  // (22) with |σ*|                          [rad]
 };
 

@@ -81,8 +81,16 @@ std::vector<double> sign_change_roots(const std::function<double(double)>& f,
         const double m = 0.5 * (lo + hi);
         if (m <= lo || m >= hi) break;
         const double fm = f(m);
-        if (fm == 0.0) { lo = hi = m; break; }
-        if (std::signbit(fm) == std::signbit(flo)) { lo = m; flo = fm; } else { hi = m; }
+        if (fm == 0.0) {
+          lo = hi = m;
+          break;
+        }
+        if (std::signbit(fm) == std::signbit(flo)) {
+          lo = m;
+          flo = fm;
+        } else {
+          hi = m;
+        }
       }
       roots.push_back(0.5 * (lo + hi));
     }
@@ -129,9 +137,17 @@ ThetaExtremum max_abs_on_points(const std::function<double(double)>& f,
     for (int it = 0; it < 200; ++it) {
       if (!(x1 > lo && x2 < hi && x1 < x2)) break;
       if (g1 >= g2) {
-        hi = x2; x2 = x1; g2 = g1; x1 = hi - phi * (hi - lo); g1 = g(x1);
+        hi = x2;
+        x2 = x1;
+        g2 = g1;
+        x1 = hi - phi * (hi - lo);
+        g1 = g(x1);
       } else {
-        lo = x1; x1 = x2; g1 = g2; x2 = lo + phi * (hi - lo); g2 = g(x2);
+        lo = x1;
+        x1 = x2;
+        g1 = g2;
+        x2 = lo + phi * (hi - lo);
+        g2 = g(x2);
       }
     }
     const double xm = 0.5 * (lo + hi);

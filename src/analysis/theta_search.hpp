@@ -17,9 +17,9 @@
 namespace gts {
 
 struct ThetaGridOptions {
-  int per_scale = 16;       // grid points per length ℓ = 1/(ϱ k_M) at the break points  [-]
-  double reach = 60.0;      // outer pieces extend to reach/(ϱ k_m) beyond the gap          [-]
-  long max_points = 400000; // cap on points per piece (very wide gaps at huge ϱ)         [-]
+  int per_scale = 16;        // grid points per length ℓ = 1/(ϱ k_M) at the break points  [-]
+  double reach = 60.0;       // outer pieces extend to reach/(ϱ k_m) beyond the gap          [-]
+  long max_points = 400000;  // cap on points per piece (very wide gaps at huge ϱ)         [-]
 };
 
 // Sample points of the three pieces, each sorted and including its finite ends

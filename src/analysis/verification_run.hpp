@@ -9,12 +9,12 @@
 namespace gts {
 
 struct VerifyOptions {
-  ScenarioSetOptions set;        // the generic scenario set
-  ScenarioSimOptions sim;        // its integration and violation tolerances
-  int max_scenarios = 0;         // > 0: a seeded subset of that many scenarios    [-]
-  std::uint64_t subset_seed = 1; // seed of the subset choice
-  int design_random_states = 10; // random initial states of the design's own set  [-]
-  int workers = 2;               // threads for the scenario sets                  [-]
+  ScenarioSetOptions set;         // the generic scenario set
+  ScenarioSimOptions sim;         // its integration and violation tolerances
+  int max_scenarios = 0;          // > 0: a seeded subset of that many scenarios    [-]
+  std::uint64_t subset_seed = 1;  // seed of the subset choice
+  int design_random_states = 10;  // random initial states of the design's own set  [-]
+  int workers = 2;                // threads for the scenario sets                  [-]
   std::function<void(const std::string&)> log;  // progress lines (stderr in the CLI)
 };
 

@@ -143,8 +143,7 @@ ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound
   out.torque_peak = tr.torque_peak_all_steps;
 
   const std::vector<double> ylin =
-      linear_response(pb.controller.gains.k, pb.controller.gains.k_g, bound.z0, sc.reference,
-                      tr.t);
+      linear_response(pb.controller.gains.k, pb.controller.gains.k_g, bound.z0, sc.reference, tr.t);
   for (size_t i = 0; i < tr.t.size(); ++i) {
     out.y_inf = std::max(out.y_inf, std::abs(tr.x[i][0]));
     out.y_lin_inf = std::max(out.y_lin_inf, std::abs(ylin[i]));
@@ -159,8 +158,7 @@ ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound
   out.zdot_scale = sa.zdot_scale;
   out.theta_min = sa.theta_min;
   out.theta_max = sa.theta_max;
-  for (int i = 1; i < 4; ++i)
-    out.bound_deviation_posterior += bound.l1_H[i] * sa.sup_abs[i];
+  for (int i = 1; i < 4; ++i) out.bound_deviation_posterior += bound.l1_H[i] * sa.sup_abs[i];
 
   out.bound_deviation = bound.deviation_bound;
   out.bound_output = bound.output_bound;
@@ -177,8 +175,7 @@ ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound
     out.violates_paper_22 = exceeds(out.y_inf, bound.paper_bound_22);
     out.violates_paper_22_abs = exceeds(out.y_inf, bound.paper_bound_22_abs_sigma);
   }
-  out.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return out;
 }
 

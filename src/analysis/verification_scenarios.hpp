@@ -27,17 +27,17 @@ struct VerificationScenario {
   PlantParams plant;
   std::string pole_set;
   std::vector<std::complex<double>> poles;  // informative when the gains come from k directly
-  StateFeedbackGains gains;                  // k and k_g of (21) used by the law
+  StateFeedbackGains gains;                 // k and k_g of (21) used by the law
   double rho = 1.0;
-  std::string x0_name;            // "paper" or "random<i>"
+  std::string x0_name;  // "paper" or "random<i>"
   PlantState<double> x0;
-  std::string reference_name;     // "step" or "square"
+  std::string reference_name;  // "step" or "square"
   Reference reference;
-  double t_final = 10.0;          // [s]
+  double t_final = 10.0;  // [s]
 };
 
 struct ScenarioSetOptions {
-  int n_rho = 17;                 // ϱ log-spaced over [rho_min, rho_max]              [-]
+  int n_rho = 17;  // ϱ log-spaced over [rho_min, rho_max]              [-]
   double rho_min = 1.0, rho_max = 1e4;
   int random_states = 2;          // seeded random initial states per combination      [-]
   std::uint64_t seed = 20240611;  // std::mt19937_64 seed of the random initial states
@@ -51,11 +51,11 @@ struct ScenarioSetOptions {
 std::vector<VerificationScenario> default_scenario_set(const ScenarioSetOptions& o = {});
 
 struct ScenarioSimOptions {
-  double rtol = 1e-9, atol = 1e-11;   // integrator tolerances
-  double output_dt = 2e-3;            // sample spacing of y and σ                    [s]
-  long max_steps = 400'000;           // step budget (→ max_steps_exceeded)
-  double violation_rel = 1e-6;        // simulated > bound (1 + rel) + abs is a violation
-  double violation_abs = 1e-8;        //                                               [rad]
+  double rtol = 1e-9, atol = 1e-11;  // integrator tolerances
+  double output_dt = 2e-3;           // sample spacing of y and σ                    [s]
+  long max_steps = 400'000;          // step budget (→ max_steps_exceeded)
+  double violation_rel = 1e-6;       // simulated > bound (1 + rel) + abs is a violation
+  double violation_abs = 1e-8;       //                                               [rad]
 };
 
 struct ScenarioOutcome {
@@ -63,28 +63,28 @@ struct ScenarioOutcome {
   Status status = Status::ok;
   std::string message;
   bool applicable = true;
-  double t_reached = 0.0;             // [s]
+  double t_reached = 0.0;  // [s]
   long samples = 0;
-  double y_inf = 0.0;                 // simulated ‖y‖∞                                [rad]
-  double deviation_inf = 0.0;         // simulated ‖y - y_lin‖∞                        [rad]
-  double y_lin_inf = 0.0;             // ‖y_lin‖∞                                       [rad]
-  double bound_deviation = 0.0;       // corrected, a priori                           [rad]
-  double bound_output = 0.0;          // corrected, a priori                           [rad]
+  double y_inf = 0.0;            // simulated ‖y‖∞                                [rad]
+  double deviation_inf = 0.0;    // simulated ‖y - y_lin‖∞                        [rad]
+  double y_lin_inf = 0.0;        // ‖y_lin‖∞                                       [rad]
+  double bound_deviation = 0.0;  // corrected, a priori                           [rad]
+  double bound_output = 0.0;     // corrected, a priori                           [rad]
   double bound_deviation_posterior = 0.0;  // Σ‖H_i‖₁ max_t|σ_i(t)| (measured σ)        [rad]
-  double paper_22 = 0.0, paper_22_abs_sigma = 0.0;                                    // [rad]
-  double ratio_deviation = 0.0;       // deviation_inf / bound_deviation
-  double ratio_output = 0.0;          // y_inf / bound_output
+  double paper_22 = 0.0, paper_22_abs_sigma = 0.0;           // [rad]
+  double ratio_deviation = 0.0;                              // deviation_inf / bound_deviation
+  double ratio_output = 0.0;                                 // y_inf / bound_output
   bool violates_deviation = false, violates_output = false;  // must never be true
   bool violates_paper_22 = false, violates_paper_22_abs = false;
   std::array<double, 4> sigma_measured_sup{};
   double sigma_measured_norm_sup = 0.0;
   double sigma_mismatch_derived = 0.0, sigma_mismatch_paper = 0.0;  // max ‖σ_meas - σ(θ)‖∞
-  double sigma_scale = 0.0;           // max ‖σ_derived(θ(t))‖∞ over the samples
-  double zdot_scale = 0.0;            // max ‖ż‖∞ over the samples (roundoff scale)
-  double torque_peak = 0.0;           // [N·m]
+  double sigma_scale = 0.0;                 // max ‖σ_derived(θ(t))‖∞ over the samples
+  double zdot_scale = 0.0;                  // max ‖ż‖∞ over the samples (roundoff scale)
+  double torque_peak = 0.0;                 // [N·m]
   double theta_min = 0.0, theta_max = 0.0;  // range of θ visited [rad]
   long steps = 0;
-  double seconds = 0.0;               // wall time of simulation + checks              [s]
+  double seconds = 0.0;  // wall time of simulation + checks              [s]
 };
 
 // One scenario against a precomputed bound (bound.applicable must be true to be checked).
@@ -95,8 +95,8 @@ ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound
 // `progress(done, total)` is called from the workers (serialised) after each scenario.
 struct ScenarioSetResult {
   std::vector<VerificationScenario> scenarios;
-  std::vector<Theorem4Bound> bounds;     // one per scenario
-  std::vector<ScenarioOutcome> outcomes; // one per scenario
+  std::vector<Theorem4Bound> bounds;      // one per scenario
+  std::vector<ScenarioOutcome> outcomes;  // one per scenario
   double seconds = 0.0;
 };
 ScenarioSetResult run_scenario_set(const std::vector<VerificationScenario>& scenarios,

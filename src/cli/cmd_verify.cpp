@@ -53,12 +53,14 @@ int run_verify(const VerifyArgs& a) {
     if (d.x0) in.x0 = *d.x0;
     if (d.reference) in.reference = *d.reference;
   }
-  const std::string where = a.design.empty() ? pf.source + ": controller.type" : a.design + ": controller.type";
+  const std::string where =
+      a.design.empty() ? pf.source + ": controller.type" : a.design + ": controller.type";
   if (in.design.type != ControllerType::fl)
     throw InputError(where + " = " + to_string(in.design.type) +
                      ": gts verify checks the feedback-linearising law of Theorem 4; use type fl "
                      "(the derived law; the printed (17) is compared inside the report)");
-  if (a.scenarios < 0) throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
+  if (a.scenarios < 0)
+    throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
   if (a.workers < 1 || a.workers > 64)
     throw InputError("--workers " + std::to_string(a.workers) + ": must be in [1, 64]");
   {
@@ -72,8 +74,9 @@ int run_verify(const VerifyArgs& a) {
   o.max_scenarios = a.scenarios;
   o.workers = a.workers;
   o.log = [](const std::string& s) { std::cerr << "gts verify: " << s << std::endl; };
-  std::cerr << "gts verify: problem " << pf.name << (design_source.empty() ? "" : ", design " + design_source)
-            << ", rho " << in.design.rho << std::endl;
+  std::cerr << "gts verify: problem " << pf.name
+            << (design_source.empty() ? "" : ", design " + design_source) << ", rho "
+            << in.design.rho << std::endl;
   const VerificationReport rep = run_verification(in, o);
 
   // 3. Write.
@@ -92,11 +95,14 @@ int run_verify(const VerifyArgs& a) {
   info.command = cmd.str();
   const auto files = write_verification_report(a.out, rep, in, info);
   std::cerr << "gts verify: " << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
-            << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; " << rep.seconds
-            << " s; wrote " << a.out << " (" << files.size() << " files)" << std::endl;
+            << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; "
+            << rep.seconds << " s; wrote " << a.out << " (" << files.size() << " files)"
+            << std::endl;
   if (!rep.passed()) {
     for (const auto& r : rep.rows)
-      if (r.must_hold && !r.passed) std::cerr << "gts verify: FAILED check " << r.id << ": " << r.claim << " — " << r.toolkit << std::endl;
+      if (r.must_hold && !r.passed)
+        std::cerr << "gts verify: FAILED check " << r.id << ": " << r.claim << " — " << r.toolkit
+                  << std::endl;
     return 3;
   }
   return 0;
@@ -104,17 +110,22 @@ int run_verify(const VerifyArgs& a) {
 
 const RegisterCommand reg{Command{
     "verify",
-    "Check the paper's claims and a design against corrected Theorem-4 bounds (README.md, verification.json, plots)",
+    "Check the paper's claims and a design against corrected Theorem-4 bounds (README.md, "
+    "verification.json, plots)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<VerifyArgs>();
-      sub.add_option("problem", args->problem,
-                     "problem file (YAML) or embedded:NAME whose plant, FL design (controller.type fl), "
-                     "initial_state and reference are verified (default embedded:paper_fl_step_rho20)");
+      sub.add_option(
+          "problem", args->problem,
+          "problem file (YAML) or embedded:NAME whose plant, FL design (controller.type fl), "
+          "initial_state and reference are verified (default embedded:paper_fl_step_rho20)");
       sub.add_option("--design", args->design,
-                     "design.yaml (as written by gts tune): controller: block (type fl, rho, poles or k [, k_g]), "
-                     "optional plant:, initial_state:, reference:, name:, description:, tune: (free-form, not read); "
+                     "design.yaml (as written by gts tune): controller: block (type fl, rho, poles "
+                     "or k [, k_g]), "
+                     "optional plant:, initial_state:, reference:, name:, description:, tune: "
+                     "(free-form, not read); "
                      "replaces the problem's");
-      sub.add_option("--set", args->sets, "override a problem key, e.g. --set controller.rho=200 (repeatable)")
+      sub.add_option("--set", args->sets,
+                     "override a problem key, e.g. --set controller.rho=200 (repeatable)")
           ->allow_extra_args(false);
       sub.add_option("--out", args->out, "output folder (default results/verification)");
       sub.add_option("--scenarios", args->scenarios,
@@ -122,13 +133,18 @@ const RegisterCommand reg{Command{
       sub.add_option("--workers", args->workers, "threads for the scenario sets (default 2)");
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
       sub.footer(
-          "Writes DIR/README.md (one row per claim: claim, paper's number, toolkit's number, verdict,\n"
-          "evidence; then the toolkit checks), DIR/verification.json (status, every claim and check,\n"
+          "Writes DIR/README.md (one row per claim: claim, paper's number, toolkit's number, "
+          "verdict,\n"
+          "evidence; then the toolkit checks), DIR/verification.json (status, every claim and "
+          "check,\n"
           "the design's bound, every scenario), DIR/*.csv and DIR/{eta_vs_theta, eta_sup_vs_rho,\n"
-          "iota_range, sigma_bound, scenario_bounds, steady_state_vs_rho}.png with their .gp scripts.\n"
-          "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's claims),\n"
+          "iota_range, sigma_bound, scenario_bounds, steady_state_vs_rho}.png with their .gp "
+          "scripts.\n"
+          "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's "
+          "claims),\n"
           "2 bad input (nothing written), 3 a toolkit check failed (the report says which).\n\n"
-          "Problem keys used: plant.*, controller.{type, rho, poles | k, k_g, torque_limit, sample_time,\n"
+          "Problem keys used: plant.*, controller.{type, rho, poles | k, k_g, torque_limit, "
+          "sample_time,\n"
           "iota_min}, initial_state.*, reference.*, simulation.t_final (see gts simulate --help).");
       return [args]() { return run_verify(*args); };
     }}};

@@ -1,9 +1,9 @@
 #include "cli/verify_report.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -35,8 +35,9 @@ int col(const DataTable& t, const std::string& name) {
 }
 
 // A copy of `t` with a derived column.
-DataTable with_column(DataTable t, const std::string& name,
-                      const std::function<double(const DataTable&, const std::vector<double>&)>& f) {
+DataTable with_column(
+    DataTable t, const std::string& name,
+    const std::function<double(const DataTable&, const std::vector<double>&)>& f) {
   const DataTable ref = t;
   t.columns.push_back(name);
   for (auto& r : t.rows) r.push_back(f(ref, r));
@@ -57,9 +58,12 @@ void write_table(const std::string& dir, const DataTable& t, const std::string& 
 std::string md(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '|') o += "\\|";
-    else if (c == '\n') o += ' ';
-    else o += c;
+    if (c == '|')
+      o += "\\|";
+    else if (c == '\n')
+      o += ' ';
+    else
+      o += c;
   }
   return o;
 }
@@ -67,9 +71,14 @@ std::string md(const std::string& s) {
 json claim_json(const ClaimRow& r) {
   json n = json::object();
   for (const auto& [k, v] : r.numbers) n[k] = json_number(v);
-  return {{"id", r.id},           {"claim", r.claim},         {"paper", r.paper},
-          {"toolkit", r.toolkit}, {"verdict", r.verdict},     {"evidence", r.evidence},
-          {"must_hold", r.must_hold}, {"passed", r.must_hold ? json(r.passed) : json(nullptr)},
+  return {{"id", r.id},
+          {"claim", r.claim},
+          {"paper", r.paper},
+          {"toolkit", r.toolkit},
+          {"verdict", r.verdict},
+          {"evidence", r.evidence},
+          {"must_hold", r.must_hold},
+          {"passed", r.must_hold ? json(r.passed) : json(nullptr)},
           {"numbers", n}};
 }
 
@@ -138,45 +147,65 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
   std::vector<PlotSpec> out;
   const std::string rho_txt = fmt(in.design.rho);
   {
-    PlotSpec s{"eta_vs_theta", "Softening error η = Dead − T_s at ϱ = " + rho_txt + " against the bounds",
-               "eta_vs_theta.csv", {}, 950, 850};
+    PlotSpec s{"eta_vs_theta",
+               "Softening error η = Dead − T_s at ϱ = " + rho_txt + " against the bounds",
+               "eta_vs_theta.csv",
+               {},
+               950,
+               850};
     PlotPanel a;
     a.title = "wide view (η peaks far from the gap when k_l ≠ k_r)";
     a.xlabel = "θ [rad]";
     a.ylabel = "η [N·m]";
     a.series.push_back({"theta", "eta", "η(θ)", "lines", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"theta", "sup_abs_eta", "±sup_θ|η| (toolkit)", "lines", 1.4, "#2ca02c", "2", ""});
+    a.series.push_back(
+        {"theta", "sup_abs_eta", "±sup_θ|η| (toolkit)", "lines", 1.4, "#2ca02c", "2", ""});
     a.series.push_back({"theta", "minus_sup_abs_eta", "", "lines", 1.4, "#2ca02c", "2", ""});
-    a.series.push_back({"theta", "paper8_lower_printed", "(8) lower bound as printed", "lines", 1.4, "#d62728", "3", ""});
-    a.series.push_back({"theta", "paper8_upper_printed", "(8) upper bound as printed", "lines", 1.4, "#ff7f0e", "3", ""});
+    a.series.push_back({"theta", "paper8_lower_printed", "(8) lower bound as printed", "lines", 1.4,
+                        "#d62728", "3", ""});
+    a.series.push_back({"theta", "paper8_upper_printed", "(8) upper bound as printed", "lines", 1.4,
+                        "#ff7f0e", "3", ""});
     PlotPanel b = a;
-    b.title = "zoom on the gap [−α_l, α_r]: the printed lower bound lies above the printed upper bound";
+    b.title =
+        "zoom on the gap [−α_l, α_r]: the printed lower bound lies above the printed upper bound";
     b.series.erase(b.series.begin() + 1, b.series.begin() + 3);  // ±sup|η| would squash the view
     for (auto& se : b.series) se.data = "eta_vs_theta_zoom.csv";
-    b.series.push_back({"theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines", 1.2, "#9467bd", "4",
-                        "eta_vs_theta_zoom.csv"});
-    b.series.push_back({"theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines", 1.2, "#8c564b", "4",
-                        "eta_vs_theta_zoom.csv"});
+    b.series.push_back({"theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines", 1.2,
+                        "#9467bd", "4", "eta_vs_theta_zoom.csv"});
+    b.series.push_back({"theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines", 1.2,
+                        "#8c564b", "4", "eta_vs_theta_zoom.csv"});
     a.key = b.key = "outside right top";
     s.panels = {a, b};
     out.push_back(s);
   }
   {
-    PlotSpec s{"eta_sup_vs_rho", "sup_θ|η| against ϱ: toolkit (exact), (8), ln2/ϱ", "eta_sup_vs_rho.csv", {}, 900, 600};
+    PlotSpec s{"eta_sup_vs_rho",
+               "sup_θ|η| against ϱ: toolkit (exact), (8), ln2/ϱ",
+               "eta_sup_vs_rho.csv",
+               {},
+               900,
+               600};
     PlotPanel a;
     a.xlabel = "soft degree ϱ [1/(N·m)]";
     a.ylabel = "[N·m]";
     a.logx = a.logy = true;
-    a.series.push_back({"rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)", "lines", 1.6, "#d62728", "2", ""});
-    a.series.push_back({"rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3", ""});
+    a.series.push_back(
+        {"rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4", "", ""});
+    a.series.push_back({"rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)",
+                        "lines", 1.6, "#d62728", "2", ""});
+    a.series.push_back(
+        {"rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3", ""});
     a.key = "bottom left";
     s.panels = {a};
     out.push_back(s);
   }
   {
-    PlotSpec s{"iota_range", "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M", "iota_range_vs_rho.csv",
-               {}, 900, 600};
+    PlotSpec s{"iota_range",
+               "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M",
+               "iota_range_vs_rho.csv",
+               {},
+               900,
+               600};
     PlotPanel a;
     a.xlabel = "soft degree ϱ [1/(N·m)]";
     a.ylabel = "ι [N·m/rad]";
@@ -185,38 +214,52 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
     a.series.push_back({"rho", "iota_inf", "inf_θ ι", "linespoints", 2.0, "#1f77b4", "", ""});
     a.series.push_back({"rho", "k_M", "k_M = max(k_l, k_r)", "lines", 1.4, "#555555", "2", ""});
     a.series.push_back({"rho", "k_m", "k_m = min(k_l, k_r)", "lines", 1.4, "#999999", "2", ""});
-    a.series.push_back({"rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4, "#2ca02c", "3", ""});
+    a.series.push_back(
+        {"rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4, "#2ca02c", "3", ""});
     a.key = "bottom left";
     s.panels = {a};
     out.push_back(s);
   }
   {
-    PlotSpec s{"sigma_bound", "Modelling error σ of (18): Lemma 1's σ*/ϱ against the true sup and measured values",
-               "sigma_bound_vs_rho.csv", {}, 900, 600};
+    PlotSpec s{"sigma_bound",
+               "Modelling error σ of (18): Lemma 1's σ*/ϱ against the true sup and measured values",
+               "sigma_bound_vs_rho.csv",
+               {},
+               900,
+               600};
     PlotPanel a;
     a.xlabel = "soft degree ϱ [1/(N·m)]";
     a.ylabel = "‖σ‖ [SI]";
     a.logx = a.logy = true;
-    a.series.push_back({"rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)", "lines", 1.8, "#d62728", "2", ""});
-    a.series.push_back({"rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c", "", ""});
-    a.series.push_back({"rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios", "points pointtype 7 pointsize 0.6",
-                        1.0, "#ff7f0e", "", "sigma_measured_scenarios.csv"});
+    a.series.push_back({"rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)",
+                        "lines", 1.8, "#d62728", "2", ""});
+    a.series.push_back(
+        {"rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c", "", ""});
+    a.series.push_back(
+        {"rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4", "", ""});
+    a.series.push_back({"rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios",
+                        "points pointtype 7 pointsize 0.6", 1.0, "#ff7f0e", "",
+                        "sigma_measured_scenarios.csv"});
     a.key = "bottom left";
     s.panels = {a};
     out.push_back(s);
   }
   {
-    PlotSpec s{"scenario_bounds", "Scenario set: simulated against bounds (points above 1 violate a bound)",
-               "scenario_bounds.csv", {}, 950, 900};
+    PlotSpec s{"scenario_bounds",
+               "Scenario set: simulated against bounds (points above 1 violate a bound)",
+               "scenario_bounds.csv",
+               {},
+               950,
+               900};
     PlotPanel a;
     a.title = "|y − y_{lin}| (simulated) against the corrected deviation bound";
     a.xlabel = "corrected bound Σ‖H_i‖₁ sup|σ_i| [rad]";
     a.ylabel = "sup_t |y − y_{lin}| [rad]";
     a.logx = a.logy = true;
-    a.series.push_back({"deviation_bound", "deviation_simulated", "scenarios", "points pointtype 7 pointsize 0.5", 1.0,
-                        "#1f77b4", "", ""});
-    a.series.push_back({"deviation_bound", "deviation_bound", "simulated = bound", "lines", 1.4, "#d62728", "2", ""});
+    a.series.push_back({"deviation_bound", "deviation_simulated", "scenarios",
+                        "points pointtype 7 pointsize 0.5", 1.0, "#1f77b4", "", ""});
+    a.series.push_back({"deviation_bound", "deviation_bound", "simulated = bound", "lines", 1.4,
+                        "#d62728", "2", ""});
     a.key = "top left";
     PlotPanel b;
     b.title = "‖y‖∞ / bound against ϱ";
@@ -224,34 +267,43 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
     b.ylabel = "ratio [-]";
     b.logx = true;
     b.logy = true;
-    b.series.push_back({"rho", "ratio_paper22_abs", "(22) read with |σ*|", "points pointtype 6 pointsize 0.7", 1.0,
-                        "#d62728", "", ""});
-    b.series.push_back({"rho", "ratio_output", "corrected output bound", "points pointtype 7 pointsize 0.5", 1.0,
-                        "#2ca02c", "", ""});
+    b.series.push_back({"rho", "ratio_paper22_abs", "(22) read with |σ*|",
+                        "points pointtype 6 pointsize 0.7", 1.0, "#d62728", "", ""});
+    b.series.push_back({"rho", "ratio_output", "corrected output bound",
+                        "points pointtype 7 pointsize 0.5", 1.0, "#2ca02c", "", ""});
     b.hlines.push_back({1.0, "ratio = 1", "#000000", "2"});
     b.key = "bottom right";
     s.panels = {a, b};
     out.push_back(s);
   }
   {
-    PlotSpec s{"steady_state_vs_rho", "Steady state of (23) against ϱ and its torque cost", "steady_state_vs_rho.csv",
-               {}, 950, 900};
+    PlotSpec s{"steady_state_vs_rho",
+               "Steady state of (23) against ϱ and its torque cost",
+               "steady_state_vs_rho.csv",
+               {},
+               950,
+               900};
     PlotPanel a;
     a.title = "steady-state error (r* − y_{ss})";
     a.xlabel = "soft degree ϱ [1/(N·m)]";
     a.ylabel = "[rad]";
     a.logx = a.logy = true;
-    a.series.push_back({"rho", "worst_equilibrium_error", "worst over the equilibrium set", "linespoints", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "abs_simulated_final_error", "|simulated from x0|", "linespoints", 1.4, "#ff7f0e", "", ""});
-    a.series.push_back({"rho", "deviation_bound", "corrected deviation bound", "lines", 1.6, "#2ca02c", "2", ""});
+    a.series.push_back({"rho", "worst_equilibrium_error", "worst over the equilibrium set",
+                        "linespoints", 2.0, "#1f77b4", "", ""});
+    a.series.push_back({"rho", "abs_simulated_final_error", "|simulated from x0|", "linespoints",
+                        1.4, "#ff7f0e", "", ""});
+    a.series.push_back(
+        {"rho", "deviation_bound", "corrected deviation bound", "lines", 1.6, "#2ca02c", "2", ""});
     a.key = "top right";
     PlotPanel b;
     b.title = "torque peak";
     b.xlabel = "soft degree ϱ [1/(N·m)]";
     b.ylabel = "max|τ| [N·m]";
     b.logx = b.logy = true;
-    b.series.push_back({"rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd", "", ""});
-    b.series.push_back({"rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b", "", ""});
+    b.series.push_back(
+        {"rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd", "", ""});
+    b.series.push_back(
+        {"rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b", "", ""});
     b.key = "top left";
     s.panels = {a, b};
     out.push_back(s);
@@ -261,51 +313,60 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
 }
 
 // ---- README ----------------------------------------------------------------------------
-std::string readme(const VerificationReport& rep, const VerifyInputs& in, const VerifyReportInfo& info,
-                   const std::vector<std::string>& pngs) {
+std::string readme(const VerificationReport& rep, const VerifyInputs& in,
+                   const VerifyReportInfo& info, const std::vector<std::string>& pngs) {
   std::ostringstream os;
   const PlantParams& p = in.plant;
   os << "# gts verify — the paper's claims, checked\n\n";
-  os << "Produced by `" << info.command << "` (" << fmt(rep.seconds, 3) << " s). Problem `" << info.problem_name
-     << "` (" << info.problem_source << ")";
+  os << "Produced by `" << info.command << "` (" << fmt(rep.seconds, 3) << " s). Problem `"
+     << info.problem_name << "` (" << info.problem_source << ")";
   if (!info.design_source.empty()) os << ", design `" << info.design_source << "`";
   os << ".\n\n";
-  os << "**Status: " << (rep.passed() ? "ok" : "FAILED") << "** — " << rep.must_hold - rep.must_hold_failed << "/"
-     << rep.must_hold << " toolkit checks (must hold) pass. The verdicts on the paper's own claims do not affect the "
+  os << "**Status: " << (rep.passed() ? "ok" : "FAILED") << "** — "
+     << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
+     << " toolkit checks (must hold) pass. The verdicts on the paper's own claims do not affect "
+        "the "
      << "status: a failing paper claim is a finding.\n\n";
-  os << "Plant: J_m = " << fmt(p.J_m) << ", J_l = " << fmt(p.J_l) << " kg·m², c_m = " << fmt(p.c_m) << ", c_l = "
-     << fmt(p.c_l) << " N·m·s/rad, N0 = " << fmt(p.N0) << ", k_l = " << fmt(p.k_l) << ", k_r = " << fmt(p.k_r)
-     << " N·m/rad, α_l = " << fmt(p.alpha_l) << ", α_r = " << fmt(p.alpha_r) << " rad. Design: FL law (derived), ϱ = "
-     << fmt(in.design.rho) << ", k = [" << fmt(in.design.gains.k[0]) << ", " << fmt(in.design.gains.k[1]) << ", "
-     << fmt(in.design.gains.k[2]) << ", " << fmt(in.design.gains.k[3]) << "], k_g = " << fmt(in.design.gains.k_g)
-     << "; x0 = (" << fmt(in.x0[0]) << ", " << fmt(in.x0[1]) << ", " << fmt(in.x0[2]) << ", " << fmt(in.x0[3])
-     << "); reference " << to_string(in.reference.type) << ".\n\n";
-  os << "## The paper's claims\n\n| # | claim | paper | toolkit | verdict | evidence |\n|---|---|---|---|---|---|\n";
+  os << "Plant: J_m = " << fmt(p.J_m) << ", J_l = " << fmt(p.J_l) << " kg·m², c_m = " << fmt(p.c_m)
+     << ", c_l = " << fmt(p.c_l) << " N·m·s/rad, N0 = " << fmt(p.N0) << ", k_l = " << fmt(p.k_l)
+     << ", k_r = " << fmt(p.k_r) << " N·m/rad, α_l = " << fmt(p.alpha_l)
+     << ", α_r = " << fmt(p.alpha_r) << " rad. Design: FL law (derived), ϱ = " << fmt(in.design.rho)
+     << ", k = [" << fmt(in.design.gains.k[0]) << ", " << fmt(in.design.gains.k[1]) << ", "
+     << fmt(in.design.gains.k[2]) << ", " << fmt(in.design.gains.k[3])
+     << "], k_g = " << fmt(in.design.gains.k_g) << "; x0 = (" << fmt(in.x0[0]) << ", "
+     << fmt(in.x0[1]) << ", " << fmt(in.x0[2]) << ", " << fmt(in.x0[3]) << "); reference "
+     << to_string(in.reference.type) << ".\n\n";
+  os << "## The paper's claims\n\n| # | claim | paper | toolkit | verdict | evidence "
+        "|\n|---|---|---|---|---|---|\n";
   for (const auto& r : rep.rows)
     if (!r.must_hold)
-      os << "| " << r.id << " | " << md(r.claim) << " | " << md(r.paper) << " | " << md(r.toolkit) << " | **"
-         << md(r.verdict) << "** | " << md(r.evidence) << " |\n";
+      os << "| " << r.id << " | " << md(r.claim) << " | " << md(r.paper) << " | " << md(r.toolkit)
+         << " | **" << md(r.verdict) << "** | " << md(r.evidence) << " |\n";
   os << "\n## Toolkit checks (must hold; `gts verify` exits 3 if one fails)\n\n"
      << "| # | check | toolkit | result | evidence |\n|---|---|---|---|---|\n";
   for (const auto& r : rep.rows)
     if (r.must_hold)
-      os << "| " << r.id << " | " << md(r.claim) << " | " << md(r.toolkit) << " | **" << (r.passed ? "pass" : "FAIL")
-         << "** | " << md(r.evidence) << " |\n";
+      os << "| " << r.id << " | " << md(r.claim) << " | " << md(r.toolkit) << " | **"
+         << (r.passed ? "pass" : "FAIL") << "** | " << md(r.evidence) << " |\n";
   const Theorem4Bound& b = rep.design_bound;
   os << "\n## The corrected bounds (what the toolkit proves and uses)\n\n"
      << "On the hard plant under the derived law, z of (15) obeys ż = A_c z + b k_g r + σ(θ) with\n"
-     << "σ = [0, N0η/J_l, −c_l N0η/J_l², (N0η/J_l)(c_l²/J_l² − ι(1/J_m + N0²/J_l))]ᵀ, a function of θ alone. "
+     << "σ = [0, N0η/J_l, −c_l N0η/J_l², (N0η/J_l)(c_l²/J_l² − ι(1/J_m + N0²/J_l))]ᵀ, a function "
+        "of θ alone. "
      << "With y_lin the exact linear response from z0 and H_i = [cᵀ(sI − A_c)⁻¹]_i:\n\n"
      << "- |y(t) − y_lin(t)| ≤ Σ_{i=2..4} ‖H_i‖₁ sup_θ|σ_i(θ)|  (deviation bound)\n"
-     << "- |y(t)| ≤ ‖cᵀ(sI − A_c)⁻¹b‖₁ |k_g| ‖r‖∞ + sup_t|cᵀe^{A_c t} z0| + deviation bound  (output bound)\n"
+     << "- |y(t)| ≤ ‖cᵀ(sI − A_c)⁻¹b‖₁ |k_g| ‖r‖∞ + sup_t|cᵀe^{A_c t} z0| + deviation bound  "
+        "(output bound)\n"
      << "- sup_θ|η| < ln2/ϱ; ι ∈ (0, k_l + k_r); ‖σ(t)‖ ≤ (N0 sup|η|/J_l)√(1 + c_l²/J_l² + G²)\n\n"
-     << "For this design: sup|η| = " << fmt(b.sup_eta) << " N·m, ι ∈ [" << fmt(b.iota_inf) << ", " << fmt(b.iota_sup)
-     << "] N·m/rad, sup|σ_i| = [" << fmt(b.sigma_sup[1]) << ", " << fmt(b.sigma_sup[2]) << ", " << fmt(b.sigma_sup[3])
-     << "], ‖H_b‖₁ = " << fmt(b.l1_Hb, 10) << ", ‖H_i‖₁ = [" << fmt(b.l1_H[0], 10) << ", " << fmt(b.l1_H[1], 10) << ", "
-     << fmt(b.l1_H[2], 10) << ", " << fmt(b.l1_H[3], 10) << "], sup|y_free| = " << fmt(b.free_response_sup)
-     << " rad: deviation bound **" << fmt(b.deviation_bound) << " rad**, output bound **" << fmt(b.output_bound)
-     << " rad** (‖r‖∞ = " << fmt(b.r_inf_norm) << "); (22) as printed " << fmt(b.paper_bound_22) << " rad, with |σ*| "
-     << fmt(b.paper_bound_22_abs_sigma) << " rad.";
+     << "For this design: sup|η| = " << fmt(b.sup_eta) << " N·m, ι ∈ [" << fmt(b.iota_inf) << ", "
+     << fmt(b.iota_sup) << "] N·m/rad, sup|σ_i| = [" << fmt(b.sigma_sup[1]) << ", "
+     << fmt(b.sigma_sup[2]) << ", " << fmt(b.sigma_sup[3]) << "], ‖H_b‖₁ = " << fmt(b.l1_Hb, 10)
+     << ", ‖H_i‖₁ = [" << fmt(b.l1_H[0], 10) << ", " << fmt(b.l1_H[1], 10) << ", "
+     << fmt(b.l1_H[2], 10) << ", " << fmt(b.l1_H[3], 10)
+     << "], sup|y_free| = " << fmt(b.free_response_sup) << " rad: deviation bound **"
+     << fmt(b.deviation_bound) << " rad**, output bound **" << fmt(b.output_bound)
+     << " rad** (‖r‖∞ = " << fmt(b.r_inf_norm) << "); (22) as printed " << fmt(b.paper_bound_22)
+     << " rad, with |σ*| " << fmt(b.paper_bound_22_abs_sigma) << " rad.";
   if (!b.applicable) os << " Not applicable: " << b.not_applicable_reason << ".";
   os << "\n\n## Scenario set\n\n";
   const auto& R = rep.scenarios;
@@ -313,30 +374,43 @@ std::string readme(const VerificationReport& rep, const VerifyInputs& in, const 
   for (size_t i = 0; i < R.outcomes.size(); ++i)
     ++by_plant[R.scenarios[i].plant_name][to_string(R.outcomes[i].status)];
   os << R.outcomes.size() << " scenarios (" << fmt(R.seconds, 3)
-     << " s): the derived FL law on the HARD plant, ϱ log-spaced over [1, 1e4], pole sets (−3)⁴ (paper), −1,−2,−3,−4, "
-     << "−2±2i/−3±i, −0.5±3i/−2,−2 (lightly damped), (−8)⁴, Butterworth radius 3; plants Table I, equal rigidities, "
-     << "a 10× wider gap, 100× stiffer gears; the paper's x0 and seeded random x0; step r = 2 and a ±1 square wave "
-     << "(period 10 s). Every scenario is in verification.json; statuses per plant:\n\n| plant | statuses |\n|---|---|\n";
+     << " s): the derived FL law on the HARD plant, ϱ log-spaced over [1, 1e4], pole sets (−3)⁴ "
+        "(paper), −1,−2,−3,−4, "
+     << "−2±2i/−3±i, −0.5±3i/−2,−2 (lightly damped), (−8)⁴, Butterworth radius 3; plants Table I, "
+        "equal rigidities, "
+     << "a 10× wider gap, 100× stiffer gears; the paper's x0 and seeded random x0; step r = 2 and "
+        "a ±1 square wave "
+     << "(period 10 s). Every scenario is in verification.json; statuses per plant:\n\n| plant | "
+        "statuses |\n|---|---|\n";
   for (const auto& [pl, st] : by_plant) {
     os << "| " << pl << " | ";
     bool first = true;
-    for (const auto& [s, n] : st) { os << (first ? "" : ", ") << n << " " << s; first = false; }
+    for (const auto& [s, n] : st) {
+      os << (first ? "" : ", ") << n << " " << s;
+      first = false;
+    }
     os << " |\n";
   }
-  os << "\nA scenario stopped by `controller_singular` (ι < 1e-12 k_m in the gap: the law cannot be evaluated) or "
-     << "`step_size_underflow` (the law's torque is so large the integrator cannot follow) is reported with that "
+  os << "\nA scenario stopped by `controller_singular` (ι < 1e-12 k_m in the gap: the law cannot "
+        "be evaluated) or "
+     << "`step_size_underflow` (the law's torque is so large the integrator cannot follow) is "
+        "reported with that "
      << "status; its samples up to the stop are still checked against the bounds.\n\n## Plots\n\n";
   for (const auto& f : pngs) os << "![" << f << "](" << f << ")\n\n";
-  os << "Each PNG has its gnuplot script (.gp) and data (.csv) beside it; `gnuplot NAME.gp` in this folder redraws it.\n\n"
-     << "## Files\n\n- `verification.json`: status, every claim and check (with machine-readable numbers), the design's "
+  os << "Each PNG has its gnuplot script (.gp) and data (.csv) beside it; `gnuplot NAME.gp` in "
+        "this folder redraws it.\n\n"
+     << "## Files\n\n- `verification.json`: status, every claim and check (with machine-readable "
+        "numbers), the design's "
      << "bound, every scenario.\n- `*.csv`: the data behind the plots.\n";
   return os.str();
 }
 
 }  // namespace
 
-std::vector<std::string> write_verification_report(const std::string& dir, const VerificationReport& rep,
-                                                   const VerifyInputs& in, const VerifyReportInfo& info) {
+std::vector<std::string> write_verification_report(const std::string& dir,
+                                                   const VerificationReport& rep,
+                                                   const VerifyInputs& in,
+                                                   const VerifyReportInfo& info) {
   make_dirs(dir);
   std::vector<std::string> written;
   // Data tables, with the derived columns the plots need.
@@ -362,9 +436,10 @@ std::vector<std::string> write_verification_report(const std::string& dir, const
       t = with_column(t, "ratio_paper22_abs", ratio("y_inf_simulated", "paper22_abs_sigma"));
     }
     if (t.name == "steady_state_vs_rho")
-      t = with_column(t, "abs_simulated_final_error", [](const DataTable& d, const std::vector<double>& r) {
-        return std::abs(r[size_t(col(d, "simulated_final_error"))]);
-      });
+      t = with_column(t, "abs_simulated_final_error",
+                      [](const DataTable& d, const std::vector<double>& r) {
+                        return std::abs(r[size_t(col(d, "simulated_final_error"))]);
+                      });
     write_table(dir, t, "gts verify: " + t.name);
     written.push_back(t.name + ".csv");
   }

@@ -11,7 +11,8 @@ DesignFile parse_design_text(const std::string& text, const std::string& source,
                              const std::string& base_dir) {
   const YNode root = load_yaml_text(text, source);
   if (!root.is_map()) root.fail("a design file is a mapping with a controller: block");
-  root.check_keys({"name", "description", "plant", "controller", "initial_state", "reference", "tune"});
+  root.check_keys(
+      {"name", "description", "plant", "controller", "initial_state", "reference", "tune"});
   DesignFile d;
   d.source = source;
   d.name = std::filesystem::path(source).stem().string();

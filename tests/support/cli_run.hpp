@@ -29,7 +29,8 @@ inline std::string shell_quote(const std::string& s) {
 struct ScratchDir {
   std::filesystem::path dir;
   explicit ScratchDir(const std::string& tag) {
-    dir = std::filesystem::temp_directory_path() / ("gts_test_" + tag + "_" + std::to_string(::getpid()));
+    dir = std::filesystem::temp_directory_path() /
+          ("gts_test_" + tag + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
   }
@@ -52,8 +53,9 @@ struct CliRun {
 inline CliRun run_cli(const std::string& args, const ScratchDir& s) {
   CliRun r;
   const auto o = s.dir / "stdout.txt", e = s.dir / "stderr.txt";
-  const std::string cmd = "cd " + shell_quote(s.dir.string()) + " && " + shell_quote(GTS_CLI) + " " + args +
-                          " >" + shell_quote(o.string()) + " 2>" + shell_quote(e.string());
+  const std::string cmd = "cd " + shell_quote(s.dir.string()) + " && " + shell_quote(GTS_CLI) +
+                          " " + args + " >" + shell_quote(o.string()) + " 2>" +
+                          shell_quote(e.string());
   const int st = std::system(cmd.c_str());
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   r.out = slurp(o);
