@@ -16,26 +16,13 @@ std::vector<VerificationScenario> design_scenarios(const VerifyInputs& in, int r
                                                    std::uint64_t seed) {
   std::vector<VerificationScenario> out;
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
   std::vector<std::pair<std::string, PlantState<double>>> x0s{{"problem", in.x0}};
-  for (int k = 0; k < random_states; ++k) {
-    const double thl = uni(-1.0, 3.0), oml = uni(-1.0, 1.0);
-    const double th = uni(-0.05, 0.05), thd = uni(-1.0, 1.0);
-    x0s.push_back({"random" + std::to_string(k),
-                   PlantState<double>(thl, oml, in.plant.N0 * thl + th, in.plant.N0 * oml + thd)});
-  }
+  for (int k = 0; k < random_states; ++k)
+    x0s.push_back({"random" + std::to_string(k), random_initial_state(rng, in.plant.N0)});
   std::vector<std::tuple<std::string, Reference, double>> refs;
   if (piecewise_constant(in.reference)) refs.push_back({"problem", in.reference, in.t_final});
-  Reference step;
-  step.type = Reference::Type::step;
-  step.value = 2.0;
-  Reference square;
-  square.type = Reference::Type::square;
-  square.amplitude = 1.0;
-  square.period = 10.0;
-  refs.push_back({"step", step, 15.0});
-  refs.push_back({"square", square, 20.0});
+  refs.push_back({"step", scenario_step_reference(), 15.0});
+  refs.push_back({"square", scenario_square_reference(), 20.0});
   int id = 0;
   for (const auto& [xn, x0] : x0s)
     for (const auto& [rn, r, T] : refs) {

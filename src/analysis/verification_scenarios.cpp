@@ -58,11 +58,33 @@ std::vector<NamedPoles> scenario_pole_sets() {
 
 }  // namespace
 
+Reference scenario_step_reference() {
+  Reference r;
+  r.type = Reference::Type::step;
+  r.value = 2.0;
+  return r;
+}
+
+Reference scenario_square_reference() {
+  Reference r;
+  r.type = Reference::Type::square;
+  r.amplitude = 1.0;
+  r.offset = 0.0;
+  r.period = 10.0;
+  return r;
+}
+
+PlantState<double> random_initial_state(std::mt19937_64& rng, double N0) {
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
+  const double thl = uni(-1.0, 3.0), oml = uni(-1.0, 1.0);
+  const double th = uni(-0.05, 0.05), thd = uni(-1.0, 1.0);
+  return PlantState<double>(thl, oml, N0 * thl + th, N0 * oml + thd);
+}
+
 std::vector<VerificationScenario> default_scenario_set(const ScenarioSetOptions& o) {
   std::vector<VerificationScenario> out;
   std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> U(0.0, 1.0);
-  auto uni = [&](double a, double b) { return a + (b - a) * U(rng); };
   const auto plants = scenario_plants();
   const auto poles = scenario_pole_sets();
   std::vector<double> rhos;
@@ -70,14 +92,7 @@ std::vector<VerificationScenario> default_scenario_set(const ScenarioSetOptions&
     const double f = o.n_rho > 1 ? double(i) / double(o.n_rho - 1) : 0.0;
     rhos.push_back(o.rho_min * std::pow(o.rho_max / o.rho_min, f));
   }
-  Reference step;
-  step.type = Reference::Type::step;
-  step.value = 2.0;
-  Reference square;
-  square.type = Reference::Type::square;
-  square.amplitude = 1.0;
-  square.offset = 0.0;
-  square.period = 10.0;
+  const Reference step = scenario_step_reference(), square = scenario_square_reference();
   int id = 0;
   for (const auto& pl : plants)
     for (const auto& ps : poles)
@@ -85,13 +100,8 @@ std::vector<VerificationScenario> default_scenario_set(const ScenarioSetOptions&
         // Initial states: the paper's, then seeded random ones (θ_l, ω_l, θ, θ̇ uniform).
         std::vector<std::pair<std::string, PlantState<double>>> x0s;
         x0s.push_back({"paper", PlantState<double>(2.0, 0.5, 10.0, 1.0)});
-        for (int k = 0; k < o.random_states; ++k) {
-          const double thl = uni(-1.0, 3.0), oml = uni(-1.0, 1.0);
-          const double th = uni(-0.05, 0.05), thd = uni(-1.0, 1.0);
-          const double N0 = pl.p.N0;
-          x0s.push_back({"random" + std::to_string(k),
-                         PlantState<double>(thl, oml, N0 * thl + th, N0 * oml + thd)});
-        }
+        for (int k = 0; k < o.random_states; ++k)
+          x0s.push_back({"random" + std::to_string(k), random_initial_state(rng, pl.p.N0)});
         for (const auto& [xname, x0] : x0s)
           for (int ref = 0; ref < 2; ++ref) {
             VerificationScenario sc;

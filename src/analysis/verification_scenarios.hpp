@@ -12,6 +12,7 @@
 #include <complex>
 #include <cstdint>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,13 @@ struct ScenarioSetOptions {
   double t_step = 15.0;           // horizon of the step scenarios                      [s]
   double t_square = 20.0;         // horizon of the square-wave scenarios               [s]
 };
+
+// The scenario references: a step to 2 rad and a ±1 rad square wave of period 10 s.
+Reference scenario_step_reference();
+Reference scenario_square_reference();
+// A seeded random initial state: θ_l ∈ U[-1, 3] rad, ω_l ∈ U[-1, 1] rad/s, and the gear
+// state θ = θ_m − N0 θ_l ∈ U[-0.05, 0.05] rad, θ̇ ∈ U[-1, 1] rad/s.
+PlantState<double> random_initial_state(std::mt19937_64& rng, double N0);
 
 // Plants: Table I ("paper"), equal rigidities ("equal_k"), a 10× wider gap ("wide_gap"),
 // 100× stiffer gears ("stiff"). Pole sets: the paper's (-3)^4, distinct real, two complex
