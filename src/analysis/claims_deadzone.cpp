@@ -118,8 +118,8 @@ void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
     r.claim = "Theorem 1: the softening error η = Dead − T_s vanishes as ϱ → ∞";
     r.paper = "lim_{ϱ→∞} |η(θ)| = 0";
     r.toolkit = "sup_θ|η| = " + fmt(Sd.sup_abs) + " N·m at ϱ = " + fmt(rho_d) + "; ϱ·sup|η| ∈ [" +
-                fmt(lo) + ", " + fmt(hi) + "] ≤ ln 2 over ϱ ∈ [" + fmt(ctx.rho_grid.front()) +
-                ", " + fmt(ctx.rho_grid.back()) + "]";
+                fmt(lo, 6) + ", " + fmt(hi, 6) + "] < ln 2 = 0.693147 over ϱ ∈ [" +
+                fmt(ctx.rho_grid.front()) + ", " + fmt(ctx.rho_grid.back()) + "]";
     r.verdict = "holds";
     r.evidence = "every term of η on every piece is sp(x)/ϱ with x ≤ 0, so |η| < ln2/ϱ for all θ";
     r.numbers = {{"sup_abs_eta", Sd.sup_abs}, {"rho_times_sup_min", lo}, {"rho_times_sup_max", hi}};

@@ -250,6 +250,7 @@ void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   {
     int bad = 0, ok = 0;
     double rho_bad_min = INFINITY, tp_max = 0;
+    std::string plant_bad;
     for (size_t i = 0; i < ctx.scenarios.outcomes.size(); ++i) {
       const auto& o = ctx.scenarios.outcomes[i];
       if (o.status == Status::ok) {
@@ -257,7 +258,10 @@ void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
         tp_max = std::max(tp_max, o.torque_peak);
       } else {
         ++bad;
-        rho_bad_min = std::min(rho_bad_min, ctx.scenarios.scenarios[i].rho);
+        if (ctx.scenarios.scenarios[i].rho < rho_bad_min) {
+          rho_bad_min = ctx.scenarios.scenarios[i].rho;
+          plant_bad = ctx.scenarios.scenarios[i].plant_name;
+        }
       }
     }
     ClaimRow r;
@@ -266,7 +270,8 @@ void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
     r.paper = "stable";
     r.toolkit = std::to_string(ok) + " scenarios bounded over their horizon; " +
                 std::to_string(bad) + " stopped (" + status_counts(ctx.scenarios.outcomes) + ")" +
-                (bad ? ", the first at ϱ = " + fmt(rho_bad_min) : std::string()) +
+                (bad ? ", the first at ϱ = " + fmt(rho_bad_min) + " (plant " + plant_bad + ")"
+                     : std::string()) +
                 "; largest torque " + fmt(tp_max, 3) + " N·m";
     r.verdict = bad == 0 ? "holds"
                          : "holds only while ϱ k (α_l+α_r) is moderate: beyond it ι underflows and "
