@@ -20,9 +20,11 @@
 //                            perf profile of sim_vs_scipy.py gives the in-loop split).
 //
 // Modes handled before benchmark::Initialize (used by benches/sim_vs_scipy.py):
-//   --print-final [--case=fl|pd] [--rtol=X] [--atol=X]
+//   --print-final [--case=fl|pd] [--rtol=X] [--atol=X] [--no-file-check]
 //        run the case once (dopri5, output_dt = t_final) and print one JSON line with the
-//        status, t_end, the final 6-state X(t_final) and the integrator counters.
+//        status, t_end, the final 6-state X(t_final), the integrator counters, and whether
+//        the same run loaded from the embedded problems/paper_{fl_step_rho20,pd_step}.yaml
+//        (t_final and output_dt set to 10 s) ends in a bit-identical state.
 //   --check-alloc
 //        count calls of the global operator new during whole runs at rtol = 1e-6, 1e-8,
 //        1e-10 (so with different step counts), FL and PD, for the bare kernel and for
@@ -39,9 +41,11 @@
 #include <cstring>
 #include <new>
 #include <string>
+#include <vector>
 
 // First, in its own block: sim/closed_loop.hpp uses gts::Status without including
 // model/errors.hpp itself (reported to the lead; not changed here).
+#include "io/problem.hpp"
 #include "model/errors.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
@@ -285,14 +289,34 @@ int print_final(int argc, char** argv) {
       double_flag(argc, argv, "--rtol", kRtol), double_flag(argc, argv, "--atol", kAtol));
   const gts::SimulationResult r = gts::simulate(pb);
   const auto& x = r.traj.x.back();
+  // The same case read from the embedded problem file (PD: the paper's 60 s problem cut to
+  // the bench's 10 s): the in-code problem must give bit-identical final states. Skipped
+  // with --no-file-check (valgrind allocation totals of the simulation alone).
+  const std::string file = which == "fl" ? "paper_fl_step_rho20" : "paper_pd_step";
+  const char* file_match = "null";
+  if (!has_flag(argc, argv, "--no-file-check")) {
+    std::vector<std::string> overrides = {"simulation.output_dt=" + std::to_string(kTFinal),
+                                          "simulation.t_final=" + std::to_string(kTFinal)};
+    if (flag_value(argc, argv, "--rtol"))
+      overrides.push_back(std::string("simulation.rtol=") + flag_value(argc, argv, "--rtol"));
+    if (flag_value(argc, argv, "--atol"))
+      overrides.push_back(std::string("simulation.atol=") + flag_value(argc, argv, "--atol"));
+    const gts::ProblemFile pf = gts::load_problem("embedded:" + file, overrides);
+    const gts::SimulationResult rf = gts::simulate(pf.sim);
+    file_match = rf.stats.status == r.stats.status && rf.traj.x.back() == x &&
+                         rf.traj.t.back() == r.traj.t.back()
+                     ? "true"
+                     : "false";
+  }
   std::printf(
       "{\"status\": \"%s\", \"case\": \"%s\", \"rtol\": %.3g, \"atol\": %.3g, "
       "\"t_end\": %.17g, \"x\": [%.17g, %.17g, %.17g, %.17g, %.17g, %.17g], "
       "\"steps_accepted\": %ld, \"steps_rejected\": %ld, \"rhs_evals\": %ld, "
-      "\"events\": %ld}\n",
+      "\"events\": %ld, \"problem_file\": \"problems/%s.yaml\", "
+      "\"problem_file_match\": %s}\n",
       gts::to_string(r.stats.status), which.c_str(), pb.integrator.rtol, pb.integrator.atol,
       r.traj.t.back(), x[0], x[1], x[2], x[3], x[4], x[5], r.stats.steps_accepted,
-      r.stats.steps_rejected, r.stats.rhs_evals, r.stats.events);
+      r.stats.steps_rejected, r.stats.rhs_evals, r.stats.events, file.c_str(), file_match);
   return r.stats.status == gts::Status::ok ? 0 : 3;
 }
 

@@ -2,21 +2,23 @@
 """gts vs SciPy on one 10 s paper-step simulation (issue 2, "Performance").
 
 Builds nothing. Given the build directory it
-  1. runs BUILD/bench_simulate (Google Benchmark) with repetitions and JSON output and
-     takes the median of each benchmark;
-  2. times the SciPy peer (benches/peer_scipy.py, imported in-process): one warm-up run,
-     then the median of --peer-runs runs (wall clock, and process CPU time);
-  3. prints both medians and their ratio (SciPy time / gts time);
-  4. checks that the final states of gts (`bench_simulate --print-final`) and of the peer
+  1. runs BUILD/bench_simulate (Google Benchmark, JSON output) --rounds times with
+     --repetitions each, and after each round times the SciPy peer
+     (benches/peer_scipy.py, imported in-process, one warm-up run first) --peer-runs
+     times per case, so that both codes are sampled across the same stretch of time on a
+     shared machine; medians are taken over all repetitions / runs (wall clock and CPU);
+  2. prints both medians and their ratio (SciPy time / gts time);
+  3. checks that the final states of gts (`bench_simulate --print-final`) and of the peer
      agree to 1e-6 (max abs over the four plant states) for the FL and the PD case, and
      reports both codes' error against a tight-tolerance reference;
-  5. runs the allocation check (`bench_simulate --check-alloc`, and valgrind malloc
+  4. runs the allocation check (`bench_simulate --check-alloc`, and valgrind malloc
      totals at two tolerances when valgrind is installed);
-  6. writes results/bench.md (machine, command, medians, ratios, state differences, date).
-Exit status: 0 ok, 1 final states disagree or a per-step allocation was found
-(results/bench.md is then not written), 2 bad usage / missing binary.
+  5. writes results/bench.md (machine, command, medians, ratios, state differences, date).
+Exit status: 0 ok; 1 final states disagree, the bench's in-code problem differs from
+the problem file, or a per-step allocation was found (results/bench.md is then not
+written); 2 bad usage / missing binary.
 
-Usage: /usr/bin/python3 benches/sim_vs_scipy.py [BUILD_DIR] [--repetitions N]
+Usage: /usr/bin/python3 benches/sim_vs_scipy.py [BUILD_DIR] [--rounds N] [--repetitions N]
            [--min-time S] [--peer-runs N] [--out FILE] [--no-write] [--no-valgrind]
 """
 import argparse
@@ -42,7 +44,11 @@ STATE_NAMES = ["theta_l", "omega_l", "theta_m", "omega_m"]
 # (gts benchmark, peer call, what is compared)
 PAIRS = [
     ("BM_fl_dopri5_final", dict(controller="fl"),
-     "FL, final state only (gts output_dt = t_final; SciPy without t_eval)"),
+     "FL, final state only (gts simulate() with output_dt = t_final, incl. its "
+     "torque-peak tracking per step; SciPy without t_eval)"),
+    ("BM_fl_dopri5_kernel", dict(controller="fl"),
+     "FL, bare kernel (integrate_dopri5, no recording, no torque-peak tracking) vs the same "
+     "SciPy run"),
     ("BM_fl_dopri5_record_1ms", dict(controller="fl", output_dt=1e-3),
      "FL, trajectory every 1 ms (gts records t, ref, tau, x; SciPy t_eval gives x only)"),
     ("BM_pd_dopri5_final", dict(controller="pd"),
@@ -120,35 +126,35 @@ def gts_final(binary, case, rtol=None, atol=None):
     return json.loads(run(cmd).stdout)
 
 
-def gts_benchmarks(binary, repetitions, min_time):
+def gts_benchmarks_round(binary, repetitions, min_time, samples):
+    """One run of the Google Benchmark binary; appends each repetition's times (µs) to
+    samples[name] = {"real": [...], "cpu": [...], "counters": {...}}."""
     cmd = [binary, "--benchmark_repetitions=%d" % repetitions,
-           "--benchmark_min_time=%g" % min_time,
-           "--benchmark_report_aggregates_only=true", "--benchmark_format=json"]
-    p = run(cmd)
-    data = json.loads(p.stdout)
-    out = {}
+           "--benchmark_min_time=%g" % min_time, "--benchmark_format=json"]
+    data = json.loads(run(cmd).stdout)
     to_us = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") != "median":
-            continue
-        name = b["run_name"]
+        if b.get("run_type") != "iteration":
+            continue  # per-repetition rows only; medians are taken over all rounds
         f = to_us[b["time_unit"]]
-        out[name] = {"real_us": b["real_time"] * f, "cpu_us": b["cpu_time"] * f,
-                     **{k: b[k] for k in ("steps", "rejected", "rhs_evals", "events",
-                                          "heap_allocs") if k in b}}
-    return out, data.get("context", {}), " ".join(cmd)
+        d = samples.setdefault(b["run_name"], {"real": [], "cpu": [], "counters": {}})
+        d["real"].append(b["real_time"] * f)
+        d["cpu"].append(b["cpu_time"] * f)
+        d["counters"] = {k: b[k] for k in ("steps", "rejected", "rhs_evals", "events",
+                                           "heap_allocs") if k in b}
+    return data.get("context", {}), " ".join(cmd)
 
 
-def time_peer(kw, runs):
-    peer_scipy.simulate(**kw)  # warm-up (imports, first-call caches)
-    wall, cpu = [], []
-    info = None
+def time_peer_round(kw, runs, samples):
+    """Times `runs` in-process peer runs; appends wall and CPU times (µs)."""
+    d = samples.setdefault(json.dumps(kw, sort_keys=True), {"wall": [], "cpu": [],
+                                                            "info": None})
     for _ in range(runs):
         w0, c0 = time.perf_counter(), time.process_time()
         _, info = peer_scipy.simulate(**kw)
-        cpu.append(time.process_time() - c0)
-        wall.append(time.perf_counter() - w0)
-    return statistics.median(wall) * 1e6, statistics.median(cpu) * 1e6, info
+        d["cpu"].append((time.process_time() - c0) * 1e6)
+        d["wall"].append((time.perf_counter() - w0) * 1e6)
+        d["info"] = info
 
 
 def max_abs_diff(a, b, n=4):
@@ -156,8 +162,8 @@ def max_abs_diff(a, b, n=4):
 
 
 def valgrind_allocs(binary, case, rtol):
-    p = run(["valgrind", "--tool=memcheck", binary, "--print-final", "--case=" + case,
-             "--rtol=%g" % rtol], check=False)
+    p = run(["valgrind", "--tool=memcheck", binary, "--print-final", "--no-file-check",
+             "--case=" + case, "--rtol=%g" % rtol], check=False)
     m = re.search(r"total heap usage: ([\d,]+) allocs", p.stderr)
     res = json.loads(p.stdout) if p.returncode == 0 else {}
     return (int(m.group(1).replace(",", "")) if m else None), res.get("steps_accepted")
@@ -210,16 +216,22 @@ def perf_profile(binary):
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("build", nargs="?", default=os.path.join(REPO, "build"))
-    ap.add_argument("--repetitions", type=int, default=10)
+    ap.add_argument("--rounds", type=int, default=5,
+                    help="rounds; each runs the gts benchmarks, then the SciPy peer")
+    ap.add_argument("--repetitions", type=int, default=3,
+                    help="Google Benchmark repetitions per round")
     ap.add_argument("--min-time", type=float, default=0.2,
                     help="Google Benchmark min time per repetition [s]")
-    ap.add_argument("--peer-runs", type=int, default=9)
+    ap.add_argument("--peer-runs", type=int, default=3,
+                    help="timed SciPy runs per case per round")
     ap.add_argument("--out", default=os.path.join(REPO, "results", "bench.md"))
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--no-valgrind", action="store_true")
     a = ap.parse_args(argv)
-    if a.repetitions < 3 or a.peer_runs < 5:
-        fail("need --repetitions >= 3 and --peer-runs >= 5")
+    if a.rounds < 1 or a.repetitions < 1 or a.peer_runs < 1 or \
+            a.rounds * a.repetitions < 5 or a.rounds * a.peer_runs < 5:
+        fail("need at least 5 gts repetitions and 5 SciPy runs in all "
+             "(--rounds × --repetitions, --rounds × --peer-runs)")
     binary = os.path.join(a.build, "bench_simulate")
     if not os.access(binary, os.X_OK):
         fail("%s not found; build it: cmake --build %s --target bench_simulate" %
@@ -235,6 +247,10 @@ def main(argv):
         g = gts_final(binary, case)
         if g["status"] != "ok":
             fail("gts run %s: status %s" % (case, g["status"]), 1)
+        if g["problem_file_match"] is not True:
+            print("  %s: the bench's in-code problem and %s (t_final = output_dt = 10 s) "
+                  "end in different states" % (case, g["problem_file"]))
+            ok = False
         x_peer, info = peer_scipy.simulate(case)
         x_kinks, _ = peer_scipy.simulate(case, mode_locked=False)
         # Tight references from both codes (rtol 1e-12, atol 1e-14): they cross-check each
@@ -275,21 +291,33 @@ def main(argv):
                 alloc_ok = False
         print("valgrind malloc totals (case, rtol, steps, allocs): %s" % vg_rows)
 
-    # --- timings -----------------------------------------------------------------------
-    print("running %s (%d repetitions) ..." % (binary, a.repetitions), file=sys.stderr)
-    gb, context, gb_cmd = gts_benchmarks(binary, a.repetitions, a.min_time)
-    print("timing the SciPy peer (%d runs each) ..." % a.peer_runs, file=sys.stderr)
+    # --- timings: rounds interleave gts and SciPy samples (shared machine) ----------------
+    peer_kws = [kw for _, kw, _ in PAIRS] + [dict(controller="fl", mode_locked=False)]
+    for kw in peer_kws:
+        peer_scipy.simulate(**kw)  # warm-up (imports, first-call caches)
+    gts_s, peer_s = {}, {}
+    context, gb_cmd = {}, ""
+    for rnd in range(a.rounds):
+        print("round %d/%d: %s (%d repetitions), SciPy peer (%d runs per case) ..." %
+              (rnd + 1, a.rounds, binary, a.repetitions, a.peer_runs), file=sys.stderr)
+        context, gb_cmd = gts_benchmarks_round(binary, a.repetitions, a.min_time, gts_s)
+        for kw in peer_kws:
+            time_peer_round(kw, a.peer_runs, peer_s)
+    med = statistics.median
+    gb = {name: {"real_us": med(d["real"]), "cpu_us": med(d["cpu"]), "n": len(d["real"]),
+                 **d["counters"]} for name, d in gts_s.items()}
+    peer = {k: (med(d["wall"]), med(d["cpu"]), d["info"], len(d["wall"]))
+            for k, d in peer_s.items()}
     rows = []
     for bname, kw, what in PAIRS:
-        pw, pc, info = time_peer(kw, a.peer_runs)
+        pw, pc, info, _ = peer[json.dumps(kw, sort_keys=True)]
         g = gb[bname]
         rows.append({"bench": bname, "what": what, "kw": kw, "gts": g, "peer_wall_us": pw,
                      "peer_cpu_us": pc, "peer_info": info,
                      "ratio_wall": pw / g["real_us"], "ratio_cpu": pc / g["cpu_us"]})
         print("%-26s gts %10.1f us   scipy %10.1f us   ratio %7.1fx  (cpu: %.1fx)" %
               (bname, g["real_us"], pw, pw / g["real_us"], pc / g["cpu_us"]))
-    kinks_w, kinks_c, kinks_info = time_peer(dict(controller="fl", mode_locked=False),
-                                             a.peer_runs)
+    kinks_w, kinks_c, kinks_info, _ = peer[json.dumps(peer_kws[-1], sort_keys=True)]
     print("%-26s %27s scipy %10.1f us   (no events, across the kinks)" %
           ("", "", kinks_w))
     profile = perf_profile(binary)
@@ -300,8 +328,8 @@ def main(argv):
 
     if not ok:
         print("sim_vs_scipy: FAILED (%s); %s not written" %
-              ("final states disagree" if alloc_ok else "allocation check", a.out),
-              file=sys.stderr)
+              ("final states / problem file, see above" if alloc_ok else "allocation check",
+               a.out), file=sys.stderr)
         return 1
     if a.no_write:
         return 0
@@ -339,7 +367,10 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
              "mode-locked: the active piece of (2) is frozen and the integration stops at "
              "located events θ = α_r, θ = −α_l (gts: dense output + Illinois; SciPy: "
              "`solve_ivp` terminal events, restarted with the new piece). The PD case is "
-             "the law (25), kp = 0.5, kd = 0.05, on the same 10 s horizon.")
+             "the law (25), kp = 0.5, kd = 0.05, on the same 10 s horizon. The bench "
+             "builds both problems in code; this run checked that loading the embedded "
+             "`problems/paper_fl_step_rho20.yaml` and `problems/paper_pd_step.yaml` (with "
+             "t_final and output_dt set to 10 s) gives bit-identical final states.")
     L.append("")
     L.append("## Machine")
     L.append("")
@@ -361,9 +392,12 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
     L.append("## Commands")
     L.append("")
     L.append("- driver: `%s`" % command)
-    L.append("- gts: `%s`" % gb_cmd.replace(REPO + "/", ""))
-    L.append("- SciPy: `peer_scipy.simulate(...)` in-process, one warm-up run, then the "
-             "median of %d runs (`time.perf_counter`, `time.process_time`)" % a.peer_runs)
+    L.append("- gts: `%s`, run %d times (rounds); medians over the %d×%d repetitions" %
+             (gb_cmd.replace(REPO + "/", ""), a.rounds, a.rounds, a.repetitions))
+    L.append("- SciPy: `peer_scipy.simulate(...)` in-process, one warm-up run per case, then "
+             "%d timed runs per case after each gts round; medians over the %d runs "
+             "(`time.perf_counter`, `time.process_time`)" %
+             (a.peer_runs, a.rounds * a.peer_runs))
     L.append("")
     L.append("## gts vs SciPy (medians)")
     L.append("")
@@ -380,11 +414,13 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
     kw, kc, ki = kinks
     L.append("")
     L.append("For information: SciPy integrating straight across the kinks (hard deadzone "
-             "evaluated directly, no events, one `solve_ivp` call): %.0f µs wall, %d rhs "
-             "evals; its final state is %.1e from gts' (FL), i.e. less accurate, and it is "
-             "not the same algorithm." % (kw, ki["nfev"], finals["fl"]["diff_across_kinks"]))
+             "evaluated directly, no events, one `solve_ivp` call) is SciPy's fastest "
+             "configuration here: %.0f µs wall, %d rhs evals, i.e. %.0f× gts' FL "
+             "final-state time; its final state is %.1e from gts' (FL), less accurate than "
+             "the mode-locked run, and it is not the same algorithm." %
+             (kw, ki["nfev"], kw / head["gts"]["real_us"], finals["fl"]["diff_across_kinks"]))
     L.append("")
-    L.append("## All gts benchmarks (medians of %d repetitions)" % a.repetitions)
+    L.append("## All gts benchmarks (medians of %d repetitions)" % (a.rounds * a.repetitions))
     L.append("")
     L.append("| benchmark | wall [µs] | CPU [µs] | steps | rejected | rhs evals | events | "
              "heap allocs / run |")
@@ -460,7 +496,7 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
         L.append("")
         L.append("Cross-check with valgrind (malloc level, so it also sees allocations that "
                  "bypass `operator new`, e.g. Eigen's): total heap allocations of the whole "
-                 "process `bench_simulate --print-final` (case, rtol → accepted steps: "
+                 "process `bench_simulate --print-final --no-file-check` (case, rtol → accepted steps: "
                  "allocs): " + "; ".join("%s, %g → %s steps: %s" % r for r in vg_rows) +
                  ". Equal totals at different step counts: no per-step allocation.")
     L.append("")
@@ -469,7 +505,7 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
     L.append("On a machine with the project's Debian packages (`scripts/install-deps.sh`): "
              "`cmake -S . -B build -DCMAKE_BUILD_TYPE=Release && cmake --build build "
              "--target bench_simulate -j2`, then `/usr/bin/python3 benches/sim_vs_scipy.py "
-             "build` (options: `--repetitions N`, `--min-time S`, `--peer-runs N`, "
+             "build` (options: `--rounds N`, `--repetitions N`, `--min-time S`, `--peer-runs N`, "
              "`--no-write`, `--no-valgrind`). It rewrites this file, printing the same "
              "figures on stdout, and exits 1 (writing nothing) if the final states differ "
              "by more than 1e-6 or the allocation check fails. The benchmarks alone: "
