@@ -354,6 +354,31 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
              (head["gts"]["real_us"], head["peer_wall_us"], head["ratio_wall"],
               head["ratio_cpu"], "met" if head["ratio_wall"] >= 100 else "NOT met"))
     L.append("")
+    L.append("## Verdict")
+    L.append("")
+    rhs_share = (sum(v for k, v in profile[1].items() if k.startswith("RHS"))
+                 if profile else None)
+    L.append("At equal tolerance gts is %.0f× (FL, final state), %.0f× (FL, bare kernel) and "
+             "%.0f× (PD) faster than SciPy's `solve_ivp` running the same mode-locked "
+             "algorithm with a scalar-Python right-hand side; with 1 ms trajectory recording "
+             "the FL ratio is %.0f×, as gts also evaluates the law for τ at each of the "
+             "10 001 samples, which SciPy's `t_eval` does not. The FL goal of 100× is %s "
+             "on this machine." %
+             (rows[0]["ratio_wall"], rows[1]["ratio_wall"], rows[3]["ratio_wall"],
+              rows[2]["ratio_wall"], "met" if rows[0]["ratio_wall"] >= 100 else "not met"))
+    L.append("")
+    L.append("Why FL and PD differ: the FL right-hand side (the law's T_s, ι, λ, with 6 `exp` "
+             "and 2 `log1p` per call) is %s of gts' FL kernel time, while SciPy's cost is "
+             "mostly interpreter overhead that the law's transcendentals hardly change: "
+             "time per RHS evaluation (run time / evaluations) is %.1f µs (PD) vs %.1f µs "
+             "(FL) for SciPy but %.0f ns vs %.0f ns for gts." %
+             ("%.0f %% (profile below)" % rhs_share if rhs_share is not None else
+              "most (perf was not available for a profile)",
+              rows[3]["peer_wall_us"] / rows[3]["peer_info"]["nfev"],
+              rows[0]["peer_wall_us"] / rows[0]["peer_info"]["nfev"],
+              1e3 * rows[3]["gts"]["real_us"] / rows[3]["gts"]["rhs_evals"],
+              1e3 * rows[0]["gts"]["real_us"] / rows[0]["gts"]["rhs_evals"]))
+    L.append("")
     L.append("## Case")
     L.append("")
     L.append("Table I plant with the hard deadzone (2) as the true plant; the feedback-"
@@ -490,8 +515,12 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
     L.append("The kernel (`integrate_dopri5` on `ClosedLoop`) makes no allocation at all; "
              "`simulate()` makes a fixed number (pole list copy, the four reserved output "
              "vectors, the doubling growth of its contact-event list), the same at every "
-             "step count in the table. The Google Benchmark counter `heap allocs / run` above shows the "
-             "same per timed run.")
+             "step count in the table. The Google Benchmark counter `heap allocs / run` "
+             "above shows the same per timed run. (The RK4 path of `simulate()` does not "
+             "reserve its output vectors: %s allocations with 1 ms recording, from their "
+             "geometric growth — O(log n) in the number of samples, not per step.)" %
+             ("%d" % gb["BM_fl_rk4_record_1ms"]["heap_allocs"]
+              if "heap_allocs" in gb.get("BM_fl_rk4_record_1ms", {}) else "a few"))
     if vg_rows:
         L.append("")
         L.append("Cross-check with valgrind (malloc level, so it also sees allocations that "
@@ -508,7 +537,8 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
              "build` (options: `--rounds N`, `--repetitions N`, `--min-time S`, `--peer-runs N`, "
              "`--no-write`, `--no-valgrind`). It rewrites this file, printing the same "
              "figures on stdout, and exits 1 (writing nothing) if the final states differ "
-             "by more than 1e-6 or the allocation check fails. The benchmarks alone: "
+             "by more than 1e-6, the in-code case differs from the problem file, or the "
+             "allocation check fails. The benchmarks alone: "
              "`build/bench_simulate` (Google Benchmark flags apply); the final state: "
              "`build/bench_simulate --print-final [--case=fl|pd] [--rtol=X] [--atol=X]`; "
              "the peer alone: `/usr/bin/python3 benches/peer_scipy.py [--case pd] "
