@@ -61,8 +61,8 @@ const std::vector<KeyDoc>& problem_keys() {
       {"controller.poles", T::pole_list, "[-3,-3,-3,-3]", "1/s", R::any, "", "4 closed-loop poles of (21): number = real pole, {re, im} = pair re ± im·i, \"re+imi\" = one complex pole"},
       {"controller.poles[].re", T::number, "required", "1/s", R::any, "", "real part of a conjugate pair"},
       {"controller.poles[].im", T::number, "required", "1/s", R::positive, "", "imaginary part of a conjugate pair (> 0)"},
-      {"controller.k", T::number_list, "from poles", "-", R::any, "", "[k1, k2, k3, k4] of u = -k'z + k_g r (21), instead of poles; A_c must be Hurwitz"},
-      {"controller.k_g", T::number, "feedforward_gain(k)", "-", R::any, "", "feedforward gain of (21) (with k only)"},
+      {"controller.k", T::number_list, "from poles", "-", R::any, "", "[k1, k2, k3, k4] of u = -k'z + k_g r (21), instead of poles (or with them, agreeing to 1e-6); A_c must be Hurwitz"},
+      {"controller.k_g", T::number, "unit DC gain", "-", R::any, "", "feedforward gain of (21); default -1/(c'A_c^-1 b) = k1"},
       {"controller.kp", T::number, "0.5", "N·m/rad", R::nonnegative, "", "PD proportional gain (25)"},
       {"controller.kd", T::number, "0.05", "N·m·s/rad", R::nonnegative, "", "PD derivative gain (25), on the measurement"},
       {"controller.ko", T::number, "1", "N·m/rad", R::positive, "", "load observer gain (26)"},
@@ -87,6 +87,7 @@ const std::vector<KeyDoc>& problem_keys() {
       {"metrics.settling_band", T::number, "0.02", "rad", R::positive, "", "absolute band around r(t_final) for settling time"},
       {"metrics.tail_fraction", T::number, "0.3", "-", R::fraction, "", "tail of the horizon searched for a limit cycle"},
       {"metrics.limit_cycle_tol", T::number, "1e-06", "rad", R::positive, "", "smallest amplitude of y counted as a limit cycle"},
+      {"metrics.impact_speed_tol", T::number, "1e-08", "rad/s", R::positive, "", "smallest relative speed into a flank counted as a gear impact"},
       // sensor (--log)
       {"sensor.rate", T::number, "1000", "Hz", R::positive, "", "sample rate of the log (<= 1/simulation.output_dt)"},
       {"sensor.counts_motor", T::integer, "0", "-", R::nonnegative, "", "motor encoder counts per revolution (0: no quantisation)"},
