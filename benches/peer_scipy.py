@@ -12,7 +12,8 @@ the math module, no numpy in the right-hand side):
       u = -k.z + k_g r                                                      (21)
     with T_s (3), iota (16), lambda computed on the smooth model with rho = 20 and the
     overflow-free forms of deadzone.hpp:
-      softplus(x)/rho = (max(x,0) + log1p(exp(-|x|)))/rho   (linear part supplied exactly),
+      softplus(x)/rho = x/rho + log1p(exp(-x))/rho for x > 0, log1p(exp(x))/rho otherwise
+                        (linear part x/rho supplied exactly),
       S(x) = 1/(1+e^-x) for x >= 0, e^x/(1+e^x) otherwise,
       S(x)(1-S(x)) = e^-|x| / (1+e^-|x|)^2;
     or the PD law (25) with the derivative on the measurement, tau = kp (r - th_l) - kd w_l;
@@ -72,8 +73,10 @@ KMIN = min(k_l, k_r)
 
 
 def _softplus_over_rho(x, lin_over_rho, rho):
-    tail = math.log1p(math.exp(-abs(x))) / rho
-    return lin_over_rho + tail if x > 0.0 else tail
+    # ln(1+e^x)/rho, branch form of deadzone.hpp: x/rho + ln(1+e^-x)/rho for x > 0
+    if x > 0.0:
+        return lin_over_rho + math.log1p(math.exp(-x)) / rho
+    return math.log1p(math.exp(x)) / rho
 
 
 def _logistic(x):
