@@ -101,6 +101,27 @@ TEST_CASE("iota and lambda equal the Jet derivatives of T_s and iota through the
   }
 }
 
+TEST_CASE("smooth_deadzone (the law's shared-exponential form) equals dead_smooth, iota, lambda",
+          "[deadzone][derivatives][jet]") {
+  for (const PlantParams& p : {test::paper_plant(), test::generic_plant()}) {
+    const double kM = std::max(p.k_l, p.k_r);
+    for (double rho : logspace(1e-3, 1e8, 23)) {
+      for (double th : probe_thetas(p, rho)) {
+        INFO("rho = " << rho << ", theta = " << th);
+        const SmoothDeadzone<double> s = smooth_deadzone(th, p, rho);
+        CHECK(std::abs(s.Ts - dead_smooth(th, p, rho)) <=
+              8 * kEps * (std::abs(s.Ts) + 1 / rho));
+        CHECK(std::abs(s.iota - iota(th, p, rho)) <= 4 * kEps * kM);
+        CHECK(std::abs(s.lambda - lambda(th, p, rho)) <= 1e-14 * rho * kM * kM);
+        // Jet derivatives through the combined form: dT_s/dθ = ι and dι/dθ = λ.
+        const SmoothDeadzone<Jet1> j = smooth_deadzone(Jet1(th, 0), p, rho);
+        CHECK(std::abs(j.Ts.v[0] - iota(th, p, rho)) <= 1e-13 * kM);
+        CHECK(std::abs(j.iota.v[0] - lambda(th, p, rho)) <= 1e-13 * rho * kM * kM);
+      }
+    }
+  }
+}
+
 TEST_CASE("T_s, iota, lambda and eta stay finite for rho up to 1e8 and |theta| up to 1e6",
           "[deadzone][numerics]") {
   const PlantParams p = test::paper_plant();

@@ -39,9 +39,10 @@ FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p
   FlCoordinates<T> c;
   const T theta = x[2] - p.N0 * x[0];
   c.theta_dot = x[3] - p.N0 * x[1];
-  c.Ts = dead_smooth(theta, p, rho);
-  c.iota = iota(theta, p, rho);
-  c.lambda = lambda(theta, p, rho);
+  const SmoothDeadzone<T> sd = smooth_deadzone(theta, p, rho);
+  c.Ts = sd.Ts;
+  c.iota = sd.iota;
+  c.lambda = sd.lambda;
   c.z[0] = x[0];
   c.z[1] = x[1];
   c.z[2] = (p.N0 * c.Ts - p.c_l * x[1]) / p.J_l;

@@ -110,6 +110,39 @@ T lambda(const T& theta, const PlantParamsT<P>& p, const R& rho) {
          rho * p.k_l * p.k_l * detail::logistic_slope(b);
 }
 
+// T_s, ι and λ together, as the FL law needs them: two exponentials and two log1p
+// instead of six and two. With x ∈ {a, b} and e = e^{-|x|} (taken on the branch of x's
+// sign, so dual numbers get exact derivatives at x = 0):
+//   sp(x)/ϱ = [x > 0]·x/ϱ + log1p(e)/ϱ,  S(x) = 1/(1+e) (x > 0) or e/(1+e),
+//   S(x)(1 - S(x)) = e/(1+e)².
+// Same values as dead_smooth, iota and lambda (tests/test_deadzone.cpp checks it).
+template <class T>
+struct SmoothDeadzone {
+  T Ts, iota, lambda;
+};
+
+template <class T, class P, class R>
+SmoothDeadzone<T> smooth_deadzone(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
+  using std::exp;
+  using std::log1p;
+  const T rho(rho_in);
+  const T dr = theta - p.alpha_r;     // θ - α_r
+  const T dl = -(theta + p.alpha_l);  // -(θ + α_l)
+  const T a = rho * p.k_r * dr;
+  const T b = rho * p.k_l * dl;
+  const bool a_pos = a > T(0.0), b_pos = b > T(0.0);
+  const T ea = a_pos ? exp(-a) : exp(a);
+  const T eb = b_pos ? exp(-b) : exp(b);
+  const T one(1.0);
+  const T ia = one / (one + ea), ib = one / (one + eb);
+  SmoothDeadzone<T> s;
+  const T spa = log1p(ea) / rho, spb = log1p(eb) / rho;
+  s.Ts = (a_pos ? p.k_r * dr + spa : spa) - (b_pos ? p.k_l * dl + spb : spb);
+  s.iota = p.k_r * (a_pos ? ia : ea * ia) + p.k_l * (b_pos ? ib : eb * ib);
+  s.lambda = rho * p.k_r * p.k_r * ea * ia * ia - rho * p.k_l * p.k_l * eb * ib * ib;
+  return s;
+}
+
 // Softening error η = Dead - T_s (6).
 template <class T, class P, class R>
 T softening_error(const T& theta, const PlantParamsT<P>& p, const R& rho) {

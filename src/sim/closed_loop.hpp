@@ -58,6 +58,7 @@ class ClosedLoop {
       tau = saturate(commanded_torque(t, x, &sing), spec_.torque_limit);
       if (sing) failure_ = Status::controller_singular;
     }
+    last_tau_ = tau;
     const double th = theta(x);
     const double D = pm_.kind == DeadzoneKind::smooth ? dead_smooth(th, p_, pm_.rho)
                                                       : dead_piece(th, p_, Contact(mode));
@@ -90,6 +91,9 @@ class ClosedLoop {
       }
     }
   }
+  // Applied torque of the latest rhs() call (the integrator's observers are called right
+  // after an evaluation at the state they are given: no second evaluation of the law).
+  double last_torque() const { return last_tau_; }
   Status failure() const { return failure_; }
   void clear_failure() { failure_ = Status::ok; }
   bool sampled() const { return spec_.sample_time > 0; }
@@ -102,6 +106,7 @@ class ClosedLoop {
   Reference ref_;
   ControllerParamsT<double> c_;
   double held_tau_ = 0.0;
+  double last_tau_ = 0.0;
   double seg_end_ = std::numeric_limits<double>::infinity();
   Status failure_ = Status::ok;
 };

@@ -22,7 +22,9 @@
 //                                                // a trial stage (see below)
 // Observer concept:
 //   void sample(double t, const State& x, int mode);    // on the output grid
-//   void step(double t, const State& x, int mode);      // each accepted step end
+//   void step(double t, const State& x, int mode);      // each accepted step end; the
+//                                                       // system's latest rhs() call was
+//                                                       // at this (t, x)
 //   void event(double t, const State& x, int i, int old_mode, int new_mode);
 // No heap allocation happens inside the step loop.
 //
@@ -291,19 +293,21 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
       obs.sample(to, xt, mode);
       ++out_j;
     }
-    double fac = 0.9 * std::pow(en, -0.7 / 5) * std::pow(err_prev, 0.4 / 5);
+    // PI step control with the defaults of Hairer & Wanner's DOPRI5 (β = 0.04,
+    // α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]).
+    double fac = 0.9 * std::pow(en, -0.17) * std::pow(err_prev, 0.04);
     fac = std::clamp(std::isfinite(fac) ? fac : 10.0, 0.2, 10.0);
     err_prev = std::max(en, 1e-4);
     const double h_next = h * fac;
     if (ev >= 0) {
       if (s_hi >= 1.0) x = y1; else dense.eval(s_hi, x);
       t = t_new;
-      obs.step(t, x, mode);
       const int old_mode = mode;
       mode = sys.mode_after(ev, mode);
       ++st.events;
-      obs.event(t, x, ev, old_mode, mode);
       f(t, x, k1);
+      obs.step(t, x, mode);
+      obs.event(t, x, ev, old_mode, mode);
       h = std::min(h_next, std::max(h, 1e-3 * h_next));
     } else {
       x = y1;

@@ -32,8 +32,8 @@ struct Recorder {
     tr.x.push_back(x);
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
   }
-  void step(double t, const ClosedLoop::State& x, int) {
-    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(t, x)));
+  void step(double, const ClosedLoop::State&, int) {
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.last_torque()));
   }
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
