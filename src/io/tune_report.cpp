@@ -10,6 +10,7 @@
 #include "io/plot.hpp"
 #include "io/report.hpp"
 #include "io/trajectory_io.hpp"
+#include "analysis/theorem4_bounds.hpp"
 #include "sim/simulate.hpp"
 
 namespace gts {
@@ -153,6 +154,19 @@ json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
                   {"metrics", m}});
   }
   j["scenarios"] = sc;
+  // Theorem 4 (22) on the first scenario's initial state (analysis/theorem4_bounds.hpp):
+  // the corrected rigorous bounds and the bound as printed.
+  const Theorem4Bound b = evaluate_bound(p.plant, design_controller(p, e.design), p.scenarios.front().x0,
+                                         std::abs(p.reference));
+  j["theorem4_bound"] = {{"status", to_string(b.status)},
+                         {"applicable", b.applicable},
+                         {"output_bound", json_number(b.output_bound)},
+                         {"deviation_bound", json_number(b.deviation_bound)},
+                         {"forced_bound", json_number(b.forced_bound)},
+                         {"free_response_sup", json_number(b.free_response_sup)},
+                         {"paper_bound_22", json_number(b.paper_bound_22)},
+                         {"paper_bound_22_abs_sigma", json_number(b.paper_bound_22_abs_sigma)},
+                         {"law_may_be_singular", b.law_may_be_singular}};
   return j;
 }
 
@@ -203,7 +217,10 @@ namespace {
 void write_response(const std::string& dir, const TuneProblem& p, const Design& tuned,
                     const Design& base, bool plots) {
   const Scenario& s = p.scenarios.front();
-  const SimulationProblem pt = scenario_problem(p, s, tuned), pbase = scenario_problem(p, s, base);
+  // Thinned to about 2000 samples (the files are for the plot; report.json has the metrics).
+  SimulationProblem pt = scenario_problem(p, s, tuned), pbase = scenario_problem(p, s, base);
+  const double dt = std::max(pt.integrator.output_dt, p.t_final / 2000.0);
+  pt.integrator.output_dt = pbase.integrator.output_dt = dt;
   write_trajectory_csv((fs::path(dir) / "tuned.csv").string(), simulate(pt).traj, s.plant);
   write_trajectory_csv((fs::path(dir) / "baseline.csv").string(), simulate(pbase).traj, s.plant);
   if (!plots) return;

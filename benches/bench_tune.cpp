@@ -1,0 +1,118 @@
+// gts tune speed (one core): objective evaluations per second — the adaptive DOPRI5
+// evaluation NLopt uses, the RK4 values and the RK4 forward-sensitivity Jacobian Ipopt uses,
+// side by side with the Jacobian by central differences — and the wall time of the full
+// paper tune (NLopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10 s,
+// the front ≤ 60 s on the 2-core machine.
+//
+//   build/bench_tune --benchmark_filter=evaluation     # evaluations per second
+//   build/bench_tune --benchmark_filter=paper_tune     # the full tune (~10 s)
+//   build/bench_tune --benchmark_filter=pareto         # the 15-point front
+#include <benchmark/benchmark.h>
+
+#include "io/tune_problem_file.hpp"
+#include "tune/evaluate.hpp"
+#include "tune/smooth_nlp.hpp"
+#include "tune/tuner.hpp"
+
+using namespace gts;
+using namespace gts::tune;
+
+namespace {
+
+const TuneProblem& paper() {
+  static const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+  return p;
+}
+// The paper's design (poles -3 ×4, ϱ = 20) in the unit box of tune_paper's design space.
+std::vector<double> paper_u() {
+  const TuneProblem& p = paper();
+  return p.design.unit_from_values({3.0, 1.0, 3.0, 1.0, std::log10(20.0)});
+}
+
+void BM_evaluation_dopri5(benchmark::State& st) {
+  const TuneProblem& p = paper();
+  const Design d = p.design.decode_unit(paper_u());
+  for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_evaluation_rk4_values(benchmark::State& st) {
+  const TuneProblem& p = paper();
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  nlp.start_point(paper_u(), x);
+  std::vector<double> g(size_t(nlp.m()));
+  double f = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(nlp.eval(x.data(), f, g.data()));
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_evaluation_rk4_jacobian_jets(benchmark::State& st) {
+  const TuneProblem& p = paper();
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  nlp.start_point(paper_u(), x);
+  const size_t n = size_t(nlp.n()), m = size_t(nlp.m());
+  std::vector<double> g(m), grad(n), jac(m * n);
+  double f = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(nlp.eval_derivatives(x.data(), f, grad.data(), g.data(), jac.data()));
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The peer: the same Jacobian by central differences (2 n value evaluations).
+void BM_evaluation_rk4_jacobian_central_differences(benchmark::State& st) {
+  const TuneProblem& p = paper();
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  nlp.start_point(paper_u(), x);
+  const size_t n = size_t(nlp.n()), m = size_t(nlp.m());
+  std::vector<double> gp(m), gm(m), jac(m * n);
+  for (auto _ : st) {
+    for (size_t i = 0; i < n; ++i) {
+      std::vector<double> xp = x, xm = x;
+      xp[i] += 1e-6;
+      xm[i] -= 1e-6;
+      double fp, fm;
+      nlp.eval(xp.data(), fp, gp.data());
+      nlp.eval(xm.data(), fm, gm.data());
+      for (size_t r = 0; r < m; ++r) jac[r * n + i] = (gp[r] - gm[r]) / 2e-6;
+    }
+    benchmark::DoNotOptimize(jac.data());
+  }
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_paper_tune_nlopt(benchmark::State& st) {
+  for (auto _ : st) {
+    const TuneResult r = run_tune(paper(), {});
+    st.counters["objective"] = r.best.objective;
+    st.counters["improvement"] = r.baseline.objective / r.best.objective;
+    st.counters["evaluations"] = double(r.solver.evaluations);
+    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+  }
+}
+
+void BM_pareto_15_points(benchmark::State& st) {
+  TuneProblem p = paper();
+  p.pareto.enabled = true;
+  p.pareto.levels = 15;
+  for (auto _ : st) {
+    const ParetoResult r = run_pareto(p, {});
+    int kept = 0;
+    for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+    st.counters["points"] = double(r.points.size());
+    st.counters["kept"] = kept;
+  }
+}
+
+}  // namespace
+
+BENCHMARK(BM_evaluation_dopri5)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_rk4_values)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_rk4_jacobian_jets)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_rk4_jacobian_central_differences)
+    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_paper_tune_nlopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_pareto_15_points)->Unit(benchmark::kSecond)->Iterations(1);
+
+BENCHMARK_MAIN();

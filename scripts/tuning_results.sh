@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README
+# and the summary tables. About 4 minutes of CPU on one core.
+#   bash scripts/tuning_results.sh [build/gts]
+set -euo pipefail
+GTS=${1:-build/gts}
+OUT=results/tuning
+run() { echo "== gts $*" >&2; "$GTS" "$@" || echo "(exit $?)" >&2; }
+# 1. The acceptance tune (NLopt), the main job's run.
+run tune --out $OUT
+# 2. The same problem with Ipopt.
+run tune --solver ipopt --out $OUT/ipopt
+# 3. Without the two rest conditions' simulated half (tail_motion): both solvers. The designs
+#    hunt (limit cycle), which is why tune_paper requires tail_motion.
+run tune --set constraints.tail_motion=~ --out $OUT/no_tail_nlopt
+run tune --set constraints.tail_motion=~ --solver ipopt --out $OUT/no_tail_ipopt
+#    ... and without either rest condition: the bare spec of the issue.
+run tune --set constraints.tail_motion=~ --set constraints.rest_decay_rate=~ --out $OUT/bare_spec
+# 4. The paper's other design (rho = 2) on the same scenario.
+run simulate embedded:paper_fl_step_rho2 --no-plots --out $OUT/paper_rho2
+# 5. Pareto fronts, 15 torque-peak levels each: tune_paper's spec, and the same spec with the
+#    rest reached within a 2 s time constant (rest_decay_rate >= 0.5 1/s), where the torque
+#    limit binds.
+run tune --pareto --out $OUT/pareto
+run tune --pareto --set "constraints.rest_decay_rate={min: 0.5}" --out $OUT/pareto_rest_2s
+# 6. Robust tune; its baseline is the nominal tune's design, so report.json compares the
+#    robust and the nominal design scenario by scenario (wear, rigidity, initial state).
+BASE=$(/usr/bin/python3 - "$OUT/report.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))["design"]
+ps = []
+for z in d["poles"]:
+    if z["im"] > 0: ps.append("{re: %r, im: %r}" % (z["re"], z["im"]))
+    elif z["im"] == 0: ps.append(repr(z["re"]))
+print("%r|[%s]" % (d["rho"], ", ".join(ps)))
+PY
+)
+run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.poles=${BASE#*|}" --out $OUT/robust
+/usr/bin/python3 scripts/tuning_summary.py $OUT > $OUT/summary.md
+echo "wrote $OUT/summary.md" >&2
