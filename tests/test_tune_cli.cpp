@@ -135,3 +135,19 @@ TEST_CASE("gts tune: an infeasible spec exits 3 with the least-violating design"
     if (c["metric"] == "torque_peak") torque_violated = c["met"] == false && c["margin"].get<double>() < 0;
   CHECK(torque_violated);
 }
+
+TEST_CASE("gts tune: SIGINT stops the run and keeps the best design so far", "[tune][cli]") {
+  Scratch s("sigint");
+  const fs::path out = s.dir / "out";
+  // The full paper tune takes seconds; interrupt it after 1 s (timeout sends SIGINT and
+  // passes the exit status through).
+  const std::string cmd = "timeout --preserve-status -s INT 1 " + std::string(GTS_CLI) +
+                          " tune --no-plots --out '" + out.string() + "' 2> /dev/null";
+  const int st = std::system(cmd.c_str());
+  const int rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  CHECK(rc == 3);
+  const json rep = read_json(out / "report.json");
+  CHECK(rep["status"] == "interrupted");
+  CHECK(rep["evaluations"].get<long>() > 0);
+  CHECK(fs::exists(out / "design.yaml"));
+}

@@ -217,21 +217,22 @@ namespace {
 void write_response(const std::string& dir, const TuneProblem& p, const Design& tuned,
                     const Design& base, bool plots) {
   const Scenario& s = p.scenarios.front();
-  // Thinned to about 2000 samples (the files are for the plot; report.json has the metrics).
+  // Thinned to about 1000 samples (the files are for the plot; report.json has the metrics).
   SimulationProblem pt = scenario_problem(p, s, tuned), pbase = scenario_problem(p, s, base);
-  const double dt = std::max(pt.integrator.output_dt, p.t_final / 2000.0);
+  const double dt = std::max(pt.integrator.output_dt, p.t_final / 1000.0);
   pt.integrator.output_dt = pbase.integrator.output_dt = dt;
   write_trajectory_csv((fs::path(dir) / "tuned.csv").string(), simulate(pt).traj, s.plant);
   write_trajectory_csv((fs::path(dir) / "baseline.csv").string(), simulate(pbase).traj, s.plant);
   if (!plots) return;
   std::ostringstream bl;
-  bl << "baseline (poles " << poles_yaml(base.poles) << ", ϱ = " << short_num(base.rho) << ")";
-  std::ostringstream tls;
-  tls << "tuned (ϱ = " << short_num(tuned.rho) << ", poles";
-  for (const auto& z : tuned.poles)
-    if (z.imag() >= 0) tls << " " << short_num(z.real()) << (z.imag() > 0 ? "±" + short_num(z.imag()) + "i" : "");
-  tls << ")";
-  const std::string tl = tls.str();
+  auto short_poles = [](const Design& d) {
+    std::ostringstream os;
+    for (const auto& z : d.poles)
+      if (z.imag() >= 0) os << " " << short_num(z.real()) << (z.imag() > 0 ? "±" + short_num(z.imag()) + "i" : "");
+    return os.str();
+  };
+  bl << "baseline (ϱ = " << short_num(base.rho) << ", poles" << short_poles(base) << ")";
+  const std::string tl = "tuned (ϱ = " + short_num(tuned.rho) + ", poles" + short_poles(tuned) + ")";
   PlotSpec spec{"response", "Tuned design against the baseline — " + plot_literal(p.name) + ", scenario " +
                                 plot_literal(s.name),
                 "tuned.csv", {}, 900, 1000};
@@ -264,6 +265,45 @@ void write_response(const std::string& dir, const TuneProblem& p, const Design& 
   write_plot(dir, spec);
 }
 
+// With several scenarios: |r - y| of both designs in every scenario (scenarios.csv, 1000 samples).
+void write_scenario_errors(const std::string& dir, const TuneProblem& p, const Design& tuned,
+                           const Design& base, bool plots) {
+  if (p.scenarios.size() < 2) return;
+  std::vector<CsvColumn> cols{{"t", {}}};
+  PlotPanel pt, pb;
+  pt.title = "tuned design";
+  pb.title = "baseline design";
+  for (PlotPanel* pn : {&pt, &pb}) {
+    pn->xlabel = "t [s]";
+    pn->ylabel = "|r − y| [rad] (log)";
+    pn->logy = true;
+    pn->key = "outside right top";
+  }
+  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
+                          "#7f7f7f", "#bcbd22", "#17becf"};
+  for (size_t i = 0; i < p.scenarios.size(); ++i) {
+    const Scenario& s = p.scenarios[i];
+    for (int which = 0; which < 2; ++which) {
+      SimulationProblem pb_ = scenario_problem(p, s, which == 0 ? tuned : base);
+      pb_.integrator.output_dt = p.t_final / 1000.0;
+      const SimulationResult res = simulate(pb_);
+      CsvColumn c{(which == 0 ? "err_tuned_" : "err_baseline_") + s.name, {}};
+      for (size_t k = 0; k < 1001; ++k)
+        c.values.push_back(k < res.traj.t.size() ? std::abs(p.reference - res.traj.x[k][0]) : NAN);
+      if (cols[0].values.empty())
+        for (size_t k = 0; k < 1001; ++k) cols[0].values.push_back(double(k) * p.t_final / 1000.0);
+      (which == 0 ? pt : pb).series.push_back({"t", c.name, plot_literal(s.name), "lines", 1.3,
+                                               colors[i % 10], "", ""});
+      cols.push_back(std::move(c));
+    }
+  }
+  write_csv((fs::path(dir) / "scenarios.csv").string(), cols,
+            {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant)"});
+  if (!plots) return;
+  PlotSpec spec{"scenarios", "Every scenario — " + plot_literal(p.name), "scenarios.csv", {pt, pb}, 1000, 900};
+  write_plot(dir, spec);
+}
+
 }  // namespace
 
 void write_tune_outputs(const std::string& dir, const TuneProblem& p, const TuneResult& r,
@@ -277,6 +317,7 @@ void write_tune_outputs(const std::string& dir, const TuneProblem& p, const Tune
                     design_yaml(p, r.best.design, p.name + "_design", c.str()));
   write_json((fs::path(dir) / "report.json").string(), tune_report_json(p, r, source, rest));
   write_response(dir, p, r.best.design, r.baseline.design, plots);
+  write_scenario_errors(dir, p, r.best.design, r.baseline.design, plots);
 }
 
 void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const ParetoResult& r,
@@ -344,7 +385,17 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
       front[1].values.push_back(r.points[i].result.best.objective);
     }
   write_csv((fs::path(dir) / "pareto_front.csv").string(), front);
-  PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name), "pareto.csv", {}, 900, 600};
+  if (!r.points.empty()) {
+    const DesignEvaluation& b = r.points.front().result.baseline;
+    write_csv((fs::path(dir) / "pareto_baseline.csv").string(),
+              {{"torque_peak", {b.metric(TuneMetric::torque_peak)}}, {"objective", {b.objective}}});
+  }
+  std::ostringstream cons;
+  for (const auto& c : p.constraints)
+    if (c.metric != TuneMetric::torque_peak)
+      cons << (cons.tellp() > 0 ? ", " : "") << to_string(c.metric) << (c.upper ? " ≤ " : " ≥ ") << short_num(c.limit);
+  PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name) + " (" + plot_literal(cons.str()) + ")",
+                "pareto.csv", {}, 900, 600};
   PlotPanel pn;
   pn.xlabel = "torque peak [N·m]";
   pn.ylabel = "objective (worst-case steady-state error) [rad]";
@@ -352,6 +403,9 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   pn.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
   pn.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
                        "", "pareto_front.csv"});
+  pn.series.push_back({"torque_peak", "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
+                       "pareto_baseline.csv"});
+  pn.key = "top left";
   spec.panels = {pn};
   write_plot(dir, spec);
 }

@@ -1,0 +1,25 @@
+# Pareto point 10 of tune_paper: torque_peak ≤ 0.2589737339615606 N·m, status ok (dominated)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_paper_point_10
+description: "design tuned by gts tune from tune_paper"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 1.3532855812375586
+  poles: [{re: -1.710949287557725, im: 4.44796724195481}, -1.5778275491544846, -2.226614849497142]
+  k: [79.79127907086568, 98.42744572179888, 39.24339032404524, 7.226340973767076]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 79.79127907086568   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}

@@ -1,0 +1,25 @@
+# gts tune tune_robust: status ok, objective 0.0007530532580890537 (baseline 1.3740413991936151e-05)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_robust_design
+description: "design tuned by gts tune from tune_robust"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 4.432585828533988
+  poles: [{re: -1.8593137966263555, im: 4.749420162201956}, -1.5313096372470487, -3.750590139524332]
+  k: [149.40681972967454, 158.76079932234853, 51.398772752170316, 9.000527370024091]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 149.40681972967454   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}
