@@ -45,8 +45,9 @@ FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p
   c.lambda = sd.lambda;
   c.z[0] = x[0];
   c.z[1] = x[1];
-  c.z[2] = (p.N0 * c.Ts - p.c_l * x[1]) / p.J_l;
-  c.z[3] = (p.N0 * c.iota * c.theta_dot - p.c_l * c.z[2]) / p.J_l;
+  const T inv_Jl = T(1.0) / p.J_l;
+  c.z[2] = (p.N0 * c.Ts - p.c_l * x[1]) * inv_Jl;
+  c.z[3] = (p.N0 * c.iota * c.theta_dot - p.c_l * c.z[2]) * inv_Jl;
   return c;
 }
 

@@ -136,7 +136,8 @@ SmoothDeadzone<T> smooth_deadzone(const T& theta, const PlantParamsT<P>& p, cons
   const T one(1.0);
   const T ia = one / (one + ea), ib = one / (one + eb);
   SmoothDeadzone<T> s;
-  const T spa = log1p(ea) / rho, spb = log1p(eb) / rho;
+  const T inv_rho = one / rho;
+  const T spa = log1p(ea) * inv_rho, spb = log1p(eb) * inv_rho;
   s.Ts = (a_pos ? p.k_r * dr + spa : spa) - (b_pos ? p.k_l * dl + spb : spb);
   s.iota = p.k_r * (a_pos ? ia : ea * ia) + p.k_l * (b_pos ? ib : eb * ib);
   s.lambda = rho * p.k_r * p.k_r * ea * ia * ia - rho * p.k_l * p.k_l * eb * ib * ib;

@@ -143,7 +143,7 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     }
   }
 
-  double err_prev = 1e-4;  // PI step control memory
+  double log_err_prev = std::log(1e-4);  // PI step control memory: ln(previous error)
   long attempts = 0;
   while (t < t_final) {
     if (sys.failure() != Status::ok) {
@@ -295,9 +295,11 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     }
     // PI step control with the defaults of Hairer & Wanner's DOPRI5 (β = 0.04,
     // α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]).
-    double fac = 0.9 * std::pow(en, -0.17) * std::pow(err_prev, 0.04);
+    // fac = 0.9 en^-0.17 err_prev^0.04, with ln(err_prev) kept from the previous step.
+    const double log_en = std::log(std::max(en, 1e-300));
+    double fac = 0.9 * std::exp(-0.17 * log_en + 0.04 * log_err_prev);
     fac = std::clamp(std::isfinite(fac) ? fac : 10.0, 0.2, 10.0);
-    err_prev = std::max(en, 1e-4);
+    log_err_prev = std::max(log_en, std::log(1e-4));
     const double h_next = h * fac;
     if (ev >= 0) {
       if (s_hi >= 1.0) x = y1; else dense.eval(s_hi, x);
