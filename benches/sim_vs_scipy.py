@@ -496,9 +496,9 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
     L.append("Errors are max abs over the four plant states against gts at rtol = 1e-12, "
              "atol = 1e-14; the last column is that reference against SciPy at the same "
              "tight tolerances (an independent check of the reference). At the same rtol gts "
-             "takes %d steps and SciPy %s on the FL case (gts' PI step controller, "
-             "Gustafsson's exponents 0.7/5 and 0.4/5, is more conservative than SciPy's "
-             "plain one); gts' final-state error is %s SciPy's (%.1e vs %.1e). The ratios "
+             "takes %d steps and SciPy %s on the FL case (gts' PI step controller with "
+             "Hairer & Wanner's DOPRI5 defaults, beta = 0.04, against SciPy's plain "
+             "one); gts' final-state error is %s SciPy's (%.1e vs %.1e). The ratios "
              "above are at equal tolerance, not at equal accuracy." %
              (rows[0]["gts"].get("steps", 0), f["peer_info"].get("steps"),
               "smaller than" if more else "not smaller than", f["err_gts"], f["err_peer"]))
