@@ -44,7 +44,7 @@ solver:
   global_algorithm: GN_ISRES
   local_algorithm: LN_COBYLA
   global_max_evals: 3000
-  local_max_evals: 1500
+  local_max_evals: 3000
   xtol_rel: 1.0e-5
   ftol_rel: 1.0e-5
   # Ipopt (--solver ipopt)

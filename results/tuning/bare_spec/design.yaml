@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 8.012454166816951e-08 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 8.011336172231154e-08 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.1150800938571197
-  poles: [{re: -2.1920980144867155, im: 3.9860482496328196}, {re: -1.3249390482884467, im: 2.2483043373069838}]
-  k: [140.9322348990443, 84.69409188111791, 39.12179525662644, 7.034074125550324]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 140.9322348990443   # = k1, unit DC gain
+  rho: 1.1151232611444046
+  poles: [{re: -2.1919781064403163, im: 3.9862156564285995}, {re: -1.3248998703123576, im: 2.2483486386937277}]
+  k: [140.9397180714364, 84.69339885155088, 39.12172058194101, 7.033755953505348]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 140.9397180714364   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status not_converged, objective 1.1281194135737138e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status infeasible, objective 0.00022340973330559066 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 3.7572334806859664
-  poles: [-1.5289899988359033, -2.8474125613229893, {re: -1.8229836452075001, im: 3.9883117775655483}]
-  k: [83.72054980254447, 100.0311058743982, 39.53978611861245, 8.022369850573892]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 83.72054980254447   # = k1, unit DC gain
+  rho: 0.10127695887283178
+  poles: [{re: -1.250473333898287, im: 6.125882425632638}, {re: -2.315470894020802, im: 2.6235627046031604}]
+  k: [478.6384438450766, 211.64687409132733, 62.91634421107021, 7.131888455838178]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 478.6384438450766   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status not_converged, objective 1.0378580874714771e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status not_converged, objective 8.136241222977958e-07 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.0638795348283034
-  poles: [{re: -1.4429749076076355, im: 4.743587797839998}, {re: -0.846723254339182, im: 2.8973112313500633}]
-  k: [223.9916872659721, 67.92625976396825, 38.58235605934502, 4.579396323893635]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 223.9916872659721   # = k1, unit DC gain
+  rho: 0.8382294953090758
+  poles: [{re: -1.110087946870735, im: 5.116146394967228}, {re: -0.6625503616324356, im: 2.745200822385159}]
+  k: [218.5755676870903, 54.02349167935515, 38.32430640401934, 3.5452766170063414]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 218.5755676870903   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 1 of tune_paper: torque_peak ≤ 0.058938431739679366 N·m, status not_converged (dominated)
+# Pareto point 1 of tune_paper: torque_peak ≤ 0.058938431739679366 N·m, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_01
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.5935751376492386
-  poles: [{re: -1.9085094960446622, im: 3.8056396079950052}, -1.534821390956848, -2.899046137776584]
-  k: [80.64885495414711, 97.34907979151974, 39.49897591364704, 8.250886520822757]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 80.64885495414711   # = k1, unit DC gain
+  rho: 1.3330769865691012
+  poles: [{re: -1.7254339100456513, im: 4.290826878058392}, -1.4272030493275358, -2.6669884607740726]
+  k: [81.41108137267433, 100.70302355622711, 39.32316527064252, 7.545059330192911]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 81.41108137267433   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.3532855812375586
-  poles: [{re: -1.710949287557725, im: 4.44796724195481}, -1.5778275491544846, -2.226614849497142]
-  k: [79.79127907086568, 98.42744572179888, 39.24339032404524, 7.226340973767076]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 79.79127907086568   # = k1, unit DC gain
+  rho: 1.1463071085115384
+  poles: [{re: -1.661707207930202, im: 4.543507666817285}, -1.4700241848720212, -2.276995623023638]
+  k: [78.34122574001971, 98.82225839450635, 39.20487104408203, 7.070434223756063]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 78.34122574001971   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

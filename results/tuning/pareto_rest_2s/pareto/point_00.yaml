@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper: torque_peak ≤ 0.05 N·m, status not_converged
+# Pareto point 0 of tune_paper: torque_peak ≤ 0.05 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.16527323015439965
-  poles: [-1.7804259100930875, -2.340955228286801, {re: -1.7662034552098989, im: 4.570542251185956}]
-  k: [100.06842735714419, 113.67431377843383, 42.73562367156801, 7.6537880487996865]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 100.06842735714419   # = k1, unit DC gain
+  rho: 0.15100284787647764
+  poles: [{re: -1.663500976458474, im: 0.3957260922360691}, {re: -1.4895704420938383, im: 5.165690244175453}]
+  k: [84.50810657618905, 104.87143764544584, 41.738617979190934, 6.306142837104625]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 84.50810657618905   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

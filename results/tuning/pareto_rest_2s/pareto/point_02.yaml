@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper: torque_peak ≤ 0.06947477471865689 N·m, status not_converged
+# Pareto point 2 of tune_paper: torque_peak ≤ 0.06947477471865689 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.22076850076500587
-  poles: [-1.4770924004162986, -2.230299034719759, {re: -1.5142467337096868, im: 5.02407666668078}]
-  k: [90.70780021489462, 112.05733009088067, 42.056458020553166, 6.735884902555432]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 90.70780021489462   # = k1, unit DC gain
+  rho: 0.1477791941678211
+  poles: [{re: -1.4300734912599298, im: 0.9553396002147305}, {re: -1.3624665177518602, im: 5.347616993101142}]
+  k: [90.07434832537973, 95.16074168024008, 41.20481545810644, 5.5850800180235805]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 90.07434832537973   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

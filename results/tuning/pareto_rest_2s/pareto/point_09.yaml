@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.2113006855728545
-  poles: [{re: -1.4309658673203627, im: 0.9561542249741232}, {re: -1.363180164883812, im: 5.346276259852456}]
-  k: [90.16281450299373, 95.19505451333193, 41.20548137179391, 5.58829206440835]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 90.16281450299373   # = k1, unit DC gain
+  rho: 0.14433232899552706
+  poles: [{re: -1.4299000026195312, im: 0.9553937309895051}, {re: -1.3624282787925501, im: 5.34771723953488}]
+  k: [90.06525065460765, 95.15164690076543, 41.20422648523514, 5.584656562824163]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 90.06525065460765   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}
