@@ -113,7 +113,7 @@ TEST_CASE("gts identify: a run writes report.json and an identified.yaml gts sim
   INFO(r.err);
   REQUIRE(r.rc == 0);
   CHECK(r.err.find("identify: stage 0") != std::string::npos);  // progress on stderr
-  const auto j = nlohmann::json::parse(gts::test::slurp_file(s.dir / "out" / "report.json"));
+  const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));
   CHECK(j["status"] == "ok");
   for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"}) {
     const auto& e = j["estimates"][n];
@@ -135,7 +135,7 @@ TEST_CASE("gts identify: a run writes report.json and an identified.yaml gts sim
   r = run_cli("simulate out/identified.yaml --out sim --no-plots", s);
   INFO(r.err);
   CHECK(r.rc == 0);
-  const auto m = nlohmann::json::parse(gts::test::slurp_file(s.dir / "sim" / "metrics.json"));
+  const auto m = nlohmann::json::parse(gts::test::slurp(s.dir / "sim" / "metrics.json"));
   CHECK(m["status"] == "ok");
 }
 
@@ -154,7 +154,7 @@ TEST_CASE("gts identify: one flank never engaged → exit 3, not_identifiable", 
       "identify --log ramp.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r --out out --no-plots", s);
   INFO(r.err);
   CHECK(r.rc == 3);
-  const auto j = nlohmann::json::parse(gts::test::slurp_file(s.dir / "out" / "report.json"));
+  const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));
   CHECK(j["status"] == "not_identifiable");
   const auto names = j["not_identifiable"].get<std::vector<std::string>>();
   CHECK(std::find(names.begin(), names.end(), "k_l") != names.end());
@@ -198,7 +198,7 @@ TEST_CASE("gts identify: the built-in synthetic study (truth, held-out log, Mont
   const auto r = run_cli("identify --set identify.synthetic.monte_carlo=3 --out out --no-plots", s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
-  const auto j = nlohmann::json::parse(gts::test::slurp_file(s.dir / "out" / "report.json"));
+  const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));
   CHECK(j["status"] == "ok");
   for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"}) {
     const auto& e = j["estimates"][n];
@@ -223,7 +223,7 @@ TEST_CASE("gts identify: the built-in synthetic study (truth, held-out log, Mont
       s);
   INFO(r2.err);
   REQUIRE(r2.rc == 0);
-  const auto j2 = nlohmann::json::parse(gts::test::slurp_file(s.dir / "again" / "report.json"));
+  const auto j2 = nlohmann::json::parse(gts::test::slurp(s.dir / "again" / "report.json"));
   for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"})
     CHECK(j2["estimates"][n]["value"].get<double>() ==
           Approx(j["estimates"][n]["value"].get<double>()).epsilon(1e-9));

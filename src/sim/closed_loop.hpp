@@ -15,9 +15,15 @@ class ClosedLoop {
   static constexpr int kNumEvents = 2;  // g0 = θ - α_r, g1 = θ + α_l
   using State = LoopState<double>;
 
+  // `law_p`: the plant parameters the controller's law uses (model mismatch when they
+  // differ from the plant's `p`).
   ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
              const Reference& ref)
-      : p_(p), pm_(pm), spec_(spec), ref_(ref), c_(controller_params<double>(spec)) {}
+      : ClosedLoop(p, pm, spec, ref, p) {}
+  ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
+             const Reference& ref, const PlantParams& law_p)
+      : p_(p), law_p_(law_p), pm_(pm), spec_(spec), ref_(ref),
+        c_(controller_params<double>(spec)) {}
 
   int initial_mode(const State& x) const {
     return int(contact_of(theta(x), p_.alpha_l, p_.alpha_r));
@@ -40,7 +46,7 @@ class ClosedLoop {
   double reference(double t) const { return t >= seg_end_ ? ref_.left_limit(t) : ref_(t); }
 
   double commanded_torque(double t, const State& x, bool* singular) const {
-    return controller_torque(x, reference(t), p_, spec_, c_, singular);
+    return controller_torque(x, reference(t), law_p_, spec_, c_, singular);
   }
   // Applied torque: held sample (ZOH) or live law, saturated.
   double torque(double t, const State& x) const {
@@ -58,6 +64,7 @@ class ClosedLoop {
       tau = saturate(commanded_torque(t, x, &sing), spec_.torque_limit);
       if (sing) failure_ = Status::controller_singular;
     }
+    last_tau_ = tau;
     const double th = theta(x);
     const double D = pm_.kind == DeadzoneKind::smooth ? dead_smooth(th, p_, pm_.rho)
                                                       : dead_piece(th, p_, Contact(mode));
@@ -84,12 +91,15 @@ class ClosedLoop {
       const double k = std::round(t / Ts);
       if (std::abs(t - k * Ts) <= 1e-9 * Ts || t == 0.0) {
         bool sing = false;
-        held_tau_ = saturate(controller_torque(x, ref_(t), p_, spec_, c_, &sing),
+        held_tau_ = saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, &sing),
                              spec_.torque_limit);
         if (sing) failure_ = Status::controller_singular;
       }
     }
   }
+  // Applied torque of the latest rhs() call (the integrator's observers are called right
+  // after an evaluation at the state they are given: no second evaluation of the law).
+  double last_torque() const { return last_tau_; }
   Status failure() const { return failure_; }
   void clear_failure() { failure_ = Status::ok; }
   bool sampled() const { return spec_.sample_time > 0; }
@@ -97,11 +107,13 @@ class ClosedLoop {
 
  private:
   PlantParams p_;
+  PlantParams law_p_;
   PlantModel pm_;
   ControllerSpec spec_;
   Reference ref_;
   ControllerParamsT<double> c_;
   double held_tau_ = 0.0;
+  double last_tau_ = 0.0;
   double seg_end_ = std::numeric_limits<double>::infinity();
   Status failure_ = Status::ok;
 };

@@ -32,8 +32,8 @@ struct Recorder {
     tr.x.push_back(x);
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
   }
-  void step(double t, const ClosedLoop::State& x, int) {
-    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(t, x)));
+  void step(double, const ClosedLoop::State&, int) {
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.last_torque()));
   }
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
@@ -54,7 +54,7 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   bool singular = false;
   double held = 0.0;
   auto law = [&](double t, const LoopState<double>& X) {
-    return saturate(controller_torque(X, pb.reference(t), pb.plant, pb.controller, c, &singular),
+    return saturate(controller_torque(X, pb.reference(t), law_params(pb), pb.controller, c, &singular),
                     pb.controller.torque_limit);
   };
   auto f = [&](double t, const LoopState<double>& X, LoopState<double>& dX) {
@@ -110,7 +110,7 @@ SimulationResult simulate(const SimulationProblem& pb) {
   if (pb.method == IntegrationMethod::rk4) {
     res = simulate_rk4(pb);
   } else {
-    ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
+    ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference, law_params(pb));
     const size_t n_out = size_t(pb.t_final / pb.integrator.output_dt) + 3;
     res.traj.t.reserve(n_out);
     res.traj.ref.reserve(n_out);

@@ -1,6 +1,6 @@
 #pragma once
-// Running the real `gts` binary (GTS_CLI) from tests: a scratch folder per test case, the
-// command's exit code, stdout and stderr.
+// Running the real `gts` binary (GTS_CLI) from a test: a scratch folder per test case and
+// the exit code, stdout and stderr of one command.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,12 +12,7 @@
 
 namespace gts::test {
 
-struct CliRun {
-  int rc = -1;
-  std::string out, err;
-};
-
-inline std::string slurp_file(const std::filesystem::path& p) {
+inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p);
   std::stringstream ss;
   ss << in.rdbuf();
@@ -30,6 +25,7 @@ inline std::string shell_quote(const std::string& s) {
   return o + "'";
 }
 
+// A fresh scratch folder, removed at the end of the test case.
 struct ScratchDir {
   std::filesystem::path dir;
   explicit ScratchDir(const std::string& tag) {
@@ -48,7 +44,12 @@ struct ScratchDir {
   }
 };
 
-// `gts ARGS` run in the scratch folder.
+struct CliRun {
+  int rc = -1;
+  std::string out, err;
+};
+
+// `gts ARGS` run inside `s.dir`.
 inline CliRun run_cli(const std::string& args, const ScratchDir& s) {
   CliRun r;
   const auto o = s.dir / "stdout.txt", e = s.dir / "stderr.txt";
@@ -57,8 +58,8 @@ inline CliRun run_cli(const std::string& args, const ScratchDir& s) {
                           shell_quote(e.string());
   const int st = std::system(cmd.c_str());
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  r.out = slurp_file(o);
-  r.err = slurp_file(e);
+  r.out = slurp(o);
+  r.err = slurp(e);
   return r;
 }
 
