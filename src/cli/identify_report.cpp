@@ -1,6 +1,7 @@
 #include "cli/identify_report.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -155,7 +156,22 @@ void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogF
     c[8].values.push_back(seg ? log.theta_l[k] - f.segment_prediction[k][0] : NAN);
     c[9].values.push_back(seg ? log.theta_m[k] - f.segment_prediction[k][2] : NAN);
   }
-  write_csv(path, c, {"gts identify: " + log.name + " measured vs free-run simulation (hard model)"});
+  // 10 significant digits (1e-10 rad at 1 rad: far below any encoder), half the size of the
+  // round-trip format: these files feed the plots, the logs themselves keep full precision.
+  std::string text = "# gts identify: " + log.name +
+                     " measured vs free-run simulation (hard model); seg_res_*: multiple-shooting residuals\n";
+  for (size_t j = 0; j < c.size(); ++j) text += (j ? "," : "") + c[j].name;
+  text += "\n";
+  char buf[32];
+  for (size_t k = 0; k < log.size(); ++k) {
+    for (size_t j = 0; j < c.size(); ++j) {
+      std::snprintf(buf, sizeof buf, "%.10g", c[j].values[k]);
+      text += (j ? "," : "");
+      text += buf;
+    }
+    text += "\n";
+  }
+  write_file_atomic(path, text);
 }
 
 // Time window around the first full crossing of the gap by the measured θ (from one

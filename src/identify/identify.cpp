@@ -759,6 +759,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
              last.termination_type == ceres::USER_FAILURE) {
     r.status = Status::not_converged;
     msg << "Ceres failed: " << last.message;
+  } else if (last.termination_type == ceres::NO_CONVERGENCE) {
+    r.status = Status::not_converged;
+    msg << "Levenberg–Marquardt stopped in the final stage after " << o_.max_iterations
+        << " iterations without meeting its tolerances (" << last.message << ")";
   } else if (r.rms_hard > 1.1 * r.rms_smooth) {
     r.status = Status::not_converged;
     msg << "hard-model check failed: residual RMS " << r.rms_hard << " with the hard deadzone vs "
