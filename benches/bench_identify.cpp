@@ -130,18 +130,22 @@ struct JacobianProblem {
       if (segs[s].has_next) {
         auto* f = new SegmentCost{&ctx, segs[s]};
         if (numeric)
-          c = new ceres::NumericDiffCostFunction<SegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4, 4>(
-              f, ceres::TAKE_OWNERSHIP, segs[s].num_residuals());
+          c = new ceres::NumericDiffCostFunction<SegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4,
+                                                 4>(f, ceres::TAKE_OWNERSHIP,
+                                                    segs[s].num_residuals());
         else
-          c = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 4, 4, 4>(f, segs[s].num_residuals());
+          c = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 4, 4, 4>(
+              f, segs[s].num_residuals());
         problem->AddResidualBlock(c, nullptr, &states[4 * s], &states[4 * (s + 1)], theta.data());
       } else {
         auto* f = new LastSegmentCost{&ctx, segs[s]};
         if (numeric)
-          c = new ceres::NumericDiffCostFunction<LastSegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4>(
-              f, ceres::TAKE_OWNERSHIP, segs[s].num_residuals());
+          c = new ceres::NumericDiffCostFunction<LastSegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4,
+                                                 4>(f, ceres::TAKE_OWNERSHIP,
+                                                    segs[s].num_residuals());
         else
-          c = new ceres::AutoDiffCostFunction<LastSegmentCost, ceres::DYNAMIC, 4, 4>(f, segs[s].num_residuals());
+          c = new ceres::AutoDiffCostFunction<LastSegmentCost, ceres::DYNAMIC, 4, 4>(
+              f, segs[s].num_residuals());
         problem->AddResidualBlock(c, nullptr, &states[4 * s], theta.data());
       }
     }
@@ -162,12 +166,14 @@ struct JacobianProblem {
 void BM_Jacobian(benchmark::State& st, bool numeric) {
   JacobianProblem p(numeric);
   for (auto _ : st) p.evaluate(true);
-  st.counters["jacobians_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["jacobians_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 void BM_Residuals(benchmark::State& st) {
   JacobianProblem p(false);
   for (auto _ : st) p.evaluate(false);
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["evaluations_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_Jacobian, AutoDiff, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Jacobian, NumericDiff, true)->Unit(benchmark::kMillisecond);

@@ -56,10 +56,14 @@ TEST_CASE("gts identify: bad logs exit 2 naming row and column, nothing written"
     constant += std::to_string(k * 1e-3) + ",0.25," + std::to_string(1e-4 * k) + ",0\n";
   const std::vector<Case> cases = {
       {"missing column", replace_line(text, 1, "t,tau,theta_m,theta_x"), {"theta_l"}},
-      {"non-numeric cell", replace_line(text, 10, "0.008,abc,0,0"), {"bad.csv:10", "row 9", "'tau'"}},
+      {"non-numeric cell",
+       replace_line(text, 10, "0.008,abc,0,0"),
+       {"bad.csv:10", "row 9", "'tau'"}},
       {"NaN", replace_line(text, 12, "0.010,0.1,nan,0"), {"bad.csv:12", "row 11", "'theta_m'"}},
       {"time not increasing", replace_line(text, 8, row7.str()), {"bad.csv:8", "row 7", "'t'"}},
-      {"too short", "t,tau,theta_m,theta_l\n0,0.1,0,0\n0.001,0.2,0,0\n0.002,0.3,0,0\n", {"too short", "3 samples"}},
+      {"too short",
+       "t,tau,theta_m,theta_l\n0,0.1,0,0\n0.001,0.2,0,0\n0.002,0.3,0,0\n",
+       {"too short", "3 samples"}},
       {"constant torque", constant, {"'tau'", "constant"}},
   };
   for (const auto& c : cases) {
@@ -151,7 +155,9 @@ TEST_CASE("gts identify: one flank never engaged → exit 3, not_identifiable", 
   const ExperimentLog e = gts::test::experiment(pb, gts::test::acceptance_sensors(4), "ramp");
   s.write("ramp.csv", log_csv(e));
   const auto r = run_cli(
-      "identify --log ramp.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r --out out --no-plots", s);
+      "identify --log ramp.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r --out out "
+      "--no-plots",
+      s);
   INFO(r.err);
   CHECK(r.rc == 3);
   const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));

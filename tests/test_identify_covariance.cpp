@@ -19,8 +19,7 @@
 
 using namespace gts;
 
-TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference Jacobian",
-          "[identify]") {
+TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference Jacobian", "[identify]") {
   const PlantParams truth;
   SimulationProblem pb = gts::test::paper_pd_sine(1.0);
   pb.integrator.output_dt = 1e-3;
@@ -54,10 +53,12 @@ TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference
   }
   MultipleShooting ms(ctx, segs, {truth.c_m * 1.1, truth.k_r * 0.97, truth.alpha_r * 1.2});
   for (int s = 0; s < ms.num_segments(); ++s)
-    for (int q = 0; q < 4; ++q) ms.state(s)[q] = sim.traj.x[size_t(segs[s].first)][q] + 1e-4 * (q + 1);
+    for (int q = 0; q < 4; ++q)
+      ms.state(s)[q] = sim.traj.x[size_t(segs[s].first)][q] + 1e-4 * (q + 1);
   ms.build();
   UncertaintyOptions uo;
-  uo.max_relative_std = 1e3;  // 1 s of data determines alpha_r poorly: only the formulas matter here
+  uo.max_relative_std =
+      1e3;  // 1 s of data determines alpha_r poorly: only the formulas matter here
   const UncertaintyResult u = parameter_uncertainty(ms, {"c_m", "k_r", "alpha_r"}, uo);
   INFO(u.note);
   REQUIRE(u.identifiable);
@@ -91,7 +92,8 @@ TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference
   const Eigen::MatrixXd C = sigma2 * (J.transpose() * J).inverse().bottomRightCorner(3, 3);
   for (int a = 0; a < 3; ++a)
     for (int b = 0; b < 3; ++b) {
-      INFO("entry " << a << "," << b << ": ceres " << u.covariance_model(a, b) << " fd " << C(a, b));
+      INFO("entry " << a << "," << b << ": ceres " << u.covariance_model(a, b) << " fd "
+                    << C(a, b));
       CHECK(std::abs(u.covariance_model(a, b) - C(a, b)) < 1e-4 * std::sqrt(C(a, a) * C(b, b)));
     }
   // The Schur complement is the inverse of that block.
@@ -106,8 +108,8 @@ TEST_CASE("identify: robust and model standard errors agree when the noise model
   sn.noise_theta_l = 1.5e-5;
   sn.seed = 21;
   const ExperimentLog log = gts::test::experiment(gts::test::paper_pd_sine(10.0), sn, "white");
-  IdentifyOptions o = gts::test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"},
-                                              {2.0, 0.5, 0.5, 2.0});
+  IdentifyOptions o =
+      gts::test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"}, {2.0, 0.5, 0.5, 2.0});
   o.torque_noise = 0;
   o.torque_noise_relative = 0;
   o.segment_time = 0.05;

@@ -1,8 +1,8 @@
 // A log that never closes the gap on one side cannot show that side's flank: the status
 // is not_identifiable naming k_l and alpha_l, with no huge or NaN interval reported for
 // the identifiable parameters.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "support/identify_cases.hpp"
@@ -36,7 +36,8 @@ TEST_CASE("identify: one flank never engaged → not_identifiable naming k_l, al
   REQUIRE(theta_min_after > truth.alpha_r);
 
   const IdentifyResult r = identify(
-      {log}, gts::test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"}, {2.0, 0.5, 0.5, 2.0}));
+      {log},
+      gts::test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"}, {2.0, 0.5, 0.5, 2.0}));
   INFO(r.message);
   CHECK(r.status == Status::not_identifiable);
   auto named = [&](const std::string& n) {

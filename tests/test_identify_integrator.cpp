@@ -60,11 +60,13 @@ TEST_CASE("identify: RK4 sub-step rule on a stiff gear", "[identify]") {
   // ω_max = sqrt(400·(1/2e-4 + 100/0.05)) ≈ 1673 rad/s, + 50 + 4 1/s; h = 0.5 ms → 3.5 → 4.
   CHECK(n == 4);
   const PlantState<double> x0 = PlantState<double>::Zero();
-  for (const PlantModel m : {PlantModel{DeadzoneKind::smooth, 20.0}, PlantModel{DeadzoneKind::hard, 0}}) {
+  for (const PlantModel m :
+       {PlantModel{DeadzoneKind::smooth, 20.0}, PlantModel{DeadzoneKind::hard, 0}}) {
     const auto ref = simulate_log(p, log, x0, InputHold::linear, 64 * n, m);
     const auto at_n = simulate_log(p, log, x0, InputHold::linear, n, m);
     const double e = max_theta_error(at_n, ref, p.N0);
-    INFO((m.kind == DeadzoneKind::hard ? "hard" : "smooth") << ": max error at the rule's step " << e);
+    INFO((m.kind == DeadzoneKind::hard ? "hard" : "smooth")
+         << ": max error at the rule's step " << e);
     // Below the encoder noise of the acceptance logs (3e-5 rad with quantisation), by far on
     // the smooth model; on the hard one RK4 loses order at each kink (error O(h²) there).
     CHECK(e < (m.kind == DeadzoneKind::hard ? 1e-5 : 1e-7));
@@ -74,8 +76,10 @@ TEST_CASE("identify: RK4 sub-step rule on a stiff gear", "[identify]") {
     // halving the step divides the error by about 16.
     const PlantModel soft{DeadzoneKind::smooth, 2.0};
     const auto ref = simulate_log(p, log, x0, InputHold::linear, 64 * n, soft);
-    const double e = max_theta_error(simulate_log(p, log, x0, InputHold::linear, n, soft), ref, p.N0);
-    const double e2 = max_theta_error(simulate_log(p, log, x0, InputHold::linear, 2 * n, soft), ref, p.N0);
+    const double e =
+        max_theta_error(simulate_log(p, log, x0, InputHold::linear, n, soft), ref, p.N0);
+    const double e2 =
+        max_theta_error(simulate_log(p, log, x0, InputHold::linear, 2 * n, soft), ref, p.N0);
     INFO("soft: " << e << " → " << e2);
     CHECK(e / e2 > 12.0);
     CHECK(e / e2 < 20.0);

@@ -78,8 +78,7 @@ TEST_CASE("identify: acceptance log (20 s, encoders, 1 % torque noise) within to
   CHECK(r.fits[0].torque_noise_relative == Approx(0.01).epsilon(0.15));
 }
 
-TEST_CASE("identify: equation-error guesses, and the same optimum from two starts",
-          "[identify]") {
+TEST_CASE("identify: equation-error guesses, and the same optimum from two starts", "[identify]") {
   const PlantParams truth;
   const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(3), "seed3");
   std::array<bool, kNumPlantParams> free{};

@@ -64,7 +64,8 @@ struct IdentifyArgs {
 // The shorthand as a problem tree: plant from --plant (its `plant:` block, or the whole
 // file when it has none), logs and free names from the options; then --set.
 YNode shorthand_tree(const IdentifyArgs& a) {
-  if (a.logs.empty()) throw InputError("gts identify: give a PROBLEM.yaml, or --log with --plant and --free");
+  if (a.logs.empty())
+    throw InputError("gts identify: give a PROBLEM.yaml, or --log with --plant and --free");
   if (a.plant.empty()) throw InputError("gts identify: --plant known.yaml is required with --log");
   if (a.free.empty()) throw InputError("gts identify: --free k_l,k_r,... is required with --log");
   const YNode pf = load_yaml_text(read_text_file(a.plant, "--plant"), a.plant);
@@ -82,7 +83,6 @@ YNode shorthand_tree(const IdentifyArgs& a) {
   em << root;
   return load_yaml_with_overrides(em.c_str(), "(command line; plant from " + a.plant + ")", a.sets);
 }
-
 
 // A simulated experiment: the trajectory of a problem and its sensor model.
 struct Simulated {
@@ -182,7 +182,8 @@ int run_identify(const IdentifyArgs& a) {
   if (pb.synthetic) {
     make_dirs((fs::path(out) / "logs").string());
     write_sensor_log((fs::path(out) / "logs" / "train.csv").string(),
-                     sample_sensor(train->res.traj, train->pf.sensor), sensor_log_metadata(train->pf));
+                     sample_sensor(train->res.traj, train->pf.sensor),
+                     sensor_log_metadata(train->pf));
     written.push_back("logs/train.csv");
     if (heldout) {
       write_sensor_log((fs::path(out) / "logs" / "validate.csv").string(),
@@ -191,7 +192,8 @@ int run_identify(const IdentifyArgs& a) {
       written.push_back("logs/validate.csv");
     }
   }
-  const std::vector<std::string> fit_files = write_fit_outputs(out, logs, held, r, a.no_plots, written);
+  const std::vector<std::string> fit_files =
+      write_fit_outputs(out, logs, held, r, a.no_plots, written);
   const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
   nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
   if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(out, *truth, mc, a.no_plots, written);
@@ -206,8 +208,8 @@ int run_identify(const IdentifyArgs& a) {
   }
 
   std::ostringstream done;
-  done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", "
-       << r.iterations << " iterations, " << g6(r.wall_time) << " s;";
+  done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", " << r.iterations
+       << " iterations, " << g6(r.wall_time) << " s;";
   for (const auto& e : r.estimates)
     done << " " << e.name << " = " << g6(e.value) << " ± " << g6(e.std) << ";";
   done << " wrote " << out << "/{";
@@ -223,8 +225,7 @@ int run_identify(const IdentifyArgs& a) {
 }
 
 const RegisterCommand reg{Command{
-    "identify",
-    "Identify plant parameters (backlash k_l, k_r, alpha_l, alpha_r, ...) from logs",
+    "identify", "Identify plant parameters (backlash k_l, k_r, alpha_l, alpha_r, ...) from logs",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<IdentifyArgs>();
       sub.add_option("problem", args->problem,
@@ -235,11 +236,13 @@ const RegisterCommand reg{Command{
                      "(repeatable; the value is YAML)")
           ->allow_extra_args(false);
       sub.add_option("--out", args->out, "output folder (default results/identify/<name>)");
-      sub.add_option("--log", args->logs, "log CSV to fit (repeatable: experiments sharing the plant)")
+      sub.add_option("--log", args->logs,
+                     "log CSV to fit (repeatable: experiments sharing the plant)")
           ->allow_extra_args(false);
       sub.add_option("--plant", args->plant,
                      "YAML with the known plant (a plant: block, e.g. a gts problem file)");
-      sub.add_option("--free", args->free, "comma-separated parameters to identify, e.g. k_l,k_r,alpha_l,alpha_r");
+      sub.add_option("--free", args->free,
+                     "comma-separated parameters to identify, e.g. k_l,k_r,alpha_l,alpha_r");
       sub.add_option("--validate", args->validate, "held-out log CSV (repeatable): fit % only")
           ->allow_extra_args(false);
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
@@ -249,14 +252,18 @@ const RegisterCommand reg{Command{
           "the open-loop plant (14) integrated by RK4 on ceres::Jet, the smooth deadzone (3)\n"
           "hardened by continuation in rho, a final check on the hard deadzone (2), standard\n"
           "errors from the covariance at the optimum (robust sandwich by default).\n\n"
-          "Writes DIR/identified.yaml (a plant: block for gts simulate / gts tune), DIR/report.json\n"
+          "Writes DIR/identified.yaml (a plant: block for gts simulate / gts tune), "
+          "DIR/report.json\n"
           "(status, estimates.<name>.{value,std,ci95,...}, correlation, fit_percent, iterations,\n"
           "wall_time, stages), DIR/fit_<k>.csv with fit_<k>.png (measured vs simulated theta_l,\n"
-          "theta_m, theta with the gap) and fit_<k>_residuals.png, validate_<k>.* for held-out logs,\n"
+          "theta_m, theta with the gap) and fit_<k>_residuals.png, validate_<k>.* for held-out "
+          "logs,\n"
           "DIR/problem.yaml (the problem as run); synthetic studies also DIR/logs/*.csv and\n"
           "DIR/monte_carlo.{csv,json,png} (spread of the estimates vs their standard errors).\n"
-          "Progress on stderr. Exit codes: 0 ok, 2 bad input (nothing written; a bad log names its\n"
-          "row and column), 3 not ok (e.g. not_identifiable: results written, the parameters named).\n\n" +
+          "Progress on stderr. Exit codes: 0 ok, 2 bad input (nothing written; a bad log names "
+          "its\n"
+          "row and column), 3 not ok (e.g. not_identifiable: results written, the parameters "
+          "named).\n\n" +
           identify_keys_help());
       return [args]() { return run_identify(*args); };
     }}};

@@ -1,8 +1,8 @@
 #include "cli/identify_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -28,7 +28,8 @@ std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) 
   os.precision(10);
   os << "# gts identify: " << pb.name << " — status " << to_string(r.status) << "\n";
   os << "# " << r.message << "\n";
-  os << "# free parameters (value ± std, 95 % interval, " << r.covariance_method << " covariance):\n";
+  os << "# free parameters (value ± std, 95 % interval, " << r.covariance_method
+     << " covariance):\n";
   for (const auto& e : r.estimates) {
     os << "#   " << e.name << " = " << e.value;
     if (std::isfinite(e.std))
@@ -72,7 +73,8 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
       x["truth"] = t;
       x["error_relative"] = json_number((e.value - t) / t);
       x["z"] = json_number((e.value - t) / e.std);
-      x["ci95_covers_truth"] = std::isfinite(e.std) ? json(std::abs(e.value - t) <= 1.96 * e.std) : json();
+      x["ci95_covers_truth"] =
+          std::isfinite(e.std) ? json(std::abs(e.value - t) <= 1.96 * e.std) : json();
     }
     est[e.name] = x;
   }
@@ -117,8 +119,11 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["wall_time"] = r.wall_time;
   json st = json::array();
   for (const auto& s : r.stages)
-    st.push_back({{"rho", s.rho}, {"iterations", s.iterations}, {"cost", json_number(s.cost)},
-                  {"mismatch", json_number(s.mismatch)}, {"termination", s.termination}});
+    st.push_back({{"rho", s.rho},
+                  {"iterations", s.iterations},
+                  {"cost", json_number(s.cost)},
+                  {"mismatch", json_number(s.mismatch)},
+                  {"termination", s.termination}});
   j["stages"] = st;
   j["hard_model_check"] = {{"rms_smooth", json_number(r.rms_smooth)},
                            {"rms_hard", json_number(r.rms_hard)}};
@@ -129,7 +134,8 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["equation_error_note"] = r.equation_error_note;
   j["input_hold"] = to_string(pb.options.hold);
   j["plant"] = json::object();
-  for (int i = 0; i < kNumPlantParams; ++i) j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
+  for (int i = 0; i < kNumPlantParams; ++i)
+    j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
   return j;
 }
 
@@ -158,8 +164,9 @@ void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogF
   }
   // 10 significant digits (1e-10 rad at 1 rad: far below any encoder), half the size of the
   // round-trip format: these files feed the plots, the logs themselves keep full precision.
-  std::string text = "# gts identify: " + log.name +
-                     " measured vs free-run simulation (hard model); seg_res_*: multiple-shooting residuals\n";
+  std::string text =
+      "# gts identify: " + log.name +
+      " measured vs free-run simulation (hard model); seg_res_*: multiple-shooting residuals\n";
   for (size_t j = 0; j < c.size(); ++j) text += (j ? "," : "") + c[j].name;
   text += "\n";
   char buf[32];
@@ -203,7 +210,9 @@ std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& labe
   const std::string who = plot_literal(label);
   std::vector<PlotSpec> plots;
   {
-    PlotSpec s{stem, "Measured vs simulated (identified plant, hard deadzone) — " + who, data, {}, 900, 1050};
+    PlotSpec s{stem, "Measured vs simulated (identified plant, hard deadzone) — " + who,
+               data, {},
+               900,  1050};
     PlotPanel l;
     l.xlabel = "t [s]";
     l.ylabel = "θ_l [rad]";
@@ -253,9 +262,12 @@ std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& labe
     f.title = "free-run simulation error";
     f.xlabel = "t [s]";
     f.ylabel = "measured − simulated [rad]";
-    f.series.push_back({"t", "(column(\"theta_m\") - column(\"theta_m_sim\"))", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
-    f.series.push_back({"t", "(column(\"theta_l\") - column(\"theta_l_sim\"))", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
-    f.series.push_back({"t", "(column(\"theta\") - column(\"theta_sim\"))", "θ", "lines", 1.0, "#9467bd", "", ""});
+    f.series.push_back({"t", "(column(\"theta_m\") - column(\"theta_m_sim\"))", "θ_m", "lines", 1.0,
+                        "#2ca02c", "", ""});
+    f.series.push_back({"t", "(column(\"theta_l\") - column(\"theta_l_sim\"))", "θ_l", "lines", 1.0,
+                        "#1f77b4", "", ""});
+    f.series.push_back(
+        {"t", "(column(\"theta\") - column(\"theta_sim\"))", "θ", "lines", 1.0, "#9467bd", "", ""});
     s.panels.push_back(f);
     plots.push_back(s);
   }
@@ -321,7 +333,8 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     }
   }
   write_csv((fs::path(out) / "monte_carlo.csv").string(), cols,
-            {"gts identify: Monte Carlo over sensor seeds (synthetic experiment); z = (value - truth)/std"});
+            {"gts identify: Monte Carlo over sensor seeds (synthetic experiment); z = (value - "
+             "truth)/std"});
   written.push_back("monte_carlo.csv");
   summary["runs"] = runs.size();
   summary["runs_ok"] = n_ok;
@@ -360,13 +373,20 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   write_json((fs::path(out) / "monte_carlo.json").string(), summary);
   written.push_back("monte_carlo.json");
   if (!no_plots) {
-    PlotSpec s{"monte_carlo", "Monte Carlo over sensor seeds: z = (estimate − truth)/std", "monte_carlo.csv", {}, 900, 550};
+    PlotSpec s{"monte_carlo",
+               "Monte Carlo over sensor seeds: z = (estimate − truth)/std",
+               "monte_carlo.csv",
+               {},
+               900,
+               550};
     PlotPanel pn;
     pn.xlabel = "sensor seed";
     pn.ylabel = "z [-]";
-    const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
+    const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                            "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
     for (size_t i = 0; i < P; ++i)
-      pn.series.push_back({"seed", first[i].name + "_z", plot_literal(first[i].name), "linespoints", 1.0, colors[i % 9], "", ""});
+      pn.series.push_back({"seed", first[i].name + "_z", plot_literal(first[i].name), "linespoints",
+                           1.0, colors[i % 9], "", ""});
     pn.hlines.push_back({1.96, "±1.96 (95 % interval)", "#555555", "2"});
     pn.hlines.push_back({-1.96, "", "#555555", "2"});
     pn.yrange = std::make_pair(-4.0, 4.0);

@@ -145,8 +145,8 @@ EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
                << " ≤ 0, kept the given value; ";
       } else if (free[ik] || free[ia]) {
         note << (side > 0 ? "right" : "left") << " flank: " << xs.size()
-             << " samples in contact, no equation-error estimate of "
-             << plant_param_names()[ik] << ", " << plant_param_names()[ia] << "; ";
+             << " samples in contact, no equation-error estimate of " << plant_param_names()[ik]
+             << ", " << plant_param_names()[ia] << "; ";
       }
     }
   }

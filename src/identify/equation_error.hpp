@@ -3,14 +3,15 @@
 //
 // Speeds and accelerations come from local quadratic regression of the encoders
 // (signal_estimates.hpp) over the window of ±5 … ±160 samples that gives the smallest RMS
-// residual of the summed equation below at the given parameters. Adding the two equations of (1) eliminates the transmission torque:
+// residual of the summed equation below at the given parameters. Adding the two equations of (1)
+// eliminates the transmission torque:
 //   τ = J_m ω̇_m + c_m ω_m + (J_l ω̇_l + c_l ω_l)/N0,
 // linear in the free ones among J_m, c_m, J_l, c_l (N0 at its given value): least squares.
 // The transmission torque is then estimated from both sides,
 //   D̂ = ½[(τ − J_m ω̇_m − c_m ω_m) + (J_l ω̇_l + c_l ω_l)/N0],
 // and each flank of (2) is a straight line in θ = θ_m − N0 θ_l: on samples with
-// D̂ > δ (δ = 10 % of the 99th percentile of |D̂|), D̂ = k_r θ − k_r α_r; on D̂ < −δ, D̂ = k_l θ + k_l α_l
-// (least squares for slope and intercept). A flank with fewer than 20 such samples is left
+// D̂ > δ (δ = 10 % of the 99th percentile of |D̂|), D̂ = k_r θ − k_r α_r; on D̂ < −δ, D̂ = k_l θ + k_l
+// α_l (least squares for slope and intercept). A flank with fewer than 20 such samples is left
 // unestimated (its parameters keep their given values).
 #include <array>
 #include <string>
@@ -22,9 +23,9 @@
 namespace gts {
 
 struct EquationErrorFit {
-  PlantParams plant;                            // given values, free ones replaced
+  PlantParams plant;                              // given values, free ones replaced
   std::array<bool, kNumPlantParams> estimated{};  // which parameters the fit produced
-  std::string note;                             // what could not be estimated and why
+  std::string note;                               // what could not be estimated and why
 };
 
 EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,

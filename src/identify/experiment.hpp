@@ -9,13 +9,13 @@
 namespace gts {
 
 struct ExperimentLog {
-  std::string name;                     // file (or label) for messages and reports
-  std::vector<double> t;                // [s], strictly increasing
-  std::vector<double> tau;              // [N·m], torque applied to the motor
-  std::vector<double> theta_m;          // [rad], motor encoder
-  std::vector<double> theta_l;          // [rad], load encoder
-  std::vector<double> omega_m, omega_l; // [rad/s], optional: empty when not logged
-  std::vector<long> line;               // source line of each sample (messages); may be empty
+  std::string name;                      // file (or label) for messages and reports
+  std::vector<double> t;                 // [s], strictly increasing
+  std::vector<double> tau;               // [N·m], torque applied to the motor
+  std::vector<double> theta_m;           // [rad], motor encoder
+  std::vector<double> theta_l;           // [rad], load encoder
+  std::vector<double> omega_m, omega_l;  // [rad/s], optional: empty when not logged
+  std::vector<long> line;                // source line of each sample (messages); may be empty
 
   size_t size() const { return t.size(); }
   bool has_omega_m() const { return !omega_m.empty(); }

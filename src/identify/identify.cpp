@@ -1,7 +1,5 @@
 #include "identify/identify.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -9,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "identify/equation_error.hpp"
 #include "identify/multiple_shooting.hpp"
@@ -22,9 +21,12 @@ const char* to_string(InputHold h) { return h == InputHold::zoh ? "zoh" : "linea
 
 const char* to_string(LossType t) {
   switch (t) {
-    case LossType::none: return "none";
-    case LossType::huber: return "huber";
-    case LossType::cauchy: return "cauchy";
+    case LossType::none:
+      return "none";
+    case LossType::huber:
+      return "huber";
+    case LossType::cauchy:
+      return "cauchy";
   }
   return "none";
 }
@@ -63,13 +65,13 @@ bool positive_param(int i) { return i == 0 || i == 1 || i == 4 || i == 5 || i ==
 
 // Per-log settings of the fit.
 struct LogSetup {
-  int S = 0;              // samples per segment
-  int n_sub = 1;          // RK4 sub-steps per interval
+  int S = 0;      // samples per segment
+  int n_sub = 1;  // RK4 sub-steps per interval
   int first_seg = 0, num_seg = 0;
   double h_mean = 0, h_max = 0;
   double sig_m = 0, sig_l = 0, sig_wm = 0, sig_wl = 0;
-  TorqueNoise tn;          // logged-torque noise model
-  double sig_tau = 0;      // its RMS over the log [N·m]
+  TorqueNoise tn;      // logged-torque noise model
+  double sig_tau = 0;  // its RMS over the log [N·m]
 };
 
 void check_options(const IdentifyOptions& o) {
@@ -159,7 +161,7 @@ class Fit {
 
   const std::vector<ExperimentLog>& logs_;
   const IdentifyOptions& o_;
-  std::vector<int> free_idx_;          // plant index of each free parameter
+  std::vector<int> free_idx_;  // plant index of each free parameter
   std::vector<std::string> free_names_;
   std::vector<double> theta0_, lower_, upper_;
   std::vector<LogSetup> setup_;
@@ -240,9 +242,8 @@ void Fit::setup_logs() {
     const size_t n = log.size();
     s.h_mean = (log.t.back() - log.t.front()) / double(n - 1);
     for (size_t k = 1; k < n; ++k) s.h_max = std::max(s.h_max, log.t[k] - log.t[k - 1]);
-    s.n_sub = o_.substeps > 0
-                  ? o_.substeps
-                  : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
+    s.n_sub = o_.substeps > 0 ? o_.substeps
+                              : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
     const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
     s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
                                    : std::max(difference_noise_std(log.theta_m), range_m);
@@ -266,9 +267,9 @@ void Fit::setup_logs() {
     // period of the fastest mode (a factor-2 error in stiffness cannot wrap the phase).
     double L = 2.0 * M_PI / w_max;
     if (s.sig_tau > 0)
-      L = std::min(L, std::pow(s.sig_m * p0.J_m * std::sqrt(3.0) /
-                                   (s.sig_tau * std::sqrt(s.h_mean)),
-                               2.0 / 3.0));
+      L = std::min(L,
+                   std::pow(s.sig_m * p0.J_m * std::sqrt(3.0) / (s.sig_tau * std::sqrt(s.h_mean)),
+                            2.0 / 3.0));
     if (o_.segment_time > 0) L = o_.segment_time;
     s.S = std::clamp(int(std::lround(L / s.h_mean)), 4, 400);
     s.S = std::min<int>(s.S, int(n) - 1);
@@ -357,8 +358,8 @@ class ProgressCallback : public ceres::IterationCallback {
     if (o_.progress) {
       std::ostringstream os;
       os.precision(6);
-      os << "identify: stage " << stage_ << " rho " << rho_ << " iter " << s.iteration
-         << " cost " << s.cost << " |step| " << s.step_norm << " |grad| " << s.gradient_max_norm
+      os << "identify: stage " << stage_ << " rho " << rho_ << " iter " << s.iteration << " cost "
+         << s.cost << " |step| " << s.step_norm << " |grad| " << s.gradient_max_norm
          << (s.step_is_successful ? "" : " (rejected)");
       o_.progress(os.str());
     }
@@ -567,8 +568,9 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   const double k_hi = std::max(p.k_l, p.k_r);
   double h_max = 0;
   for (size_t k = 1; k < log.size(); ++k) h_max = std::max(h_max, log.t[k] - log.t[k - 1]);
-  const int n_sub = o_.substeps > 0 ? o_.substeps
-                                    : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
+  const int n_sub = o_.substeps > 0
+                        ? o_.substeps
+                        : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
   f.substeps = n_sub;
   f.noise_theta_m = std::max(difference_noise_std(log.theta_m), 1e-12);
   f.noise_theta_l = std::max(difference_noise_std(log.theta_l), 1e-12);

@@ -16,31 +16,31 @@ namespace gts {
 
 struct ParameterEstimate {
   std::string name;
-  double value = 0;        // estimate                      [SI]
-  double initial = 0;      // starting value of the fit
-  double std = 0;          // standard error (NaN when not identifiable), of covariance_method
-  double std_model = 0;    // from σ̂² (JᵀJ)⁻¹
-  double std_robust = 0;   // from the cluster-robust sandwich (NaN when unavailable)
+  double value = 0;       // estimate                      [SI]
+  double initial = 0;     // starting value of the fit
+  double std = 0;         // standard error (NaN when not identifiable), of covariance_method
+  double std_model = 0;   // from σ̂² (JᵀJ)⁻¹
+  double std_robust = 0;  // from the cluster-robust sandwich (NaN when unavailable)
   double ci_low = 0, ci_high = 0;  // 95 % interval value ± 1.96 std
   double lower = 0, upper = 0;     // bounds used (±inf: none)
   bool identifiable = true;
-  bool at_bound = false;   // ended on a bound: its interval is not meaningful
+  bool at_bound = false;       // ended on a bound: its interval is not meaningful
   std::string initial_source;  // "given", "equation_error" or "plant"
 };
 
 // One stage of the continuation in ϱ.
 struct RhoStage {
-  double rho = 0;          // soft degree [1/(N·m)]
+  double rho = 0;  // soft degree [1/(N·m)]
   int iterations = 0;
-  double cost = 0;         // ½ Σ r² at the stage's end
-  double mismatch = 0;     // ‖r_smooth − r_hard‖/σ̂ at the stage's end [standard errors]
-  std::string termination; // Ceres' message
+  double cost = 0;          // ½ Σ r² at the stage's end
+  double mismatch = 0;      // ‖r_smooth − r_hard‖/σ̂ at the stage's end [standard errors]
+  std::string termination;  // Ceres' message
 };
 
 // Per-log quality of fit.
 struct LogFit {
   std::string name;
-  bool held_out = false;   // a validation log (not used in the fit)
+  bool held_out = false;  // a validation log (not used in the fit)
   // fit % = 100 (1 − ‖y − ŷ‖/‖y − mean y‖) of the free-run simulation (hard model (2),
   // driven by the logged torque from the estimated initial state) on θ_l, θ_m, θ.
   double fit_theta_l = 0, fit_theta_m = 0, fit_theta = 0;
@@ -60,25 +60,25 @@ struct LogFit {
 struct IdentifyResult {
   Status status = Status::ok;
   std::string message;
-  PlantParams plant;                     // the identified plant (fixed ones as given)
+  PlantParams plant;                         // the identified plant (fixed ones as given)
   std::vector<ParameterEstimate> estimates;  // free parameters, in the order of options.free
-  Eigen::MatrixXd covariance;            // of the free parameters (identifiable ones) [SI²]
+  Eigen::MatrixXd covariance;                // of the free parameters (identifiable ones) [SI²]
   Eigen::MatrixXd correlation;
-  std::string covariance_method;         // "robust" or "model": which one `covariance` is
+  std::string covariance_method;  // "robust" or "model": which one `covariance` is
   Eigen::MatrixXd covariance_model, covariance_robust;
-  int clusters = 0;                      // clusters of the sandwich
+  int clusters = 0;                           // clusters of the sandwich
   std::vector<std::string> not_identifiable;  // names, when status == not_identifiable
   std::string identifiability_note;
-  double sigma2 = 0;       // residual variance factor SSR/(m − p) of the weighted residuals
-  long num_residuals = 0;  // m
-  long num_parameters = 0; // p (segment states + free parameters)
+  double sigma2 = 0;        // residual variance factor SSR/(m − p) of the weighted residuals
+  long num_residuals = 0;   // m
+  long num_parameters = 0;  // p (segment states + free parameters)
   // max |ceres::Covariance − own Schur complement| in units of std (−1: not computed)
   double covariance_crosscheck = -1;
   std::vector<RhoStage> stages;
-  int iterations = 0;      // Levenberg–Marquardt iterations, all stages
-  double wall_time = 0;    // [s]
-  double rms_smooth = 0;   // RMS of the weighted residuals, final smooth model
-  double rms_hard = 0;     // the same residuals recomputed with the hard model (2)
+  int iterations = 0;     // Levenberg–Marquardt iterations, all stages
+  double wall_time = 0;   // [s]
+  double rms_smooth = 0;  // RMS of the weighted residuals, final smooth model
+  double rms_hard = 0;    // the same residuals recomputed with the hard model (2)
   std::string equation_error_note;
   std::vector<LogFit> fits;  // fitted logs, then validation logs
 };

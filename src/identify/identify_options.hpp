@@ -15,7 +15,7 @@ namespace gts {
 
 // One free plant parameter (the others keep their value in IdentifyOptions::plant).
 struct FreeParameter {
-  int index = -1;                 // in plant_param_names()
+  int index = -1;  // in plant_param_names()
   // Initial guess. nullopt: the equation-error fit (equation_error.hpp) when it yields a
   // value for this parameter, else the value in IdentifyOptions::plant.
   std::optional<double> initial;
@@ -48,21 +48,21 @@ struct IdentifyOptions {
   double segment_time = 0.0;
 
   // --- noise model (all standard deviations; ≤ 0 or NaN → estimated from the data) ---
-  double noise_theta_m = 0.0;   // motor encoder [rad]
-  double noise_theta_l = 0.0;   // load encoder [rad]
-  double noise_omega_m = 0.0;   // [rad/s], used when the log has omega_m
-  double noise_omega_l = 0.0;   // [rad/s], used when the log has omega_l
+  double noise_theta_m = 0.0;  // motor encoder [rad]
+  double noise_theta_l = 0.0;  // load encoder [rad]
+  double noise_omega_m = 0.0;  // [rad/s], used when the log has omega_m
+  double noise_omega_l = 0.0;  // [rad/s], used when the log has omega_l
   // Noise of the logged torque, std sqrt(torque_noise² + torque_noise_relative²·τ²). It
   // drives the model, so it acts as process noise and weights the continuity residuals.
   // Either < 0 → both estimated from the log (signal_estimates.hpp: torque_noise_model);
   // both 0 → the logged torque is exact.
   double torque_noise = -1.0;           // additive part [N·m]
   double torque_noise_relative = -1.0;  // multiplicative part [-]
-  bool reweight = true;         // re-estimate the encoder noise from the fit's residuals
+  bool reweight = true;                 // re-estimate the encoder noise from the fit's residuals
 
   // --- robust loss on the measurement residuals (in units of their noise std) ---
   LossType loss = LossType::none;
-  double loss_scale = 3.0;      // Huber / Cauchy scale [noise std]
+  double loss_scale = 3.0;  // Huber / Cauchy scale [noise std]
 
   // --- continuation in the soft degree ϱ of T_s (3) ---
   // ϱ_0 = rho_initial, or (0) 1/(max(k_l,k_r)·(α_l+α_r)) at the initial guesses: the
@@ -70,13 +70,13 @@ struct IdentifyOptions {
   // smooth-vs-hard mismatch ‖r_smooth − r_hard‖/σ̂ (residual vectors at the stage's
   // optimum) is below mismatch_tol: the smooth model can then move no estimate by more
   // than mismatch_tol of its standard error.
-  double rho_initial = 0.0;     // [1/(N·m)]
-  double rho_factor = 10.0;     // [-]
+  double rho_initial = 0.0;  // [1/(N·m)]
+  double rho_factor = 10.0;  // [-]
   int max_rho_stages = 8;
-  double mismatch_tol = 0.1;    // [standard errors]
+  double mismatch_tol = 0.1;  // [standard errors]
 
   // --- solver ---
-  int max_iterations = 100;     // Levenberg–Marquardt iterations per stage
+  int max_iterations = 100;  // Levenberg–Marquardt iterations per stage
   double function_tolerance = 1e-10;
   double parameter_tolerance = 1e-10;
   int threads = 1;
@@ -86,7 +86,7 @@ struct IdentifyOptions {
   // (default; falls back to the model one when there are fewer than 4·free clusters) or
   // the model covariance σ̂² (JᵀJ)⁻¹. Both are always reported.
   CovarianceKind covariance = CovarianceKind::robust;
-  int cluster_segments = 4;     // consecutive segments per cluster of the sandwich
+  int cluster_segments = 4;  // consecutive segments per cluster of the sandwich
   // A direction of the parameters is not identifiable when its eigenvalue in the reduced,
   // relatively scaled information matrix is below rcond × the largest one (numerical rank
   // deficiency), or when the relative standard error along it exceeds max_relative_std.

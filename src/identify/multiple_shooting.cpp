@@ -17,15 +17,24 @@ ceres::CostFunction* make_cost(const SegmentContext* ctx, const SegmentSpec& s) 
 
 ceres::CostFunction* make_cost(const SegmentContext* ctx, const SegmentSpec& s, int P) {
   switch (P) {
-    case 1: return make_cost<1>(ctx, s);
-    case 2: return make_cost<2>(ctx, s);
-    case 3: return make_cost<3>(ctx, s);
-    case 4: return make_cost<4>(ctx, s);
-    case 5: return make_cost<5>(ctx, s);
-    case 6: return make_cost<6>(ctx, s);
-    case 7: return make_cost<7>(ctx, s);
-    case 8: return make_cost<8>(ctx, s);
-    default: return make_cost<9>(ctx, s);
+    case 1:
+      return make_cost<1>(ctx, s);
+    case 2:
+      return make_cost<2>(ctx, s);
+    case 3:
+      return make_cost<3>(ctx, s);
+    case 4:
+      return make_cost<4>(ctx, s);
+    case 5:
+      return make_cost<5>(ctx, s);
+    case 6:
+      return make_cost<6>(ctx, s);
+    case 7:
+      return make_cost<7>(ctx, s);
+    case 8:
+      return make_cost<8>(ctx, s);
+    default:
+      return make_cost<9>(ctx, s);
   }
 }
 

@@ -36,7 +36,8 @@ struct OpenLoopRhs {
 template <class T, class P>
 void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantModel& model,
                       double tau_k, double tau_k1, double h, int n_sub, InputHold hold) {
-  const OpenLoopRhs<T, P> f{p, model, tau_k, hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
+  const OpenLoopRhs<T, P> f{p, model, tau_k,
+                            hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
   const double hs = h / double(n_sub);
   for (int j = 0; j < n_sub; ++j) rk4_step<T, 4>(f, double(j) * hs, x, hs);
 }
@@ -46,8 +47,8 @@ void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantMod
 // satisfy ω_max·h_sub ≤ `omega_h_max` (default 0.25: RK4's phase error per step is then
 // below (ωh)⁴/120 ≈ 3e-5 and the amplitude error below 1e-6, far inside RK4's stability
 // interval |ωh| < 2.83). Returns the number of sub-steps for a log interval h.
-inline int rk4_substeps(double k_max, double J_m, double J_l, double N0, double c_m,
-                        double c_l, double h, double omega_h_max = 0.25) {
+inline int rk4_substeps(double k_max, double J_m, double J_l, double N0, double c_m, double c_l,
+                        double h, double omega_h_max = 0.25) {
   const double w2 = k_max * (1.0 / J_m + N0 * N0 / J_l);
   const double rate = std::sqrt(w2) + c_m / J_m + c_l / J_l;
   const double n = std::ceil(rate * h / omega_h_max);

@@ -10,8 +10,8 @@
 //   measurements, each sample k:  w_m (θ_m(t_k) − θ_m,k),  w_l (θ_l(t_k) − θ_l,k)
 //                                 [w_ωm (ω_m − ω_m,k), w_ωl (ω_l − ω_l,k) if logged]
 //   continuity (when has_next):   W (x_{s+1} − x(t_{first+count}))
-// with w = 1/σ of the channel and W a square root of Q⁻¹ (WᵀW = Q⁻¹), Q the covariance of the segment-end
-// state error that the logged torque's noise produces over the segment (plus a floor).
+// with w = 1/σ of the channel and W a square root of Q⁻¹ (WᵀW = Q⁻¹), Q the covariance of the
+// segment-end state error that the logged torque's noise produces over the segment (plus a floor).
 // An optional robust loss acts per measurement residual r (in noise std units) through the
 // square-root transform r̃ = sign(r)·sqrt(2ϕ(r)), so that Σ r̃² = Σ 2ϕ(r):
 //   Huber(c):  ϕ = r²/2 (|r| ≤ c),  c|r| − c²/2 (else);   Cauchy(c): ϕ = (c²/2) ln(1 + r²/c²).
@@ -29,9 +29,9 @@ namespace gts {
 
 // Shared by every segment of one fit.
 struct SegmentContext {
-  PlantParams fixed;                          // values of the fixed parameters
-  std::array<int, kNumPlantParams> slot{};    // position in the free vector, or −1
-  PlantModel model;                           // smooth T_s (3) with ϱ, or hard (2)
+  PlantParams fixed;                        // values of the fixed parameters
+  std::array<int, kNumPlantParams> slot{};  // position in the free vector, or −1
+  PlantModel model;                         // smooth T_s (3) with ϱ, or hard (2)
   InputHold hold = InputHold::zoh;
   LossType loss = LossType::none;
   double loss_scale = 3.0;
@@ -55,15 +55,24 @@ struct SegmentSpec {
 template <class T>
 T& plant_param_ref(PlantParamsT<T>& p, int i) {
   switch (i) {
-    case 0: return p.J_m;
-    case 1: return p.J_l;
-    case 2: return p.c_m;
-    case 3: return p.c_l;
-    case 4: return p.N0;
-    case 5: return p.k_l;
-    case 6: return p.k_r;
-    case 7: return p.alpha_l;
-    default: return p.alpha_r;
+    case 0:
+      return p.J_m;
+    case 1:
+      return p.J_l;
+    case 2:
+      return p.c_m;
+    case 3:
+      return p.c_l;
+    case 4:
+      return p.N0;
+    case 5:
+      return p.k_l;
+    case 6:
+      return p.k_r;
+    case 7:
+      return p.alpha_l;
+    default:
+      return p.alpha_r;
   }
 }
 
@@ -99,9 +108,9 @@ T robustify(const T& r, LossType loss, double c) {
 // values), and `x_end` the state at t_{first+count} (when has_next). Returns false when the
 // state became non-finite.
 template <class T>
-bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x0,
-                       const T* x_next, const T* theta, T* res, bool robust = true,
-                       T* outputs = nullptr, T* x_end = nullptr) {
+bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x0, const T* x_next,
+                       const T* theta, T* res, bool robust = true, T* outputs = nullptr,
+                       T* x_end = nullptr) {
   const ExperimentLog& L = *s.log;
   const PlantParamsT<T> p = assemble_params(c, theta);
   PlantState<T> x;
@@ -112,10 +121,14 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
     const int k = s.first + j;
     if (outputs)
       for (int q = 0; q < 4; ++q) outputs[4 * j + q] = x[q];
-    if (s.w_theta_m > 0) res[r++] = robustify(T(s.w_theta_m) * (x[2] - L.theta_m[k]), loss, c.loss_scale);
-    if (s.w_theta_l > 0) res[r++] = robustify(T(s.w_theta_l) * (x[0] - L.theta_l[k]), loss, c.loss_scale);
-    if (s.w_omega_m > 0) res[r++] = robustify(T(s.w_omega_m) * (x[3] - L.omega_m[k]), loss, c.loss_scale);
-    if (s.w_omega_l > 0) res[r++] = robustify(T(s.w_omega_l) * (x[1] - L.omega_l[k]), loss, c.loss_scale);
+    if (s.w_theta_m > 0)
+      res[r++] = robustify(T(s.w_theta_m) * (x[2] - L.theta_m[k]), loss, c.loss_scale);
+    if (s.w_theta_l > 0)
+      res[r++] = robustify(T(s.w_theta_l) * (x[0] - L.theta_l[k]), loss, c.loss_scale);
+    if (s.w_omega_m > 0)
+      res[r++] = robustify(T(s.w_omega_m) * (x[3] - L.omega_m[k]), loss, c.loss_scale);
+    if (s.w_omega_l > 0)
+      res[r++] = robustify(T(s.w_omega_l) * (x[1] - L.omega_l[k]), loss, c.loss_scale);
     if (j + 1 < s.count || s.has_next)
       advance_interval(x, p, c.model, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub, c.hold);
   }

@@ -1,9 +1,8 @@
 #include "identify/signal_estimates.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/Dense>
 
 namespace gts {
 

@@ -89,8 +89,8 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
         bad[i] = true;
         note << " " << (v[i] > 0 ? "+" : "-") << std::abs(v[i]) << "·" << free_names[i];
       }
-    note << " (relative eigenvalue " << l / std::max(lmax, 1e-300) << ", relative std "
-         << rel_std << "); ";
+    note << " (relative eigenvalue " << l / std::max(lmax, 1e-300) << ", relative std " << rel_std
+         << "); ";
   }
   std::vector<int> keep;
   for (int i = 0; i < P; ++i) (bad[i] ? u.not_identifiable : keep).push_back(i);
@@ -114,7 +114,8 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
       double worst = 0;
       for (int i = 0; i < P; ++i)
         for (int j = 0; j < P; ++j)
-          worst = std::max(worst, std::abs(C(i, j) - Sinv(i, j)) / std::sqrt(Sinv(i, i) * Sinv(j, j)));
+          worst =
+              std::max(worst, std::abs(C(i, j) - Sinv(i, j)) / std::sqrt(Sinv(i, i) * Sinv(j, j)));
       u.crosscheck = worst;
       Sinv = C;
     }

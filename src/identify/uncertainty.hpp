@@ -33,11 +33,10 @@
 
 namespace gts {
 
-
 struct UncertaintyOptions {
   double rcond = 1e-10;
   double max_relative_std = 0.5;
-  int cluster_segments = 4;   // consecutive segments per cluster of the sandwich
+  int cluster_segments = 4;  // consecutive segments per cluster of the sandwich
   int threads = 1;
 };
 
@@ -51,9 +50,9 @@ struct UncertaintyResult {
   double sigma2 = 0;                  // SSR/(m − p)
   long m = 0, p = 0;
   int clusters = 0;
-  bool robust_available = false;      // at least 4·(free parameters) clusters
-  double crosscheck = -1;             // max |S⁻¹_ceres − S⁻¹_schur| / sqrt(diag·diag); −1: n/a
-  bool ceres_ok = false;              // ceres::Covariance succeeded
+  bool robust_available = false;  // at least 4·(free parameters) clusters
+  double crosscheck = -1;  // max |S⁻¹_ceres − S⁻¹_schur| / sqrt(diag·diag); −1: n/a
+  bool ceres_ok = false;   // ceres::Covariance succeeded
   Eigen::VectorXd relative_eigenvalues;  // of S_rel (ascending)
 };
 

@@ -30,40 +30,59 @@ struct IdKey {
 // The `identify:` keys (the parser's allowed lists come from here, and --help prints it).
 const std::vector<IdKey>& id_keys() {
   static const std::vector<IdKey> k = {
-      {"logs", "logs or synthetic", "", "list of log CSVs (t,tau,theta_m,theta_l[,omega_m,omega_l]) fitted together"},
-      {"synthetic.problem", "", "", "instead of logs: a gts simulate problem (or embedded:NAME) logged by its sensor: block"},
-      {"synthetic.validate", "none", "", "--set overrides (list) of the same problem for a held-out log, e.g. [sensor.seed=1001]"},
-      {"synthetic.monte_carlo", "0", "-", "refit the log for sensor seeds 1..N: spread of the estimates vs their std"},
+      {"logs", "logs or synthetic", "",
+       "list of log CSVs (t,tau,theta_m,theta_l[,omega_m,omega_l]) fitted together"},
+      {"synthetic.problem", "", "",
+       "instead of logs: a gts simulate problem (or embedded:NAME) logged by its sensor: block"},
+      {"synthetic.validate", "none", "",
+       "--set overrides (list) of the same problem for a held-out log, e.g. [sensor.seed=1001]"},
+      {"synthetic.monte_carlo", "0", "-",
+       "refit the log for sensor seeds 1..N: spread of the estimates vs their std"},
       {"validate", "[]", "", "held-out logs: only their fit % is computed"},
-      {"free", "required", "", "parameters to identify: a list of names, or name: {initial, lower, upper}"},
-      {"free.<name>.initial", "auto", "SI", "number, 'auto' (equation-error fit) or 'plant' (the plant: value)"},
-      {"free.<name>.lower", "physical", "SI", "lower bound (0 for c, alpha; 1e-6·initial for J, N0, k)"},
-      {"free.<name>.upper", "none", "SI", "upper bound (alpha_r: max measured theta, alpha_l: max −theta)"},
-      {"input_hold", "linear", "", "torque between samples: linear (continuous signal) or zoh (held command)"},
-      {"use_speeds", "false", "", "also fit omega_m/omega_l columns (only if they are independent of the encoders)"},
-      {"segment_time", "auto", "s", "multiple-shooting segment length (auto: torque-noise drift = encoder noise)"},
-      {"substeps", "auto", "-", "RK4 steps per log interval (auto: omega_max·h ≤ 0.25 at 1.5× the stiffness)"},
-      {"noise.theta_m", "auto", "rad", "motor encoder noise std (auto: from the data, refined by the residuals)"},
+      {"free", "required", "",
+       "parameters to identify: a list of names, or name: {initial, lower, upper}"},
+      {"free.<name>.initial", "auto", "SI",
+       "number, 'auto' (equation-error fit) or 'plant' (the plant: value)"},
+      {"free.<name>.lower", "physical", "SI",
+       "lower bound (0 for c, alpha; 1e-6·initial for J, N0, k)"},
+      {"free.<name>.upper", "none", "SI",
+       "upper bound (alpha_r: max measured theta, alpha_l: max −theta)"},
+      {"input_hold", "linear", "",
+       "torque between samples: linear (continuous signal) or zoh (held command)"},
+      {"use_speeds", "false", "",
+       "also fit omega_m/omega_l columns (only if they are independent of the encoders)"},
+      {"segment_time", "auto", "s",
+       "multiple-shooting segment length (auto: torque-noise drift = encoder noise)"},
+      {"substeps", "auto", "-",
+       "RK4 steps per log interval (auto: omega_max·h ≤ 0.25 at 1.5× the stiffness)"},
+      {"noise.theta_m", "auto", "rad",
+       "motor encoder noise std (auto: from the data, refined by the residuals)"},
       {"noise.theta_l", "auto", "rad", "load encoder noise std"},
       {"noise.omega_m", "auto", "rad/s", "omega_m noise std (use_speeds)"},
       {"noise.omega_l", "auto", "rad/s", "omega_l noise std (use_speeds)"},
-      {"noise.torque", "auto", "N·m", "additive torque-noise std (auto: from third differences of tau)"},
+      {"noise.torque", "auto", "N·m",
+       "additive torque-noise std (auto: from third differences of tau)"},
       {"noise.torque_relative", "auto", "-", "multiplicative torque-noise std"},
       {"noise.reweight", "true", "", "re-estimate the encoder noise from the fit's residuals"},
       {"loss.type", "none", "", "robust loss on the measurement residuals: none, huber, cauchy"},
       {"loss.scale", "3", "noise std", "scale of the robust loss"},
-      {"rho.initial", "auto", "1/(N·m)", "first soft degree (auto: corner ≤ gap and softening error ≤ 0.1 RMS tau)"},
+      {"rho.initial", "auto", "1/(N·m)",
+       "first soft degree (auto: corner ≤ gap and softening error ≤ 0.1 RMS tau)"},
       {"rho.factor", "10", "-", "growth of rho per continuation stage"},
       {"rho.max_stages", "8", "-", "continuation stages at most"},
-      {"rho.mismatch_tol", "0.1", "std errors", "stop hardening when ‖r_smooth − r_hard‖/σ is below this"},
+      {"rho.mismatch_tol", "0.1", "std errors",
+       "stop hardening when ‖r_smooth − r_hard‖/σ is below this"},
       {"solver.max_iterations", "100", "-", "Levenberg–Marquardt iterations per stage"},
       {"solver.function_tolerance", "1e-10", "-", "Ceres function tolerance"},
       {"solver.parameter_tolerance", "1e-10", "-", "Ceres parameter tolerance"},
       {"solver.threads", "1", "-", "threads of the Jacobian evaluation"},
-      {"covariance", "robust", "", "standard errors from the robust (cluster sandwich) or the model covariance"},
+      {"covariance", "robust", "",
+       "standard errors from the robust (cluster sandwich) or the model covariance"},
       {"cluster_segments", "4", "-", "consecutive segments per cluster of the sandwich"},
-      {"identifiability.rcond", "1e-10", "-", "relative eigenvalue below which a direction is unidentifiable"},
-      {"identifiability.max_relative_std", "0.5", "-", "relative std above which a direction is unidentifiable"},
+      {"identifiability.rcond", "1e-10", "-",
+       "relative eigenvalue below which a direction is unidentifiable"},
+      {"identifiability.max_relative_std", "0.5", "-",
+       "relative std above which a direction is unidentifiable"},
   };
   return k;
 }
@@ -130,7 +149,8 @@ std::vector<std::string> parse_free_list(const std::string& csv) {
     }
     out.push_back(item);
   }
-  if (out.empty()) throw InputError("--free: no parameter named (e.g. --free k_l,k_r,alpha_l,alpha_r)");
+  if (out.empty())
+    throw InputError("--free: no parameter named (e.g. --free k_l,k_r,alpha_l,alpha_r)");
   return out;
 }
 
@@ -147,8 +167,8 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   o.plant = parse_plant(root.child("plant"));
   const YNode id = root.child("identify");
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
-  check(id, {"logs", "synthetic", "validate", "free", "input_hold", "use_speeds", "segment_time", "substeps",
-             "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
+  check(id, {"logs", "synthetic", "validate", "free", "input_hold", "use_speeds", "segment_time",
+             "substeps", "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
              "identifiability"});
 
   const YNode logs = id.child("logs");
@@ -222,9 +242,12 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
 
   if (id.has("input_hold")) {
     const std::string h = id.child("input_hold").as_string();
-    if (h == "linear") o.hold = InputHold::linear;
-    else if (h == "zoh") o.hold = InputHold::zoh;
-    else id.child("input_hold").fail("got '" + h + "': expected linear or zoh");
+    if (h == "linear")
+      o.hold = InputHold::linear;
+    else if (h == "zoh")
+      o.hold = InputHold::zoh;
+    else
+      id.child("input_hold").fail("got '" + h + "': expected linear or zoh");
   } else {
     o.hold = InputHold::linear;
   }
@@ -249,8 +272,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     o.noise_omega_l = positive(n.child("omega_l"), 0.0);
     const YNode t = n.child("torque"), tr = n.child("torque_relative");
     const bool t_auto = !t.defined() || is_auto(t), tr_auto = !tr.defined() || is_auto(tr);
-    if (t_auto != tr_auto)
-      n.fail("give both torque and torque_relative, or neither (auto)");
+    if (t_auto != tr_auto) n.fail("give both torque and torque_relative, or neither (auto)");
     if (!t_auto) {
       o.torque_noise = t.as_double();
       o.torque_noise_relative = tr.as_double();
@@ -264,10 +286,14 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     check(n, {"type", "scale"});
     std::string t = "none";
     n.get("type", t);
-    if (t == "none") o.loss = LossType::none;
-    else if (t == "huber") o.loss = LossType::huber;
-    else if (t == "cauchy") o.loss = LossType::cauchy;
-    else n.child("type").fail("got '" + t + "': expected none, huber or cauchy");
+    if (t == "none")
+      o.loss = LossType::none;
+    else if (t == "huber")
+      o.loss = LossType::huber;
+    else if (t == "cauchy")
+      o.loss = LossType::cauchy;
+    else
+      n.child("type").fail("got '" + t + "': expected none, huber or cauchy");
     o.loss_scale = positive(n.child("scale"), o.loss_scale);
   }
   if (id.has("rho")) {
@@ -301,9 +327,12 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   }
   if (id.has("covariance")) {
     const std::string c = id.child("covariance").as_string();
-    if (c == "robust") o.covariance = CovarianceKind::robust;
-    else if (c == "model") o.covariance = CovarianceKind::model;
-    else id.child("covariance").fail("got '" + c + "': expected robust or model");
+    if (c == "robust")
+      o.covariance = CovarianceKind::robust;
+    else if (c == "model")
+      o.covariance = CovarianceKind::model;
+    else
+      id.child("covariance").fail("got '" + c + "': expected robust or model");
   }
   if (id.has("cluster_segments")) {
     const long v = id.child("cluster_segments").as_long();
@@ -324,8 +353,8 @@ IdentifyProblem load_identify_problem(const std::string& path,
   const std::string text = read_text_file(path, "problem");
   const YNode root = load_yaml_with_overrides(text, path, overrides);
   std::filesystem::path p(path);
-  IdentifyProblem pb =
-      parse_identify_problem(root, p.stem().string(), p.parent_path().empty() ? "." : p.parent_path().string());
+  IdentifyProblem pb = parse_identify_problem(
+      root, p.stem().string(), p.parent_path().empty() ? "." : p.parent_path().string());
   pb.source = path;
   return pb;
 }
@@ -333,7 +362,8 @@ IdentifyProblem load_identify_problem(const std::string& path,
 std::string identify_keys_help() {
   std::ostringstream os;
   os << "Problem-file keys of gts identify (top level: name, description, plant, identify):\n"
-     << "  plant.<J_m|J_l|c_m|c_l|N0|k_l|k_r|alpha_l|alpha_r>   all nine, SI units (see gts simulate --help)\n";
+     << "  plant.<J_m|J_l|c_m|c_l|N0|k_l|k_r|alpha_l|alpha_r>   all nine, SI units (see gts "
+        "simulate --help)\n";
   for (const auto& k : id_keys()) {
     std::string left = std::string("  identify.") + k.path;
     if (left.size() < 44) left.resize(44, ' ');

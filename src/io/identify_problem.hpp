@@ -30,19 +30,19 @@ namespace gts {
 
 // Logs simulated from a `gts simulate` problem through its sensor model (io/sensor.hpp).
 struct SyntheticExperiment {
-  std::string problem;                     // path (resolved) or embedded:NAME
-  bool has_validate = false;               // also a held-out log
-  std::vector<std::string> validate_set;   // its --set overrides (may be empty)
-  int monte_carlo = 0;                     // sensor seeds 1..N refitted (0: none)
+  std::string problem;                    // path (resolved) or embedded:NAME
+  bool has_validate = false;              // also a held-out log
+  std::vector<std::string> validate_set;  // its --set overrides (may be empty)
+  int monte_carlo = 0;                    // sensor seeds 1..N refitted (0: none)
 };
 
 struct IdentifyProblem {
   std::string name;
   std::string description;
-  std::string source;                 // path of the problem file ("" for the shorthand)
-  std::string base_dir;               // folder of relative log names
+  std::string source;    // path of the problem file ("" for the shorthand)
+  std::string base_dir;  // folder of relative log names
   IdentifyOptions options;
-  std::vector<std::string> logs;      // resolved paths (empty when synthetic)
+  std::vector<std::string> logs;  // resolved paths (empty when synthetic)
   std::optional<SyntheticExperiment> synthetic;
   std::vector<std::string> validate;  // resolved paths
   bool use_speeds = false;            // fit omega_m / omega_l columns too
