@@ -125,3 +125,37 @@ TEST_CASE("identify: two logs as experiments sharing the plant", "[identify]") {
     CHECK(rab.estimates[i].std < ra.estimates[i].std);
   }
 }
+
+TEST_CASE("identify: encoder glitches move the Cauchy-loss fit less than the plain one",
+          "[identify]") {
+  const PlantParams truth;
+  const ExperimentLog clean = experiment(paper_pd_sine(20.0), acceptance_sensors(8), "clean");
+  ExperimentLog spiked = clean;
+  // 40 single-sample glitches of ±2e-3 rad (≈ 70 noise std) on the motor encoder.
+  for (size_t k = 250, i = 0; k < spiked.size(); k += 500, ++i)
+    spiked.theta_m[k] += (i % 2 ? -2e-3 : 2e-3);
+  const IdentifyOptions plain = free_options(truth, kBacklash, kFactor2);
+  IdentifyOptions robust = plain;
+  robust.loss = LossType::cauchy;
+  robust.loss_scale = 3.0;
+  const IdentifyResult pc = identify({clean}, plain), ps = identify({spiked}, plain);
+  const IdentifyResult rc = identify({clean}, robust), rs = identify({spiked}, robust);
+  REQUIRE(rs.status == Status::ok);
+  double moved_plain = 0, moved_robust = 0;  // Σ |shift caused by the glitches| / std
+  for (int i = 0; i < 4; ++i) {
+    const double sd = pc.estimates[i].std;
+    INFO(rs.estimates[i].name << ": plain " << pc.estimates[i].value << " → "
+                              << ps.estimates[i].value << ", cauchy " << rc.estimates[i].value
+                              << " → " << rs.estimates[i].value << " (std " << sd << ")");
+    moved_plain += std::abs(ps.estimates[i].value - pc.estimates[i].value) / sd;
+    moved_robust += std::abs(rs.estimates[i].value - rc.estimates[i].value) / sd;
+    CHECK(std::abs(rs.estimates[i].value - rc.estimates[i].value) < 0.3 * sd);
+    const double t = plant_param(truth, plant_param_index(rs.estimates[i].name));
+    CHECK(std::abs(rs.estimates[i].value - t) < 3.0 * rs.estimates[i].std);
+  }
+  CHECK(moved_robust < 0.5 * moved_plain);
+  // Without the loss the glitches inflate the motor-encoder noise estimate
+  // (√(σ² + 40·(2e-3)²/n) ≈ 9.4e-5 rad); the robust (MAD) estimate does not notice them.
+  CHECK(ps.fits[0].noise_theta_m > 2.5 * pc.fits[0].noise_theta_m);
+  CHECK(rs.fits[0].noise_theta_m == Approx(rc.fits[0].noise_theta_m).epsilon(0.05));
+}

@@ -61,6 +61,22 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// fit % of the free run f.simulated on θ_l, θ_m and θ = θ_m − N0 θ_l.
+void set_fit_percent(LogFit& f, const ExperimentLog& log, double N0) {
+  std::vector<double> yl, ym, yt, hl, hm, ht;
+  for (size_t k = 0; k < log.size(); ++k) {
+    yl.push_back(log.theta_l[k]);
+    ym.push_back(log.theta_m[k]);
+    yt.push_back(log.theta_m[k] - N0 * log.theta_l[k]);
+    hl.push_back(f.simulated[k][0]);
+    hm.push_back(f.simulated[k][2]);
+    ht.push_back(f.simulated[k][2] - N0 * f.simulated[k][0]);
+  }
+  f.fit_theta_l = fit_percent(yl, hl);
+  f.fit_theta_m = fit_percent(ym, hm);
+  f.fit_theta = fit_percent(yt, ht);
+}
+
 bool positive_param(int i) { return i == 0 || i == 1 || i == 4 || i == 5 || i == 6; }
 
 // Per-log settings of the fit.
@@ -532,18 +548,7 @@ LogFit Fit::log_fit(int li) {
   }
   f.rms_theta_m = std::sqrt(sm / double(log.size()));
   f.rms_theta_l = std::sqrt(sl / double(log.size()));
-  std::vector<double> yl, ym, yt, hl, hm, ht;
-  for (size_t k = 0; k < log.size(); ++k) {
-    yl.push_back(log.theta_l[k]);
-    ym.push_back(log.theta_m[k]);
-    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
-    hl.push_back(f.simulated[k][0]);
-    hm.push_back(f.simulated[k][2]);
-    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
-  }
-  f.fit_theta_l = fit_percent(yl, hl);
-  f.fit_theta_m = fit_percent(ym, hm);
-  f.fit_theta = fit_percent(yt, ht);
+  set_fit_percent(f, log, p.N0);
   return f;
 }
 
@@ -602,18 +607,7 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   ceres::Solve(so, &pb, &sum);
   f.x0 << x0[0], x0[1], x0[2], x0[3];
   f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0});
-  std::vector<double> yl, ym, yt, hl, hm, ht;
-  for (size_t k = 0; k < log.size(); ++k) {
-    yl.push_back(log.theta_l[k]);
-    ym.push_back(log.theta_m[k]);
-    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
-    hl.push_back(f.simulated[k][0]);
-    hm.push_back(f.simulated[k][2]);
-    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
-  }
-  f.fit_theta_l = fit_percent(yl, hl);
-  f.fit_theta_m = fit_percent(ym, hm);
-  f.fit_theta = fit_percent(yt, ht);
+  set_fit_percent(f, log, p.N0);
   return f;
 }
 
@@ -632,7 +626,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   ctx.slot.fill(-1);
   for (size_t i = 0; i < free_idx_.size(); ++i) ctx.slot[free_idx_[i]] = int(i);
   ctx.hold = o_.hold;
-  ctx.loss = o_.loss;
+  // The robust loss is switched on only once the model is close to the hard one: from
+  // guesses off by a factor of 2 most residuals start far out, and a loss that discounts
+  // them would discount the data.
+  ctx.loss = LossType::none;
   ctx.loss_scale = o_.loss_scale;
   ms_ = std::make_unique<MultipleShooting>(ctx, make_segments(), theta0_);
   ms_->set_bounds(lower_, upper_);
@@ -667,7 +664,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     rs.mismatch = mismatch();
     // Re-estimate the encoder noise only once the smooth model is close to the hard one:
     // residuals of a too-soft model would inflate it.
-    if (o_.reweight && rs.mismatch < 10.0) reweight();
+    if (rs.mismatch < 10.0) {
+      if (o_.reweight) reweight();
+      ms_->context().loss = o_.loss;
+    }
     r.stages.push_back(rs);
     if (o_.progress) {
       std::ostringstream os;
@@ -682,8 +682,9 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     }
     rho_ *= o_.rho_factor;
   }
-  // Final solve with the re-estimated weights at the last soft degree.
-  if (o_.reweight) {
+  // Final solve with the re-estimated weights (and the robust loss) at the last soft degree.
+  ms_->context().loss = o_.loss;
+  if (o_.reweight || o_.loss != LossType::none) {
     last = solve(int(r.stages.size()));
     RhoStage rs;
     rs.rho = rho_;
