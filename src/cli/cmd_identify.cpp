@@ -1,0 +1,266 @@
+// gts identify [PROBLEM.yaml] [--set key.path=value]... [--out DIR] [--no-plots]
+// gts identify --log a.csv [--log b.csv]... --plant known.yaml --free k_l,k_r,alpha_l,alpha_r
+//              [--validate c.csv]... [--set identify.key=value]... [--out DIR] [--no-plots]
+//
+// Without a problem or --log: the built-in synthetic study (kDefaultProblem below), the
+// default of the main job. Everything (problem, plant, every log, the synthetic
+// experiment's simulation) is read and checked before anything is written: bad input →
+// exit 2, nothing written. The fit's outcome is a status: not ok (e.g. not_identifiable) →
+// the valid results are still written, exit 3.
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "cli/command.hpp"
+#include "cli/identify_report.hpp"
+#include "identify/identify.hpp"
+#include "io/experiment_log.hpp"
+#include "io/files.hpp"
+#include "io/identify_problem.hpp"
+#include "io/problem.hpp"
+#include "io/report.hpp"
+#include "io/sensor.hpp"
+#include "model/errors.hpp"
+
+namespace gts::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The built-in study (issue 5 acceptance): the paper plant under PD with a sine reference,
+// logged by the acceptance sensors (problems/identify_paper_pd_sine.yaml), the four
+// backlash parameters from guesses off by a factor of 2, a held-out log with another
+// reference and sensor seed, and a Monte Carlo over 30 sensor seeds.
+const char* kDefaultProblem = R"(name: identify_paper
+description: >-
+  k_l, k_r, alpha_l, alpha_r of the paper's plant (Table I) from a 20 s log of PD tracking a
+  sine (embedded:identify_paper_pd_sine: 1 kHz, 2^16 / 2^18 counts/rev encoders, 1e-5 rad
+  noise, 1 % torque noise), initial guesses off by a factor of 2; held-out log: another
+  sine and sensor seed; Monte Carlo over sensor seeds 1..30.
+plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l: 0.002, alpha_r: 0.001}
+identify:
+  synthetic:
+    problem: embedded:identify_paper_pd_sine
+    validate: [reference.frequency=0.4, reference.amplitude=0.3, sensor.seed=1001]
+    monte_carlo: 30
+  free:
+    k_l: {initial: 0.4}
+    k_r: {initial: 0.15}
+    alpha_l: {initial: 0.001}
+    alpha_r: {initial: 0.002}
+)";
+
+struct IdentifyArgs {
+  std::string problem;
+  std::vector<std::string> sets;
+  std::string out;
+  std::vector<std::string> logs, validate;
+  std::string plant;
+  std::string free;
+  bool no_plots = false;
+};
+
+// The shorthand as a problem tree: plant from --plant (its `plant:` block, or the whole
+// file when it has none), logs and free names from the options; then --set.
+YNode shorthand_tree(const IdentifyArgs& a) {
+  if (a.logs.empty()) throw InputError("gts identify: give a PROBLEM.yaml, or --log with --plant and --free");
+  if (a.plant.empty()) throw InputError("gts identify: --plant known.yaml is required with --log");
+  if (a.free.empty()) throw InputError("gts identify: --free k_l,k_r,... is required with --log");
+  const YNode pf = load_yaml_text(read_text_file(a.plant, "--plant"), a.plant);
+  YAML::Node plant = pf.has("plant") ? pf.node["plant"] : pf.node;
+  if (!plant.IsMap()) pf.fail("expected a plant: block (the nine parameters)");
+  YAML::Node root;
+  root["name"] = "identify";
+  root["plant"] = plant;
+  YAML::Node id;
+  for (const auto& l : a.logs) id["logs"].push_back(l);
+  for (const auto& v : a.validate) id["validate"].push_back(v);
+  for (const auto& n : parse_free_list(a.free)) id["free"][n] = YAML::Node(YAML::NodeType::Map);
+  root["identify"] = id;
+  YAML::Emitter em;
+  em << root;
+  return load_yaml_with_overrides(em.c_str(), "(command line; plant from " + a.plant + ")", a.sets);
+}
+
+
+// A simulated experiment: the trajectory of a problem and its sensor model.
+struct Simulated {
+  ProblemFile pf;
+  SimulationResult res;
+};
+
+Simulated simulate_experiment(const std::string& problem, const std::vector<std::string>& sets) {
+  Simulated s;
+  s.pf = load_problem(problem, sets);
+  check_sensor_grid(s.pf.sensor, s.pf.sim.integrator.output_dt, s.pf.source);
+  s.res = simulate(s.pf.sim);
+  if (s.res.stats.status != Status::ok)
+    throw InputError("identify.synthetic.problem " + problem + ": simulation did not succeed: " +
+                     to_string(s.res.stats.status) + " " + s.res.stats.message);
+  return s;
+}
+
+ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name) {
+  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), false);
+  e.name = name;
+  validate_log(e);
+  return e;
+}
+
+int run_identify(const IdentifyArgs& a) {
+  // 1. Parse and read everything; nothing is written before this block completes.
+  YNode tree;
+  std::string stem = "identify", base = ".", source;
+  if (!a.problem.empty()) {
+    if (!a.logs.empty() || !a.plant.empty() || !a.free.empty() || !a.validate.empty())
+      throw InputError("gts identify: give either PROBLEM.yaml or --log/--plant/--free, not both");
+    tree = load_yaml_with_overrides(read_text_file(a.problem, "problem"), a.problem, a.sets);
+    const fs::path p(a.problem);
+    stem = p.stem().string();
+    base = p.parent_path().empty() ? "." : p.parent_path().string();
+    source = a.problem;
+  } else if (!a.logs.empty() || !a.plant.empty() || !a.free.empty()) {
+    tree = shorthand_tree(a);
+    source = "(command line)";
+  } else {
+    tree = load_yaml_with_overrides(kDefaultProblem, "<built-in identify_paper>", a.sets);
+    source = "<built-in identify_paper>";
+  }
+  IdentifyProblem pb = parse_identify_problem(tree, stem, base);
+  pb.source = source;
+
+  std::vector<ExperimentLog> logs, held;
+  std::optional<Simulated> train, heldout;
+  if (pb.synthetic) {
+    train = simulate_experiment(pb.synthetic->problem, {});
+    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv"));
+    if (pb.synthetic->has_validate) {
+      heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
+      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv"));
+    }
+  } else {
+    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_speeds));
+  }
+  for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
+  const std::string out =
+      a.out.empty() ? (fs::path("results") / "identify" / pb.name).string() : a.out;
+  {
+    std::error_code ec;
+    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+      throw InputError("--out " + out + ": exists and is not a folder");
+  }
+
+  // 2. Identify (and the Monte Carlo of a synthetic study).
+  std::cerr << "gts identify: " << pb.name << ": " << logs.size() << " log(s), "
+            << pb.options.free.size() << " free parameter(s), input " << to_string(pb.options.hold)
+            << " ..." << std::endl;
+  IdentifyOptions opt = pb.options;
+  opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  const IdentifyResult r = identify(logs, opt, held);
+  std::vector<MonteCarloRun> mc;
+  if (pb.synthetic && pb.synthetic->monte_carlo > 0) {
+    IdentifyOptions quiet = pb.options;
+    for (int s = 1; s <= pb.synthetic->monte_carlo; ++s) {
+      SensorOptions sensor = train->pf.sensor;
+      sensor.seed = std::uint64_t(s);
+      MonteCarloRun run;
+      run.seed = (unsigned long)s;
+      run.result = identify({sampled(*train, sensor, "seed " + std::to_string(s))}, quiet);
+      std::ostringstream os;
+      os << "gts identify: monte carlo seed " << s << "/" << pb.synthetic->monte_carlo << ": "
+         << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
+      for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
+      std::cerr << os.str() << std::endl;
+      mc.push_back(std::move(run));
+    }
+  }
+
+  // 3. Write.
+  make_dirs(out);
+  std::vector<std::string> written = {"identified.yaml", "report.json", "problem.yaml"};
+  if (pb.synthetic) {
+    make_dirs((fs::path(out) / "logs").string());
+    write_sensor_log((fs::path(out) / "logs" / "train.csv").string(),
+                     sample_sensor(train->res.traj, train->pf.sensor), sensor_log_metadata(train->pf));
+    written.push_back("logs/train.csv");
+    if (heldout) {
+      write_sensor_log((fs::path(out) / "logs" / "validate.csv").string(),
+                       sample_sensor(heldout->res.traj, heldout->pf.sensor),
+                       sensor_log_metadata(heldout->pf));
+      written.push_back("logs/validate.csv");
+    }
+  }
+  const std::vector<std::string> fit_files = write_fit_outputs(out, logs, held, r, a.no_plots, written);
+  const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
+  nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
+  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(out, *truth, mc, a.no_plots, written);
+  write_file_atomic((fs::path(out) / "identified.yaml").string(), identified_yaml(pb, r));
+  write_json((fs::path(out) / "report.json").string(), report);
+  {
+    YAML::Emitter em;
+    em << tree.node;
+    write_file_atomic((fs::path(out) / "problem.yaml").string(),
+                      "# gts identify: the problem as run (after --set), from " + source + "\n" +
+                          std::string(em.c_str()) + "\n");
+  }
+
+  std::ostringstream done;
+  done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", "
+       << r.iterations << " iterations, " << g6(r.wall_time) << " s;";
+  for (const auto& e : r.estimates)
+    done << " " << e.name << " = " << g6(e.value) << " ± " << g6(e.std) << ";";
+  done << " wrote " << out << "/{";
+  for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
+  done << "}";
+  std::cerr << done.str() << std::endl;
+  if (r.status != Status::ok) {
+    std::cerr << "gts identify: " << pb.name << ": did not succeed: " << to_string(r.status) << ": "
+              << r.message << std::endl;
+    return 3;
+  }
+  return 0;
+}
+
+const RegisterCommand reg{Command{
+    "identify",
+    "Identify plant parameters (backlash k_l, k_r, alpha_l, alpha_r, ...) from logs",
+    [](CLI::App& sub) -> std::function<int()> {
+      auto args = std::make_shared<IdentifyArgs>();
+      sub.add_option("problem", args->problem,
+                     "identify problem file (YAML); or --log/--plant/--free; neither: the built-in "
+                     "synthetic study (paper plant, 20 s PD log, 30-seed Monte Carlo)");
+      sub.add_option("--set", args->sets,
+                     "override a problem key, e.g. --set identify.free.k_l.initial=0.4 "
+                     "(repeatable; the value is YAML)")
+          ->allow_extra_args(false);
+      sub.add_option("--out", args->out, "output folder (default results/identify/<name>)");
+      sub.add_option("--log", args->logs, "log CSV to fit (repeatable: experiments sharing the plant)")
+          ->allow_extra_args(false);
+      sub.add_option("--plant", args->plant,
+                     "YAML with the known plant (a plant: block, e.g. a gts problem file)");
+      sub.add_option("--free", args->free, "comma-separated parameters to identify, e.g. k_l,k_r,alpha_l,alpha_r");
+      sub.add_option("--validate", args->validate, "held-out log CSV (repeatable): fit % only")
+          ->allow_extra_args(false);
+      sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
+      sub.footer(
+          "Method: output error with multiple shooting (each log cut into segments whose initial\n"
+          "states are parameters, continuity residuals weighted by the logged torque's noise),\n"
+          "the open-loop plant (14) integrated by RK4 on ceres::Jet, the smooth deadzone (3)\n"
+          "hardened by continuation in rho, a final check on the hard deadzone (2), standard\n"
+          "errors from the covariance at the optimum (robust sandwich by default).\n\n"
+          "Writes DIR/identified.yaml (a plant: block for gts simulate / gts tune), DIR/report.json\n"
+          "(status, estimates.<name>.{value,std,ci95,...}, correlation, fit_percent, iterations,\n"
+          "wall_time, stages), DIR/fit_<k>.csv with fit_<k>.png (measured vs simulated theta_l,\n"
+          "theta_m, theta with the gap) and fit_<k>_residuals.png, validate_<k>.* for held-out logs,\n"
+          "DIR/problem.yaml (the problem as run); synthetic studies also DIR/logs/*.csv and\n"
+          "DIR/monte_carlo.{csv,json,png} (spread of the estimates vs their standard errors).\n"
+          "Progress on stderr. Exit codes: 0 ok, 2 bad input (nothing written; a bad log names its\n"
+          "row and column), 3 not ok (e.g. not_identifiable: results written, the parameters named).\n\n" +
+          identify_keys_help());
+      return [args]() { return run_identify(*args); };
+    }}};
+
+}  // namespace
+
+}  // namespace gts::cli
