@@ -1,7 +1,5 @@
 #include "identify/identify.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
@@ -9,6 +7,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "identify/equation_error.hpp"
 #include "identify/multiple_shooting.hpp"
@@ -22,9 +21,12 @@ const char* to_string(InputHold h) { return h == InputHold::zoh ? "zoh" : "linea
 
 const char* to_string(LossType t) {
   switch (t) {
-    case LossType::none: return "none";
-    case LossType::huber: return "huber";
-    case LossType::cauchy: return "cauchy";
+    case LossType::none:
+      return "none";
+    case LossType::huber:
+      return "huber";
+    case LossType::cauchy:
+      return "cauchy";
   }
   return "none";
 }
@@ -59,17 +61,33 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// fit % of the free run f.simulated on θ_l, θ_m and θ = θ_m − N0 θ_l.
+void set_fit_percent(LogFit& f, const ExperimentLog& log, double N0) {
+  std::vector<double> yl, ym, yt, hl, hm, ht;
+  for (size_t k = 0; k < log.size(); ++k) {
+    yl.push_back(log.theta_l[k]);
+    ym.push_back(log.theta_m[k]);
+    yt.push_back(log.theta_m[k] - N0 * log.theta_l[k]);
+    hl.push_back(f.simulated[k][0]);
+    hm.push_back(f.simulated[k][2]);
+    ht.push_back(f.simulated[k][2] - N0 * f.simulated[k][0]);
+  }
+  f.fit_theta_l = fit_percent(yl, hl);
+  f.fit_theta_m = fit_percent(ym, hm);
+  f.fit_theta = fit_percent(yt, ht);
+}
+
 bool positive_param(int i) { return i == 0 || i == 1 || i == 4 || i == 5 || i == 6; }
 
 // Per-log settings of the fit.
 struct LogSetup {
-  int S = 0;              // samples per segment
-  int n_sub = 1;          // RK4 sub-steps per interval
+  int S = 0;      // samples per segment
+  int n_sub = 1;  // RK4 sub-steps per interval
   int first_seg = 0, num_seg = 0;
   double h_mean = 0, h_max = 0;
   double sig_m = 0, sig_l = 0, sig_wm = 0, sig_wl = 0;
-  TorqueNoise tn;          // logged-torque noise model
-  double sig_tau = 0;      // its RMS over the log [N·m]
+  TorqueNoise tn;      // logged-torque noise model
+  double sig_tau = 0;  // its RMS over the log [N·m]
 };
 
 void check_options(const IdentifyOptions& o) {
@@ -159,7 +177,7 @@ class Fit {
 
   const std::vector<ExperimentLog>& logs_;
   const IdentifyOptions& o_;
-  std::vector<int> free_idx_;          // plant index of each free parameter
+  std::vector<int> free_idx_;  // plant index of each free parameter
   std::vector<std::string> free_names_;
   std::vector<double> theta0_, lower_, upper_;
   std::vector<LogSetup> setup_;
@@ -240,9 +258,8 @@ void Fit::setup_logs() {
     const size_t n = log.size();
     s.h_mean = (log.t.back() - log.t.front()) / double(n - 1);
     for (size_t k = 1; k < n; ++k) s.h_max = std::max(s.h_max, log.t[k] - log.t[k - 1]);
-    s.n_sub = o_.substeps > 0
-                  ? o_.substeps
-                  : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
+    s.n_sub = o_.substeps > 0 ? o_.substeps
+                              : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
     const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
     s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
                                    : std::max(difference_noise_std(log.theta_m), range_m);
@@ -266,9 +283,9 @@ void Fit::setup_logs() {
     // period of the fastest mode (a factor-2 error in stiffness cannot wrap the phase).
     double L = 2.0 * M_PI / w_max;
     if (s.sig_tau > 0)
-      L = std::min(L, std::pow(s.sig_m * p0.J_m * std::sqrt(3.0) /
-                                   (s.sig_tau * std::sqrt(s.h_mean)),
-                               2.0 / 3.0));
+      L = std::min(L,
+                   std::pow(s.sig_m * p0.J_m * std::sqrt(3.0) / (s.sig_tau * std::sqrt(s.h_mean)),
+                            2.0 / 3.0));
     if (o_.segment_time > 0) L = o_.segment_time;
     s.S = std::clamp(int(std::lround(L / s.h_mean)), 4, 400);
     s.S = std::min<int>(s.S, int(n) - 1);
@@ -357,8 +374,8 @@ class ProgressCallback : public ceres::IterationCallback {
     if (o_.progress) {
       std::ostringstream os;
       os.precision(6);
-      os << "identify: stage " << stage_ << " rho " << rho_ << " iter " << s.iteration
-         << " cost " << s.cost << " |step| " << s.step_norm << " |grad| " << s.gradient_max_norm
+      os << "identify: stage " << stage_ << " rho " << rho_ << " iter " << s.iteration << " cost "
+         << s.cost << " |step| " << s.step_norm << " |grad| " << s.gradient_max_norm
          << (s.step_is_successful ? "" : " (rejected)");
       o_.progress(os.str());
     }
@@ -531,18 +548,7 @@ LogFit Fit::log_fit(int li) {
   }
   f.rms_theta_m = std::sqrt(sm / double(log.size()));
   f.rms_theta_l = std::sqrt(sl / double(log.size()));
-  std::vector<double> yl, ym, yt, hl, hm, ht;
-  for (size_t k = 0; k < log.size(); ++k) {
-    yl.push_back(log.theta_l[k]);
-    ym.push_back(log.theta_m[k]);
-    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
-    hl.push_back(f.simulated[k][0]);
-    hm.push_back(f.simulated[k][2]);
-    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
-  }
-  f.fit_theta_l = fit_percent(yl, hl);
-  f.fit_theta_m = fit_percent(ym, hm);
-  f.fit_theta = fit_percent(yt, ht);
+  set_fit_percent(f, log, p.N0);
   return f;
 }
 
@@ -567,8 +573,9 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   const double k_hi = std::max(p.k_l, p.k_r);
   double h_max = 0;
   for (size_t k = 1; k < log.size(); ++k) h_max = std::max(h_max, log.t[k] - log.t[k - 1]);
-  const int n_sub = o_.substeps > 0 ? o_.substeps
-                                    : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
+  const int n_sub = o_.substeps > 0
+                        ? o_.substeps
+                        : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
   f.substeps = n_sub;
   f.noise_theta_m = std::max(difference_noise_std(log.theta_m), 1e-12);
   f.noise_theta_l = std::max(difference_noise_std(log.theta_l), 1e-12);
@@ -600,18 +607,7 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   ceres::Solve(so, &pb, &sum);
   f.x0 << x0[0], x0[1], x0[2], x0[3];
   f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0});
-  std::vector<double> yl, ym, yt, hl, hm, ht;
-  for (size_t k = 0; k < log.size(); ++k) {
-    yl.push_back(log.theta_l[k]);
-    ym.push_back(log.theta_m[k]);
-    yt.push_back(log.theta_m[k] - p.N0 * log.theta_l[k]);
-    hl.push_back(f.simulated[k][0]);
-    hm.push_back(f.simulated[k][2]);
-    ht.push_back(f.simulated[k][2] - p.N0 * f.simulated[k][0]);
-  }
-  f.fit_theta_l = fit_percent(yl, hl);
-  f.fit_theta_m = fit_percent(ym, hm);
-  f.fit_theta = fit_percent(yt, ht);
+  set_fit_percent(f, log, p.N0);
   return f;
 }
 
@@ -630,7 +626,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   ctx.slot.fill(-1);
   for (size_t i = 0; i < free_idx_.size(); ++i) ctx.slot[free_idx_[i]] = int(i);
   ctx.hold = o_.hold;
-  ctx.loss = o_.loss;
+  // The robust loss is switched on only once the model is close to the hard one: from
+  // guesses off by a factor of 2 most residuals start far out, and a loss that discounts
+  // them would discount the data.
+  ctx.loss = LossType::none;
   ctx.loss_scale = o_.loss_scale;
   ms_ = std::make_unique<MultipleShooting>(ctx, make_segments(), theta0_);
   ms_->set_bounds(lower_, upper_);
@@ -665,7 +664,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     rs.mismatch = mismatch();
     // Re-estimate the encoder noise only once the smooth model is close to the hard one:
     // residuals of a too-soft model would inflate it.
-    if (o_.reweight && rs.mismatch < 10.0) reweight();
+    if (rs.mismatch < 10.0) {
+      if (o_.reweight) reweight();
+      ms_->context().loss = o_.loss;
+    }
     r.stages.push_back(rs);
     if (o_.progress) {
       std::ostringstream os;
@@ -680,8 +682,9 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     }
     rho_ *= o_.rho_factor;
   }
-  // Final solve with the re-estimated weights at the last soft degree.
-  if (o_.reweight) {
+  // Final solve with the re-estimated weights (and the robust loss) at the last soft degree.
+  ms_->context().loss = o_.loss;
+  if (o_.reweight || o_.loss != LossType::none) {
     last = solve(int(r.stages.size()));
     RhoStage rs;
     rs.rho = rho_;
@@ -759,6 +762,10 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
              last.termination_type == ceres::USER_FAILURE) {
     r.status = Status::not_converged;
     msg << "Ceres failed: " << last.message;
+  } else if (last.termination_type == ceres::NO_CONVERGENCE) {
+    r.status = Status::not_converged;
+    msg << "Levenberg–Marquardt stopped in the final stage after " << o_.max_iterations
+        << " iterations without meeting its tolerances (" << last.message << ")";
   } else if (r.rms_hard > 1.1 * r.rms_smooth) {
     r.status = Status::not_converged;
     msg << "hard-model check failed: residual RMS " << r.rms_hard << " with the hard deadzone vs "
