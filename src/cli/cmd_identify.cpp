@@ -101,8 +101,10 @@ Simulated simulate_experiment(const std::string& problem, const std::vector<std:
   return s;
 }
 
-ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name) {
-  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), false);
+// The sensor model always writes omega_m, omega_l; they are fitted only with use_speeds.
+ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name,
+                      bool with_speeds) {
+  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), with_speeds);
   e.name = name;
   validate_log(e);
   return e;
@@ -134,10 +136,10 @@ int run_identify(const IdentifyArgs& a) {
   std::optional<Simulated> train, heldout;
   if (pb.synthetic) {
     train = simulate_experiment(pb.synthetic->problem, {});
-    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv"));
+    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_speeds));
     if (pb.synthetic->has_validate) {
       heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
-      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv"));
+      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false));
     }
   } else {
     for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_speeds));
@@ -166,7 +168,7 @@ int run_identify(const IdentifyArgs& a) {
       sensor.seed = std::uint64_t(s);
       MonteCarloRun run;
       run.seed = (unsigned long)s;
-      run.result = identify({sampled(*train, sensor, "seed " + std::to_string(s))}, quiet);
+      run.result = identify({sampled(*train, sensor, "seed " + std::to_string(s), pb.use_speeds)}, quiet);
       std::ostringstream os;
       os << "gts identify: monte carlo seed " << s << "/" << pb.synthetic->monte_carlo << ": "
          << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";

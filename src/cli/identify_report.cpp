@@ -106,6 +106,8 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
       x["rms_residual_theta_l"] = json_number(f.rms_theta_l);
       x["noise_theta_m"] = json_number(f.noise_theta_m);
       x["noise_theta_l"] = json_number(f.noise_theta_l);
+      if (f.noise_omega_m > 0) x["noise_omega_m"] = json_number(f.noise_omega_m);
+      if (f.noise_omega_l > 0) x["noise_omega_l"] = json_number(f.noise_omega_l);
       x["torque_noise"] = json_number(f.torque_noise);
       x["torque_noise_relative"] = json_number(f.torque_noise_relative);
       x["samples_per_segment"] = f.samples_per_segment;

@@ -43,6 +43,51 @@ bool line_fit(const std::vector<double>& x, const std::vector<double>& y, double
   return std::isfinite(*a) && std::isfinite(*b);
 }
 
+// Least squares of the summed equation τ = J_m ω̇_m + c_m ω_m + (J_l ω̇_l + c_l ω_l)/N0 for
+// the parameters `unk` (plant indices among J_m 0, J_l 1, c_m 2, c_l 3), the others at their
+// given values, on the samples edge … n−1−edge of each log: coefficients in the order of
+// `unk` and the mean squared residual with them (over n samples).
+struct SummedFit {
+  Eigen::VectorXd c;
+  double mean_square = HUGE_VAL;
+  long n = 0;
+};
+
+SummedFit summed_fit(const std::vector<Derived>& der, const PlantParams& given,
+                     const std::array<bool, kNumPlantParams>& free, const std::vector<int>& unk,
+                     size_t edge) {
+  const int nu = int(unk.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nu, nu);
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(nu);
+  auto sample = [&](const Derived& d, size_t k, Eigen::VectorXd& phi) {
+    // regressor columns in the order J_m, J_l, c_m, c_l (plant_param_names order)
+    const double col[4] = {d.am[k], d.al[k] / given.N0, d.wm[k], d.wl[k] / given.N0};
+    double rhs = d.tau[k];
+    for (int i = 0; i < 4; ++i)
+      if (!free[i]) rhs -= plant_param(given, i) * col[i];
+    for (int j = 0; j < nu; ++j) phi[j] = col[unk[j]];
+    return rhs;
+  };
+  Eigen::VectorXd phi(nu);
+  for (const auto& d : der)
+    for (size_t k = edge; k + edge < d.tau.size(); ++k) {
+      const double rhs = sample(d, k, phi);
+      A += phi * phi.transpose();
+      r += phi * rhs;
+    }
+  SummedFit f;
+  f.c = nu > 0 ? Eigen::VectorXd(A.ldlt().solve(r)) : Eigen::VectorXd();
+  double ss = 0;
+  for (const auto& d : der)
+    for (size_t k = edge; k + edge < d.tau.size(); ++k) {
+      const double e = sample(d, k, phi) - (nu > 0 ? phi.dot(f.c) : 0.0);
+      ss += e * e;
+      ++f.n;
+    }
+  if (f.n > 0) f.mean_square = ss / double(f.n);
+  return f;
+}
+
 }  // namespace
 
 EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
@@ -53,50 +98,29 @@ EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
   std::ostringstream note;
   PlantParams& p = fit.plant;
   // Derivative window: the one (of ±5 … ±160 samples) with the smallest RMS residual of the
-  // summed equation at the given parameters (noise amplification vs filter lag).
-  std::vector<Derived> der;
-  double best = HUGE_VAL;
-  int best_w = 5;
-  for (int w : {5, 10, 20, 40, 80, 160}) {
-    double ss = 0;
-    long n = 0;
-    for (const auto& log : logs) {
-      if (int(log.size()) < 4 * w + 20) continue;
-      const Derived d = derive(log, given.N0, w);
-      for (size_t k = size_t(w); k + size_t(w) < d.tau.size(); ++k) {
-        const double e = d.tau[k] - given.J_m * d.am[k] - given.c_m * d.wm[k] -
-                         (given.J_l * d.al[k] + given.c_l * d.wl[k]) / given.N0;
-        ss += e * e;
-        ++n;
-      }
-    }
-    if (n > 0 && ss / double(n) < best) best = ss / double(n), best_w = w;
-  }
-  for (const auto& log : logs) der.push_back(derive(log, given.N0, best_w));
-
-  // 1) Inertias and frictions from the summed equation (edges of each log skipped).
+  // summed equation (noise amplification vs filter lag), the free ones among J_m, J_l, c_m,
+  // c_l fitted for each window (at the given values a wrong guess of them dominates the
+  // residual, and the widest window won whatever the data: J_m 4 % off on a noise-free log).
   const int iJm = 0, iJl = 1, icm = 2, icl = 3;
   std::vector<int> unk;
   for (int i : {iJm, icm, iJl, icl})
     if (free[i]) unk.push_back(i);
+  double best = HUGE_VAL;
+  int best_w = 5;
+  for (int w : {5, 10, 20, 40, 80, 160}) {
+    std::vector<Derived> dw;
+    for (const auto& log : logs)
+      if (int(log.size()) >= 4 * w + 20) dw.push_back(derive(log, given.N0, w));
+    const SummedFit f = summed_fit(dw, given, free, unk, size_t(w));
+    if (f.n > 0 && f.mean_square < best) best = f.mean_square, best_w = w;
+  }
+  std::vector<Derived> der;
+  for (const auto& log : logs) der.push_back(derive(log, given.N0, best_w));
+
+  // 1) Inertias and frictions from the summed equation (edges of each log skipped).
   if (!unk.empty()) {
     const int nu = int(unk.size());
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nu, nu);
-    Eigen::VectorXd r = Eigen::VectorXd::Zero(nu);
-    for (const auto& d : der) {
-      for (size_t k = 10; k + 10 < d.tau.size(); ++k) {
-        const double col[4] = {d.am[k], d.al[k] / given.N0, d.wm[k], d.wl[k] / given.N0};
-        // regressor columns in the order J_m, J_l, c_m, c_l (plant_param_names order)
-        double rhs = d.tau[k];
-        for (int i : {iJm, iJl, icm, icl})
-          if (!free[i]) rhs -= plant_param(given, i) * col[i];
-        Eigen::VectorXd phi(nu);
-        for (int j = 0; j < nu; ++j) phi[j] = col[unk[j]];
-        A += phi * phi.transpose();
-        r += phi * rhs;
-      }
-    }
-    const Eigen::VectorXd c = A.ldlt().solve(r);
+    const Eigen::VectorXd c = summed_fit(der, given, free, unk, 10).c;
     for (int j = 0; j < nu; ++j) {
       const bool positive = unk[j] == iJm || unk[j] == iJl;
       if (std::isfinite(c[j]) && (positive ? c[j] > 0 : c[j] >= 0)) {

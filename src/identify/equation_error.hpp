@@ -3,7 +3,8 @@
 //
 // Speeds and accelerations come from local quadratic regression of the encoders
 // (signal_estimates.hpp) over the window of ±5 … ±160 samples that gives the smallest RMS
-// residual of the summed equation below at the given parameters. Adding the two equations of (1)
+// residual of the summed equation below (its free parameters fitted for each window; at the
+// given values a wrong guess would dominate the residual). Adding the two equations of (1)
 // eliminates the transmission torque:
 //   τ = J_m ω̇_m + c_m ω_m + (J_l ω̇_l + c_l ω_l)/N0,
 // linear in the free ones among J_m, c_m, J_l, c_l (N0 at its given value): least squares.

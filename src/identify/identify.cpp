@@ -520,6 +520,8 @@ LogFit Fit::log_fit(int li) {
   f.name = log.name;
   f.noise_theta_m = st.sig_m;
   f.noise_theta_l = st.sig_l;
+  f.noise_omega_m = st.sig_wm;
+  f.noise_omega_l = st.sig_wl;
   f.torque_noise = st.tn.abs;
   f.torque_noise_relative = st.tn.rel;
   f.samples_per_segment = st.S;

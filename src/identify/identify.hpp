@@ -47,6 +47,7 @@ struct LogFit {
   // RMS of the multiple-shooting measurement residuals (fitted logs) [rad].
   double rms_theta_m = 0, rms_theta_l = 0;
   double noise_theta_m = 0, noise_theta_l = 0;  // noise std used in the final weights [rad]
+  double noise_omega_m = 0, noise_omega_l = 0;  // the same for the speeds [rad/s] (0: not fitted)
   double torque_noise = 0;                      // additive part [N·m]
   double torque_noise_relative = 0;             // multiplicative part [-]
   int samples_per_segment = 0, segments = 0, substeps = 0;
