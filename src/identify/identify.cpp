@@ -289,6 +289,21 @@ void Fit::setup_logs() {
     if (o_.segment_time > 0) L = o_.segment_time;
     s.S = std::clamp(int(std::lround(L / s.h_mean)), 4, 400);
     s.S = std::min<int>(s.S, int(n) - 1);
+    // Speeds (use_speeds): their noise from third differences can be far below the model's
+    // own speed error inside a segment, the logged torque's noise integrated (exact speeds:
+    // ~1e-9 rad/s), and such weights let the speeds outweigh the encoders until the noise is
+    // re-estimated from the residuals (which only happens near the hard model): from
+    // factor-2 guesses the fit then ended not_identifiable. Floor: the RMS over a segment of
+    // that error, √(Q(L)/2) from the covariance of the continuity weights (stiffer flank).
+    if (s.sig_tau > 0 && (log.has_omega_m() || log.has_omega_l())) {
+      const Eigen::Matrix4d Q = torque_noise_covariance(p0, std::max(p0.k_l, p0.k_r),
+                                                        s.sig_tau * s.sig_tau * s.h_mean,
+                                                        double(s.S) * s.h_mean);
+      if (log.has_omega_m() && !(o_.noise_omega_m > 0))
+        s.sig_wm = std::max(s.sig_wm, std::sqrt(0.5 * Q(3, 3)));
+      if (log.has_omega_l() && !(o_.noise_omega_l > 0))
+        s.sig_wl = std::max(s.sig_wl, std::sqrt(0.5 * Q(1, 1)));
+    }
     setup_.push_back(s);
   }
 }
