@@ -183,12 +183,25 @@ TEST_CASE("gts identify: use_speeds with a log lacking a speed column exits 2 na
     CHECK(r.err.find("use_speeds") != std::string::npos);
     CHECK_FALSE(std::filesystem::exists(s.dir / "out"));
   }
-  // A problem file with use_speeds: true says the same.
-  s.write("p.yaml", kPlantYaml + "identify: {logs: [none.csv], free: [k_l], use_speeds: true}\n");
-  const auto r = gts::test::run_cli("identify p.yaml --out out", s);
-  CHECK(r.rc == 2);
-  CHECK(r.err.find("none.csv") != std::string::npos);
-  CHECK(r.err.find("'omega_m'") != std::string::npos);
+  // A problem file says the same, for one requested column too; a value that is none of
+  // true, false, omega_m, omega_l is named.
+  struct P {
+    const char* use;
+    const char* file;
+    std::vector<std::string> expect;
+  };
+  for (const P& c : {P{"true", "none.csv", {"none.csv", "'omega_m'"}},
+                     P{"omega_l", "motor.csv", {"motor.csv", "'omega_l'"}},
+                     P{"maybe", "motor.csv", {"use_speeds", "maybe", "omega_l"}}}) {
+    INFO(c.use << " on " << c.file);
+    s.write("p.yaml", kPlantYaml + "identify: {logs: [" + c.file + "], free: [k_l], use_speeds: " +
+                          c.use + "}\n");
+    const auto r = gts::test::run_cli("identify p.yaml --out out", s);
+    INFO(r.err);
+    CHECK(r.rc == 2);
+    for (const auto& e : c.expect) CHECK(r.err.find(e) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(s.dir / "out"));
+  }
 }
 
 TEST_CASE("gts identify: a synthetic study with use_speeds fits the sensor's speed columns",
@@ -207,17 +220,19 @@ TEST_CASE("gts identify: a synthetic study with use_speeds fits the sensor's spe
                           "sensor: {rate: 1000, counts_motor: 65536, counts_load: 262144, "
                           "noise_theta_m: 1.0e-5, noise_theta_l: 1.0e-5, noise_omega_m: 5.0e-2, "
                           "noise_omega_l: 1.0e-3, noise_tau_relative: 0.01, seed: 1}\n");
-  for (const bool speeds : {true, false}) {
-    INFO("use_speeds " << speeds);
+  for (const std::string use : {"true", "omega_l", "false"}) {
+    INFO("use_speeds " << use);
     s.write("id.yaml", kPlantYaml + "identify:\n  synthetic: {problem: exp.yaml}\n  use_speeds: " +
-                           (speeds ? "true" : "false") +
+                           use +
                            "\n  free: {k_l: {initial: 0.4}, k_r: {initial: 0.15}}\n");
     const auto r = gts::test::run_cli("identify id.yaml --out out --no-plots", s);
     INFO(r.err);
     REQUIRE(r.rc == 0);
     const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));
     const auto& f = j["fit_percent"][0];
-    if (speeds) {
+    CHECK(f.contains("noise_omega_l") == (use != "false"));
+    if (use == "omega_l") CHECK_FALSE(f.contains("noise_omega_m"));
+    if (use == "true") {
       // The speed noise estimated from the fit's residuals: the sensors' (the model's own
       // speed error inside a segment, ≈ 5e-4 rad/s for ω_m, is negligible beside 0.05).
       REQUIRE(f.contains("noise_omega_m"));
@@ -227,9 +242,8 @@ TEST_CASE("gts identify: a synthetic study with use_speeds fits the sensor's spe
       const CsvTable t = read_csv((s.dir / "out" / "logs" / "train.csv").string(),
                                   CsvReadOptions{{"omega_m", "omega_l"}, {}, false, 1, ""});
       CHECK(t.rows() == 5001);
-    } else {
-      CHECK_FALSE(f.contains("noise_omega_m"));
     }
+    if (use == "false") CHECK_FALSE(f.contains("noise_omega_m"));
     for (const char* n : {"k_l", "k_r"}) {
       const auto& e = j["estimates"][n];
       INFO(n << " z = " << e["z"]);

@@ -103,8 +103,9 @@ Simulated simulate_experiment(const std::string& problem, const std::vector<std:
 
 // The sensor model always writes omega_m, omega_l; they are fitted only with use_speeds.
 ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name,
-                      bool with_speeds) {
-  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), with_speeds);
+                      bool with_omega_m, bool with_omega_l) {
+  ExperimentLog e =
+      experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), with_omega_m, with_omega_l);
   e.name = name;
   validate_log(e);
   return e;
@@ -136,13 +137,13 @@ int run_identify(const IdentifyArgs& a) {
   std::optional<Simulated> train, heldout;
   if (pb.synthetic) {
     train = simulate_experiment(pb.synthetic->problem, {});
-    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_speeds));
+    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_omega_m, pb.use_omega_l));
     if (pb.synthetic->has_validate) {
       heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
-      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false));
+      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false, false));
     }
   } else {
-    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_speeds));
+    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_omega_m, pb.use_omega_l));
   }
   for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
   const std::string out =
@@ -168,7 +169,9 @@ int run_identify(const IdentifyArgs& a) {
       sensor.seed = std::uint64_t(s);
       MonteCarloRun run;
       run.seed = (unsigned long)s;
-      run.result = identify({sampled(*train, sensor, "seed " + std::to_string(s), pb.use_speeds)}, quiet);
+      run.result = identify(
+          {sampled(*train, sensor, "seed " + std::to_string(s), pb.use_omega_m, pb.use_omega_l)},
+          quiet);
       std::ostringstream os;
       os << "gts identify: monte carlo seed " << s << "/" << pb.synthetic->monte_carlo << ": "
          << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
@@ -254,6 +257,17 @@ const RegisterCommand reg{Command{
           "the open-loop plant (14) integrated by RK4 on ceres::Jet, the smooth deadzone (3)\n"
           "hardened by continuation in rho, a final check on the hard deadzone (2), standard\n"
           "errors from the covariance at the optimum (robust sandwich by default).\n\n"
+          "Free parameters: any of the nine. initial: auto (the default) starts J_m, J_l, c_m,\n"
+          "c_l from the equation-error fit of the summed equation tau = J_m w_m' + c_m w_m +\n"
+          "(J_l w_l' + c_l w_l)/N0 and k_l, k_r, alpha_l, alpha_r from a line per flank of the\n"
+          "estimated transmission torque; N0 has no equation-error start (its plant: value or\n"
+          "initial:; identifiable from both encoders, test: all nine free within their\n"
+          "intervals). With J_l, c_l free the stiffnesses trade off with the load's scale\n"
+          "(correlation ~1): their std grows ~60x (results/identification/README.md).\n"
+          "Speeds (use_speeds: true | omega_l | omega_m): fitted with their noise estimated from\n"
+          "the data (at least the model's own speed error from the torque noise); a requested\n"
+          "column missing from a log -> exit 2. With a noisy logged torque an accurate omega_m\n"
+          "mostly measures the model's error and can enlarge the std; omega_l helps.\n\n"
           "Writes DIR/identified.yaml (a plant: block for gts simulate / gts tune), "
           "DIR/report.json\n"
           "(status, estimates.<name>.{value,std,ci95,...}, correlation, fit_percent, iterations,\n"

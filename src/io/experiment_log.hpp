@@ -10,37 +10,45 @@
 
 namespace gts {
 
-inline ExperimentLog experiment_from_sensor_log(const SensorLog& s, bool with_speeds) {
+// The speed columns are copied when asked for (and present).
+inline ExperimentLog experiment_from_sensor_log(const SensorLog& s, bool with_omega_m,
+                                                bool with_omega_l) {
   ExperimentLog e;
   e.name = s.source;
   e.t = s.t;
   e.tau = s.tau;
   e.theta_m = s.theta_m;
   e.theta_l = s.theta_l;
-  if (with_speeds) {
-    e.omega_m = s.omega_m;
-    e.omega_l = s.omega_l;
-  }
+  if (with_omega_m) e.omega_m = s.omega_m;
+  if (with_omega_l) e.omega_l = s.omega_l;
   e.line = s.lines;
   return e;
+}
+inline ExperimentLog experiment_from_sensor_log(const SensorLog& s, bool with_speeds) {
+  return experiment_from_sensor_log(s, with_speeds, with_speeds);
 }
 
 // Reads and checks a log: missing column or non-numeric cell (read_log), NaN, time not
 // increasing, too short, constant torque (validate_log) → InputError naming row and column.
-// with_speeds (identify.use_speeds: true): both omega_m and omega_l are required, a log
-// without either → InputError naming the file and the column (the speeds were asked for;
-// silently fitting the encoders only would hide it).
-inline ExperimentLog read_experiment_log(const std::string& path, bool with_speeds) {
+// A requested speed column (identify.use_speeds) that the log lacks → InputError naming
+// the file and the column (silently fitting the encoders only would hide it).
+inline ExperimentLog read_experiment_log(const std::string& path, bool with_omega_m,
+                                         bool with_omega_l) {
   const SensorLog s = read_log(path, 1);
-  if (with_speeds)
-    for (const char* c : {"omega_m", "omega_l"})
-      if (std::string(c) == "omega_m" ? !s.has_omega_m() : !s.has_omega_l())
-        throw InputError(path + ": no column '" + c +
-                         "' but identify.use_speeds is true (log the speeds omega_m, omega_l, or "
-                         "set use_speeds: false to fit the encoders only)");
-  ExperimentLog e = experiment_from_sensor_log(s, with_speeds);
+  auto require = [&](bool wanted, bool present, const char* c) {
+    if (wanted && !present)
+      throw InputError(path + ": no column '" + c +
+                       "' but identify.use_speeds asks for it (log the speed, or set use_speeds "
+                       "to the columns the log has, or to false to fit the encoders only)");
+  };
+  require(with_omega_m, s.has_omega_m(), "omega_m");
+  require(with_omega_l, s.has_omega_l(), "omega_l");
+  ExperimentLog e = experiment_from_sensor_log(s, with_omega_m, with_omega_l);
   validate_log(e);
   return e;
+}
+inline ExperimentLog read_experiment_log(const std::string& path, bool with_speeds) {
+  return read_experiment_log(path, with_speeds, with_speeds);
 }
 
 }  // namespace gts

@@ -50,7 +50,10 @@ const std::vector<IdKey>& id_keys() {
       {"input_hold", "linear", "",
        "torque between samples: linear (continuous signal) or zoh (held command)"},
       {"use_speeds", "false", "",
-       "also fit omega_m/omega_l columns (only if they are independent of the encoders)"},
+       "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
+       "requested column missing → exit 2. Only for speeds measured independently of the "
+       "encoders; with a noisy torque prefer omega_l (README: an accurate omega_m is mostly "
+       "the model's own error)"},
       {"segment_time", "auto", "s",
        "multiple-shooting segment length (auto: torque-noise drift = encoder noise)"},
       {"substeps", "auto", "-",
@@ -251,7 +254,23 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   } else {
     o.hold = InputHold::linear;
   }
-  id.get("use_speeds", pb.use_speeds);
+  if (id.has("use_speeds")) {
+    const YNode n = id.child("use_speeds");
+    const std::string v = n.node.IsScalar() ? n.node.Scalar() : "";
+    if (v == "omega_m" || v == "omega_l") {
+      pb.use_omega_m = v == "omega_m";
+      pb.use_omega_l = v == "omega_l";
+    } else {
+      bool both = false;
+      try {
+        if (!n.node.IsScalar()) throw YAML::Exception(YAML::Mark(), "not a scalar");
+        both = n.node.as<bool>();
+      } catch (const YAML::Exception&) {
+        n.fail("got '" + v + "': expected true, false, omega_m or omega_l");
+      }
+      pb.use_omega_m = pb.use_omega_l = both;
+    }
+  }
   o.segment_time = number_or_auto(id.child("segment_time"), 0.0);
   if (id.has("segment_time") && !is_auto(id.child("segment_time")) && !(o.segment_time > 0))
     id.child("segment_time").fail("must be > 0 s or auto");

@@ -45,7 +45,9 @@ struct IdentifyProblem {
   std::vector<std::string> logs;  // resolved paths (empty when synthetic)
   std::optional<SyntheticExperiment> synthetic;
   std::vector<std::string> validate;  // resolved paths
-  bool use_speeds = false;            // fit omega_m / omega_l columns too
+  // Speed columns fitted besides the encoders (use_speeds: true → both, omega_m or
+  // omega_l → that one, false → none); a log without a requested column is an InputError.
+  bool use_omega_m = false, use_omega_l = false;
 };
 
 // `root` is the whole document (after --set overrides).
