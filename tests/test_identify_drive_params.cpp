@@ -112,7 +112,7 @@ TEST_CASE("identify drive: all nine free (N0 too) recovered within their interva
   // fixed by θ = θ_m − N0 θ_l (the flanks sit at fixed θ), J_m, c_m by the motor equation,
   // J_l/N0 and c_l/N0 by the load's. N0 has no equation-error estimate: its start is given
   // (+2 %; a gear ratio is usually known exactly).
-  const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
+  const ExperimentLog log = experiment(paper_pd_sine(10.0), acceptance_sensors(6), "seed6");
   IdentifyOptions o = auto_options(kAll8);
   FreeParameter n0;
   n0.index = plant_param_index("N0");

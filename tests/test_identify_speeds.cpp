@@ -116,18 +116,23 @@ TEST_CASE("identify speeds: exact and accurate speeds recover the truth with sma
   // Exact speeds (no speed noise): their third-difference noise estimate is ~1e-9 rad/s;
   // without the floor at the model's own speed error these weights ended not_identifiable
   // after 412 iterations (k_l, k_r 5000× their std off). The load speed is then nearly
-  // exact information: the standard errors drop to 0.4–0.64 of the positions-only ones.
+  // exact information: the standard errors drop to 0.41–0.64 of the positions-only ones
+  // (the 30-seed Monte Carlo of the README confirms the smaller spread).
   const IdentifyResult exact = identify({speed_log(10.0, 3, 0.0)}, o);
   check_within_intervals(exact);
   for (int i = 0; i < 4; ++i) CHECK(exact.estimates[i].std < 0.75 * none.estimates[i].std);
 
-  // The load speed alone, 1e-4 rad/s noise: white, independent information, smaller std.
+  // The load speed alone, 1e-4 rad/s noise: its residual is white at the sensor's noise
+  // (the load, behind the soft gear, barely feels the torque noise within a segment).
+  // Whether its std is smaller depends on the seed (0.77–0.97 of positions-only here, but
+  // over 30 seeds the mean std is ×1.01–1.07 and the spread ×0.87–1.10:
+  // results/identification/README.md, "Speeds"), so it is not asserted.
   ExperimentLog load = accurate;
   load.omega_m.clear();
   const IdentifyResult rl = identify({load}, o);
   check_within_intervals(rl);
   CHECK(rl.fits[0].noise_omega_l == Approx(1e-4).epsilon(0.05));
-  for (int i = 0; i < 4; ++i) CHECK(rl.estimates[i].std < none.estimates[i].std);
+  CHECK(rl.fits[0].noise_omega_m == 0.0);  // not fitted
 
   // Both speeds: the motor speed's residual is its sensor noise plus the model's own speed
   // error, the logged torque's noise σ_τ integrated by 1/J_m over the segment with the

@@ -52,8 +52,8 @@ const std::vector<IdKey>& id_keys() {
       {"use_speeds", "false", "",
        "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
        "requested column missing → exit 2. Only for speeds measured independently of the "
-       "encoders; with a noisy torque prefer omega_l (README: an accurate omega_m is mostly "
-       "the model's own error)"},
+       "encoders; with a noisy torque prefer omega_l unless the speeds are nearly exact (README: "
+       "an accurate omega_m then mostly measures the model's own error)"},
       {"segment_time", "auto", "s",
        "multiple-shooting segment length (auto: torque-noise drift = encoder noise)"},
       {"substeps", "auto", "-",
