@@ -17,7 +17,8 @@ using gts::test::paper_pd_sine;
 namespace {
 
 const std::vector<std::string> kDrive = {"J_m", "J_l", "c_m", "c_l"};
-const std::vector<std::string> kAll8 = {"J_m", "J_l", "c_m", "c_l", "k_l", "k_r", "alpha_l", "alpha_r"};
+const std::vector<std::string> kAll8 = {"J_m", "J_l", "c_m",     "c_l",
+                                        "k_l", "k_r", "alpha_l", "alpha_r"};
 
 double truth_of(const std::string& n) { return plant_param(PlantParams{}, plant_param_index(n)); }
 
@@ -84,8 +85,8 @@ void check_recovered(const IdentifyResult& r, double max_rel) {
   REQUIRE(r.status == Status::ok);
   for (const auto& e : r.estimates) {
     const double t = truth_of(e.name);
-    INFO(e.name << " = " << e.value << " ± " << e.std << " (truth " << t << ", start "
-                << e.initial << " from " << e.initial_source << ")");
+    INFO(e.name << " = " << e.value << " ± " << e.std << " (truth " << t << ", start " << e.initial
+                << " from " << e.initial_source << ")");
     CHECK(e.identifiable);
     CHECK(std::isfinite(e.std));
     CHECK(std::abs(e.value - t) < 3.0 * e.std);

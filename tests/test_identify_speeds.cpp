@@ -47,9 +47,10 @@ double truth_of(const ParameterEstimate& e) {
   return plant_param(PlantParams{}, plant_param_index(e.name));
 }
 
-
 // Noise std of the encoders of acceptance_sensors(): 1e-5 rad ⊕ quantisation q/√12.
-double encoder_noise(long counts) { return std::hypot(1e-5, 2 * M_PI / double(counts) / std::sqrt(12.0)); }
+double encoder_noise(long counts) {
+  return std::hypot(1e-5, 2 * M_PI / double(counts) / std::sqrt(12.0));
+}
 
 // The weights fixed at the sensor's truth (no re-estimation): the fits with and without
 // speeds then differ only by the speed residuals, so the information on the parameters can
@@ -91,7 +92,8 @@ TEST_CASE("identify speeds: information invariant: the predicted std never grows
   const std::vector<double> sw = {1e-2, 1e-3, 1e-4};
   std::vector<IdentifyResult> r;
   for (double s : sw) r.push_back(identify({speed_log(10.0, 2, s)}, fixed_weights(s)));
-  const IdentifyResult none = identify({positions_only(speed_log(10.0, 2, 1e-2))}, fixed_weights(0));
+  const IdentifyResult none =
+      identify({positions_only(speed_log(10.0, 2, 1e-2))}, fixed_weights(0));
   check_within_intervals(none);
   for (size_t j = 0; j < r.size(); ++j) {
     INFO("sigma_w " << sw[j] << ": " << r[j].message);
@@ -199,8 +201,8 @@ TEST_CASE("gts identify: use_speeds with a log lacking a speed column exits 2 na
                      P{"omega_l", "motor.csv", {"motor.csv", "'omega_l'"}},
                      P{"maybe", "motor.csv", {"use_speeds", "maybe", "omega_l"}}}) {
     INFO(c.use << " on " << c.file);
-    s.write("p.yaml", kPlantYaml + "identify: {logs: [" + c.file + "], free: [k_l], use_speeds: " +
-                          c.use + "}\n");
+    s.write("p.yaml", kPlantYaml + "identify: {logs: [" + c.file +
+                          "], free: [k_l], use_speeds: " + c.use + "}\n");
     const auto r = gts::test::run_cli("identify p.yaml --out out", s);
     INFO(r.err);
     CHECK(r.rc == 2);
@@ -228,8 +230,7 @@ TEST_CASE("gts identify: a synthetic study with use_speeds fits the sensor's spe
   for (const std::string use : {"true", "omega_l", "false"}) {
     INFO("use_speeds " << use);
     s.write("id.yaml", kPlantYaml + "identify:\n  synthetic: {problem: exp.yaml}\n  use_speeds: " +
-                           use +
-                           "\n  free: {k_l: {initial: 0.4}, k_r: {initial: 0.15}}\n");
+                           use + "\n  free: {k_l: {initial: 0.4}, k_r: {initial: 0.15}}\n");
     const auto r = gts::test::run_cli("identify id.yaml --out out --no-plots", s);
     INFO(r.err);
     REQUIRE(r.rc == 0);

@@ -137,13 +137,15 @@ int run_identify(const IdentifyArgs& a) {
   std::optional<Simulated> train, heldout;
   if (pb.synthetic) {
     train = simulate_experiment(pb.synthetic->problem, {});
-    logs.push_back(sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_omega_m, pb.use_omega_l));
+    logs.push_back(
+        sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_omega_m, pb.use_omega_l));
     if (pb.synthetic->has_validate) {
       heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
       held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false, false));
     }
   } else {
-    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, pb.use_omega_m, pb.use_omega_l));
+    for (const auto& f : pb.logs)
+      logs.push_back(read_experiment_log(f, pb.use_omega_m, pb.use_omega_l));
   }
   for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
   const std::string out =

@@ -296,9 +296,8 @@ void Fit::setup_logs() {
     // factor-2 guesses the fit then ended not_identifiable. Floor: the RMS over a segment of
     // that error, √(Q(L)/2) from the covariance of the continuity weights (stiffer flank).
     if (s.sig_tau > 0 && (log.has_omega_m() || log.has_omega_l())) {
-      const Eigen::Matrix4d Q = torque_noise_covariance(p0, std::max(p0.k_l, p0.k_r),
-                                                        s.sig_tau * s.sig_tau * s.h_mean,
-                                                        double(s.S) * s.h_mean);
+      const Eigen::Matrix4d Q = torque_noise_covariance(
+          p0, std::max(p0.k_l, p0.k_r), s.sig_tau * s.sig_tau * s.h_mean, double(s.S) * s.h_mean);
       if (log.has_omega_m() && !(o_.noise_omega_m > 0))
         s.sig_wm = std::max(s.sig_wm, std::sqrt(0.5 * Q(3, 3)));
       if (log.has_omega_l() && !(o_.noise_omega_l > 0))
