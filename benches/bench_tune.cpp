@@ -1,11 +1,11 @@
 // gts tune speed (one core): objective evaluations per second — the adaptive DOPRI5
 // evaluation NLopt uses, the RK4 values and the RK4 forward-sensitivity Jacobian Ipopt uses,
 // side by side with the Jacobian by central differences — and the wall time of the full
-// paper tune (NLopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10 s,
+// paper tune (NLopt and Ipopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10 s,
 // the front ≤ 60 s on the 2-core machine.
 //
 //   build/bench_tune --benchmark_filter=evaluation     # evaluations per second
-//   build/bench_tune --benchmark_filter=paper_tune     # the full tune (~10 s)
+//   build/bench_tune --benchmark_filter=paper_tune     # the full tune, NLopt and Ipopt
 //   build/bench_tune --benchmark_filter=pareto         # the 15-point front
 #include <benchmark/benchmark.h>
 
@@ -92,6 +92,19 @@ void BM_paper_tune_nlopt(benchmark::State& st) {
   }
 }
 
+void BM_paper_tune_ipopt(benchmark::State& st) {
+  TuneProblem p = paper();
+  p.solver.solver = SolverKind::ipopt;
+  for (auto _ : st) {
+    const TuneResult r = run_tune(p, {});
+    st.counters["objective"] = r.best.objective;
+    st.counters["improvement"] = r.baseline.objective / r.best.objective;
+    st.counters["evaluations"] = double(r.solver.evaluations);
+    st.counters["gradient_evaluations"] = double(r.solver.gradient_evaluations);
+    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+  }
+}
+
 void BM_pareto_15_points(benchmark::State& st) {
   TuneProblem p = paper();
   p.pareto.enabled = true;
@@ -102,6 +115,9 @@ void BM_pareto_15_points(benchmark::State& st) {
     for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
     st.counters["points"] = double(r.points.size());
     st.counters["kept"] = kept;
+    st.counters["evaluations"] = double(r.evaluations);
+    st.counters["torque_lo"] = r.torque_lo;
+    st.counters["torque_hi"] = r.torque_hi;
   }
 }
 
@@ -113,6 +129,7 @@ BENCHMARK(BM_evaluation_rk4_jacobian_jets)->Unit(benchmark::kMillisecond)->Repet
 BENCHMARK(BM_evaluation_rk4_jacobian_central_differences)
     ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_paper_tune_nlopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_paper_tune_ipopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_pareto_15_points)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

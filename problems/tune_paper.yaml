@@ -52,8 +52,6 @@ solver:
   max_iter: 150
   rk4_dt: 0.001
   sample_dt: 0.02
-pareto:
+pareto:             # levels between the payoff table's ends (torque_min/torque_max override them)
   levels: 15
-  torque_min: 0.05
-  torque_max: 0.5
 baseline: {rho: 20, poles: [-3, -3, -3, -3]}

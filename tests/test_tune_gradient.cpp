@@ -13,12 +13,21 @@
 // O(RK4 step) (4e-5 relative at t = 10 s with dt = 1 ms; both approach the flow's sensitivity
 // as dt → 0). The 1e-5 comparison is therefore made on the transient (t ≤ 4 s), on the
 // closed-form rest rows, and on the torque rows of the transient, near the paper's design.
+// The rest analysis is also evaluated in long double below (extended-precision differences);
+// value_of must know that scalar where the templates are defined, so before any gts header.
+namespace gts {
+inline double value_of(long double x) { return double(x); }
+}  // namespace gts
+
 #include <catch2/catch.hpp>
 
 #include <ceres/jet.h>
 
 #include "sim/simulate.hpp"
+#include <type_traits>
+
 #include "tune/evaluate.hpp"
+#include "tune/rest_analysis.hpp"
 #include "tune/sensitivity.hpp"
 #include "tune/smooth_nlp.hpp"
 
@@ -157,7 +166,8 @@ TEST_CASE("Ipopt rows: Jacobian agrees with central differences", "[tune][gradie
       const double fd = fd_of_h[trajectory_row ? 0 : 1][size_t(r)];
       INFO("row " << r << ", variable " << i);
       // Rest rows: the noise of their inner quotient in θ (~1e-9 absolute on rows ~10) limits
-      // the outer quotient to ~1e-5; they are held to 1e-4.
+      // a double-precision outer quotient to ~1e-5; they are held to 1e-4 here and to 1e-5
+      // against extended-precision differences in the next test.
       CHECK(fd == Approx(jet).epsilon(trajectory_row ? 1e-5 : 1e-4));
       ++checked;
     }
@@ -182,4 +192,66 @@ TEST_CASE("RK4 sensitivity run agrees with the adaptive simulation", "[tune][gra
   }
   CHECK(worst_y < 1e-6);    // rad
   CHECK(worst_tau < 1e-5);  // N·m
+}
+
+TEST_CASE("rest rows: Jet derivatives agree with extended-precision central differences",
+          "[tune][gradient]") {
+  // The rest rows (steady-state error e(θ) and the rest-decay coefficients d, q of
+  // rest_analysis.hpp) carry an inner difference quotient in θ whose rounding (~1e-8 of the
+  // row in double) a double-precision outer quotient would magnify to ~1e-4. The same
+  // templated formula evaluated in long double (64-bit mantissa) brings the quotient's
+  // rounding below 1e-9, so the comparison holds to 1e-5 relative.
+  const TuneProblem p = paper_like();
+  constexpr int N = 5;
+  using J = ceres::Jet<double, N>;
+  const double rho_max = std::pow(10.0, p.design.log10_rho().hi);
+  const double ht = rest_theta_step(p.plant, p.plant, rho_max);
+  ControllerSpec spec;
+  auto rest_of = [&](auto* u, double theta) {
+    using T = std::remove_pointer_t<decltype(u)>;
+    Eigen::Matrix<T, 4, 1> k;
+    T rho;
+    p.design.gains(u, k, rho);
+    ControllerParamsT<T> c;
+    c.rho = rho;
+    c.k = k;
+    c.k_g = k[0];
+    c.kp = c.kd = c.ks = T(0.0);
+    return rest_point<T>(theta, p.reference, p.plant, p.plant, spec, c, ht);
+  };
+  const double starts[2][N] = {{0.26, 0.29, 0.27, 0.28, 0.46},   // near the paper's design
+                               {0.20, 0.20, 0.13, 0.60, 0.20}};  // small ϱ, a fast real pair
+  int checked = 0;
+  double worst = 0.0;
+  for (const auto& u0 : starts) {
+    J uj[N];
+    for (int i = 0; i < N; ++i) uj[i] = J(u0[i], i);
+    for (int j = 0; j < 9; ++j) {
+      const double theta = gap_point(p.plant, j, 9);
+      const RestPoint<J> rj = rest_of(uj, theta);
+      REQUIRE_FALSE(rj.singular);
+      for (int i = 0; i < N; ++i) {
+        const long double h = 1e-5L;
+        long double up[N], um[N];
+        for (int m = 0; m < N; ++m) up[m] = um[m] = u0[m];
+        up[i] += h;
+        um[i] -= h;
+        const RestPoint<long double> rp = rest_of(up, theta), rm = rest_of(um, theta);
+        const double fd[3] = {double((rp.error - rm.error) / (2 * h)), double((rp.d - rm.d) / (2 * h)),
+                              double((rp.q - rm.q) / (2 * h))};
+        const double jet[3] = {rj.error.v[i], rj.d.v[i], rj.q.v[i]};
+        const double scale[3] = {std::abs(rj.error.a), std::abs(rj.d.a), std::abs(rj.q.a)};
+        for (int r = 0; r < 3; ++r) {
+          if (std::abs(jet[r]) < 1e-3 * scale[r]) continue;  // a row this variable barely moves
+          INFO("start " << &u0 - starts << ", θ = " << theta << ", variable " << i << ", row " << r);
+          CHECK(fd[r] == Approx(jet[r]).epsilon(1e-5));
+          worst = std::max(worst, std::abs(fd[r] - jet[r]) / std::abs(jet[r]));
+          ++checked;
+        }
+      }
+    }
+  }
+  INFO("worst relative difference " << worst);
+  CHECK(checked > 150);
+  CHECK(worst < 1e-5);
 }

@@ -69,11 +69,14 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.rk4_dt", "0.001", "s", "Ipopt: RK4 step of the sensitivity simulation"},
       {"solver.sample_dt", "0.02", "s", "Ipopt: spacing of the per-sample constraints"},
       {"solver.print_level", "0", "-", "Ipopt: its own iteration output on stdout (5: per iteration)"},
+      {"solver.mu_strategy", "monotone", "", "Ipopt: barrier parameter update, monotone | adaptive"},
+      {"solver.screen_points", "0", "-", "both solvers: quasi-random (Halton, seeded shift) screening of the design box with this many simulations before the local stage (0: none); Ipopt starts from its best distinct points"},
+      {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
       {"pareto.enabled", "false", "", "run the ε-constraint sweep on the torque peak (also: --pareto)"},
       {"pareto.levels", "15", "-", "number of torque-peak limits"},
-      {"pareto.torque_min", "0.05", "N·m", "smallest limit"},
-      {"pareto.torque_max", "0.5", "N·m", "largest limit"},
+      {"pareto.torque_min", "payoff table", "N·m", "smallest limit (default: the front's left end, the least torque peak meeting the other constraints)"},
+      {"pareto.torque_max", "payoff table", "N·m", "largest limit (default: the front's right end, the torque peak of the optimum without a torque limit)"},
       {"pareto.log_spacing", "true", "", "geometric (true) or even spacing of the limits"},
       {"baseline", "the paper's", "", "the design compared against in reports and plots"},
       {"baseline.rho", "20", "-", "ϱ of the design compared against (the paper's)"},
@@ -310,14 +313,21 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     s.get("rk4_dt", o.rk4_dt);
     s.get("sample_dt", o.sample_dt);
     s.get("print_level", o.print_level);
+    s.get("mu_strategy", o.mu_strategy);
+    if (o.mu_strategy != "monotone" && o.mu_strategy != "adaptive")
+      s.child("mu_strategy").fail("got '" + o.mu_strategy + "': expected monotone or adaptive");
+    s.get("screen_points", o.screen_points);
+    if (o.screen_points < 0) s.child("screen_points").fail("must be >= 0");
+    s.get("local_starts", o.local_starts);
+    if (o.local_starts < 1) s.child("local_starts").fail("must be >= 1");
   }
   if (root.has("pareto")) {
     const YNode s = root.child("pareto");
     check(s, "pareto");
     s.get("enabled", p.pareto.enabled);
     s.get("levels", p.pareto.levels);
-    s.get("torque_min", p.pareto.torque_min);
-    s.get("torque_max", p.pareto.torque_max);
+    if (s.has("torque_min")) p.pareto.torque_min = s.child("torque_min").as_double();
+    if (s.has("torque_max")) p.pareto.torque_max = s.child("torque_max").as_double();
     s.get("log_spacing", p.pareto.log_spacing);
   }
   if (root.has("baseline")) {

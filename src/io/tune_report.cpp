@@ -374,6 +374,22 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   j["seed"] = p.solver.seed;
   j["wall_time"] = r.wall_time;
   j["levels"] = r.points.size();
+  j["evaluations"] = r.evaluations;
+  auto payoff = [&](const TuneResult& t) {
+    return json{{"status", to_string(t.status)},
+                {"torque_peak", t.best.metric(TuneMetric::torque_peak)},
+                {"objective", t.best.objective},
+                {"feasible", t.best.feasible},
+                {"evaluations", t.solver.evaluations},
+                {"wall_time", t.wall_time}};
+  };
+  j["payoff"] = {{"least_torque_peak", payoff(r.min_torque)},
+                 {"optimum_without_torque_limit", payoff(r.min_objective)},
+                 {"torque_lo", r.torque_lo},
+                 {"torque_hi", r.torque_hi}};
+  int kept = 0;
+  for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+  j["non_dominated"] = kept;
   j["points"] = pts;
   write_json((fs::path(dir) / "report.json").string(), j);
   if (!plots) return;

@@ -159,6 +159,25 @@ bool converged(Ipopt::SolverReturn s) {
   return s == Ipopt::SUCCESS || s == Ipopt::STOP_AT_ACCEPTABLE_POINT;
 }
 
+const char* status_name(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS: return "success";
+    case Ipopt::MAXITER_EXCEEDED: return "max_iter";
+    case Ipopt::CPUTIME_EXCEEDED: return "cpu_time";
+    case Ipopt::STOP_AT_TINY_STEP: return "tiny_step";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
+    case Ipopt::LOCAL_INFEASIBILITY: return "local_infeasibility";
+    case Ipopt::USER_REQUESTED_STOP: return "user_stop";
+    case Ipopt::DIVERGING_ITERATES: return "diverging";
+    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "error_in_step";
+    case Ipopt::INVALID_NUMBER_DETECTED: return "invalid_number";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "too_few_dof";
+    case Ipopt::INTERNAL_ERROR: return "internal_error";
+    default: return "unassigned";
+  }
+}
+
 }  // namespace
 
 SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
@@ -179,7 +198,7 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", "monotone");
+  app->Options()->SetStringValue("mu_strategy", p.solver.mu_strategy);
   // Hundreds of rows share each epigraph variable: with the default initial barrier
   // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
   // to large s first; start with a small one.
@@ -193,37 +212,61 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
     out.message = "Ipopt could not be initialised";
     return out;
   }
+  // Starting points: the warm start (or design.initial) first; then the best distinct points
+  // of the screening of the box, or seeded random points without screening.
+  std::vector<std::vector<double>> starts;
+  const bool explicit_start = start || p.initial_values;
+  if (explicit_start || p.solver.screen_points <= 0)
+    starts.push_back(p.design.unit_from_values(start ? *start
+                                               : p.initial_values ? *p.initial_values
+                                                                  : p.design.center_values()));
+  // The screening has its own tracker: the result is the best of Ipopt's final points only.
+  BestTracker screen_tracker;
+  UnitEvaluator screen(p, screen_tracker);
+  if (p.solver.screen_points > 0 && nd > 0) {
+    screen_unit_box(screen, nd, p.solver.screen_points, p.solver.seed, control);
+    for (auto& u : best_distinct(screen.archive(), p.solver.multistart - int(starts.size()), 0.1))
+      starts.push_back(std::move(u));
+  }
+  while (int(starts.size()) < p.solver.multistart) starts.push_back(random_u());
+  const long screen_evals = screen.evaluations();
   std::ostringstream desc;
-  desc << "ipopt (limited-memory Hessian, forward-sensitivity gradients, RK4 dt = "
-       << p.solver.rk4_dt << " s) × " << p.solver.multistart << " starts";
-  out.solver = desc.str();
+  desc << "ipopt (limited-memory Hessian, mu_strategy " << p.solver.mu_strategy
+       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt << " s) × "
+       << starts.size() << " starts";
+  if (p.solver.screen_points > 0) {
+    long nf = 0;
+    for (const auto& a : screen.archive()) nf += a.feasible ? 1 : 0;
+    desc << " from a screening of " << screen_evals << " designs (" << nf << " feasible";
+    if (screen_tracker.best_feasible()) desc << ", best " << screen_tracker.best_feasible()->objective;
+    desc << ")";
+  }
+  desc << "; status per start:";
   bool any_converged = false;
   long value_evals = 0;
-  for (int k = 0; k < p.solver.multistart && !control.interrupted(); ++k) {
-    std::vector<double> u;
-    if (k == 0)
-      u = p.design.unit_from_values(start ? *start
-                                    : p.initial_values ? *p.initial_values
-                                                       : p.design.center_values());
-    else
-      u = random_u();
+  for (size_t k = 0; k < starts.size() && !control.interrupted(); ++k) {
+    std::vector<double> u = starts[k];
     std::vector<double> x0;
     int tries = 0;
     while (!nlp.start_point(u, x0) && ++tries < 20) u = random_u();
     if (tries >= 20) continue;
     std::ostringstream stage;
-    stage << "ipopt start " << k + 1 << "/" << p.solver.multistart;
+    stage << "ipopt start " << k + 1 << "/" << starts.size();
     Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage.str(),
                                                   &out.gradient_evaluations, &value_evals, tracker);
     app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
     value_evals += tnlp->value_evaluations();
     out.iterations += tnlp->iterations();
+    desc << (k ? ", " : " ") << status_name(tnlp->status()) << " (" << tnlp->iterations() << " it";
     if (!tnlp->x_final().empty()) {
-      eval(tnlp->x_final().data(), nd);
+      const DesignEvaluation& e = eval(tnlp->x_final().data(), nd);
       any_converged |= converged(tnlp->status());
+      desc << ", " << (e.feasible ? "feasible " : "infeasible ") << e.objective;
     }
+    desc << ")";
   }
-  out.evaluations = eval.evaluations() + value_evals;
+  out.solver = desc.str();
+  out.evaluations = screen_evals + eval.evaluations() + value_evals;
   if (control.interrupted()) {
     out.status = Status::interrupted;
     out.message = "interrupted; the best design so far is kept";

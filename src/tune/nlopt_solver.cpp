@@ -149,51 +149,87 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
   if (n == 0) {
     eval(u.data(), 0);
   } else {
-    if (p.solver.global_max_evals > 0) {
+    eval.set_archive(p.solver.local_starts > 1);
+    if (p.solver.screen_points > 0) {
+      interrupted = !screen_unit_box(eval, n, p.solver.screen_points, p.solver.seed, control);
+      desc << "Halton screening (" << eval.evaluations() << " evaluations) + ";
+    }
+    if (p.solver.global_max_evals > 0 && !interrupted) {
       const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
       ctx.stage = "global";
       ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
       std::string text;
+      std::vector<double> ug = u;
       const nlopt::result r =
-          run_stage(g, p.solver.global_algorithm, ctx, p, u, p.solver.global_max_evals, false, text);
+          run_stage(g, p.solver.global_algorithm, ctx, p, ug, p.solver.global_max_evals, false, text);
       interrupted = r == nlopt::FORCED_STOP;
       out.iterations += ctx.iteration;
       desc << text << " (" << ctx.stage_evals << " evaluations) + ";
-      // Continue from the best point of the global stage.
-      const DesignEvaluation* b = tracker.best();
-      if (b) u = p.design.unit_from_values(b->design.values);
     }
-    if (!interrupted) {
+    // Starting points of the local stage: the best point so far, then (local_starts > 1) the
+    // next best distinct points of the screening and the global stage.
+    std::vector<std::vector<double>> starts;
+    if (const DesignEvaluation* b = tracker.best()) starts.push_back(p.design.unit_from_values(b->design.values));
+    else starts.push_back(u);
+    if (p.solver.local_starts > 1) {
+      for (auto& s2 : best_distinct(eval.archive(), p.solver.local_starts, 0.1)) {
+        bool dup = false;
+        for (const auto& q : starts) {
+          double d2 = 0;
+          for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - s2[j]) * (q[j] - s2[j]);
+          dup |= d2 < 1e-2;
+        }
+        if (!dup && int(starts.size()) < p.solver.local_starts) starts.push_back(std::move(s2));
+      }
+    }
+    eval.set_archive(false);
+    const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
+    long local_evals = 0;
+    int runs = 0;
+    bool budget_out = false;
+    nlopt::result r = nlopt::FAILURE;
+    std::string text;
+    ctx.iteration = 0;
+    for (size_t k = 0; k < starts.size() && !interrupted; ++k) {
       // Local stage, restarted from its best point while a run still improves the objective
       // by more than 1e-4 (relative) and budget remains: a fresh trust region crosses curved
       // valleys along active constraints much faster than one long COBYLA run.
-      const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
-      ctx.stage = "local";
-      ctx.iteration = 0;
+      std::ostringstream st;
+      st << "local";
+      if (starts.size() > 1) st << " " << k + 1 << "/" << starts.size();
+      ctx.stage = st.str();
       ctx.report_every = 1;
       ctx.stage_evals = 0;
-      std::string text;
-      nlopt::result r = nlopt::FAILURE;
-      int runs = 0;
+      u = starts[k];
+      // The best point of this start's runs (the first start: the best point so far).
+      BestTracker own_tracker;
+      BestTracker& own = k == 0 ? tracker : own_tracker;
       while (true) {
         const long left = p.solver.local_max_evals - ctx.stage_evals;
         if (left <= 0) break;
-        const double before = tracker.best_objective();
-        r = run_stage(l, p.solver.local_algorithm, ctx, p, u, left, true, text);
+        const double before = own.best_objective();
+        std::vector<double> uu = u;
+        r = run_stage(l, p.solver.local_algorithm, ctx, p, uu, left, true, text);
         ++runs;
-        if (const DesignEvaluation* b = tracker.best()) u = p.design.unit_from_values(b->design.values);
+        // The stage's final point is its best (COBYLA returns the best feasible it saw).
+        if (k > 0) own.offer(eval(uu.data(), n));
+        if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
         if (r == nlopt::FORCED_STOP) break;
-        const double after = tracker.best_objective();
+        const double after = own.best_objective();
         const bool improved = std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
         if (!improved) break;
       }
+      local_evals += ctx.stage_evals;
+      if (ctx.stage_evals >= p.solver.local_max_evals) budget_out = true;
       out.iterations += ctx.iteration;
-      desc << text << " (" << runs << " run" << (runs > 1 ? "s" : "") << ", " << ctx.stage_evals
-           << " evaluations)";
       interrupted = r == nlopt::FORCED_STOP;
-      if (ctx.stage_evals >= p.solver.local_max_evals) {
+    }
+    desc << text << " (" << starts.size() << " start" << (starts.size() > 1 ? "s" : "") << ", "
+         << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals << " evaluations)";
+    if (!interrupted) {
+      if (budget_out) {
         out.status = Status::not_converged;
-        out.message = "local stage used up its budget of " + std::to_string(p.solver.local_max_evals) +
+        out.message = "a local run used up its budget of " + std::to_string(p.solver.local_max_evals) +
                       " evaluations (solver.local_max_evals)";
       } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
         out.status = Status::not_converged;

@@ -60,13 +60,24 @@ class BestTracker {
   std::optional<DesignEvaluation> feasible_, least_;
 };
 
-// Evaluates points of the unit box (cached on the last point), feeding the tracker.
+// One evaluated point of the unit box, as kept by UnitEvaluator's archive.
+struct ArchivedPoint {
+  std::vector<double> u;
+  double objective = 0.0;
+  double violation = 0.0;
+  bool feasible = false;
+};
+
+// Evaluates points of the unit box (cached on the last point), feeding the tracker; with
+// the archive switched on, also keeps every evaluated point (for multistart selection).
 class UnitEvaluator {
  public:
   UnitEvaluator(const TuneProblem& p, BestTracker& t) : p_(p), tracker_(t) {}
   const DesignEvaluation& operator()(const double* u, int n);
   long evaluations() const { return evals_; }
   const TuneProblem& problem() const { return p_; }
+  void set_archive(bool on) { archive_on_ = on; }
+  const std::vector<ArchivedPoint>& archive() const { return archive_; }
 
  private:
   const TuneProblem& p_;
@@ -74,7 +85,22 @@ class UnitEvaluator {
   std::vector<double> last_u_;
   DesignEvaluation last_;
   long evals_ = 0;
+  bool archive_on_ = false;
+  std::vector<ArchivedPoint> archive_;
 };
+
+// The best `k` points of `pts` as starting points of local solvers: feasible points by
+// objective, then the others by violation, each at least `min_dist` (Euclidean, unit box)
+// from those already chosen.
+std::vector<std::vector<double>> best_distinct(const std::vector<ArchivedPoint>& pts, int k,
+                                               double min_dist);
+
+// Quasi-random screening of the unit box [0,1]^n: `count` points of the Halton sequence
+// (bases 2, 3, 5, 7, ...) under a Cranley–Patterson rotation drawn from `seed` (so a seed
+// gives the same points), each evaluated by `eval` (archive on) and offered to its tracker.
+// Stops early (returns false) when `control` is interrupted.
+bool screen_unit_box(UnitEvaluator& eval, int n, long count, unsigned long seed,
+                     const SolverControl& control);
 
 // Wall-clock seconds since construction.
 class Stopwatch {

@@ -73,7 +73,9 @@ void validate(const TuneProblem& p, const std::string& where) {
     fail("solver.rk4_dt must be > 0 s and solver.sample_dt ≥ rk4_dt");
   if (p.pareto.enabled) {
     if (p.pareto.levels < 2) fail("pareto.levels must be ≥ 2");
-    if (!(p.pareto.torque_min > 0) || !(p.pareto.torque_max > p.pareto.torque_min))
+    if ((p.pareto.torque_min && !(*p.pareto.torque_min > 0)) ||
+        (p.pareto.torque_max && !(*p.pareto.torque_max > 0)) ||
+        (p.pareto.torque_min && p.pareto.torque_max && !(*p.pareto.torque_max > *p.pareto.torque_min)))
       fail("pareto: need 0 < torque_min < torque_max");
   }
   if (p.design.variables().empty()) fail("design: no design variables");

@@ -76,14 +76,20 @@ struct SolverOptions {
   double rk4_dt = 1e-3;              // RK4 step of the sensitivity simulation         [s]
   double sample_dt = 5e-3;           // spacing of the per-sample constraints           [s]
   int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
+  std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
+  // Global screening (both solvers): quasi-random points of the design box evaluated with the
+  // adaptive simulation; the best distinct ones start the local solvers. 0: none.
+  long screen_points = 0;
+  int local_starts = 1;              // NLopt: local runs from the best distinct points seen
 };
 
-// ε-constraint sweep on the torque peak.
+// ε-constraint sweep on the torque peak. The range of the limits comes from the payoff
+// table (tune/tuner.hpp) unless torque_min / torque_max override its ends.
 struct ParetoOptions {
   bool enabled = false;
   int levels = 15;                   // number of torque-peak limits (≥ 2)
-  double torque_min = 0.05;          // smallest limit [N·m]
-  double torque_max = 0.5;           // largest limit  [N·m]
+  std::optional<double> torque_min;  // smallest limit [N·m] (default: the front's left end)
+  std::optional<double> torque_max;  // largest limit  [N·m] (default: the front's right end)
   bool log_spacing = true;           // geometric spacing of the levels
 };
 

@@ -39,13 +39,12 @@ TuneResult run_tune(const TuneProblem& p, const SolverControl& control,
   return res;
 }
 
-std::vector<double> pareto_levels(const ParetoOptions& o) {
+std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing) {
   std::vector<double> v;
-  const int n = std::max(2, o.levels);
+  n = std::max(2, n);
   for (int i = 0; i < n; ++i) {
     const double s = double(i) / double(n - 1);
-    v.push_back(o.log_spacing ? o.torque_min * std::pow(o.torque_max / o.torque_min, s)
-                              : o.torque_min + s * (o.torque_max - o.torque_min));
+    v.push_back(log_spacing ? lo * std::pow(hi / lo, s) : lo + s * (hi - lo));
   }
   return v;
 }
@@ -66,47 +65,127 @@ void mark_dominated(std::vector<ParetoPoint>& pts) {
   }
 }
 
+namespace {
+
+// `base` with the torque-peak constraint at `limit` (added when absent; removed when
+// limit is empty).
+TuneProblem with_torque_limit(const TuneProblem& base, std::optional<double> limit) {
+  TuneProblem p = base;
+  std::vector<Constraint> cs;
+  for (const auto& c : p.constraints)
+    if (!(c.metric == TuneMetric::torque_peak && c.upper)) cs.push_back(c);
+  if (limit) cs.push_back({TuneMetric::torque_peak, *limit, true});
+  p.constraints = cs;
+  return p;
+}
+
+SolverControl tagged(const SolverControl& control, const std::string& tag) {
+  SolverControl c = control;
+  if (control.progress) {
+    const auto inner = control.progress;
+    c.progress = [inner, tag](const Progress& pr) {
+      Progress q = pr;
+      q.stage = tag + pr.stage;
+      inner(q);
+    };
+  }
+  return c;
+}
+
+// Local stage only, from `warm`.
+TuneResult local_run(TuneProblem p, const SolverControl& c, const std::vector<double>& warm) {
+  p.solver.global_max_evals = 0;
+  p.solver.screen_points = 0;
+  p.solver.multistart = 1;
+  p.solver.local_starts = 1;
+  return run_tune(p, c, &warm);
+}
+
+bool better(const DesignEvaluation& a, const DesignEvaluation& b) {
+  if (a.feasible != b.feasible) return a.feasible;
+  return a.feasible ? a.objective < b.objective : a.violation < b.violation;
+}
+
+}  // namespace
+
 ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   Stopwatch clock;
   ParetoResult out;
-  const std::vector<double> levels = pareto_levels(base.pareto);
-  std::optional<std::vector<double>> warm;
-  for (size_t i = 0; i < levels.size(); ++i) {
-    if (control.interrupted()) {
-      out.status = Status::interrupted;
-      break;
-    }
-    TuneProblem p = base;
-    bool found = false;
-    for (auto& c : p.constraints)
-      if (c.metric == TuneMetric::torque_peak && c.upper) {
-        c.limit = levels[i];
-        found = true;
-      }
-    if (!found) p.constraints.push_back({TuneMetric::torque_peak, levels[i], true});
-    if (warm) {
-      p.solver.global_max_evals = 0;  // local stage from the previous design
-      p.solver.multistart = 1;
-    }
-    SolverControl c = control;
-    if (control.progress) {
-      const auto inner = control.progress;
-      std::ostringstream tag;
-      tag << "pareto " << i + 1 << "/" << levels.size() << " (torque ≤ " << levels[i] << " N·m) ";
-      const std::string t = tag.str();
-      c.progress = [inner, t](const Progress& pr) {
-        Progress q = pr;
-        q.stage = t + pr.stage;
-        inner(q);
-      };
-    }
-    ParetoPoint pt;
-    pt.torque_limit = levels[i];
-    pt.result = run_tune(p, c, warm ? &*warm : nullptr);
-    if (pt.result.best.feasible) warm = pt.result.best.design.values;
-    if (pt.result.status == Status::interrupted) out.status = Status::interrupted;
-    out.points.push_back(std::move(pt));
+  // 1. Payoff table. Right end: the optimum of the objective under the problem's own torque
+  // limit (its spec; none: unconstrained — without any limit ϱ grows without bound).
+  out.min_objective = run_tune(base, tagged(control, "payoff: optimum of the objective "));
+  // Left end: the least torque peak under the other constraints — a global run, and a local
+  // one from the right end's design; the better of the two.
+  TuneProblem pt = with_torque_limit(base, std::nullopt);
+  pt.objective = {{TuneMetric::torque_peak, 1.0}};
+  out.min_torque = run_tune(pt, tagged(control, "payoff: least torque peak, global "));
+  out.evaluations = out.min_torque.solver.evaluations + out.min_objective.solver.evaluations;
+  if (out.min_objective.best.feasible) {
+    TuneResult lt = local_run(pt, tagged(control, "payoff: least torque peak, local "),
+                              out.min_objective.best.design.values);
+    out.evaluations += lt.solver.evaluations;
+    if (better(lt.best, out.min_torque.best)) out.min_torque = lt;
   }
+  std::vector<std::optional<TuneResult>> fwd, bwd;
+  std::vector<double> levels;
+  for (int pass = 0; pass < 2 && !control.interrupted(); ++pass) {
+    const double t_lo = out.min_torque.best.metric(TuneMetric::torque_peak);
+    const double t_hi = out.min_objective.best.metric(TuneMetric::torque_peak);
+    out.torque_lo = base.pareto.torque_min.value_or(t_lo);
+    out.torque_hi = base.pareto.torque_max.value_or(std::max(t_hi, out.torque_lo * (1.0 + 1e-3)));
+    levels = pareto_levels(out.torque_lo, out.torque_hi, base.pareto.levels, base.pareto.log_spacing);
+    const size_t n = levels.size();
+    fwd.assign(n, std::nullopt);
+    bwd.assign(n, std::nullopt);
+    auto level_tag = [&](size_t i, const char* dir) {
+      std::ostringstream tag;
+      tag << "pareto " << dir << " " << i + 1 << "/" << n << " (torque ≤ " << levels[i] << " N·m) ";
+      return tag.str();
+    };
+    // 2. Forward sweep from the least-torque design, backward from the right end's design.
+    std::vector<double> warm = out.min_torque.best.design.values;
+    for (size_t i = 0; i < n && !control.interrupted(); ++i) {
+      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")), warm);
+      out.evaluations += fwd[i]->solver.evaluations;
+      if (fwd[i]->best.feasible) warm = fwd[i]->best.design.values;
+    }
+    // The forward sweep may find a better optimum than the payoff run (the problem is
+    // multimodal): it is then the right end, and the levels are laid out again once.
+    const TuneResult* top = nullptr;
+    for (const auto& r : fwd)
+      if (r && r->best.feasible && (!top || r->best.objective < top->best.objective)) top = &*r;
+    if (pass == 0 && top && !base.pareto.torque_max &&
+        top->best.objective < out.min_objective.best.objective * (1.0 - 1e-3)) {
+      out.min_objective = *top;
+      out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
+      continue;
+    }
+    warm = out.min_objective.best.design.values;
+    for (size_t k = n; k-- > 0 && !control.interrupted();) {
+      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")), warm);
+      out.evaluations += bwd[k]->solver.evaluations;
+      warm = bwd[k]->best.design.values;
+    }
+    break;
+  }
+  // 3. The best of both sweeps per level, and of the smaller levels (feasible here too).
+  for (size_t i = 0; i < levels.size(); ++i) {
+    ParetoPoint q;
+    q.torque_limit = levels[i];
+    const TuneResult* best = nullptr;
+    for (const auto* r : {&fwd[i], &bwd[i]})
+      if (*r && (!best || better((*r)->best, best->best))) best = &**r;
+    if (!best) break;  // interrupted before this level
+    q.result = *best;
+    if (!out.points.empty() && better(out.points.back().result.best, q.result.best) &&
+        out.points.back().result.best.feasible) {
+      q.result = out.points.back().result;
+      q.result.message = "the design of the level below is better (and feasible here)";
+    }
+    if (q.result.status == Status::interrupted) out.status = Status::interrupted;
+    out.points.push_back(std::move(q));
+  }
+  if (control.interrupted()) out.status = Status::interrupted;
   mark_dominated(out.points);
   if (out.status != Status::interrupted) {
     bool any = false;

@@ -37,16 +37,32 @@ struct ParetoPoint {
 struct ParetoResult {
   Status status = Status::ok;  // interrupted, or ok when at least one point is feasible
   std::vector<ParetoPoint> points;  // in increasing torque limit
+  // The payoff table: the least torque peak meeting the other constraints (the front's
+  // left end) and the optimum of the objective without a torque limit (its right end).
+  TuneResult min_torque, min_objective;
+  double torque_lo = 0.0, torque_hi = 0.0;  // the range of the levels [N·m]
+  long evaluations = 0;                     // all simulations of the sweep
   double wall_time = 0.0;
 };
 
-// The torque-peak levels of the sweep (geometric or even spacing between torque_min/max).
-std::vector<double> pareto_levels(const ParetoOptions& o);
+// `n` torque-peak levels from lo to hi (geometric or even spacing), both ends included.
+std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing);
 
-// Minimises the objective under torque_peak ≤ ε for each level, from the smallest ε up:
-// the first level runs the full solver, the next ones start from the previous design (which
-// stays feasible as ε grows, so the front's objective cannot increase), local stage only.
-// Points not feasible or dominated in (torque_peak, objective) are marked dominated.
+// The ε-constraint method on the torque peak:
+//   1. payoff table: the optimum of the objective under the problem's own torque limit (its
+//      spec, which does not bind at the optimum; none: no limit) → torque_hi, its torque
+//      peak; then the least torque peak under the other constraints (a global run and a
+//      local one from the right end's design, the better) → torque_lo; pareto.torque_min /
+//      torque_max override the two ends. When the forward sweep (2) finds a better optimum
+//      than the payoff run, that design becomes the right end and the levels are laid out
+//      again (once);
+//   2. a forward sweep over the levels from torque_lo up, each warm-started from the
+//      previous level's design (local stage only), and a backward sweep from torque_hi down,
+//      each warm-started from the next level's design;
+//   3. each level keeps the best feasible design of the two sweeps and of every smaller
+//      level (feasible there too), so the front's objective cannot increase with ε.
+// Points not feasible, duplicates or dominated in (torque_peak, objective) are marked
+// dominated (and still reported).
 ParetoResult run_pareto(const TuneProblem& p, const SolverControl& control);
 
 // Marks the dominated points (and duplicates) of `points` in place.
