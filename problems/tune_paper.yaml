@@ -47,9 +47,11 @@ solver:
   local_max_evals: 3000
   xtol_rel: 1.0e-5
   ftol_rel: 1.0e-5
-  # Ipopt (--solver ipopt)
+  # Ipopt (--solver ipopt): starts from the best distinct designs of a Halton screening
+  screen_points: 1000
   multistart: 4
   max_iter: 150
+  mu_strategy: monotone   # adaptive: see results/tuning (feasible but worse here, fails the smooth short tune)
   rk4_dt: 0.001
   sample_dt: 0.02
 pareto:             # levels between the payoff table's ends (torque_min/torque_max override them)

@@ -67,7 +67,14 @@ print()
 for rel, title in [("pareto/report.json", "tune_paper"), ("pareto_rest_2s/report.json", "tune_paper with rest_decay_rate ≥ 0.5 1/s")]:
   par = load(rel)
   if par:
-    print("## Pareto front: %s (torque-peak ε-constraint, %d levels, %.1f s)\n" % (title, par["levels"], par["wall_time"]))
+    print("## Pareto front: %s (torque-peak ε-constraint, %d levels, %.1f s, %s evaluations)\n" % (
+        title, par["levels"], par["wall_time"], par.get("evaluations", "?")))
+    po = par.get("payoff")
+    if po:
+        lt, ob = po["least_torque_peak"], po["optimum_of_objective"]
+        print("payoff table: least torque peak %s N·m (%s); optimum %s rad at a torque peak of %s N·m (%s); levels %s … %s N·m; %d of %d points non-dominated\n" % (
+            g(lt["torque_peak"]), lt["status"], g(ob["objective"]), g(ob["torque_peak"]), ob["status"],
+            g(po["torque_lo"]), g(po["torque_hi"]), par["non_dominated"], par["levels"]))
     print("| torque limit [N·m] | status | torque peak [N·m] | worst-case steady-state error [rad] | settling [s] | rest decay [1/s] | tail [rad] | on the front | file |")
     print("|---|---|---|---|---|---|---|---|---|")
     for q in par["points"]:

@@ -20,22 +20,39 @@ using namespace gts::tune;
 namespace fs = std::filesystem;
 
 TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][pareto]") {
-  const TuneProblem p = test::short_paper(
-      {"pareto.enabled=true", "pareto.levels=15", "pareto.torque_min=0.06", "pareto.torque_max=0.4"});
+  // The levels come from the payoff table (no torque_min/torque_max override).
+  const TuneProblem p = test::short_paper({"pareto.enabled=true", "pareto.levels=15"});
+  REQUIRE_FALSE(p.pareto.torque_min);
   const ParetoResult r = run_pareto(p, {});
   REQUIRE(r.points.size() == 15);
   CHECK(r.status == Status::ok);
-  // Levels increase geometrically from 0.06 to 0.4 N·m.
-  CHECK(r.points.front().torque_limit == Approx(0.06));
-  CHECK(r.points.back().torque_limit == Approx(0.4));
+  // Payoff table: the levels run from the least torque peak to the optimum's torque peak.
+  REQUIRE(r.min_torque.best.feasible);
+  REQUIRE(r.min_objective.best.feasible);
+  CHECK(r.torque_lo == r.min_torque.best.metric(TuneMetric::torque_peak));
+  CHECK(r.torque_hi == Approx(r.min_objective.best.metric(TuneMetric::torque_peak)).epsilon(1e-12));
+  CHECK(r.points.front().torque_limit == Approx(r.torque_lo));
+  CHECK(r.points.back().torque_limit == Approx(r.torque_hi));
+  CHECK(r.torque_hi > r.torque_lo);
+  // The left end is the least torque peak: no feasible design of an independent 30 × 30
+  // grid over the two design variables has a smaller one (1 % slack for the grid).
+  double grid_min = 1e300;
+  for (int i = 0; i <= 30; ++i)
+    for (int j = 0; j <= 30; ++j) {
+      const DesignEvaluation e = evaluate_design(p, p.design.decode_unit({i / 30.0, j / 30.0}));
+      if (e.feasible) grid_min = std::min(grid_min, e.metric(TuneMetric::torque_peak));
+    }
+  INFO("grid least torque " << grid_min << ", payoff " << r.torque_lo);
+  CHECK(r.torque_lo <= grid_min * 1.01);
   std::vector<const ParetoPoint*> kept;
   for (const auto& q : r.points) {
     CHECK(q.result.best.metric(TuneMetric::torque_peak) <=
           q.torque_limit * (1 + p.solver.feasibility_tol));
     if (!q.dominated) kept.push_back(&q);
   }
-  REQUIRE(kept.size() >= 3);
-  // Warm starts from the previous (still feasible) design: objective non-increasing in ε.
+  INFO(kept.size() << " of 15 points non-dominated");
+  REQUIRE(kept.size() >= 10);
+  // Objective non-increasing in ε (each level keeps the best design feasible for it).
   for (size_t i = 1; i < r.points.size(); ++i)
     if (r.points[i].result.best.feasible && r.points[i - 1].result.best.feasible)
       CHECK(r.points[i].result.best.objective <= r.points[i - 1].result.best.objective);

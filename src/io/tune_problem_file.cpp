@@ -70,7 +70,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.sample_dt", "0.02", "s", "Ipopt: spacing of the per-sample constraints"},
       {"solver.print_level", "0", "-", "Ipopt: its own iteration output on stdout (5: per iteration)"},
       {"solver.mu_strategy", "monotone", "", "Ipopt: barrier parameter update, monotone | adaptive"},
-      {"solver.screen_points", "0", "-", "both solvers: quasi-random (Halton, seeded shift) screening of the design box with this many simulations before the local stage (0: none); Ipopt starts from its best distinct points"},
+      {"solver.screen_points", "0", "-", "quasi-random (Halton, seeded shift) screening of the design box with this many simulations (0: none): Ipopt starts from its best distinct points; NLopt (with local_starts > 1) adds them to its global stage's"},
       {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
       {"pareto.enabled", "false", "", "run the ε-constraint sweep on the torque peak (also: --pareto)"},

@@ -384,7 +384,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
                 {"wall_time", t.wall_time}};
   };
   j["payoff"] = {{"least_torque_peak", payoff(r.min_torque)},
-                 {"optimum_without_torque_limit", payoff(r.min_objective)},
+                 {"optimum_of_objective", payoff(r.min_objective)},
                  {"torque_lo", r.torque_lo},
                  {"torque_hi", r.torque_hi}};
   int kept = 0;

@@ -150,7 +150,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     eval(u.data(), 0);
   } else {
     eval.set_archive(p.solver.local_starts > 1);
-    if (p.solver.screen_points > 0) {
+    if (p.solver.screen_points > 0 && p.solver.local_starts > 1) {
       interrupted = !screen_unit_box(eval, n, p.solver.screen_points, p.solver.seed, control);
       desc << "Halton screening (" << eval.evaluations() << " evaluations) + ";
     }

@@ -6,9 +6,12 @@
 // discretised flow).
 //
 // The plant is the HARD deadzone (2) — the plant every metric is about. Its right-hand side
-// is continuous and piecewise linear in θ, so the flow is differentiable wherever contacts
-// are crossed transversally, and the Jets through dead_hard's active branch give the exact
-// derivative of the discrete RK4 map wherever no stage sits exactly on a break point. (The
+// is continuous and piecewise linear in θ. Plain RK4 on it has a kink wherever a stage
+// straddles a break point θ = α_r or -α_l, so its discrete map is only piecewise smooth in
+// the design. The runs therefore use sim/rk4_events.hpp (mode-locked RK4, each crossing
+// located and the step split there, the crossing time carrying its implicit-function
+// derivative): the discrete map is then C¹ in the design at transversal crossings, and the
+// Jets give its exact derivative. (`events = false` keeps plain RK4, for comparison. The
 // smooth plant (3) would be differentiable everywhere but, under the derived law, is exactly
 // the linear loop ż = A_c z + b k_g r: it has neither the backlash transients nor the
 // steady-state error that the tuning is about.)
@@ -21,6 +24,7 @@
 #include "control/closed_loop_rhs.hpp"
 #include "model/scalar.hpp"
 #include "sim/rk4.hpp"
+#include "sim/rk4_events.hpp"
 
 namespace gts::tune {
 
@@ -58,13 +62,37 @@ __attribute__((flatten)) void loop_rk4_step(LoopState<T>& X, double t, double h,
   rk4_step<T, 6>(f, t, X, h);
 }
 
+// The loop as a mode-locked system for sim/rk4_events.hpp: the hard deadzone's piece is
+// frozen over each (sub)step and the crossings of θ = α_r, θ = -α_l are located, so the
+// discrete map is C¹ in the design where plain RK4 on (2) has a kink each time a stage
+// straddles a break point.
+template <class T>
+struct LoopEventSystem {
+  const PlantParams& plant;
+  const PlantParams& law;
+  const ControllerSpec& spec;
+  const ControllerParamsT<T>& c;
+  T r;
+  bool* singular;
+  __attribute__((flatten)) void rhs(const T&, const LoopState<T>& X, Contact mode,
+                                    LoopState<T>& dX) const {
+    const T tau = controller_torque(X, r, law, spec, c, singular);
+    const T th = X[2] - plant.N0 * X[0];
+    dX = closed_loop_rhs_given(X, tau, dead_piece(th, plant, mode), plant, spec);
+  }
+  T theta(const LoopState<T>& X) const { return X[2] - plant.N0 * X[0]; }
+  T alpha_l() const { return T(plant.alpha_l); }
+  T alpha_r() const { return T(plant.alpha_r); }
+};
+
 // Simulates from x0 with step h for n = round(t_final/h) steps, recording a sample at step 0,
 // every `sample_every` steps and at the last step. `run`'s vectors are reused (no allocation
 // once they have grown).
 template <class T>
 void simulate_sampled(const PlantParams& plant, const PlantParams& law, const ControllerSpec& spec,
                       const ControllerParamsT<T>& c, const PlantState<double>& x0, double r,
-                      double t_final, double h, long sample_every, SampledRun<T>& run) {
+                      double t_final, double h, long sample_every, SampledRun<T>& run,
+                      bool events = true) {
   const long n = std::max(1L, long(std::llround(t_final / h)));
   const T rT(r);
   bool singular = false;
@@ -92,8 +120,14 @@ void simulate_sampled(const PlantParams& plant, const PlantParams& law, const Co
   };
   record(0.0);
   run.finite = true;
+  const LoopEventSystem<T> sys{plant, law, spec, c, rT, &singular};
+  Contact mode = initial_contact<T, 6>(sys, X);
+  const EventStepOptions eo;
   for (long i = 1; i <= n; ++i) {
-    loop_rk4_step(X, double(i - 1) * h, h, rT, plant, law, spec, c, &singular);
+    if (events)
+      rk4_events_step<T, 6>(sys, double(i - 1) * h, X, h, mode, eo, nullptr);
+    else
+      loop_rk4_step(X, double(i - 1) * h, h, rT, plant, law, spec, c, &singular);
     if (singular) break;
     if (i % sample_every == 0 || i == n) {
       if (!std::isfinite(value_of(X[0])) || !std::isfinite(value_of(X[2])) ||

@@ -77,8 +77,9 @@ struct SolverOptions {
   double sample_dt = 5e-3;           // spacing of the per-sample constraints           [s]
   int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
   std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
-  // Global screening (both solvers): quasi-random points of the design box evaluated with the
-  // adaptive simulation; the best distinct ones start the local solvers. 0: none.
+  // Global screening: quasi-random points of the design box evaluated with the adaptive
+  // simulation; the best distinct ones start Ipopt (and, with local_starts > 1, NLopt's
+  // local runs). 0: none.
   long screen_points = 0;
   int local_starts = 1;              // NLopt: local runs from the best distinct points seen
 };

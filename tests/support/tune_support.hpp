@@ -15,7 +15,8 @@ inline std::vector<std::string> short_paper_overrides() {
           "design.log10_rho=[-1, 2]",
           "solver.global_max_evals=300",
           "solver.local_max_evals=600",
-          "solver.multistart=1"};
+          "solver.multistart=1",
+          "solver.screen_points=0"};
 }
 
 inline tune::TuneProblem short_paper(std::vector<std::string> extra = {}) {
