@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README
-# and the summary tables. About 4 minutes of CPU on one core.
+# and the summary tables. About 6 minutes of CPU on one core.
 #   bash scripts/tuning_results.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
@@ -8,8 +8,18 @@ OUT=results/tuning
 run() { echo "== gts $*" >&2; "$GTS" "$@" || echo "(exit $?)" >&2; }
 # 1. The acceptance tune (NLopt), the main job's run.
 run tune --out $OUT
-# 2. The same problem with Ipopt.
+# 2. The same problem with Ipopt (starts from a 1000-point Halton screening, tune_paper.yaml),
+#    with the adaptive barrier update, and - a diagnostic, not an agreement - started at
+#    NLopt's design (does Ipopt stay at that optimum?).
 run tune --solver ipopt --out $OUT/ipopt
+run tune --solver ipopt --set solver.mu_strategy=adaptive --out $OUT/ipopt_adaptive
+NLOPT_X=$(/usr/bin/python3 - "$OUT/report.json" <<'PY'
+import json, sys
+print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))
+PY
+)
+run tune --solver ipopt --set solver.screen_points=0 --set solver.multistart=1 \
+    --set "design.initial=$NLOPT_X" --out $OUT/ipopt_from_nlopt
 # 3. Without the two rest conditions' simulated half (tail_motion): both solvers. The designs
 #    hunt (limit cycle), which is why tune_paper requires tail_motion.
 run tune --set constraints.tail_motion=~ --out $OUT/no_tail_nlopt

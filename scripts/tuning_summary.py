@@ -35,7 +35,7 @@ rows = []
 if base:
     rows.append(("paper (−3 ×4, ϱ = 20)", "—", base, None))
 rho2 = load("paper_rho2/metrics.json")
-for name, rel in [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"),
+for name, rel in [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"), ("tuned, Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"), ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"),
                   ("no tail_motion, NLopt", "no_tail_nlopt/report.json"), ("no tail_motion, Ipopt", "no_tail_ipopt/report.json"),
                   ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]:
     r = load(rel)
@@ -56,7 +56,9 @@ if rho2:
         g(base["objective"] / rho2["steady_state_error_worst"], "%.2f") if base else "—",
         g(rho2["torque_peak"]), g(rho2["settling_time"]), g(abs(rho2["final_error"]))))
 print()
-for name, rel in [("NLopt", "report.json"), ("Ipopt", "ipopt/report.json"), ("no tail, NLopt", "no_tail_nlopt/report.json"),
+for name, rel in [("NLopt", "report.json"), ("Ipopt", "ipopt/report.json"),
+                  ("Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"),
+                  ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"), ("no tail, NLopt", "no_tail_nlopt/report.json"),
                   ("no tail, Ipopt", "no_tail_ipopt/report.json")]:
     r = load(rel)
     if r:

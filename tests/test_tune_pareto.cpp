@@ -1,4 +1,6 @@
-// Pareto sweep of gts tune (ε-constraint on the torque peak): the kept points are mutually
+// Pareto sweep of gts tune (ε-constraint on the torque peak, levels from the payoff table:
+// least torque peak .. torque peak of the optimum; the left end checked against an
+// independent grid): the kept points are mutually
 // non-dominated and monotone (a larger torque allowance never gives a larger error), and
 // every point's written problem file reruns, through the simulate parser and simulator, to
 // the metrics the sweep reported.
@@ -51,7 +53,7 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
     if (!q.dominated) kept.push_back(&q);
   }
   INFO(kept.size() << " of 15 points non-dominated");
-  REQUIRE(kept.size() >= 10);
+  REQUIRE(kept.size() >= 15);  // every level is on the front (measured: 15 of 15)
   // Objective non-increasing in ε (each level keeps the best design feasible for it).
   for (size_t i = 1; i < r.points.size(); ++i)
     if (r.points[i].result.best.feasible && r.points[i - 1].result.best.feasible)

@@ -78,6 +78,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"pareto.torque_min", "payoff table", "N·m", "smallest limit (default: the front's left end, the least torque peak meeting the other constraints)"},
       {"pareto.torque_max", "payoff table", "N·m", "largest limit (default: the front's right end, the torque peak of the optimum without a torque limit)"},
       {"pareto.log_spacing", "true", "", "geometric (true) or even spacing of the limits"},
+      {"pareto.local_max_evals", "600", "-", "local-stage budget of each level of the two warm-started sweeps (the payoff runs use solver.*)"},
       {"baseline", "the paper's", "", "the design compared against in reports and plots"},
       {"baseline.rho", "20", "-", "ϱ of the design compared against (the paper's)"},
       {"baseline.poles", "[-3,-3,-3,-3]", "1/s", "its poles (as controller.poles of gts simulate)"},
@@ -329,6 +330,8 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     if (s.has("torque_min")) p.pareto.torque_min = s.child("torque_min").as_double();
     if (s.has("torque_max")) p.pareto.torque_max = s.child("torque_max").as_double();
     s.get("log_spacing", p.pareto.log_spacing);
+    s.get("local_max_evals", p.pareto.local_max_evals);
+    if (p.pareto.local_max_evals < 1) s.child("local_max_evals").fail("must be >= 1");
   }
   if (root.has("baseline")) {
     const YNode s = root.child("baseline");

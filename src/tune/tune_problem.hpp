@@ -92,6 +92,7 @@ struct ParetoOptions {
   std::optional<double> torque_min;  // smallest limit [N·m] (default: the front's left end)
   std::optional<double> torque_max;  // largest limit  [N·m] (default: the front's right end)
   bool log_spacing = true;           // geometric spacing of the levels
+  long local_max_evals = 600;        // local-stage budget of each warm-started level
 };
 
 struct TuneProblem {

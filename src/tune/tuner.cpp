@@ -92,8 +92,10 @@ SolverControl tagged(const SolverControl& control, const std::string& tag) {
   return c;
 }
 
-// Local stage only, from `warm`.
-TuneResult local_run(TuneProblem p, const SolverControl& c, const std::vector<double>& warm) {
+// Local stage only, from `warm` (budget `max_evals`; 0: the problem's).
+TuneResult local_run(TuneProblem p, const SolverControl& c, const std::vector<double>& warm,
+                     long max_evals = 0) {
+  if (max_evals > 0) p.solver.local_max_evals = max_evals;
   p.solver.global_max_evals = 0;
   p.solver.screen_points = 0;
   p.solver.multistart = 1;
@@ -145,24 +147,36 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     // 2. Forward sweep from the least-torque design, backward from the right end's design.
     std::vector<double> warm = out.min_torque.best.design.values;
     for (size_t i = 0; i < n && !control.interrupted(); ++i) {
-      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")), warm);
+      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")), warm,
+                         base.pareto.local_max_evals);
       out.evaluations += fwd[i]->solver.evaluations;
       if (fwd[i]->best.feasible) warm = fwd[i]->best.design.values;
     }
-    // The forward sweep may find a better optimum than the payoff run (the problem is
-    // multimodal): it is then the right end, and the levels are laid out again once.
-    const TuneResult* top = nullptr;
-    for (const auto& r : fwd)
-      if (r && r->best.feasible && (!top || r->best.objective < top->best.objective)) top = &*r;
-    if (pass == 0 && top && !base.pareto.torque_max &&
-        top->best.objective < out.min_objective.best.objective * (1.0 - 1e-3)) {
-      out.min_objective = *top;
-      out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
-      continue;
+    // The forward sweep may find a better optimum than the payoff run, or a smaller torque
+    // peak than the least-torque run (the problem is multimodal; every feasible design of a
+    // level meets the other constraints): those designs then become the ends, and the
+    // levels are laid out again (once).
+    bool moved = false;
+    for (const auto& r : fwd) {
+      if (!r || !r->best.feasible) continue;
+      if (r->best.objective < out.min_objective.best.objective * (1.0 - 1e-3) && !base.pareto.torque_max) {
+        out.min_objective = *r;
+        out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
+        moved = true;
+      }
+      if (r->best.metric(TuneMetric::torque_peak) <
+              out.min_torque.best.metric(TuneMetric::torque_peak) * (1.0 - 1e-3) &&
+          !base.pareto.torque_min) {
+        out.min_torque = *r;
+        out.min_torque.message = "left end found by the forward sweep (less torque than the payoff run)";
+        moved = true;
+      }
     }
+    if (pass == 0 && moved) continue;
     warm = out.min_objective.best.design.values;
     for (size_t k = n; k-- > 0 && !control.interrupted();) {
-      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")), warm);
+      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")), warm,
+                         base.pareto.local_max_evals);
       out.evaluations += bwd[k]->solver.evaluations;
       warm = bwd[k]->best.design.values;
     }

@@ -54,10 +54,10 @@ std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing)
 //      peak; then the least torque peak under the other constraints (a global run and a
 //      local one from the right end's design, the better) → torque_lo; pareto.torque_min /
 //      torque_max override the two ends. When the forward sweep (2) finds a better optimum
-//      than the payoff run, that design becomes the right end and the levels are laid out
-//      again (once);
+//      than the payoff run, or a smaller torque peak than the least-torque run, that design
+//      becomes the end and the levels are laid out again (once);
 //   2. a forward sweep over the levels from torque_lo up, each warm-started from the
-//      previous level's design (local stage only), and a backward sweep from torque_hi down,
+//      previous level's design (local stage only, pareto.local_max_evals), and a backward sweep from torque_hi down,
 //      each warm-started from the next level's design;
 //   3. each level keeps the best feasible design of the two sweeps and of every smaller
 //      level (feasible there too), so the front's objective cannot increase with ε.
