@@ -3,16 +3,16 @@
 // central finite differences of the same double-precision computation to 1e-5 relative; and
 // the fixed-step RK4 trajectory must agree with the adaptive DOPRI5 simulation.
 //
-// Where the comparison holds: the RK4 map of the hard plant is piecewise smooth, with a kink
-// wherever a stage lands on a break point θ = α_r or -α_l. Fast (transversal) contact
-// crossings move little with the design, but the slow crossings near rest are extremely
-// sensitive (crossing times shift by ~50 s per unit of the design variable), so after the
-// transient the kinks lie ~1e-5 apart in the design and a difference quotient with h = 1e-6
-// straddles them, and they become so dense that the quotient measures the average slope over
-// many branches while the Jet gives the slope of the branch taken: the two then differ by
-// O(RK4 step) (4e-5 relative at t = 10 s with dt = 1 ms; both approach the flow's sensitivity
-// as dt → 0). The 1e-5 comparison is therefore made on the transient (t ≤ 4 s), on the
-// closed-form rest rows, and on the torque rows of the transient, near the paper's design.
+// Where the comparison holds: plain RK4 on the hard plant is piecewise smooth, with a kink
+// wherever a stage lands on a break point θ = α_r or -α_l; after the transient the slow
+// crossings near rest move by ~50 s per unit of a design variable, so the kinks lie ~1e-5
+// apart in the design and a difference quotient straddles them (4e-5 relative at t = 10 s
+// with dt = 1 ms). The runs now use the event-splitting RK4 (sim/rk4_events.hpp, see
+// tune/sensitivity.hpp), whose map is C¹ in the design: the trajectory comparison covers
+// the transient and the rest phase up to t = 10 s. The Ipopt-row comparison covers the
+// closed-form rest rows and the torque rows of the transient; the rest rows are held to
+// 1e-5 against extended-precision differences in the last test.
+
 // The rest analysis is also evaluated in long double below (extended-precision differences);
 // value_of must know that scalar where the templates are defined, so before any gts header.
 namespace gts {
@@ -87,9 +87,9 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
   run_design<J>(p, uj, rj);
   REQUIRE(rj.finite);
   REQUIRE_FALSE(rj.singular);
-  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200};  // t = 0.06 … 4 s
+  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200, 300, 400, 500};  // t = 0.06 … 10 s
   double worst = 0.0;
-  int checked = 0;
+  int checked = 0, late = 0;
   for (int i = 0; i < N; ++i) {
     const double h = 1e-6;
     double up[N], um[N];
@@ -104,7 +104,10 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
                                    {rj.tau[s].v[i], (rp.tau[s] - rm.tau[s]) / (2 * h), std::abs(rj.tau[s].a)}};
       for (const auto& q : series) {
         const double jet = q[0], fd = q[1];
-        if (std::abs(jet) < 1e-4) continue;  // rounding in the quotient ~4e-10 absolute
+        // Rounding in the quotient: ~4e-10 absolute on the transient, ~2e-9 after 10^4 RK4
+        // steps (accumulated), so late samples are compared where |jet| ≥ 1e-3.
+        if (std::abs(jet) < (s > 200 ? 1e-3 : 1e-4)) continue;
+        if (s > 200) ++late;
         worst = std::max(worst, std::abs(jet - fd) / std::abs(jet));
         ++checked;
         CHECK(fd == Approx(jet).epsilon(1e-5));
@@ -112,6 +115,7 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
     }
   }
   CHECK(checked > 40);
+  CHECK(late > 10);  // the rest phase (t = 6, 8, 10 s) is compared too
   INFO("worst relative difference " << worst);
 }
 
