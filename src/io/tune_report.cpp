@@ -422,7 +422,18 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   pn.series.push_back({"torque_peak", "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
                        "pareto_baseline.csv"});
   pn.key = "top left";
-  spec.panels = {pn};
+  pn.title = "against the paper's design";
+  // The front itself, on linear axes: it may span only a few per cent in torque.
+  PlotPanel zoom;
+  zoom.title = "the front (levels and kept points)";
+  zoom.xlabel = pn.xlabel;
+  zoom.ylabel = pn.ylabel;
+  zoom.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
+  zoom.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
+                         "", "pareto_front.csv"});
+  zoom.key = "top right";
+  spec.panels = {pn, zoom};
+  spec.height = 1000;
   write_plot(dir, spec);
 }
 

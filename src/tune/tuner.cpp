@@ -130,7 +130,8 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   }
   std::vector<std::optional<TuneResult>> fwd, bwd;
   std::vector<double> levels;
-  for (int pass = 0; pass < 2 && !control.interrupted(); ++pass) {
+  constexpr int kMaxPasses = 3;
+  for (int pass = 0; pass < kMaxPasses && !control.interrupted(); ++pass) {
     const double t_lo = out.min_torque.best.metric(TuneMetric::torque_peak);
     const double t_hi = out.min_objective.best.metric(TuneMetric::torque_peak);
     out.torque_lo = base.pareto.torque_min.value_or(t_lo);
@@ -157,8 +158,9 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     // level meets the other constraints): those designs then become the ends, and the
     // levels are laid out again (once).
     bool moved = false;
+    const bool last = pass + 1 == kMaxPasses;
     for (const auto& r : fwd) {
-      if (!r || !r->best.feasible) continue;
+      if (last || !r || !r->best.feasible) continue;
       if (r->best.objective < out.min_objective.best.objective * (1.0 - 1e-3) && !base.pareto.torque_max) {
         out.min_objective = *r;
         out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
@@ -172,7 +174,7 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
         moved = true;
       }
     }
-    if (pass == 0 && moved) continue;
+    if (moved) continue;
     warm = out.min_objective.best.design.values;
     for (size_t k = n; k-- > 0 && !control.interrupted();) {
       bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")), warm,

@@ -55,7 +55,7 @@ std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing)
 //      local one from the right end's design, the better) → torque_lo; pareto.torque_min /
 //      torque_max override the two ends. When the forward sweep (2) finds a better optimum
 //      than the payoff run, or a smaller torque peak than the least-torque run, that design
-//      becomes the end and the levels are laid out again (once);
+//      becomes the end and the levels are laid out again (at most 3 passes);
 //   2. a forward sweep over the levels from torque_lo up, each warm-started from the
 //      previous level's design (local stage only, pareto.local_max_evals), and a backward sweep from torque_hi down,
 //      each warm-started from the next level's design;

@@ -20,7 +20,7 @@ set key top right box opaque
 unset object 1
 plot "tuned.csv" using "t":"ref" with lines linewidth 1.2 linecolor rgb "#555555" dashtype 2 title "reference r", \
      "baseline.csv" using "t":"theta_l" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline (ϱ = 20, poles -3 -3 -3 -3)", \
-     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1001, poles -0.6728±2.694i -1.054±5.162i)"
+     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1001, poles -1.054±5.162i -0.6728±2.694i)"
 set title ""
 set xlabel "t [s]"
 set ylabel "|r − y| [rad] (log)"

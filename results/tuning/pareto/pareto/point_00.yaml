@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper: torque_peak ≤ 0.05 N·m, status not_converged (dominated)
+# Pareto point 0 of tune_paper: torque_peak ≤ 0.03361482986521693 N·m, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.405022316734425
-  poles: [{re: -1.90947947568499, im: 3.8168033935754244}, -1.7208475874489404, -3.933261183107006]
-  k: [123.28291946954025, 128.83329057821234, 46.57545233236151, 9.473067721925926]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 123.28291946954025   # = k1, unit DC gain
+  rho: 1.2047948460291078
+  poles: [{re: -1.7029233955860712, im: 4.372688073037174}, -1.4289332665046972, -2.5647343533052074]
+  k: [80.7009292059878, 100.42381900589535, 39.28700336043882, 7.3995144109820465]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 80.7009292059878   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

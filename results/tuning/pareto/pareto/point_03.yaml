@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.08189468534770321 N·m, status ok (dominated)
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.03408285263625809 N·m, status ok (dominated)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.1463071085115384
-  poles: [{re: -1.661707207930202, im: 4.543507666817285}, -1.4700241848720212, -2.276995623023638]
-  k: [78.34122574001971, 98.82225839450635, 39.20487104408203, 7.070434223756063]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 78.34122574001971   # = k1, unit DC gain
+  rho: 0.9890816544677489
+  poles: [{re: -1.6911667048149464, im: 4.413206013487224}, -1.4190452031128502, -2.527125388046723]
+  k: [80.10079454711558, 100.27277491773376, 39.269801931104816, 7.328504000789466]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 80.10079454711558   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

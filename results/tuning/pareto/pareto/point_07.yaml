@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.158113883008419 N·m, status ok (dominated)
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.034717035155594676 N·m, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.1463071085115384
-  poles: [{re: -1.661707207930202, im: 4.543507666817285}, -1.4700241848720212, -2.276995623023638]
-  k: [78.34122574001971, 98.82225839450635, 39.20487104408203, 7.070434223756063]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 78.34122574001971   # = k1, unit DC gain
+  rho: 0.8657573844109592
+  poles: [{re: -1.6718769512746336, im: 4.48776357352434}, -1.439323314105156, -2.401411469870866]
+  k: [79.27337840084724, 99.64537515068243, 39.234073869976534, 7.18448868652529]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 79.27337840084724   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

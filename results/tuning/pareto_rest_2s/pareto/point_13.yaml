@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.4241714491220361 N·m, status ok (dominated)
+# Pareto point 13 of tune_paper: torque_peak ≤ 0.03716469967028746 N·m, status ok (dominated)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.14433232899552706
-  poles: [{re: -1.4299000026195312, im: 0.9553937309895051}, {re: -1.3624282787925501, im: 5.34771723953488}]
-  k: [90.06525065460765, 95.15164690076543, 41.20422648523514, 5.584656562824163]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 90.06525065460765   # = k1, unit DC gain
+  rho: 0.543194239800414
+  poles: [{re: -1.8569701909644178, im: 4.364707763529651}, -1.824399714968151, -2.478944878714131]
+  k: [101.75372479660453, 113.61761830612332, 43.00396374512602, 8.017284975611117]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 101.75372479660453   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}
