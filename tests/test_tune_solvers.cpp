@@ -113,3 +113,41 @@ TEST_CASE("robust metrics are the worst case over scenarios with the law on the 
   const EquilibriumSet knew = equilibrium_set(p.reference, worn.plant, worn.controller);
   CHECK(std::abs(knew.worst - es.worst) > 1e-3 * es.worst);
 }
+
+TEST_CASE("multistart selection: Halton screening and best distinct starts", "[tune][solvers]") {
+  const TuneProblem p = test::short_paper();
+  REQUIRE(p.design.num_free() == 2);
+  // Screening: 64 points; under the Cranley–Patterson rotation the first coordinate (van der
+  // Corput, base 2) of the first 2^6 points is a shifted grid of spacing 1/64 (mod 1).
+  BestTracker t1, t2, t3;
+  UnitEvaluator e1(p, t1), e2(p, t2), e3(p, t3);
+  REQUIRE(screen_unit_box(e1, 2, 63, 5, {}));
+  REQUIRE(screen_unit_box(e2, 2, 63, 5, {}));
+  REQUIRE(screen_unit_box(e3, 2, 63, 6, {}));
+  REQUIRE(e1.archive().size() == 63);
+  std::vector<double> xs;
+  for (size_t i = 0; i < e1.archive().size(); ++i) {
+    const auto& a = e1.archive()[i];
+    CHECK(a.u == e2.archive()[i].u);  // a seed gives the same points
+    for (double v : a.u) CHECK((v >= 0.0 && v < 1.0));
+    xs.push_back(a.u[0]);
+  }
+  CHECK(e1.archive()[0].u != e3.archive()[0].u);  // another seed, another rotation
+  // Index 0 of the sequence (the shift itself) completes the grid.
+  xs.push_back(xs[0] - 0.5 - std::floor(xs[0] - 0.5));
+  std::sort(xs.begin(), xs.end());
+  for (size_t i = 1; i < xs.size(); ++i) CHECK(xs[i] - xs[i - 1] == Approx(1.0 / 64).margin(1e-12));
+  // best_distinct: feasible points by objective first, then the others by violation, each at
+  // least min_dist from those chosen.
+  const std::vector<ArchivedPoint> pts = {{{0.10, 0.10}, 5.0, 0.0, true},
+                                          {{0.12, 0.10}, 4.0, 0.0, true},   // best, next to #0
+                                          {{0.80, 0.80}, 6.0, 0.0, true},
+                                          {{0.50, 0.50}, 1.0, 0.3, false},
+                                          {{0.50, 0.90}, 1.0, 0.1, false}};
+  const auto s = best_distinct(pts, 4, 0.1);
+  REQUIRE(s.size() == 4);
+  CHECK(s[0] == pts[1].u);  // the best feasible
+  CHECK(s[1] == pts[2].u);  // #0 is within 0.1 of #1: skipped
+  CHECK(s[2] == pts[4].u);  // then the least violating
+  CHECK(s[3] == pts[3].u);
+}
