@@ -35,7 +35,7 @@ rows = []
 if base:
     rows.append(("paper (−3 ×4, ϱ = 20)", "—", base, None))
 rho2 = load("paper_rho2/metrics.json")
-for name, rel in [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"),
+for name, rel in [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"), ("tuned, Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"), ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"),
                   ("no tail_motion, NLopt", "no_tail_nlopt/report.json"), ("no tail_motion, Ipopt", "no_tail_ipopt/report.json"),
                   ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]:
     r = load(rel)
@@ -56,7 +56,9 @@ if rho2:
         g(base["objective"] / rho2["steady_state_error_worst"], "%.2f") if base else "—",
         g(rho2["torque_peak"]), g(rho2["settling_time"]), g(abs(rho2["final_error"]))))
 print()
-for name, rel in [("NLopt", "report.json"), ("Ipopt", "ipopt/report.json"), ("no tail, NLopt", "no_tail_nlopt/report.json"),
+for name, rel in [("NLopt", "report.json"), ("Ipopt", "ipopt/report.json"),
+                  ("Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"),
+                  ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"), ("no tail, NLopt", "no_tail_nlopt/report.json"),
                   ("no tail, Ipopt", "no_tail_ipopt/report.json")]:
     r = load(rel)
     if r:
@@ -67,7 +69,14 @@ print()
 for rel, title in [("pareto/report.json", "tune_paper"), ("pareto_rest_2s/report.json", "tune_paper with rest_decay_rate ≥ 0.5 1/s")]:
   par = load(rel)
   if par:
-    print("## Pareto front: %s (torque-peak ε-constraint, %d levels, %.1f s)\n" % (title, par["levels"], par["wall_time"]))
+    print("## Pareto front: %s (torque-peak ε-constraint, %d levels, %.1f s, %s evaluations)\n" % (
+        title, par["levels"], par["wall_time"], par.get("evaluations", "?")))
+    po = par.get("payoff")
+    if po:
+        lt, ob = po["least_torque_peak"], po["optimum_of_objective"]
+        print("payoff table: least torque peak %s N·m (%s); optimum %s rad at a torque peak of %s N·m (%s); levels %s … %s N·m; %d of %d points non-dominated\n" % (
+            g(lt["torque_peak"]), lt["status"], g(ob["objective"]), g(ob["torque_peak"]), ob["status"],
+            g(po["torque_lo"]), g(po["torque_hi"]), par["non_dominated"], par["levels"]))
     print("| torque limit [N·m] | status | torque peak [N·m] | worst-case steady-state error [rad] | settling [s] | rest decay [1/s] | tail [rad] | on the front | file |")
     print("|---|---|---|---|---|---|---|---|---|")
     for q in par["points"]:

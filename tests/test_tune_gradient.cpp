@@ -3,22 +3,31 @@
 // central finite differences of the same double-precision computation to 1e-5 relative; and
 // the fixed-step RK4 trajectory must agree with the adaptive DOPRI5 simulation.
 //
-// Where the comparison holds: the RK4 map of the hard plant is piecewise smooth, with a kink
-// wherever a stage lands on a break point θ = α_r or -α_l. Fast (transversal) contact
-// crossings move little with the design, but the slow crossings near rest are extremely
-// sensitive (crossing times shift by ~50 s per unit of the design variable), so after the
-// transient the kinks lie ~1e-5 apart in the design and a difference quotient with h = 1e-6
-// straddles them, and they become so dense that the quotient measures the average slope over
-// many branches while the Jet gives the slope of the branch taken: the two then differ by
-// O(RK4 step) (4e-5 relative at t = 10 s with dt = 1 ms; both approach the flow's sensitivity
-// as dt → 0). The 1e-5 comparison is therefore made on the transient (t ≤ 4 s), on the
-// closed-form rest rows, and on the torque rows of the transient, near the paper's design.
+// Where the comparison holds: plain RK4 on the hard plant is piecewise smooth, with a kink
+// wherever a stage lands on a break point θ = α_r or -α_l; after the transient the slow
+// crossings near rest move by ~50 s per unit of a design variable, so the kinks lie ~1e-5
+// apart in the design and a difference quotient straddles them (4e-5 relative at t = 10 s
+// with dt = 1 ms). The runs now use the event-splitting RK4 (sim/rk4_events.hpp, see
+// tune/sensitivity.hpp), whose map is C¹ in the design: the trajectory comparison covers
+// the transient and the rest phase up to t = 10 s. The Ipopt-row comparison covers the
+// closed-form rest rows and the torque rows of the transient; the rest rows are held to
+// 1e-5 against extended-precision differences in the last test.
+
+// The rest analysis is also evaluated in long double below (extended-precision differences);
+// value_of must know that scalar where the templates are defined, so before any gts header.
+namespace gts {
+inline double value_of(long double x) { return double(x); }
+}  // namespace gts
+
 #include <catch2/catch.hpp>
 
 #include <ceres/jet.h>
 
 #include "sim/simulate.hpp"
+#include <type_traits>
+
 #include "tune/evaluate.hpp"
+#include "tune/rest_analysis.hpp"
 #include "tune/sensitivity.hpp"
 #include "tune/smooth_nlp.hpp"
 
@@ -78,9 +87,9 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
   run_design<J>(p, uj, rj);
   REQUIRE(rj.finite);
   REQUIRE_FALSE(rj.singular);
-  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200};  // t = 0.06 … 4 s
+  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200, 300, 400, 500};  // t = 0.06 … 10 s
   double worst = 0.0;
-  int checked = 0;
+  int checked = 0, late = 0;
   for (int i = 0; i < N; ++i) {
     const double h = 1e-6;
     double up[N], um[N];
@@ -95,7 +104,10 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
                                    {rj.tau[s].v[i], (rp.tau[s] - rm.tau[s]) / (2 * h), std::abs(rj.tau[s].a)}};
       for (const auto& q : series) {
         const double jet = q[0], fd = q[1];
-        if (std::abs(jet) < 1e-4) continue;  // rounding in the quotient ~4e-10 absolute
+        // Rounding in the quotient: ~4e-10 absolute on the transient, ~2e-9 after 10^4 RK4
+        // steps (accumulated), so late samples are compared where |jet| ≥ 1e-3.
+        if (std::abs(jet) < (s > 200 ? 1e-3 : 1e-4)) continue;
+        if (s > 200) ++late;
         worst = std::max(worst, std::abs(jet - fd) / std::abs(jet));
         ++checked;
         CHECK(fd == Approx(jet).epsilon(1e-5));
@@ -103,6 +115,7 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
     }
   }
   CHECK(checked > 40);
+  CHECK(late > 10);  // the rest phase (t = 6, 8, 10 s) is compared too
   INFO("worst relative difference " << worst);
 }
 
@@ -157,7 +170,8 @@ TEST_CASE("Ipopt rows: Jacobian agrees with central differences", "[tune][gradie
       const double fd = fd_of_h[trajectory_row ? 0 : 1][size_t(r)];
       INFO("row " << r << ", variable " << i);
       // Rest rows: the noise of their inner quotient in θ (~1e-9 absolute on rows ~10) limits
-      // the outer quotient to ~1e-5; they are held to 1e-4.
+      // a double-precision outer quotient to ~1e-5; they are held to 1e-4 here and to 1e-5
+      // against extended-precision differences in the next test.
       CHECK(fd == Approx(jet).epsilon(trajectory_row ? 1e-5 : 1e-4));
       ++checked;
     }
@@ -182,4 +196,66 @@ TEST_CASE("RK4 sensitivity run agrees with the adaptive simulation", "[tune][gra
   }
   CHECK(worst_y < 1e-6);    // rad
   CHECK(worst_tau < 1e-5);  // N·m
+}
+
+TEST_CASE("rest rows: Jet derivatives agree with extended-precision central differences",
+          "[tune][gradient]") {
+  // The rest rows (steady-state error e(θ) and the rest-decay coefficients d, q of
+  // rest_analysis.hpp) carry an inner difference quotient in θ whose rounding (~1e-8 of the
+  // row in double) a double-precision outer quotient would magnify to ~1e-4. The same
+  // templated formula evaluated in long double (64-bit mantissa) brings the quotient's
+  // rounding below 1e-9, so the comparison holds to 1e-5 relative.
+  const TuneProblem p = paper_like();
+  constexpr int N = 5;
+  using J = ceres::Jet<double, N>;
+  const double rho_max = std::pow(10.0, p.design.log10_rho().hi);
+  const double ht = rest_theta_step(p.plant, p.plant, rho_max);
+  ControllerSpec spec;
+  auto rest_of = [&](auto* u, double theta) {
+    using T = std::remove_pointer_t<decltype(u)>;
+    Eigen::Matrix<T, 4, 1> k;
+    T rho;
+    p.design.gains(u, k, rho);
+    ControllerParamsT<T> c;
+    c.rho = rho;
+    c.k = k;
+    c.k_g = k[0];
+    c.kp = c.kd = c.ks = T(0.0);
+    return rest_point<T>(theta, p.reference, p.plant, p.plant, spec, c, ht);
+  };
+  const double starts[2][N] = {{0.26, 0.29, 0.27, 0.28, 0.46},   // near the paper's design
+                               {0.20, 0.20, 0.13, 0.60, 0.20}};  // small ϱ, a fast real pair
+  int checked = 0;
+  double worst = 0.0;
+  for (const auto& u0 : starts) {
+    J uj[N];
+    for (int i = 0; i < N; ++i) uj[i] = J(u0[i], i);
+    for (int j = 0; j < 9; ++j) {
+      const double theta = gap_point(p.plant, j, 9);
+      const RestPoint<J> rj = rest_of(uj, theta);
+      REQUIRE_FALSE(rj.singular);
+      for (int i = 0; i < N; ++i) {
+        const long double h = 1e-5L;
+        long double up[N], um[N];
+        for (int m = 0; m < N; ++m) up[m] = um[m] = u0[m];
+        up[i] += h;
+        um[i] -= h;
+        const RestPoint<long double> rp = rest_of(up, theta), rm = rest_of(um, theta);
+        const double fd[3] = {double((rp.error - rm.error) / (2 * h)), double((rp.d - rm.d) / (2 * h)),
+                              double((rp.q - rm.q) / (2 * h))};
+        const double jet[3] = {rj.error.v[i], rj.d.v[i], rj.q.v[i]};
+        const double scale[3] = {std::abs(rj.error.a), std::abs(rj.d.a), std::abs(rj.q.a)};
+        for (int r = 0; r < 3; ++r) {
+          if (std::abs(jet[r]) < 1e-3 * scale[r]) continue;  // a row this variable barely moves
+          INFO("start " << &u0 - starts << ", θ = " << theta << ", variable " << i << ", row " << r);
+          CHECK(fd[r] == Approx(jet[r]).epsilon(1e-5));
+          worst = std::max(worst, std::abs(fd[r] - jet[r]) / std::abs(jet[r]));
+          ++checked;
+        }
+      }
+    }
+  }
+  INFO("worst relative difference " << worst);
+  CHECK(checked > 150);
+  CHECK(worst < 1e-5);
 }

@@ -374,6 +374,22 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   j["seed"] = p.solver.seed;
   j["wall_time"] = r.wall_time;
   j["levels"] = r.points.size();
+  j["evaluations"] = r.evaluations;
+  auto payoff = [&](const TuneResult& t) {
+    return json{{"status", to_string(t.status)},
+                {"torque_peak", t.best.metric(TuneMetric::torque_peak)},
+                {"objective", t.best.objective},
+                {"feasible", t.best.feasible},
+                {"evaluations", t.solver.evaluations},
+                {"wall_time", t.wall_time}};
+  };
+  j["payoff"] = {{"least_torque_peak", payoff(r.min_torque)},
+                 {"optimum_of_objective", payoff(r.min_objective)},
+                 {"torque_lo", r.torque_lo},
+                 {"torque_hi", r.torque_hi}};
+  int kept = 0;
+  for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+  j["non_dominated"] = kept;
   j["points"] = pts;
   write_json((fs::path(dir) / "report.json").string(), j);
   if (!plots) return;
@@ -406,7 +422,18 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   pn.series.push_back({"torque_peak", "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
                        "pareto_baseline.csv"});
   pn.key = "top left";
-  spec.panels = {pn};
+  pn.title = "against the paper's design";
+  // The front itself, on linear axes: it may span only a few per cent in torque.
+  PlotPanel zoom;
+  zoom.title = "the front (levels and kept points)";
+  zoom.xlabel = pn.xlabel;
+  zoom.ylabel = pn.ylabel;
+  zoom.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
+  zoom.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
+                         "", "pareto_front.csv"});
+  zoom.key = "top right";
+  spec.panels = {pn, zoom};
+  spec.height = 1000;
   write_plot(dir, spec);
 }
 
