@@ -9,23 +9,12 @@
 
 #include "identify/identify.hpp"
 #include "identify/open_loop.hpp"
+#include "support/paper_cases.hpp"
 
 using namespace gts;
 
 namespace {
-PlantParams stiff_gear() {
-  PlantParams p;
-  p.J_m = 2e-4;
-  p.J_l = 0.05;
-  p.c_m = 0.01;
-  p.c_l = 0.2;
-  p.N0 = 10;
-  p.k_l = 300;
-  p.k_r = 400;
-  p.alpha_l = 0.005;
-  p.alpha_r = 0.003;
-  return p;
-}
+using test::stiff_gear;
 
 // A torque log at 2 kHz that pushes the gear back and forth through the gap.
 ExperimentLog torque_log(double T, double rate) {

@@ -389,10 +389,8 @@ TEST_CASE("A law that becomes singular mid-run stops both integrators at the sam
   pb.t_final = 10.0;
   pb.controller.iota_min = 1.2;
   pb.integrator.output_dt = 1e-4;
-  const SimulationResult dp = simulate(pb);
-  pb.method = IntegrationMethod::rk4;
-  pb.rk4_dt = 1e-4;
-  const SimulationResult rk = simulate(pb);
+  const test::BothIntegrators both = test::simulate_both(pb, 1e-4);
+  const SimulationResult &dp = both.dopri5, &rk = both.rk4;
   REQUIRE(dp.stats.status == Status::controller_singular);
   REQUIRE(rk.stats.status == Status::controller_singular);
   INFO("singular at t = " << dp.stats.t_end << " (dopri5), " << rk.stats.t_end << " (rk4); last rk4 sample at "

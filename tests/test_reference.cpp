@@ -132,10 +132,8 @@ TEST_CASE("Sampled-data (ZOH) controller: time stops at every sample, DOPRI5 = R
   pb.integrator.output_dt = 1e-2;
   pb.integrator.rtol = 1e-11;
   pb.integrator.atol = 1e-13;
-  const SimulationResult dp = simulate(pb);
-  pb.method = IntegrationMethod::rk4;
-  pb.rk4_dt = 1e-4;
-  const SimulationResult rk = simulate(pb);
+  const test::BothIntegrators both = test::simulate_both(pb, 1e-4);
+  const SimulationResult &dp = both.dopri5, &rk = both.rk4;
   REQUIRE(dp.stats.status == Status::ok);
   REQUIRE(dp.traj.t.size() == rk.traj.t.size());
   double worst = 0;
@@ -144,7 +142,6 @@ TEST_CASE("Sampled-data (ZOH) controller: time stops at every sample, DOPRI5 = R
   INFO("ZOH PD, Ts = 1 ms: max |x_dp - x_rk4| = " << worst << "; dopri steps " << dp.stats.steps_accepted);
   CHECK(worst <= 1e-7);
   // ZOH is not the continuous law: the runs differ measurably.
-  pb.method = IntegrationMethod::dopri5;
   pb.controller.sample_time = 0.0;
   const SimulationResult cont = simulate(pb);
   double diff = 0;

@@ -3,6 +3,9 @@
 //   t [s], ref [rad], theta_l [rad], omega_l [rad/s], theta_m [rad], omega_m [rad/s],
 //   theta = theta_m - N0 theta_l [rad], tau [N·m],
 // then, for the PD + load observer (26), omega_m_hat [rad/s] and T_dead_hat [N·m].
+// ref and tau are right-continuous (sim/simulate.hpp): with a sampled controller the tau of
+// a row at a sampling instant t_k is the torque held on [t_k, t_k + T_s); at a reference
+// edge a row holds the new level and the torque computed with it.
 #include <string>
 #include <vector>
 

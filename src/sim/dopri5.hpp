@@ -16,7 +16,9 @@
 //   int    event_side(int i, int mode) const;     // sign of g_i while in `mode`
 //   int    mode_after(int i, int mode) const;
 //   double next_time_stop(double t) const;       // > t (ZOH samples, reference edges) or inf
-//   void   on_time_stop(double t, const State& x, int mode);
+//   void   on_time_stop(double t, const State& x, int mode);  // called at every stop,
+//                                                // t_final included, BEFORE the samples
+//                                                // and step() at that time
 //   Status failure() const;                      // e.g. controller_singular
 //   void   clear_failure();                      // optional: forget a failure raised by
 //                                                // a trial stage (see below)
@@ -24,7 +26,8 @@
 //   void sample(double t, const State& x, int mode);    // on the output grid
 //   void step(double t, const State& x, int mode);      // each accepted step end; the
 //                                                       // system's latest rhs() call was
-//                                                       // at this (t, x)
+//                                                       // at this (t, x) (at a time stop:
+//                                                       // after on_time_stop)
 //   void event(double t, const State& x, int i, int old_mode, int new_mode);
 // No heap allocation happens inside the step loop.
 //
@@ -283,16 +286,31 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     }
     const double t_new = (ev >= 0) ? (s_hi >= 1.0 ? t + h : t + s_hi * h)
                                    : (hits_stop ? t_stop : t + h);
-    // Output samples in (t, t_new].
-    while (true) {
-      const double to = next_out_time();
-      if (to > t_new || final_sampled) break;
-      const double s = (to - t) / h;
-      dense.eval(std::clamp(s, 0.0, 1.0), xt);
-      if (to >= t_final) final_sampled = true;
-      obs.sample(to, xt, mode);
-      ++out_j;
-    }
+    // Output samples in (t, t_new]. At a time stop the system changes its input (a new ZOH
+    // sample, a reference edge): the samples at the stop itself are taken after
+    // on_time_stop below, so a recorded input is right-continuous, u(t_k) = u(t_k⁺).
+    // Output times within a few ulps below the stop count as at the stop.
+    // (An event located at the very end of a step that ends on a stop: both happen.)
+    const bool stops_here = hits_stop && (ev < 0 || s_hi >= 1.0);
+    const double t_step0 = t;
+    const double at_stop_below =
+        stops_here ? t_new - 8 * 2.220446049250313e-16 * std::max(1.0, std::abs(t_new)) : t_new;
+    auto emit_samples = [&](bool strictly_before_stop) {
+      while (true) {
+        const double to = next_out_time();
+        if (final_sampled) break;
+        if (strictly_before_stop ? to >= at_stop_below : to > t_new) break;
+        if (strictly_before_stop || !stops_here) {
+          dense.eval(std::clamp((to - t_step0) / h, 0.0, 1.0), xt);
+        } else {
+          xt = x;  // at the stop: the state the stop's update was computed at
+        }
+        if (to >= t_final) final_sampled = true;
+        obs.sample(to, xt, mode);
+        ++out_j;
+      }
+    };
+    emit_samples(stops_here);
     // PI step control with the defaults of Hairer & Wanner's DOPRI5 (β = 0.04,
     // α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]).
     // fac = 0.9 en^-0.17 err_prev^0.04, with ln(err_prev) kept from the previous step.
@@ -307,19 +325,23 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
       const int old_mode = mode;
       mode = sys.mode_after(ev, mode);
       ++st.events;
+      if (stops_here) sys.on_time_stop(t, x, mode);
       f(t, x, k1);
       obs.step(t, x, mode);
       obs.event(t, x, ev, old_mode, mode);
+      if (stops_here) emit_samples(false);
       h = std::min(h_next, std::max(h, 1e-3 * h_next));
     } else {
       x = y1;
       t = t_new;
       k1 = k7;
-      obs.step(t, x, mode);
-      if (hits_stop && t < t_final) {
+      if (stops_here) {
+        // Also at t_final when it is a stop, so the last sample follows the same rule.
         sys.on_time_stop(t, x, mode);
         f(t, x, k1);
       }
+      obs.step(t, x, mode);
+      if (stops_here) emit_samples(false);
       h = h_next;
     }
     if (!x.allFinite()) {

@@ -53,12 +53,18 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
                                     : 0;
   bool singular = false;
   double held = 0.0;
-  auto law = [&](double t, const LoopState<double>& X) {
-    return saturate(controller_torque(X, pb.reference(t), law_params(pb), pb.controller, c, &singular),
+  double t_step0 = 0.0, t_step_end = 0.0;  // the current step [t_step0, t_step_end]
+  auto law_r = [&](double r, const LoopState<double>& X) {
+    return saturate(controller_torque(X, r, law_params(pb), pb.controller, c, &singular),
                     pb.controller.torque_limit);
   };
+  // At a step's end the stages see r(t⁻), as in the adaptive path: a step that ends on a
+  // reference jump belongs to the old level. Recorded and sampled values use r(t).
+  auto law = [&](double t, const LoopState<double>& X) { return law_r(pb.reference(t), X); };
   auto f = [&](double t, const LoopState<double>& X, LoopState<double>& dX) {
-    const double tau = hold_every ? held : law(t, X);
+    const double r =
+        t > t_step0 + 0.75 * h ? pb.reference.left_limit(t_step_end) : pb.reference(t);
+    const double tau = hold_every ? held : law_r(r, X);
     const double th = X[2] - pb.plant.N0 * X[0];
     dX = closed_loop_rhs_given(X, tau, transmission_torque(th, pb.plant, pb.plant_model),
                                pb.plant, pb.controller);
@@ -77,6 +83,8 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   int mode = int(contact_of(X[2] - pb.plant.N0 * X[0], pb.plant.alpha_l, pb.plant.alpha_r));
   for (long i = 1; i <= n && !singular; ++i) {
     const double t0 = double(i - 1) * h;
+    t_step0 = t0;
+    t_step_end = double(i) * h;
     rk4_step<double, 6>(f, t0, X, h);
     // The law was singular at a stage of this step (τ = 0 was substituted there): the step
     // is not valid, stop at the previous one (as the adaptive path does).
@@ -95,7 +103,12 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
       res.stats.message = "state became non-finite";
       break;
     }
-    if (hold_every && i % hold_every == 0) held = law(t, X);
+    // A new sample is held from t on (right-continuous τ); every held value counts in the
+    // torque peak, as in the adaptive path (every sample instant is a step end there).
+    if (hold_every && i % hold_every == 0) {
+      held = law(t, X);
+      tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(held));
+    }
     if (i % out_every == 0 || i == n) record(t);
     res.stats.t_end = t;
   }

@@ -38,6 +38,16 @@ struct ContactEvent {
   double theta_dot;  // relative speed θ̇ at the switch [rad/s]
 };
 
+// Recording convention (both integrators): the recorded inputs are right-continuous.
+// At a time where the input jumps, the sample holds the value that applies from then on:
+//  * sampled controller (controller.sample_time = T_s > 0, zero-order hold): at a sample
+//    instant t_k = k·T_s, tau = law(x(t_k), r(t_k)), the torque held on [t_k, t_{k+1});
+//    between samples tau is that held value. A log of such a run is therefore reproduced
+//    exactly by identification's `input_hold: zoh` (src/identify/open_loop.hpp).
+//  * reference edge t_e (step, square wave): ref = r(t_e) (the new level) and tau is the
+//    law evaluated with it.
+// torque_peak_all_steps (and the torque_peak metric) is the max of |tau| over these
+// samples and the integrator's step ends, with the same convention.
 struct Trajectory {
   std::vector<double> t, ref, tau;            // samples on the output grid
   std::vector<LoopState<double>> x;

@@ -1,8 +1,8 @@
 #pragma once
 // Shared fixtures of the tests: the paper's plant (Table I), a "generic" plant with every
 // parameter away from the special values (J_l ≠ 1, c_l ≠ 0, N0 ≠ 1, k_l ≠ k_r, α_l ≠ α_r),
-// and the paper's Section IV problems, written out by value (the same numbers as
-// problems/paper_*.yaml) so the model/control/sim tests do not depend on the io layer.
+// a stiff gear, and the paper's Section IV problems, written out by value (the same numbers
+// as problems/paper_*.yaml) so the model/control/sim tests do not depend on the io layer.
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -15,18 +15,14 @@ namespace gts::test {
 
 inline PlantParams paper_plant() { return PlantParams{}; }  // defaults are Table I
 
+// {J_m, J_l, c_m, c_l, N0, k_l, k_r, alpha_l, alpha_r} in SI units (PlantParams' order).
 inline PlantParams generic_plant() {
-  PlantParams p;
-  p.J_m = 0.013;
-  p.J_l = 0.73;
-  p.c_m = 0.085;
-  p.c_l = 0.155;
-  p.N0 = 3.7;
-  p.k_l = 0.27;
-  p.k_r = 0.41;
-  p.alpha_l = 0.0031;
-  p.alpha_r = 0.0014;
-  return p;
+  return PlantParams{0.013, 0.73, 0.085, 0.155, 3.7, 0.27, 0.41, 0.0031, 0.0014};
+}
+
+// A stiff, realistic gear (identification tests: k ≈ 300–400 N·m/rad, logged at kHz rates).
+inline PlantParams stiff_gear() {
+  return PlantParams{2e-4, 0.05, 0.01, 0.2, 10.0, 300.0, 400.0, 0.005, 0.003};
 }
 
 // Section IV: x0 = (2, 0.5, 10, 1), step r = 2.
@@ -52,6 +48,21 @@ inline SimulationProblem paper_problem(ControllerType type, double rho, double t
   pb.integrator.atol = 1e-10;
   pb.integrator.output_dt = 1e-3;
   return pb;
+}
+
+// One problem run by both integrators: DOPRI5 with the problem's options, then RK4 with
+// step `rk4_dt`.
+struct BothIntegrators {
+  SimulationResult dopri5, rk4;
+};
+inline BothIntegrators simulate_both(SimulationProblem pb, double rk4_dt) {
+  BothIntegrators r;
+  pb.method = IntegrationMethod::dopri5;
+  r.dopri5 = simulate(pb);
+  pb.method = IntegrationMethod::rk4;
+  pb.rk4_dt = rk4_dt;
+  r.rk4 = simulate(pb);
+  return r;
 }
 
 inline bool all_finite(const Trajectory& tr) {
