@@ -120,7 +120,8 @@ std::string describe(const ProblemFile& pf) {
   os << to_string(pb.controller.type);
   if (pb.controller.is_fl()) os << " (rho " << pb.controller.rho << ")";
   os << " on the " << (pb.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard")
-     << " plant, " << to_string(pb.reference.type) << " reference, t_final " << pb.t_final << " s, ";
+     << " plant" << (pb.law_plant ? " (law on law_plant)" : "") << ", " << to_string(pb.reference.type)
+     << " reference, t_final " << pb.t_final << " s, ";
   if (pb.method == IntegrationMethod::rk4) os << "rk4 dt " << pb.rk4_dt << " s";
   else os << "dopri5 rtol " << pb.integrator.rtol << " atol " << pb.integrator.atol;
   return os.str();
@@ -164,6 +165,11 @@ int run_simulate(const SimulateArgs& a) {
   report["description"] = pf.description;
   report["source"] = pf.source;
   report["controller"] = to_string(pf.sim.controller.type);
+  if (pf.sim.law_plant) {  // the law's model of the plant, when it is not the plant
+    nlohmann::json lp;
+    for (int i = 0; i < kNumPlantParams; ++i) lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
+    report["law_plant"] = lp;
+  }
   report["wall_time"] = wall;
   write_json((fs::path(out) / "metrics.json").string(), report);
   std::vector<std::string> written{"trajectory.csv", "metrics.json"};
@@ -222,7 +228,12 @@ const RegisterCommand reg{Command{
           "Writes DIR/trajectory.csv (t,ref,theta_l,omega_l,theta_m,omega_m,theta,tau and,\n"
           "for pd_observer, omega_m_hat,T_dead_hat), DIR/metrics.json and\n"
           "DIR/{output,torque,theta,phase}.png with their .gp scripts. Exit codes: 0 ok, 2 bad input (nothing written), 3 the\n"
-          "simulation did not succeed (partial trajectory and metrics with its status).\n\n" +
+          "simulation did not succeed (partial trajectory and metrics with its status).\n"
+          "tau and ref are recorded right-continuous: with controller.sample_time = Ts > 0, tau at\n"
+          "t_k = k·Ts is the law at x(t_k), the torque held on [t_k, t_k+Ts) (so a --log of it is\n"
+          "reproduced by gts identify's input_hold: zoh); at a reference edge, the new level.\n"
+          "law_plant: gives the control law a plant model other than the simulated plant (model\n"
+          "mismatch; e.g. the scenarios/*.yaml files of a robust gts tune).\n\n" +
           problem_keys_help());
       // `gts --help` documents the problem keys too.
       if (CLI::App* parent = sub.get_parent()) {

@@ -7,6 +7,7 @@
 // infeasible, not converged or interrupted (Ctrl-C keeps the best design so far) still
 // writes its results with that status and exits 3.
 #include <atomic>
+#include <cctype>
 #include <csignal>
 #include <filesystem>
 #include <iomanip>
@@ -15,6 +16,8 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "io/design_file.hpp"
+#include "io/files.hpp"
 #include "io/tune_problem_file.hpp"
 #include "io/tune_report.hpp"
 #include "model/errors.hpp"
@@ -56,6 +59,35 @@ void print_progress(const tune::Progress& pr) {
      << ", violation " << std::setprecision(3) << pr.violation << ", " << std::fixed
      << std::setprecision(1) << pr.elapsed << " s";
   std::cerr << os.str() << "\n";
+}
+
+// A robust problem (several scenarios): DIR/scenarios/<name>.yaml, one `gts simulate`
+// problem per scenario — its true plant as plant:, the nominal plant as law_plant:, the
+// tuned controller and the scenario's initial state — whose metrics.json reproduces the
+// scenario's metrics in report.json. Returns the file names written.
+std::vector<std::string> write_scenario_problems(const std::string& out, const tune::TuneProblem& p,
+                                                 const tune::TuneResult& r) {
+  std::vector<std::string> names;
+  if (p.scenarios.size() < 2) return names;
+  const fs::path dir = fs::path(out) / "scenarios";
+  make_dirs(dir.string());
+  MetricsOptions mo;
+  mo.settling_band = p.settling_band;  // as tune/evaluate.cpp
+  for (const tune::Scenario& s : p.scenarios) {
+    std::string stem = s.name;
+    for (char& ch : stem)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.')) ch = '_';
+    const std::string file = stem + ".yaml";
+    const std::string text = simulation_problem_yaml(
+        tune::scenario_problem(p, s, r.best.design), mo, p.name + "_" + stem,
+        "scenario " + s.name + " of " + p.name + ": tuned design, law on the nominal plant",
+        {"gts tune " + p.name + " (status " + std::string(to_string(r.status)) + "), scenario " + s.name,
+         "Recheck: gts simulate scenarios/" + file + " reproduces report.json's",
+         "tuned.scenarios[] metrics of this scenario (true plant: plant, law's model: law_plant)."});
+    write_file_atomic((dir / file).string(), text);
+    names.push_back("scenarios/" + file);
+  }
+  return names;
 }
 
 int run_tune_cmd(const TuneArgs& a) {
@@ -107,11 +139,14 @@ int run_tune_cmd(const TuneArgs& a) {
   }
   const tune::TuneResult r = tune::run_tune(p, control);
   write_tune_outputs(out, p, r, f.source, !a.no_plots);
+  const std::vector<std::string> scenario_files = write_scenario_problems(out, p, r);
   std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
             << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
             << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations << " evaluations, "
             << r.wall_time << " s; wrote " << out << "/{design.yaml,report.json,tuned.csv,baseline.csv"
-            << (a.no_plots ? "" : ",response.png") << "}" << std::endl;
+            << (a.no_plots ? "" : ",response.png")
+            << (scenario_files.empty() ? "" : ",scenarios/*.yaml (" + std::to_string(scenario_files.size()) + ")")
+            << "}" << std::endl;
   if (r.status != Status::ok) {
     std::cerr << "gts tune: " << p.name << ": did not succeed: " << to_string(r.status)
               << (r.message.empty() ? "" : ": " + r.message) << std::endl;
@@ -143,6 +178,9 @@ const RegisterCommand reg{Command{
           "DIR/report.json (status ok|infeasible|not_converged|interrupted, objective, metrics,\n"
           "constraint margins, solver, iterations, evaluations, wall_time, seed, the baseline design,\n"
           "a long-horizon rest check), DIR/tuned.csv, DIR/baseline.csv and DIR/response.png; with\n"
+          "several scenarios also DIR/scenarios/<scenario>.yaml, one gts simulate problem per\n"
+          "scenario (plant: its true plant, law_plant: the nominal plant, the tuned controller, its\n"
+          "initial state) that reproduces that scenario's metrics in report.json; with\n"
           "--pareto DIR/pareto.csv, DIR/pareto.png, DIR/pareto/point_NN.yaml, DIR/report.json.\n"
           "Progress goes to stderr, one line per iteration. Exit codes: 0 ok, 2 bad input (nothing\n"
           "written), 3 infeasible / not converged / interrupted (results written with that status).\n\n" +

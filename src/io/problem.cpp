@@ -157,6 +157,18 @@ PlantParams parse_plant(const YNode& node) {
   return p;
 }
 
+PlantParams parse_law_plant(const YNode& node, const PlantParams& plant) {
+  PlantParams p = plant;
+  if (!block_present(node)) return p;
+  check_block(node, "plant");  // the same nine keys, the same rules
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    const std::string& name = plant_param_names()[i];
+    read_number(node, "plant", name.c_str(), plant_param(p, i));
+  }
+  validate(p, where_of(node));
+  return p;
+}
+
 PlantModel parse_plant_model(const YNode& node, double default_rho) {
   PlantModel m;
   m.rho = default_rho;
@@ -413,6 +425,10 @@ ProblemFile parse_problem(const YNode& root, const std::string& file_stem, const
 
   SimulationProblem& pb = pf.sim;
   pb.plant = parse_plant(root.child("plant"));
+  // law_plant: the law's model of the plant; set only when given, so a problem without it
+  // runs exactly as before (the law uses `plant`).
+  if (block_present(root.child("law_plant")))
+    pb.law_plant = parse_law_plant(root.child("law_plant"), pb.plant);
   pb.controller = parse_controller(root.child("controller"));
   pb.plant_model = parse_plant_model(root.child("plant_model"), pb.controller.rho);
   pb.x0 = parse_initial_state(root.child("initial_state"));

@@ -6,7 +6,7 @@
 // (CLI exit 2). Every key the parser accepts is a row of one table, problem_keys(): the
 // parser's allowed-key lists, its range checks and `gts simulate --help` all come from it.
 //
-// Top level: name, description, plant, plant_model, initial_state, reference,
+// Top level: name, description, plant, law_plant, plant_model, initial_state, reference,
 // controller, simulation, metrics, sensor. The blocks have their own parse_* functions so
 // other commands (tune, identify, verify) can read the same blocks in their own files.
 #include <complex>
@@ -80,6 +80,10 @@ struct ProblemFile {
 // ---- reusable block parsers (node = the block itself, e.g. root.child("plant")) ----------
 // All nine parameters required; each checked against its rule, then gts::validate.
 PlantParams parse_plant(const YNode& node);
+// law_plant: the plant parameters the control law uses (SimulationProblem::law_plant).
+// The nine keys of plant:, each optional and defaulting to `plant`'s value, checked by the
+// same rules, then gts::validate.
+PlantParams parse_law_plant(const YNode& node, const PlantParams& plant);
 // {deadzone: hard|smooth, rho}; rho defaults to `default_rho` (the controller's ϱ).
 PlantModel parse_plant_model(const YNode& node, double default_rho);
 // {theta_l, omega_l, theta_m, omega_m}; absent keys keep the paper's x0 = (2, 0.5, 10, 1).

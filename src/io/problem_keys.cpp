@@ -18,6 +18,7 @@ const std::vector<KeyDoc>& problem_keys() {
       {"name", T::string, "file stem", "", R::any, "", "problem name; [A-Za-z0-9_.-] only (results/simulate/<name>)"},
       {"description", T::string, "\"\"", "", R::any, "", "free text, copied into reports"},
       {"plant", T::mapping, "required", "", R::any, "", "plant parameters, Table I (all nine required)"},
+      {"law_plant", T::mapping, "plant", "", R::any, "", "plant parameters the control law uses (its model of the plant; model mismatch when they differ): the nine keys of plant, each optional, defaulting to plant's value, same rules; the simulated plant stays `plant`"},
       {"plant_model", T::mapping, "hard", "", R::any, "", "which transmission torque the simulated plant uses"},
       {"initial_state", T::mapping, "paper", "", R::any, "", "x(0) = [theta_l, omega_l, theta_m, omega_m]"},
       {"reference", T::mapping, "step 2", "", R::any, "", "reference signal r(t)"},

@@ -93,6 +93,9 @@ std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   md.push_back("source = " + pf.source);
   for (int i = 0; i < kNumPlantParams; ++i)
     md.push_back("plant." + plant_param_names()[i] + " = " + num(plant_param(pf.sim.plant, i)));
+  if (pf.sim.law_plant)
+    for (int i = 0; i < kNumPlantParams; ++i)
+      md.push_back("law_plant." + plant_param_names()[i] + " = " + num(plant_param(*pf.sim.law_plant, i)));
   md.push_back(std::string("plant_model.deadzone = ") +
                (pf.sim.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard"));
   if (pf.sim.plant_model.kind == DeadzoneKind::smooth)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/csv.hpp"
+#include "io/design_file.hpp"
 #include "io/files.hpp"
 #include "io/plot.hpp"
 #include "io/report.hpp"
@@ -42,13 +43,6 @@ std::string poles_yaml(const std::vector<std::complex<double>>& poles) {
     else os << "{re: " << num(z.real()) << ", im: " << num(z.imag()) << "}";
   }
   os << "]";
-  return os.str();
-}
-
-std::string plant_yaml(const PlantParams& p, const std::string& indent) {
-  std::ostringstream os;
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << indent << plant_param_names()[i] << ": " << num(plant_param(p, i)) << "\n";
   return os.str();
 }
 
