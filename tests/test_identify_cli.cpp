@@ -10,6 +10,7 @@
 #include "io/csv.hpp"
 #include "support/cli_run.hpp"
 #include "support/identify_cases.hpp"
+#include "support/paper_cases.hpp"
 
 using namespace gts;
 using gts::test::run_cli;
@@ -30,9 +31,7 @@ std::string replace_line(const std::string& text, int line, const std::string& w
   return out;
 }
 
-const std::string kPlantYaml =
-    "plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, "
-    "alpha_l: 0.002, alpha_r: 0.001}\n";
+const std::string kPlantYaml = gts::test::plant_block_yaml(gts::test::paper_plant());
 
 }  // namespace
 

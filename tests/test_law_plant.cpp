@@ -18,9 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-const char* kPlantBlock =
-    "plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3,\n"
-    "        alpha_l: 0.002, alpha_r: 0.001}\n";
+const std::string kPlantBlock = test::plant_block_yaml(test::paper_plant());
 const char* kLoop =
     "reference: {type: step, value: 2.0}\n"
     "controller: {type: fl, rho: 20}\n"
@@ -56,7 +54,7 @@ TEST_CASE("gts simulate law_plant: bad input exits 2 naming the key, writes noth
   int i = 0;
   for (const auto& c : cases) {
     const std::string file = "bad" + std::to_string(i++) + ".yaml";
-    s.write(file, std::string(kPlantBlock) + c.yaml + kLoop);
+    s.write(file, kPlantBlock + c.yaml + kLoop);
     const test::CliRun r = test::run_cli("simulate " + file + " --no-plots --out out" + c.sets, s);
     INFO(c.yaml << c.sets << "\n" << r.err);
     CHECK(r.rc == 2);
@@ -68,11 +66,8 @@ TEST_CASE("gts simulate law_plant: bad input exits 2 naming the key, writes noth
 TEST_CASE("gts simulate law_plant: equal to plant changes nothing; a mismatch equals the "
           "library run with SimulationProblem::law_plant", "[cli][law_plant]") {
   test::ScratchDir s("law_plant");
-  s.write("plain.yaml", std::string(kPlantBlock) + kLoop);
-  s.write("same.yaml", std::string(kPlantBlock) +
-                           "law_plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2,\n"
-                           "            k_r: 0.3, alpha_l: 0.002, alpha_r: 0.001}\n" +
-                           kLoop);
+  s.write("plain.yaml", kPlantBlock + kLoop);
+  s.write("same.yaml", kPlantBlock + test::plant_block_yaml(test::paper_plant(), "law_plant") + kLoop);
   for (const char* f : {"plain", "same"}) {
     const test::CliRun r =
         test::run_cli(std::string("simulate ") + f + ".yaml --no-plots --out " + f, s);
@@ -89,7 +84,7 @@ TEST_CASE("gts simulate law_plant: equal to plant changes nothing; a mismatch eq
       "simulate plain.yaml --no-plots --out mis --set law_plant.k_l=0.25 --set law_plant.alpha_l=0.003", s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
-  ProblemFile pf = load_problem_text(std::string(kPlantBlock) + kLoop, "plain.yaml");
+  ProblemFile pf = load_problem_text(kPlantBlock + kLoop, "plain.yaml");
   REQUIRE_FALSE(pf.sim.law_plant);
   PlantParams law = pf.sim.plant;
   law.k_l = 0.25;

@@ -1,7 +1,7 @@
 // The recorded torque of sampled (zero-order-hold) controllers and at reference edges:
 // both integrators record τ right-continuous (sim/simulate.hpp): at a sampling instant
 // t_k, τ(t_k) = law(x(t_k)), the torque held on [t_k, t_{k+1}); between samples the held
-// value. A `gts simulate --log` of a sampled loop is then reproduced by identification's
+// value; the last row (t_final) what is in force up to the end. A `gts simulate --log` of a sampled loop is then reproduced by identification's
 // open-loop plant with `input_hold: zoh` (identify/open_loop.hpp).
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -66,7 +66,10 @@ TEST_CASE("Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1
         long n_samples = 0, n_between = 0;
         for (size_t k = 0; k < tr.t.size(); ++k) {
           double expected;
-          if (on_sample(tr.t[k], pb.controller.sample_time)) {
+          // t_final = 4 s is a sampling instant too, but nothing is applied after it: the
+          // last row holds the torque of [t_final - Ts, t_final).
+          const bool last = k + 1 == tr.t.size();
+          if (on_sample(tr.t[k], pb.controller.sample_time) && !last) {
             expected = law_at(pb, tr.x[k], pb.reference(tr.t[k]));
             held = expected;
             peak = std::max(peak, std::abs(expected));
@@ -78,8 +81,8 @@ TEST_CASE("Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1
           worst = std::max(worst, std::abs(tr.tau[k] - expected) / std::max(std::abs(expected), 1e-300));
         }
         INFO("samples " << n_samples << ", between " << n_between << ", worst rel " << worst);
-        CHECK(n_samples == 401);
-        CHECK(n_between == (output_dt < 0.01 ? 400 : 0));
+        CHECK(n_samples == 400);
+        CHECK(n_between == (output_dt < 0.01 ? 401 : 1));
         CHECK(worst <= 1e-12);
         // torque_peak: the same values (every held value lies on this output grid).
         const Metrics mt = compute_metrics(pb, res);
@@ -137,6 +140,30 @@ TEST_CASE("Reference edges: ref and tau are recorded with the new level r(t_e), 
       CHECK(std::abs(rk.traj.tau[k] - dp.traj.tau[k]) <= 1e-6 * jump);
     }
     CHECK(edges == 3);
+    // iae is a trapezoid that takes r(t_i⁻) at each interval's end: edges on the grid cost
+    // no O(Δr·dt) error, so the 1 ms and 0.1 ms grids agree far below Δr·dt/2 = 5e-4 per edge.
+    {
+      SimulationProblem fine = pb;
+      fine.integrator.output_dt = 1e-4;
+      const double iae_1ms = compute_metrics(pb, dp).iae;
+      const double iae_fine = compute_metrics(fine, simulate(fine)).iae;
+      INFO("iae: 1 ms grid " << iae_1ms << ", 0.1 ms grid " << iae_fine << ", diff " << iae_1ms - iae_fine);
+      CHECK(std::abs(iae_1ms - iae_fine) <= 1e-5);
+    }
+    // A run that ends on an edge: the last row is r(t_final⁻) and its torque (nothing is
+    // applied after t_final), for both integrators.
+    pb.t_final = 3.0;
+    const test::BothIntegrators end = test::simulate_both(pb, 1e-4);
+    for (const SimulationResult* res : {&end.dopri5, &end.rk4}) {
+      REQUIRE(res->stats.status == Status::ok);
+      const Trajectory& tr = res->traj;
+      REQUIRE(tr.t.back() == Approx(3.0).epsilon(1e-14));
+      const double r_end = pb.reference.left_limit(3.0);
+      REQUIRE(r_end != pb.reference(3.0));
+      CHECK(tr.ref.back() == r_end);
+      const double law_end = law_at(pb, tr.x.back(), r_end);
+      CHECK(std::abs(tr.tau.back() - law_end) <= 1e-12 * std::abs(law_end));
+    }
   }
 }
 
@@ -145,8 +172,7 @@ TEST_CASE("A gts simulate --log of a sampled PD loop is reproduced by identify's
   test::ScratchDir s("zoh_log");
   // Noise-free, unquantised sensor; sampled PD at 10 ms; tight integrator tolerances.
   s.write("pd.yaml",
-          "plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3,\n"
-          "        alpha_l: 0.002, alpha_r: 0.001}\n"
+          test::plant_block_yaml(test::paper_plant()) +
           "initial_state: {theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}\n"
           "reference: {type: square, offset: 2.0, amplitude: 0.3, period: 2.0}\n"
           "controller: {type: pd, kp: 0.5, kd: 0.05, sample_time: 0.01}\n"

@@ -76,8 +76,10 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
     m.torque_peak = std::max(m.torque_peak, std::abs(tr.tau[i]));
     m.peak_deviation = std::max(m.peak_deviation, std::abs(tr.x[i][0] - rf));
     if (i > 0) {
+      // Interval [t_{i-1}, t_i]: r(t_{i-1}) as recorded (right-continuous) at its start and
+      // r(t_i⁻) at its end, so a reference edge on the grid adds no O(Δr·dt) error.
       const double e0 = std::abs(tr.ref[i - 1] - tr.x[i - 1][0]);
-      const double e1 = std::abs(tr.ref[i] - tr.x[i][0]);
+      const double e1 = std::abs(pb.reference.left_limit(tr.t[i]) - tr.x[i][0]);
       m.iae += 0.5 * (e0 + e1) * (tr.t[i] - tr.t[i - 1]);
     }
   }

@@ -1,13 +1,14 @@
 #pragma once
 // Metrics of a simulated run. Conventions (documented in README "Metrics"):
-//  - y = θ_l; r_f = r(t_final); e = r - y.
+//  - y = θ_l; r_f = r(t_final⁻), the last row's ref (sim/simulate.hpp); e = r - y.
 //  - final_error = r_f - y(t_final).
 //  - step metrics only when r is constant after t = 0: step Δ = r_f - y(0).
 //    overshoot [%] = 100·max(0, max sign(Δ)(y - r_f))/|Δ|, and rise time (10 %→90 % of Δ)
 //    are null when |Δ| ≤ settling_band (the paper's step starts at y = r);
 //    settling_time = last time |y - r_f| > settling_band (absolute band, rad; 0 when never
 //    outside, null when still outside at t_final); peak_deviation = max |y - r_f|.
-//  - iae = ∫|r - y| dt (trapezoid on the output grid).
+//  - iae = ∫|r - y| dt (trapezoid on the output grid, r(t_i⁻) at each interval's end:
+//    exact at reference edges on the grid, whichever side the row records).
 //  - torque_peak = max |τ| over output samples and every accepted step end.
 //  - contact_switches = number of gap→flank transitions (gear impacts) whose relative
 //    speed θ̇ points into the flank (θ̇ > 0 onto the right flank, < 0 onto the left) with

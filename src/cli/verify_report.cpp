@@ -143,171 +143,134 @@ json set_json(const ScenarioSetResult& R) {
 }
 
 // ---- plots ---------------------------------------------------------------------------
+// A series of `style` ("lines", "linespoints", "points pointtype 7 pointsize 0.5", ...).
+PlotSeries series(const std::string& x, const std::string& y, const std::string& title,
+                  const std::string& style, double width, const std::string& color,
+                  const std::string& dash = "", const std::string& data = "") {
+  return {x, y, title, style, width, color, dash, data};
+}
+
+// A panel against the soft degree ϱ, logarithmic in both axes.
+PlotPanel rho_panel(const std::string& title, const std::string& ylabel,
+                    std::vector<PlotSeries> s, const std::string& key) {
+  PlotPanel a;
+  a.title = title;
+  a.xlabel = "soft degree ϱ [1/(N·m)]";
+  a.ylabel = ylabel;
+  a.logx = a.logy = true;
+  a.series = std::move(s);
+  a.key = key;
+  return a;
+}
+
+PlotSpec figure(const std::string& name, const std::string& title, const std::string& data,
+                std::vector<PlotPanel> panels, int width, int height) {
+  PlotSpec s{name, title, data, std::move(panels), width, height};
+  return s;
+}
+
 std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& in) {
   std::vector<PlotSpec> out;
   const std::string rho_txt = fmt(in.design.rho);
   {
-    PlotSpec s{"eta_vs_theta",
-               "Softening error η = Dead − T_s at ϱ = " + rho_txt + " against the bounds",
-               "eta_vs_theta.csv",
-               {},
-               950,
-               850};
     PlotPanel a;
     a.title = "wide view (η peaks far from the gap when k_l ≠ k_r)";
     a.xlabel = "θ [rad]";
     a.ylabel = "η [N·m]";
-    a.series.push_back({"theta", "eta", "η(θ)", "lines", 2.0, "#1f77b4", "", ""});
-    a.series.push_back(
-        {"theta", "sup_abs_eta", "±sup_θ|η| (toolkit)", "lines", 1.4, "#2ca02c", "2", ""});
-    a.series.push_back({"theta", "minus_sup_abs_eta", "", "lines", 1.4, "#2ca02c", "2", ""});
-    a.series.push_back({"theta", "paper8_lower_printed", "(8) lower bound as printed", "lines", 1.4,
-                        "#d62728", "3", ""});
-    a.series.push_back({"theta", "paper8_upper_printed", "(8) upper bound as printed", "lines", 1.4,
-                        "#ff7f0e", "3", ""});
+    a.series = {series("theta", "eta", "η(θ)", "lines", 2.0, "#1f77b4"),
+                series("theta", "sup_abs_eta", "±sup_θ|η| (toolkit)", "lines", 1.4, "#2ca02c", "2"),
+                series("theta", "minus_sup_abs_eta", "", "lines", 1.4, "#2ca02c", "2"),
+                series("theta", "paper8_lower_printed", "(8) lower bound as printed", "lines", 1.4,
+                       "#d62728", "3"),
+                series("theta", "paper8_upper_printed", "(8) upper bound as printed", "lines", 1.4,
+                       "#ff7f0e", "3")};
     PlotPanel b = a;
     b.title =
         "zoom on the gap [−α_l, α_r]: the printed lower bound lies above the printed upper bound";
     b.series.erase(b.series.begin() + 1, b.series.begin() + 3);  // ±sup|η| would squash the view
     for (auto& se : b.series) se.data = "eta_vs_theta_zoom.csv";
-    b.series.push_back({"theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines", 1.2,
-                        "#9467bd", "4", "eta_vs_theta_zoom.csv"});
-    b.series.push_back({"theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines", 1.2,
-                        "#8c564b", "4", "eta_vs_theta_zoom.csv"});
+    b.series.push_back(series("theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines", 1.2,
+                              "#9467bd", "4", "eta_vs_theta_zoom.csv"));
+    b.series.push_back(series("theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines", 1.2,
+                              "#8c564b", "4", "eta_vs_theta_zoom.csv"));
     a.key = b.key = "outside right top";
-    s.panels = {a, b};
-    out.push_back(s);
+    out.push_back(figure("eta_vs_theta",
+                         "Softening error η = Dead − T_s at ϱ = " + rho_txt + " against the bounds",
+                         "eta_vs_theta.csv", {a, b}, 950, 850));
   }
+  out.push_back(figure(
+      "eta_sup_vs_rho", "sup_θ|η| against ϱ: toolkit (exact), (8), ln2/ϱ", "eta_sup_vs_rho.csv",
+      {rho_panel("", "[N·m]",
+                 {series("rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4"),
+                  series("rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)",
+                         "lines", 1.6, "#d62728", "2"),
+                  series("rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3")},
+                 "bottom left")},
+      900, 600));
+  out.push_back(figure(
+      "iota_range", "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M",
+      "iota_range_vs_rho.csv",
+      {rho_panel("", "ι [N·m/rad]",
+                 {series("rho", "iota_sup", "sup_θ ι", "linespoints", 2.0, "#d62728"),
+                  series("rho", "iota_inf", "inf_θ ι", "linespoints", 2.0, "#1f77b4"),
+                  series("rho", "k_M", "k_M = max(k_l, k_r)", "lines", 1.4, "#555555", "2"),
+                  series("rho", "k_m", "k_m = min(k_l, k_r)", "lines", 1.4, "#999999", "2"),
+                  series("rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4,
+                         "#2ca02c", "3")},
+                 "bottom left")},
+      900, 600));
+  out.push_back(figure(
+      "sigma_bound",
+      "Modelling error σ of (18): Lemma 1's σ*/ϱ against the true sup and measured values",
+      "sigma_bound_vs_rho.csv",
+      {rho_panel("", "‖σ‖ [SI]",
+                 {series("rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)",
+                         "lines", 1.8, "#d62728", "2"),
+                  series("rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c"),
+                  series("rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4"),
+                  series("rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios",
+                         "points pointtype 7 pointsize 0.6", 1.0, "#ff7f0e", "",
+                         "sigma_measured_scenarios.csv")},
+                 "bottom left")},
+      900, 600));
   {
-    PlotSpec s{"eta_sup_vs_rho",
-               "sup_θ|η| against ϱ: toolkit (exact), (8), ln2/ϱ",
-               "eta_sup_vs_rho.csv",
-               {},
-               900,
-               600};
-    PlotPanel a;
-    a.xlabel = "soft degree ϱ [1/(N·m)]";
-    a.ylabel = "[N·m]";
-    a.logx = a.logy = true;
-    a.series.push_back(
-        {"rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)",
-                        "lines", 1.6, "#d62728", "2", ""});
-    a.series.push_back(
-        {"rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3", ""});
-    a.key = "bottom left";
-    s.panels = {a};
-    out.push_back(s);
-  }
-  {
-    PlotSpec s{"iota_range",
-               "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M",
-               "iota_range_vs_rho.csv",
-               {},
-               900,
-               600};
-    PlotPanel a;
-    a.xlabel = "soft degree ϱ [1/(N·m)]";
-    a.ylabel = "ι [N·m/rad]";
-    a.logx = a.logy = true;
-    a.series.push_back({"rho", "iota_sup", "sup_θ ι", "linespoints", 2.0, "#d62728", "", ""});
-    a.series.push_back({"rho", "iota_inf", "inf_θ ι", "linespoints", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "k_M", "k_M = max(k_l, k_r)", "lines", 1.4, "#555555", "2", ""});
-    a.series.push_back({"rho", "k_m", "k_m = min(k_l, k_r)", "lines", 1.4, "#999999", "2", ""});
-    a.series.push_back(
-        {"rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4, "#2ca02c", "3", ""});
-    a.key = "bottom left";
-    s.panels = {a};
-    out.push_back(s);
-  }
-  {
-    PlotSpec s{"sigma_bound",
-               "Modelling error σ of (18): Lemma 1's σ*/ϱ against the true sup and measured values",
-               "sigma_bound_vs_rho.csv",
-               {},
-               900,
-               600};
-    PlotPanel a;
-    a.xlabel = "soft degree ϱ [1/(N·m)]";
-    a.ylabel = "‖σ‖ [SI]";
-    a.logx = a.logy = true;
-    a.series.push_back({"rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)",
-                        "lines", 1.8, "#d62728", "2", ""});
-    a.series.push_back(
-        {"rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c", "", ""});
-    a.series.push_back(
-        {"rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios",
-                        "points pointtype 7 pointsize 0.6", 1.0, "#ff7f0e", "",
-                        "sigma_measured_scenarios.csv"});
-    a.key = "bottom left";
-    s.panels = {a};
-    out.push_back(s);
-  }
-  {
-    PlotSpec s{"scenario_bounds",
-               "Scenario set: simulated against bounds (points above 1 violate a bound)",
-               "scenario_bounds.csv",
-               {},
-               950,
-               900};
     PlotPanel a;
     a.title = "|y − y_{lin}| (simulated) against the corrected deviation bound";
     a.xlabel = "corrected bound Σ‖H_i‖₁ sup|σ_i| [rad]";
     a.ylabel = "sup_t |y − y_{lin}| [rad]";
     a.logx = a.logy = true;
-    a.series.push_back({"deviation_bound", "deviation_simulated", "scenarios",
-                        "points pointtype 7 pointsize 0.5", 1.0, "#1f77b4", "", ""});
-    a.series.push_back({"deviation_bound", "deviation_bound", "simulated = bound", "lines", 1.4,
-                        "#d62728", "2", ""});
+    a.series = {series("deviation_bound", "deviation_simulated", "scenarios",
+                       "points pointtype 7 pointsize 0.5", 1.0, "#1f77b4"),
+                series("deviation_bound", "deviation_bound", "simulated = bound", "lines", 1.4,
+                       "#d62728", "2")};
     a.key = "top left";
-    PlotPanel b;
-    b.title = "‖y‖∞ / bound against ϱ";
-    b.xlabel = "soft degree ϱ [1/(N·m)]";
-    b.ylabel = "ratio [-]";
-    b.logx = true;
-    b.logy = true;
-    b.series.push_back({"rho", "ratio_paper22_abs", "(22) read with |σ*|",
-                        "points pointtype 6 pointsize 0.7", 1.0, "#d62728", "", ""});
-    b.series.push_back({"rho", "ratio_output", "corrected output bound",
-                        "points pointtype 7 pointsize 0.5", 1.0, "#2ca02c", "", ""});
+    PlotPanel b = rho_panel("‖y‖∞ / bound against ϱ", "ratio [-]",
+                            {series("rho", "ratio_paper22_abs", "(22) read with |σ*|",
+                                    "points pointtype 6 pointsize 0.7", 1.0, "#d62728"),
+                             series("rho", "ratio_output", "corrected output bound",
+                                    "points pointtype 7 pointsize 0.5", 1.0, "#2ca02c")},
+                            "bottom right");
     b.hlines.push_back({1.0, "ratio = 1", "#000000", "2"});
-    b.key = "bottom right";
-    s.panels = {a, b};
-    out.push_back(s);
+    out.push_back(figure("scenario_bounds",
+                         "Scenario set: simulated against bounds (points above 1 violate a bound)",
+                         "scenario_bounds.csv", {a, b}, 950, 900));
   }
-  {
-    PlotSpec s{"steady_state_vs_rho",
-               "Steady state of (23) against ϱ and its torque cost",
-               "steady_state_vs_rho.csv",
-               {},
-               950,
-               900};
-    PlotPanel a;
-    a.title = "steady-state error (r* − y_{ss})";
-    a.xlabel = "soft degree ϱ [1/(N·m)]";
-    a.ylabel = "[rad]";
-    a.logx = a.logy = true;
-    a.series.push_back({"rho", "worst_equilibrium_error", "worst over the equilibrium set",
-                        "linespoints", 2.0, "#1f77b4", "", ""});
-    a.series.push_back({"rho", "abs_simulated_final_error", "|simulated from x0|", "linespoints",
-                        1.4, "#ff7f0e", "", ""});
-    a.series.push_back(
-        {"rho", "deviation_bound", "corrected deviation bound", "lines", 1.6, "#2ca02c", "2", ""});
-    a.key = "top right";
-    PlotPanel b;
-    b.title = "torque peak";
-    b.xlabel = "soft degree ϱ [1/(N·m)]";
-    b.ylabel = "max|τ| [N·m]";
-    b.logx = b.logy = true;
-    b.series.push_back(
-        {"rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd", "", ""});
-    b.series.push_back(
-        {"rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b", "", ""});
-    b.key = "top left";
-    s.panels = {a, b};
-    out.push_back(s);
-  }
+  out.push_back(figure(
+      "steady_state_vs_rho", "Steady state of (23) against ϱ and its torque cost",
+      "steady_state_vs_rho.csv",
+      {rho_panel("steady-state error (r* − y_{ss})", "[rad]",
+                 {series("rho", "worst_equilibrium_error", "worst over the equilibrium set",
+                         "linespoints", 2.0, "#1f77b4"),
+                  series("rho", "abs_simulated_final_error", "|simulated from x0|", "linespoints",
+                         1.4, "#ff7f0e"),
+                  series("rho", "deviation_bound", "corrected deviation bound", "lines", 1.6,
+                         "#2ca02c", "2")},
+                 "top right"),
+       rho_panel("torque peak", "max|τ| [N·m]",
+                 {series("rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd"),
+                  series("rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b")},
+                 "top left")},
+      950, 900));
   (void)rep;
   return out;
 }

@@ -5,7 +5,8 @@
 // then, for the PD + load observer (26), omega_m_hat [rad/s] and T_dead_hat [N·m].
 // ref and tau are right-continuous (sim/simulate.hpp): with a sampled controller the tau of
 // a row at a sampling instant t_k is the torque held on [t_k, t_k + T_s); at a reference
-// edge a row holds the new level and the torque computed with it.
+// edge a row holds the new level and the torque computed with it; the last row (t_final)
+// what is in force up to the end, r(t_final⁻) and the last held torque.
 #include <string>
 #include <vector>
 

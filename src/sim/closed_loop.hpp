@@ -2,8 +2,8 @@
 // The closed loop as a hybrid system for integrate_dopri5 (mode = active piece of (2)),
 // with optional zero-order-hold execution of the controller.
 //
-// Sampled controller (sample_time T_s > 0): every t_k = k·T_s is a time stop; on_time_stop
-// at t_k evaluates the law at x(t_k), r(t_k) and holds it on [t_k, t_{k+1}). The
+// Sampled controller (sample_time T_s > 0): every t_k = k·T_s < t_final is a time stop;
+// on_time_stop at t_k evaluates the law at x(t_k), r(t_k) and holds it on [t_k, t_{k+1}). The
 // integrator calls on_time_stop before it records the samples at t_k, so torque(t_k, x)
 // returns the new held value: τ is recorded right-continuous (sim/simulate.hpp).
 #include <cmath>

@@ -16,9 +16,9 @@
 //   int    event_side(int i, int mode) const;     // sign of g_i while in `mode`
 //   int    mode_after(int i, int mode) const;
 //   double next_time_stop(double t) const;       // > t (ZOH samples, reference edges) or inf
-//   void   on_time_stop(double t, const State& x, int mode);  // called at every stop,
-//                                                // t_final included, BEFORE the samples
-//                                                // and step() at that time
+//   void   on_time_stop(double t, const State& x, int mode);  // at every stop before
+//                                                // t_final, BEFORE the samples and
+//                                                // step() at that time
 //   Status failure() const;                      // e.g. controller_singular
 //   void   clear_failure();                      // optional: forget a failure raised by
 //                                                // a trial stage (see below)
@@ -289,9 +289,11 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     // Output samples in (t, t_new]. At a time stop the system changes its input (a new ZOH
     // sample, a reference edge): the samples at the stop itself are taken after
     // on_time_stop below, so a recorded input is right-continuous, u(t_k) = u(t_k⁺).
-    // Output times within a few ulps below the stop count as at the stop.
-    // (An event located at the very end of a step that ends on a stop: both happen.)
-    const bool stops_here = hits_stop && (ev < 0 || s_hi >= 1.0);
+    // Output times within a few ulps below the stop count as at the stop. t_final is not
+    // a stop (nothing is applied after it): the last sample holds the input in force up to
+    // the end, u(t_final⁻). (An event located at the very end of a step that ends on a
+    // stop: both happen.)
+    const bool stops_here = hits_stop && t_new < t_final && (ev < 0 || s_hi >= 1.0);
     const double t_step0 = t;
     const double at_stop_below =
         stops_here ? t_new - 8 * 2.220446049250313e-16 * std::max(1.0, std::abs(t_new)) : t_new;
@@ -336,7 +338,6 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
       t = t_new;
       k1 = k7;
       if (stops_here) {
-        // Also at t_final when it is a stop, so the last sample follows the same rule.
         sys.on_time_stop(t, x, mode);
         f(t, x, k1);
       }

@@ -70,16 +70,18 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
                                pb.plant, pb.controller);
   };
   LoopState<double> X = initial_loop_state(pb);
-  auto record = [&](double t) {
+  // The last row holds what is in force up to the end: r(t_final⁻), the last held value.
+  auto record = [&](double t, bool at_end) {
+    const double r = at_end ? pb.reference.left_limit(t) : pb.reference(t);
     tr.t.push_back(t);
-    tr.ref.push_back(pb.reference(t));
-    const double tau = hold_every ? held : law(t, X);
+    tr.ref.push_back(r);
+    const double tau = hold_every ? held : law_r(r, X);
     tr.tau.push_back(tau);
     tr.x.push_back(X);
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
   };
   if (hold_every) held = law(0.0, X);
-  record(0.0);
+  record(0.0, false);
   int mode = int(contact_of(X[2] - pb.plant.N0 * X[0], pb.plant.alpha_l, pb.plant.alpha_r));
   for (long i = 1; i <= n && !singular; ++i) {
     const double t0 = double(i - 1) * h;
@@ -105,11 +107,11 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
     }
     // A new sample is held from t on (right-continuous τ); every held value counts in the
     // torque peak, as in the adaptive path (every sample instant is a step end there).
-    if (hold_every && i % hold_every == 0) {
+    if (hold_every && i % hold_every == 0 && i < n) {
       held = law(t, X);
       tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(held));
     }
-    if (i % out_every == 0 || i == n) record(t);
+    if (i % out_every == 0 || i == n) record(t, i == n);
     res.stats.t_end = t;
   }
   if (singular) res.stats.status = Status::controller_singular;

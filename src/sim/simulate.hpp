@@ -46,6 +46,9 @@ struct ContactEvent {
 //    exactly by identification's `input_hold: zoh` (src/identify/open_loop.hpp).
 //  * reference edge t_e (step, square wave): ref = r(t_e) (the new level) and tau is the
 //    law evaluated with it.
+//  * the last row, t_final: nothing is applied after it, so it holds what is in force up
+//    to the end, r(t_final⁻) and the torque held on [t_{N-1}, t_final) (a sample instant or
+//    an edge falling on t_final is not taken).
 // torque_peak_all_steps (and the torque_peak metric) is the max of |tau| over these
 // samples and the integrator's step ends, with the same convention.
 struct Trajectory {

@@ -4,7 +4,9 @@
 // a stiff gear, and the paper's Section IV problems, written out by value (the same numbers
 // as problems/paper_*.yaml) so the model/control/sim tests do not depend on the io layer.
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "control/controller.hpp"
@@ -23,6 +25,20 @@ inline PlantParams generic_plant() {
 // A stiff, realistic gear (identification tests: k ≈ 300–400 N·m/rad, logged at kHz rates).
 inline PlantParams stiff_gear() {
   return PlantParams{2e-4, 0.05, 0.01, 0.2, 10.0, 300.0, 400.0, 0.005, 0.003};
+}
+
+// A plant as a one-line YAML block "<key>: {J_m: 0.01, ...}\n" (problem files of the CLI
+// tests; %.17g reads back to the same doubles).
+inline std::string plant_block_yaml(const PlantParams& p, const std::string& key = "plant") {
+  const double v[9] = {p.J_m, p.J_l, p.c_m, p.c_l, p.N0, p.k_l, p.k_r, p.alpha_l, p.alpha_r};
+  const char* names[9] = {"J_m", "J_l", "c_m", "c_l", "N0", "k_l", "k_r", "alpha_l", "alpha_r"};
+  std::string s = key + ": {";
+  for (int i = 0; i < 9; ++i) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v[i]);
+    s += std::string(i ? ", " : "") + names[i] + ": " + buf;
+  }
+  return s + "}\n";
 }
 
 // Section IV: x0 = (2, 0.5, 10, 1), step r = 2.
