@@ -123,6 +123,7 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
                   {"iterations", s.iterations},
                   {"cost", json_number(s.cost)},
                   {"mismatch", json_number(s.mismatch)},
+                  {"model", s.hard_events ? "hard_events" : "smooth"},
                   {"termination", s.termination}});
   j["stages"] = st;
   j["hard_model_check"] = {{"rms_smooth", json_number(r.rms_smooth)},
@@ -133,6 +134,7 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["covariance_crosscheck"] = json_number(r.covariance_crosscheck);
   j["equation_error_note"] = r.equation_error_note;
   j["input_hold"] = to_string(pb.options.hold);
+  j["model"] = to_string(pb.options.model);
   j["plant"] = json::object();
   for (int i = 0; i < kNumPlantParams; ++i)
     j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);

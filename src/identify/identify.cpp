@@ -31,6 +31,10 @@ const char* to_string(LossType t) {
   return "none";
 }
 
+const char* to_string(IdentifyModel m) {
+  return m == IdentifyModel::hard_events ? "hard_events" : "smooth";
+}
+
 double fit_percent(const std::vector<double>& y, const std::vector<double>& yhat) {
   double mean = 0;
   for (double v : y) mean += v;
@@ -45,12 +49,17 @@ double fit_percent(const std::vector<double>& y, const std::vector<double>& yhat
 
 std::vector<PlantState<double>> simulate_log(const PlantParams& p, const ExperimentLog& log,
                                              const PlantState<double>& x0, InputHold hold,
-                                             int n_sub, const PlantModel& model) {
+                                             int n_sub, const PlantModel& model, bool events) {
   std::vector<PlantState<double>> out(log.size());
   PlantState<double> x = x0;
+  Contact mode = contact_of(x[2] - p.N0 * x[0], p.alpha_l, p.alpha_r);
   for (size_t k = 0; k < log.size(); ++k) {
     out[k] = x;
-    if (k + 1 < log.size())
+    if (k + 1 >= log.size()) break;
+    if (events)
+      advance_interval_events(x, mode, p, log.tau[k], log.tau[k + 1], log.t[k + 1] - log.t[k],
+                              n_sub, hold);
+    else
       advance_interval(x, p, model, log.tau[k], log.tau[k + 1], log.t[k + 1] - log.t[k], n_sub,
                        hold);
   }
@@ -165,7 +174,19 @@ class Fit {
   std::vector<SegmentSpec> make_segments();
   void initial_states();
   void update_weights();  // measurement weights from setups, continuity weights from Q
-  ceres::Solver::Summary solve(int stage, bool states_only = false);
+  ceres::Solver::Summary solve(int stage, bool states_only = false, bool events = false);
+  bool hard_events() const { return o_.model == IdentifyModel::hard_events; }
+  // Summary of a finished stage (smooth: with its smooth-vs-hard mismatch).
+  RhoStage stage_summary(const ceres::Solver::Summary& s, bool hard) {
+    RhoStage rs;
+    rs.rho = rho_;
+    rs.hard_events = hard;
+    rs.iterations = int(s.iterations.size()) - 1;
+    rs.cost = s.final_cost;
+    rs.termination = s.message;
+    rs.mismatch = hard ? 0.0 : mismatch();
+    return rs;
+  }
   double mismatch();
   double weighted_rms(const SegmentContext& c, bool robust);
   void reweight();
@@ -388,7 +409,7 @@ class ProgressCallback : public ceres::IterationCallback {
   double rho_;
 };
 
-ceres::Solver::Summary Fit::solve(int stage, bool states_only) {
+ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   // Sub-steps for the current estimates (the stiffness may have grown since the start).
   if (o_.substeps <= 0) {
     const PlantParams p = current_plant();
@@ -402,6 +423,7 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only) {
   }
   update_weights();
   ms_->context().model = PlantModel{DeadzoneKind::smooth, rho_};
+  ms_->context().events = events;
   ms_->build();
   if (states_only) ms_->problem().SetParameterBlockConstant(ms_->theta().data());
   ceres::Solver::Options so;
@@ -436,7 +458,9 @@ void Fit::segment_outputs(const SegmentContext& c, int s, std::vector<double>& r
 double Fit::mismatch() {
   SegmentContext hard = ms_->context();
   hard.model = PlantModel{DeadzoneKind::hard, 0.0};
-  const SegmentContext& smooth = ms_->context();
+  hard.events = hard_events();
+  SegmentContext smooth = ms_->context();
+  smooth.events = false;
   std::vector<double> r1, r2, o1, o2;
   double sum = 0, ssr = 0;
   long m = 0;
@@ -529,9 +553,10 @@ LogFit Fit::log_fit(int li) {
   f.x0 << x0[0], x0[1], x0[2], x0[3];
   const PlantParams p = current_plant();
   const PlantModel hard{DeadzoneKind::hard, 0.0};
-  f.simulated = simulate_log(p, log, f.x0, o_.hold, st.n_sub, hard);
+  f.simulated = simulate_log(p, log, f.x0, o_.hold, st.n_sub, hard, hard_events());
   SegmentContext hc = ms_->context();
   hc.model = hard;
+  hc.events = hard_events();
   std::vector<double> res, out;
   double sm = 0, sl = 0;
   for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
@@ -583,6 +608,7 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   c.fixed = p;
   c.slot.fill(-1);
   c.model = ms_->context().model;
+  c.events = ms_->context().events;
   c.hold = o_.hold;
   SegmentSpec sp;
   sp.log = &log;
@@ -606,7 +632,8 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   ceres::Solver::Summary sum;
   ceres::Solve(so, &pb, &sum);
   f.x0 << x0[0], x0[1], x0[2], x0[3];
-  f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0});
+  f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0},
+                             hard_events());
   set_fit_percent(f, log, p.N0);
   return f;
 }
@@ -655,13 +682,8 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   r.iterations += std::max(0, int(last.iterations.size()) - 1);
   for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
     last = solve(stage);
-    RhoStage rs;
-    rs.rho = rho_;
-    rs.iterations = int(last.iterations.size()) - 1;
-    rs.cost = last.final_cost;
-    rs.termination = last.message;
+    RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
-    rs.mismatch = mismatch();
     // Re-estimate the encoder noise only once the smooth model is close to the hard one:
     // residuals of a too-soft model would inflate it.
     if (rs.mismatch < 10.0) {
@@ -676,7 +698,11 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
          << " std errors";
       o_.progress(os.str());
     }
-    if (rs.mismatch < o_.mismatch_tol) {
+    // hard_events: the final solve fits the hard model itself, so the continuation only has
+    // to bring the estimates close (events_switch) — the high-ϱ stages, where every impact
+    // is a kink inside a sub-step and Levenberg–Marquardt creeps, are skipped.
+    if (rs.mismatch < (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch)
+                                     : o_.mismatch_tol)) {
       converged = true;
       break;
     }
@@ -684,22 +710,30 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   }
   // Final solve with the re-estimated weights (and the robust loss) at the last soft degree.
   ms_->context().loss = o_.loss;
-  if (o_.reweight || o_.loss != LossType::none) {
+  if (hard_events()) {  // the final solve on the hard model (2), event-located RK4
+    if (o_.reweight) reweight();
+    last = solve(int(r.stages.size()), false, true);
+    const RhoStage rs = stage_summary(last, true);
+    r.iterations += std::max(0, rs.iterations);
+    r.stages.push_back(rs);
+    if (o_.progress) {
+      std::ostringstream os;
+      os << "identify: hard-model stage (event-located RK4) done: " << rs.iterations
+         << " iterations, cost " << rs.cost;
+      o_.progress(os.str());
+    }
+  } else if (o_.reweight || o_.loss != LossType::none) {
     last = solve(int(r.stages.size()));
-    RhoStage rs;
-    rs.rho = rho_;
-    rs.iterations = int(last.iterations.size()) - 1;
-    rs.cost = last.final_cost;
-    rs.termination = last.message;
-    rs.mismatch = mismatch();
+    const RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
     r.stages.push_back(rs);
   }
 
-  // Hard-model check.
+  // Hard-model check (hard_events: the final model against plain RK4 on (2)).
   {
     SegmentContext hard = ms_->context();
     hard.model = PlantModel{DeadzoneKind::hard, 0.0};
+    hard.events = false;
     r.rms_smooth = weighted_rms(ms_->context(), true);
     r.rms_hard = weighted_rms(hard, true);
   }

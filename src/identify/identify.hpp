@@ -34,6 +34,7 @@ struct RhoStage {
   int iterations = 0;
   double cost = 0;          // ½ Σ r² at the stage's end
   double mismatch = 0;      // ‖r_smooth − r_hard‖/σ̂ at the stage's end [standard errors]
+  bool hard_events = false; // the stage fitted the hard model (2) (model: hard_events; rho unused)
   std::string termination;  // Ceres' message
 };
 
@@ -77,7 +78,7 @@ struct IdentifyResult {
   std::vector<RhoStage> stages;
   int iterations = 0;     // Levenberg–Marquardt iterations, all stages
   double wall_time = 0;   // [s]
-  double rms_smooth = 0;  // RMS of the weighted residuals, final smooth model
+  double rms_smooth = 0;  // RMS of the weighted residuals, final model (smooth, or hard_events)
   double rms_hard = 0;    // the same residuals recomputed with the hard model (2)
   std::string equation_error_note;
   std::vector<LogFit> fits;  // fitted logs, then validation logs
@@ -92,9 +93,11 @@ IdentifyResult identify(const std::vector<ExperimentLog>& logs, const IdentifyOp
 // fit % = 100 (1 − ‖y − ŷ‖/‖y − mean y‖).
 double fit_percent(const std::vector<double>& y, const std::vector<double>& yhat);
 
-// Free-run simulation of the open-loop plant through a log from x0 (every sample).
+// Free-run simulation of the open-loop plant through a log from x0 (every sample);
+// `events`: the hard model (2) by event-located RK4 (model is then ignored).
 std::vector<PlantState<double>> simulate_log(const PlantParams& p, const ExperimentLog& log,
                                              const PlantState<double>& x0, InputHold hold,
-                                             int n_sub, const PlantModel& model);
+                                             int n_sub, const PlantModel& model,
+                                             bool events = false);
 
 }  // namespace gts

@@ -28,6 +28,14 @@ struct FreeParameter {
 enum class LossType { none, huber, cauchy };
 const char* to_string(LossType t);
 
+// Model of the final solve. smooth: the continuation in ϱ ends on the smooth model T_s (3)
+// once it matches the hard one (mismatch_tol) and the hard model (2) is only checked.
+// hard_events: the continuation stops as soon as the mismatch is below events_switch, and
+// the final solve fits the hard model (2) itself, integrated by the event-located,
+// mode-locked RK4 of sim/rk4_events.hpp (differentiable at transversal contact switches).
+enum class IdentifyModel { smooth, hard_events };
+const char* to_string(IdentifyModel m);
+
 struct IdentifyOptions {
   PlantParams plant;                // fixed parameters' values (and fallback guesses)
   std::vector<FreeParameter> free;  // at least one
@@ -74,6 +82,8 @@ struct IdentifyOptions {
   double rho_factor = 10.0;  // [-]
   int max_rho_stages = 8;
   double mismatch_tol = 0.1;  // [standard errors]
+  IdentifyModel model = IdentifyModel::smooth;
+  double events_switch = 10.0;  // hard_events: leave the continuation below this mismatch [std errors]
 
   // --- solver ---
   int max_iterations = 100;  // Levenberg–Marquardt iterations per stage

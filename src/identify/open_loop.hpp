@@ -13,6 +13,7 @@
 
 #include "model/plant.hpp"
 #include "sim/rk4.hpp"
+#include "sim/rk4_events.hpp"
 
 namespace gts {
 
@@ -40,6 +41,35 @@ void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantMod
                             hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
   const double hs = h / double(n_sub);
   for (int j = 0; j < n_sub; ++j) rk4_step<T, 4>(f, double(j) * hs, x, hs);
+}
+
+// The same plant with the piece of the hard deadzone (2) locked to a contact mode: the system
+// of sim/rk4_events.hpp (time in T, so the torque ramp carries ds/dp after a crossing).
+template <class T, class P>
+struct OpenLoopLockedRhs {
+  const PlantParamsT<P>& p;
+  double tau0;
+  double tau_dot;
+  void rhs(const T& s, const PlantState<T>& x, Contact mode, PlantState<T>& dx) const {
+    const T tau = T(tau0) + tau_dot * s;
+    dx = plant_rhs_given_torque(x, tau, dead_piece(theta(x), p, mode), p);
+  }
+  T theta(const PlantState<T>& x) const { return x[2] - p.N0 * x[0]; }
+  T alpha_l() const { return T(p.alpha_l); }
+  T alpha_r() const { return T(p.alpha_r); }
+};
+
+// Advances x over one log interval with the hard deadzone (2), `n_sub` mode-locked RK4
+// steps with the contact switches located (sim/rk4_events.hpp); `mode` is the hybrid state
+// (the contact mode at the interval start, updated to the one at its end).
+template <class T, class P>
+void advance_interval_events(PlantState<T>& x, Contact& mode, const PlantParamsT<P>& p,
+                             double tau_k, double tau_k1, double h, int n_sub, InputHold hold,
+                             EventStepStats* stats = nullptr) {
+  const OpenLoopLockedRhs<T, P> f{p, tau_k, hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
+  const double hs = h / double(n_sub);
+  const EventStepOptions o;
+  for (int j = 0; j < n_sub; ++j) rk4_events_step<T, 4>(f, double(j) * hs, x, hs, mode, o, stats);
 }
 
 // Step-size rule for the sub-steps: the fastest mode of the linearised plant in contact,

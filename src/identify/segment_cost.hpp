@@ -32,6 +32,9 @@ struct SegmentContext {
   PlantParams fixed;                        // values of the fixed parameters
   std::array<int, kNumPlantParams> slot{};  // position in the free vector, or −1
   PlantModel model;                         // smooth T_s (3) with ϱ, or hard (2)
+  // Hard model (2) integrated by the event-located, mode-locked RK4 (sim/rk4_events.hpp):
+  // differentiable in the parameters and states (model.kind is then ignored).
+  bool events = false;
   InputHold hold = InputHold::zoh;
   LossType loss = LossType::none;
   double loss_scale = 3.0;
@@ -115,6 +118,8 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
   const PlantParamsT<T> p = assemble_params(c, theta);
   PlantState<T> x;
   x << x0[0], x0[1], x0[2], x0[3];
+  Contact mode = contact_of(value_of(T(x[2] - p.N0 * x[0])), value_of(p.alpha_l),
+                            value_of(p.alpha_r));
   const LossType loss = robust ? c.loss : LossType::none;
   int r = 0;
   for (int j = 0; j < s.count; ++j) {
@@ -129,8 +134,14 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
       res[r++] = robustify(T(s.w_omega_m) * (x[3] - L.omega_m[k]), loss, c.loss_scale);
     if (s.w_omega_l > 0)
       res[r++] = robustify(T(s.w_omega_l) * (x[1] - L.omega_l[k]), loss, c.loss_scale);
-    if (j + 1 < s.count || s.has_next)
-      advance_interval(x, p, c.model, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub, c.hold);
+    if (j + 1 < s.count || s.has_next) {
+      if (c.events)
+        advance_interval_events(x, mode, p, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub,
+                                c.hold);
+      else
+        advance_interval(x, p, c.model, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub,
+                         c.hold);
+    }
   }
   if (s.has_next) {
     PlantState<T> d;

@@ -47,6 +47,10 @@ const std::vector<IdKey>& id_keys() {
        "lower bound (0 for c, alpha; 1e-6·initial for J, N0, k)"},
       {"free.<name>.upper", "none", "SI",
        "upper bound (alpha_r: max measured theta, alpha_l: max −theta)"},
+      {"model", "smooth", "",
+       "final model: smooth (continuation in rho ends on T_s (3), hard (2) checked) or "
+       "hard_events (continuation until rho.events_switch, then the hard deadzone (2) "
+       "itself, event-located mode-locked RK4: needed for stiff gears)"},
       {"input_hold", "linear", "",
        "torque between samples: linear (continuous signal) or zoh (held command)"},
       {"use_speeds", "false", "",
@@ -72,6 +76,8 @@ const std::vector<IdKey>& id_keys() {
       {"rho.max_stages", "8", "-", "continuation stages at most"},
       {"rho.mismatch_tol", "0.1", "std errors",
        "stop hardening when ‖r_smooth − r_hard‖/σ is below this"},
+      {"rho.events_switch", "10", "std errors",
+       "model: hard_events: leave the continuation for the hard model below this mismatch"},
       {"solver.max_iterations", "100", "-", "Levenberg–Marquardt iterations per stage"},
       {"solver.function_tolerance", "1e-10", "-", "Ceres function tolerance"},
       {"solver.parameter_tolerance", "1e-10", "-", "Ceres parameter tolerance"},
@@ -167,7 +173,8 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   o.plant = parse_plant(root.child("plant"));
   const YNode id = root.child("identify");
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
-  check(id, {"logs", "synthetic", "validate", "free", "input_hold", "use_speeds", "segment_time",
+  check(id, {"logs", "synthetic", "validate", "free", "model", "input_hold", "use_speeds",
+             "segment_time",
              "substeps", "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
              "identifiability"});
 
@@ -240,6 +247,15 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   }
   if (o.free.empty()) free.fail("no free parameter");
 
+  if (id.has("model")) {
+    const std::string m = id.child("model").as_string();
+    if (m == "smooth")
+      o.model = IdentifyModel::smooth;
+    else if (m == "hard_events")
+      o.model = IdentifyModel::hard_events;
+    else
+      id.child("model").fail("got '" + m + "': expected smooth or hard_events");
+  }
   if (id.has("input_hold")) {
     const std::string h = id.child("input_hold").as_string();
     if (h == "linear")
@@ -298,7 +314,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   }
   if (id.has("rho")) {
     const YNode n = id.child("rho");
-    check(n, {"initial", "factor", "max_stages", "mismatch_tol"});
+    check(n, {"initial", "factor", "max_stages", "mismatch_tol", "events_switch"});
     o.rho_initial = positive(n.child("initial"), 0.0);
     o.rho_factor = positive(n.child("factor"), o.rho_factor);
     if (!(o.rho_factor > 1)) n.child("factor").fail("must be > 1");
@@ -308,6 +324,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
       o.max_rho_stages = int(v);
     }
     o.mismatch_tol = positive(n.child("mismatch_tol"), o.mismatch_tol);
+    o.events_switch = positive(n.child("events_switch"), o.events_switch);
   }
   if (id.has("solver")) {
     const YNode n = id.child("solver");

@@ -9,11 +9,12 @@
 // s ∈ (0, h) with g(RK4_locked(x, s)) = 0 is located by a safeguarded Newton iteration
 // (bracketed, bisection when Newton leaves the bracket) on the double values, and then one
 // final Newton step is carried out in the scalar type T:
-//     s_T = s − g_T(s) / ġ(s),   ġ(s) = θ̇ from the right-hand side at x(s),
-// so that for Jets s_T carries the implicit-function derivative ds/dp = −(∂g/∂p)/(∂g/∂s).
-// The state at the crossing is x(s) + ẋ(s)(s_T − s) (first order in s_T − s, whose value
-// is below root_tol·h), the mode is switched, and the rest h − s_T of the step is integrated
-// in the new mode (several crossings per step are handled in a loop).
+//     s_T = s − g_T(s) / ġ(s),   ġ(s) = ∂g/∂s of the discrete map (below),
+// so that for Jets s_T carries the implicit-function derivative ds/dp = −(∂g/∂p)/(∂g/∂s)
+// (ġ: the slope of the discrete map s ↦ g(RK4_locked(x, s)), by a central difference.) The
+// state at the crossing is RK4_locked(x, s_T) with the step in T, the mode is switched, and
+// the rest h − s_T of the step is integrated in the new mode (several crossings per step are
+// handled in a loop). The Jet derivatives are then those of the discrete map itself.
 //
 // Why: the vector field is continuous across the switching surface (both pieces vanish
 // there), so at a transversal crossing the saltation matrix is the identity and the flow is
@@ -219,6 +220,23 @@ void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double
         }
       }
       if (s >= best_s && best_which >= 0) continue;
+      // ∂e/∂s of the discrete map s ↦ e(RK4_locked(x, s)) by a central difference (one-sided
+      // near the ends): the RHS rate ė differs from it by O((ω s)^4), which at ω h = 0.25
+      // puts a 1e-5 relative error into ds/dp — and, because the discrete rest-of-step
+      // does not cancel ds exactly (O((ω h)²)), into the Jacobian.
+      {
+        const double eps = 1e-3 * h;
+        const double sp = std::min(s + eps, remv), sm = std::max(s - eps, 0.0);
+        if (sp > sm) {
+          State xq;
+          locked_step<T, N>(sys, tcT, x, k1, sp, mode, xq);
+          const double ep = value_of(exit_function<T>(sys, xq, mode, which));
+          locked_step<T, N>(sys, tcT, x, k1, sm, mode, xq);
+          const double em = value_of(exit_function<T>(sys, xq, mode, which));
+          const double slope = (ep - em) / (sp - sm);
+          if (slope < 0.0) rate = slope;
+        }
+      }
       // Final Newton step in T: s_T = s − e_T(s)/ė(s) carries ds/dp for Jets.
       const T eT = exit_function<T>(sys, xs, mode, which);
       T sT = T(s);
@@ -226,7 +244,10 @@ void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double
       if (rate < 0.0) {
         const T delta = -eT / rate;  // value ≈ 0, derivatives −(∂e/∂p)/ė
         sT = sT + delta;
-        xc = xs + dxs * delta;
+        // The crossing state of the discrete map, RK4_locked(x, s_T) with the step in T (not
+        // x(s) + ẋ(s)·δ: ∂RK4/∂s differs from ẋ by O((ω s)^4), an error of 1e-5 relative in
+        // the Jacobian at ω h = 0.25).
+        locked_step<T, N>(sys, tcT, x, k1, sT, mode, xc);
       }
       best_which = which;
       best_s = s;

@@ -1,0 +1,179 @@
+// Identification on the hard deadzone (2) itself (identify.model: hard_events): the
+// open-loop segment integrated by event-located, mode-locked RK4 (sim/rk4_events.hpp).
+//  * on the stiff gear (J_m 2e-4, J_l 0.05, N0 10, k 300/400, 2 kHz) the segment keeps
+//    order 4 with contacts, where plain RK4 on (2) does not;
+//  * the Jet Jacobian of a segment's residuals equals central differences;
+//  * on the paper plant's acceptance log it lands where the smooth continuation lands
+//    (two models of the same data) and meets the acceptance.
+#include <catch2/catch.hpp>
+#include <ceres/jet.h>
+
+#include <cmath>
+
+#include "identify/open_loop.hpp"
+#include "identify/segment_cost.hpp"
+#include "support/identify_cases.hpp"
+
+using namespace gts;
+using gts::test::acceptance_sensors;
+using gts::test::experiment;
+using gts::test::free_options;
+using gts::test::paper_pd_sine;
+
+namespace {
+PlantParams stiff_gear() {
+  PlantParams p;
+  p.J_m = 2e-4;
+  p.J_l = 0.05;
+  p.c_m = 0.01;
+  p.c_l = 0.2;
+  p.N0 = 10;
+  p.k_l = 300;
+  p.k_r = 400;
+  p.alpha_l = 0.005;
+  p.alpha_r = 0.003;
+  return p;
+}
+
+// 50 ms at 2 kHz of a torque that drives the gear through the gap into both flanks.
+ExperimentLog stiff_log() {
+  ExperimentLog log;
+  log.name = "stiff";
+  for (int k = 0; k <= 100; ++k) {
+    const double t = k / 2000.0;
+    log.t.push_back(t);
+    log.tau.push_back(0.4 * std::sin(2 * M_PI * 30 * t) + 0.05 * std::sin(2 * M_PI * 170 * t));
+    log.theta_m.push_back(0.0);
+    log.theta_l.push_back(0.0);
+  }
+  return log;
+}
+
+double max_theta_error(const std::vector<PlantState<double>>& a,
+                       const std::vector<PlantState<double>>& b, double N0) {
+  double e = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    e = std::max(e, std::abs(a[k][2] - b[k][2]));
+    e = std::max(e, std::abs(N0 * (a[k][0] - b[k][0])));
+  }
+  return e;
+}
+
+int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams& p) {
+  int n = 0;
+  for (size_t k = 1; k < x.size(); ++k)
+    n += contact_of(x[k][2] - p.N0 * x[k][0], p.alpha_l, p.alpha_r) !=
+         contact_of(x[k - 1][2] - p.N0 * x[k - 1][0], p.alpha_l, p.alpha_r);
+  return n;
+}
+}  // namespace
+
+TEST_CASE("identify: hard_events segment on the stiff gear keeps order 4", "[identify]") {
+  const PlantParams p = stiff_gear();
+  const ExperimentLog log = stiff_log();
+  const PlantState<double> x0 = PlantState<double>::Zero();
+  const PlantModel hard{DeadzoneKind::hard, 0.0};
+  const int n = rk4_substeps(std::max(p.k_l, p.k_r), p.J_m, p.J_l, p.N0, p.c_m, p.c_l, 5e-4);
+  REQUIRE(n == 4);
+  const auto ref = simulate_log(p, log, x0, InputHold::linear, 512 * n, hard, true);
+  const int changes = contact_changes(ref, p);
+  INFO("contact changes seen at the samples: " << changes);
+  REQUIRE(changes >= 4);
+  // Errors at n … 16n sub-steps per sample (n: the rule's step, ω h = 0.25). RK4 is not yet
+  // asymptotic at ω h = 0.25 (ratios 10, 9, 13, 15 towards 16), so the order is read on
+  // the finest pair.
+  double e[5], q[5];
+  for (int i = 0; i < 5; ++i) {
+    e[i] = max_theta_error(simulate_log(p, log, x0, InputHold::linear, n << i, hard, true), ref,
+                           p.N0);
+    q[i] = max_theta_error(simulate_log(p, log, x0, InputHold::linear, n << i, hard), ref, p.N0);
+  }
+  INFO("events: " << e[0] << ", " << e[1] << ", " << e[2] << ", " << e[3] << ", " << e[4]
+                  << " | plain RK4 on (2): " << q[0] << ", " << q[1] << ", " << q[2] << ", "
+                  << q[3] << ", " << q[4]);
+  CHECK(e[3] / e[4] > 13.0);  // order 4 (16)
+  CHECK(e[3] / e[4] < 19.0);
+  CHECK(e[0] / e[4] > 5000.0);  // 16^4 = 65536 asymptotically; 8^4 = 4096 would be order 3
+  CHECK(q[0] / q[4] < 4096.0);  // plain RK4 loses order at the kinks
+  CHECK(e[0] < 1e-6);           // far below the 3e-5 rad encoder noise at the rule's step
+  CHECK(q[0] > 50.0 * e[0]);
+}
+
+TEST_CASE("identify: hard_events segment Jacobian equals central differences", "[identify]") {
+  using J = ceres::Jet<double, 8>;  // 4 initial states + 4 backlash parameters
+  const PlantParams p = stiff_gear();
+  const ExperimentLog log = stiff_log();
+  SegmentContext c;
+  c.fixed = p;
+  c.slot.fill(-1);
+  for (int i = 0; i < 4; ++i) c.slot[5 + i] = i;  // k_l, k_r, alpha_l, alpha_r
+  c.events = true;
+  c.hold = InputHold::linear;
+  SegmentSpec s;
+  s.log = &log;
+  s.first = 0;
+  s.count = 100;
+  s.n_sub = 4;
+  s.w_theta_m = 1.0;
+  s.w_theta_l = 1.0;
+  const int m = s.num_residuals();
+  const double x0[4] = {0.0, 0.0, 0.0, 0.0};
+  const double th[4] = {p.k_l, p.k_r, p.alpha_l, p.alpha_r};
+  J xj[4], tj[4];
+  for (int i = 0; i < 4; ++i) {
+    xj[i] = J(x0[i], i);
+    tj[i] = J(th[i], 4 + i);
+  }
+  std::vector<J> rj(m);
+  REQUIRE(segment_residuals<J>(c, s, xj, nullptr, tj, rj.data()));
+  double worst = 0;
+  for (int d = 0; d < 8; ++d) {
+    double xp[4], xm[4], tp[4], tm[4];
+    for (int i = 0; i < 4; ++i) xp[i] = xm[i] = x0[i], tp[i] = tm[i] = th[i];
+    const double del = d < 4 ? (d % 2 ? 1e-6 : 1e-8) : 1e-6 * th[d - 4];  // speeds: 1e-6 rad/s
+    if (d < 4) xp[d] += del, xm[d] -= del;
+    else tp[d - 4] += del, tm[d - 4] -= del;
+    std::vector<double> rp(m), rm(m);
+    REQUIRE(segment_residuals<double>(c, s, xp, nullptr, tp, rp.data()));
+    REQUIRE(segment_residuals<double>(c, s, xm, nullptr, tm, rm.data()));
+    double num = 0, den = 0;
+    for (int r = 0; r < m; ++r) {
+      const double fd = (rp[r] - rm[r]) / (2 * del);
+      num = std::max(num, std::abs(rj[r].v[d] - fd));
+      den = std::max(den, std::abs(fd));
+    }
+    INFO("direction " << d << ": max |jet − fd| / max |fd| = " << num / den);
+    CHECK(num / den < 1e-6);
+    worst = std::max(worst, num / den);
+  }
+  INFO("worst " << worst);
+  CHECK(worst < 1e-6);
+}
+
+TEST_CASE("identify: hard_events on the acceptance log agrees with the smooth continuation",
+          "[identify]") {
+  const PlantParams truth;
+  const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
+  const std::vector<std::string> names = {"k_l", "k_r", "alpha_l", "alpha_r"};
+  IdentifyOptions o = free_options(truth, names, {2.0, 0.5, 0.5, 2.0});
+  const IdentifyResult smooth = identify({log}, o);
+  o.model = IdentifyModel::hard_events;
+  const IdentifyResult hard = identify({log}, o);
+  REQUIRE(smooth.status == Status::ok);
+  REQUIRE(hard.status == Status::ok);
+  REQUIRE(hard.stages.back().hard_events);
+  // The continuation stopped early (mismatch below events_switch), then the hard stage.
+  CHECK(hard.stages.size() < smooth.stages.size());
+  for (size_t i = 0; i < names.size(); ++i) {
+    const auto& eh = hard.estimates[i];
+    const auto& es = smooth.estimates[i];
+    const double t = plant_param(truth, plant_param_index(eh.name));
+    INFO(eh.name << ": hard_events " << eh.value << " ± " << eh.std << ", smooth " << es.value
+                 << " ± " << es.std);
+    // Two models of the same data: the smooth one at mismatch < 0.1 std errors.
+    CHECK(std::abs(eh.value - es.value) < 0.2 * es.std);
+    CHECK(std::abs(eh.value - t) < 3.0 * eh.std);
+    CHECK(std::abs(eh.value - t) / t < (i < 2 ? 0.005 : 0.02));  // issue 5 acceptance
+    CHECK(eh.std == Approx(es.std).epsilon(0.1));
+  }
+}
