@@ -11,29 +11,19 @@
 #include <cmath>
 
 #include "identify/open_loop.hpp"
+#include "support/stiff_gear.hpp"
 #include "identify/segment_cost.hpp"
 #include "support/identify_cases.hpp"
 
 using namespace gts;
+using gts::test::max_theta_error;
+using gts::test::stiff_gear;
 using gts::test::acceptance_sensors;
 using gts::test::experiment;
 using gts::test::free_options;
 using gts::test::paper_pd_sine;
 
 namespace {
-PlantParams stiff_gear() {
-  PlantParams p;
-  p.J_m = 2e-4;
-  p.J_l = 0.05;
-  p.c_m = 0.01;
-  p.c_l = 0.2;
-  p.N0 = 10;
-  p.k_l = 300;
-  p.k_r = 400;
-  p.alpha_l = 0.005;
-  p.alpha_r = 0.003;
-  return p;
-}
 
 // 50 ms at 2 kHz of a torque that drives the gear through the gap into both flanks.
 ExperimentLog stiff_log() {
@@ -49,15 +39,6 @@ ExperimentLog stiff_log() {
   return log;
 }
 
-double max_theta_error(const std::vector<PlantState<double>>& a,
-                       const std::vector<PlantState<double>>& b, double N0) {
-  double e = 0;
-  for (size_t k = 0; k < a.size(); ++k) {
-    e = std::max(e, std::abs(a[k][2] - b[k][2]));
-    e = std::max(e, std::abs(N0 * (a[k][0] - b[k][0])));
-  }
-  return e;
-}
 
 int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams& p) {
   int n = 0;

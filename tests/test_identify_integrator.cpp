@@ -9,23 +9,13 @@
 
 #include "identify/identify.hpp"
 #include "identify/open_loop.hpp"
+#include "support/stiff_gear.hpp"
 
 using namespace gts;
+using gts::test::max_theta_error;
+using gts::test::stiff_gear;
 
 namespace {
-PlantParams stiff_gear() {
-  PlantParams p;
-  p.J_m = 2e-4;
-  p.J_l = 0.05;
-  p.c_m = 0.01;
-  p.c_l = 0.2;
-  p.N0 = 10;
-  p.k_l = 300;
-  p.k_r = 400;
-  p.alpha_l = 0.005;
-  p.alpha_r = 0.003;
-  return p;
-}
 
 // A torque log at 2 kHz that pushes the gear back and forth through the gap.
 ExperimentLog torque_log(double T, double rate) {
@@ -41,15 +31,6 @@ ExperimentLog torque_log(double T, double rate) {
   return log;
 }
 
-double max_theta_error(const std::vector<PlantState<double>>& a,
-                       const std::vector<PlantState<double>>& b, double N0) {
-  double e = 0;
-  for (size_t k = 0; k < a.size(); ++k) {
-    e = std::max(e, std::abs(a[k][2] - b[k][2]));
-    e = std::max(e, std::abs(N0 * (a[k][0] - b[k][0])));
-  }
-  return e;
-}
 }  // namespace
 
 TEST_CASE("identify: RK4 sub-step rule on a stiff gear", "[identify]") {

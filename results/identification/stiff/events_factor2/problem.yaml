@@ -1,0 +1,11 @@
+# gts identify: the problem as run (after --set), from results/identification/stiff/problem_events_factor2.yaml
+name: identify_stiff_events_factor2
+plant: {J_m: 2.0e-4, J_l: 0.05, c_m: 0.01, c_l: 0.2, N0: 10, k_l: 300, k_r: 400, alpha_l: 0.005, alpha_r: 0.003}
+identify:
+  synthetic: {problem: ../../../problems/identify_stiff_gear_pd_fast_sine.yaml}
+  model: hard_events
+  free:
+    k_l: {initial: 600}
+    k_r: {initial: 200}
+    alpha_l: {initial: 0.0025}
+    alpha_r: {initial: 0.006}

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Monte Carlo of the stiff-gear identification (results/identification/README.md, the stiff
+# gear): results/identification/stiff/problem_events_factor2.yaml (factor-2 guesses,
+# model: hard_events) refitted on logs of the same trajectory with sensor seeds 1..N, one
+# `gts identify` per seed (so a partial run is usable), then a summary: bias, spread over
+# seeds against the mean robust / model std, 95 % coverage, largest error.
+# Writes results/identification/stiff/monte_carlo/{seed_<s>.json,summary.json,summary.md}.
+# Usage: bash scripts/identify_stiff_monte_carlo.sh [build/gts] [seeds] [first seed]
+set -euo pipefail
+GTS=${1:-build/gts}
+SEEDS=${2:-30}
+FIRST=${3:-1}
+OUT=results/identification/stiff/monte_carlo
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+mkdir -p "$OUT"
+for ((s = FIRST; s < FIRST + SEEDS; ++s)); do
+  sed "s/^  seed: .*/  seed: $s/" problems/identify_stiff_gear_pd_fast_sine.yaml >"$TMP/sim_$s.yaml"
+  sed "s#problem: ../../../problems/identify_stiff_gear_pd_fast_sine.yaml#problem: $TMP/sim_$s.yaml#" \
+    results/identification/stiff/problem_events_factor2.yaml >"$TMP/id_$s.yaml"
+  echo "== seed $s" >&2
+  "$GTS" identify "$TMP/id_$s.yaml" --out "$TMP/out_$s" --no-plots 2>/dev/null || true
+  cp "$TMP/out_$s/report.json" "$OUT/seed_$s.json"
+done
+/usr/bin/python3 scripts/identify_stiff_summary.py "$OUT"
