@@ -36,6 +36,13 @@ for name, t in truth.items():
                                    "largest_relative_error": worst}
     rows.append(f"| {name} | {t:g} | {mean:.7g} | {100*(mean-t)/t:+.4f} % | {spread:.3g} | {msd:.3g} | {spread/msd:.2f} | "
                 f"{100*cov:.0f} % | {msm:.3g} | {spread/msm:.2f} | {100*covm:.0f} % | {100*worst:.3f} % |")
+for s, r in runs:
+    if r["status"] != "ok":
+        errs = ", ".join(f"{n} {100*(r['estimates'][n]['value']-t)/t:+.3f} %" for n, t in truth.items())
+        rows.append("")
+        rows.append(f"seed {s}: status {r['status']} ({r['message'][:90]}…); errors {errs}")
+        summary.setdefault("not_ok", {})[str(s)] = {"status": r["status"], "message": r["message"],
+            "relative_errors": {n: (r["estimates"][n]["value"] - t) / t for n, t in truth.items()}}
 wt = sorted(r["wall_time"] for s, r in runs)
 rows.append("")
 rows.append(f"{len(ok)}/{len(runs)} runs with status ok; wall time per fit: median {wt[len(wt)//2]:.1f} s, "

@@ -13,6 +13,9 @@
 #include "identify/open_loop.hpp"
 #include "support/stiff_gear.hpp"
 #include "identify/segment_cost.hpp"
+#include "io/identify_problem.hpp"
+#include "io/yaml_util.hpp"
+#include "model/errors.hpp"
 #include "support/identify_cases.hpp"
 
 using namespace gts;
@@ -157,4 +160,29 @@ TEST_CASE("identify: hard_events on the acceptance log agrees with the smooth co
     CHECK(std::abs(eh.value - t) / t < (i < 2 ? 0.005 : 0.02));  // issue 5 acceptance
     CHECK(eh.std == Approx(es.std).epsilon(0.1));
   }
+}
+
+TEST_CASE("identify: the model key of problem files", "[identify]") {
+  const std::string head =
+      "plant: {J_m: 2.0e-4, J_l: 0.05, c_m: 0.01, c_l: 0.2, N0: 10, k_l: 300, k_r: 400, "
+      "alpha_l: 0.005, alpha_r: 0.003}\n"
+      "identify:\n  logs: [a.csv]\n  free: [k_l]\n";
+  const auto parse = [&](const std::string& extra) {
+    return parse_identify_problem(load_yaml_text(head + extra, "p.yaml"), "p", ".").options;
+  };
+  CHECK(parse("").model == IdentifyModel::smooth);  // the default
+  const IdentifyOptions o = parse("  model: hard_events\n  rho: {events_switch: 3}\n");
+  CHECK(o.model == IdentifyModel::hard_events);
+  CHECK(o.events_switch == 3.0);
+  try {
+    parse("  model: hard\n");
+    FAIL("no InputError");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    INFO(msg);
+    CHECK(msg.find("p.yaml") != std::string::npos);
+    CHECK(msg.find("model") != std::string::npos);
+    CHECK(msg.find("hard_events") != std::string::npos);  // names the choices
+  }
+  CHECK_THROWS_AS(parse("  rho: {events_switch: -1}\n"), InputError);
 }
