@@ -43,6 +43,18 @@ for s, r in runs:
         rows.append(f"seed {s}: status {r['status']} ({r['message'][:90]}…); errors {errs}")
         summary.setdefault("not_ok", {})[str(s)] = {"status": r["status"], "message": r["message"],
             "relative_errors": {n: (r["estimates"][n]["value"] - t) / t for n, t in truth.items()}}
+# Coverage over every run, the not-converged ones included (their estimates and std count).
+allr = [r for s, r in runs]
+cov_all = {n: sum(1 for r in allr if abs(r["estimates"][n]["value"] - t) <= 1.96 * r["estimates"][n]["std"]) / len(allr)
+           for n, t in truth.items()} if allr else {}
+acc_all = sum(1 for r in allr if all(abs(r["estimates"][n]["value"] - t) / t < (0.005 if n.startswith("k") else 0.02)
+                                    for n, t in truth.items()))
+summary["coverage95_all_runs"] = cov_all
+summary["accuracy_acceptance_all_runs"] = acc_all
+rows.append("")
+rows.append("over all runs (not converged included): robust 95 % coverage " +
+            ", ".join(f"{n} {100*c:.0f} %" for n, c in cov_all.items()) +
+            f"; k within 0.5 % and alpha within 2 %: {acc_all}/{len(allr)} runs")
 wt = sorted(r["wall_time"] for s, r in runs)
 rows.append("")
 rows.append(f"{len(ok)}/{len(runs)} runs with status ok; wall time per fit: median {wt[len(wt)//2]:.1f} s, "
