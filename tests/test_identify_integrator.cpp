@@ -9,12 +9,13 @@
 
 #include "identify/identify.hpp"
 #include "identify/open_loop.hpp"
-#include "support/paper_cases.hpp"
+#include "support/stiff_gear.hpp"
 
 using namespace gts;
+using gts::test::max_theta_error;
+using gts::test::stiff_gear;
 
 namespace {
-using test::stiff_gear;
 
 // A torque log at 2 kHz that pushes the gear back and forth through the gap.
 ExperimentLog torque_log(double T, double rate) {
@@ -30,15 +31,6 @@ ExperimentLog torque_log(double T, double rate) {
   return log;
 }
 
-double max_theta_error(const std::vector<PlantState<double>>& a,
-                       const std::vector<PlantState<double>>& b, double N0) {
-  double e = 0;
-  for (size_t k = 0; k < a.size(); ++k) {
-    e = std::max(e, std::abs(a[k][2] - b[k][2]));
-    e = std::max(e, std::abs(N0 * (a[k][0] - b[k][0])));
-  }
-  return e;
-}
 }  // namespace
 
 TEST_CASE("identify: RK4 sub-step rule on a stiff gear", "[identify]") {
