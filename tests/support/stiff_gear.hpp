@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "model/plant.hpp"
-#include "support/paper_cases.hpp"  // stiff_gear()
+#include "paper_cases.hpp"  // stiff_gear()
 
 namespace gts::test {
 
