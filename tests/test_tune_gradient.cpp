@@ -59,8 +59,9 @@ TuneProblem paper_like() {
   return p;
 }
 
+// The FL law's parameters (k, k_g = k_1, ϱ) of the design point u, in the scalar T.
 template <class T>
-void run_design(const TuneProblem& p, const T* u, SampledRun<T>& run) {
+ControllerParamsT<T> fl_params(const TuneProblem& p, const T* u) {
   Eigen::Matrix<T, 4, 1> k;
   T rho;
   p.design.gains(u, k, rho);
@@ -69,6 +70,12 @@ void run_design(const TuneProblem& p, const T* u, SampledRun<T>& run) {
   c.k = k;
   c.k_g = k[0];
   c.kp = c.kd = c.ks = T(0.0);
+  return c;
+}
+
+template <class T>
+void run_design(const TuneProblem& p, const T* u, SampledRun<T>& run) {
+  const ControllerParamsT<T> c = fl_params(p, u);
   ControllerSpec spec;
   simulate_sampled<T>(p.plant, p.plant, spec, c, p.scenarios[0].x0, p.reference, p.t_final,
                       p.solver.rk4_dt, 20, run);
@@ -213,14 +220,7 @@ TEST_CASE("rest rows: Jet derivatives agree with extended-precision central diff
   ControllerSpec spec;
   auto rest_of = [&](auto* u, double theta) {
     using T = std::remove_pointer_t<decltype(u)>;
-    Eigen::Matrix<T, 4, 1> k;
-    T rho;
-    p.design.gains(u, k, rho);
-    ControllerParamsT<T> c;
-    c.rho = rho;
-    c.k = k;
-    c.k_g = k[0];
-    c.kp = c.kd = c.ks = T(0.0);
+    const ControllerParamsT<T> c = fl_params(p, u);
     return rest_point<T>(theta, p.reference, p.plant, p.plant, spec, c, ht);
   };
   const double starts[2][N] = {{0.26, 0.29, 0.27, 0.28, 0.46},   // near the paper's design
