@@ -7,7 +7,8 @@
 # deflections of 1–4e-4 rad, at the noise level). About 350 contact changes in 5 s.
 # J_m = 2e-4 kg·m², J_l = 0.05 kg·m², N0 = 10, k_l = 300, k_r = 400 N·m/rad, gap
 # −0.005 … 0.003 rad; drive-train mode ≈ 1 700 rad/s. Logged at 2 kHz by the acceptance
-# sensors (2^16 / 2^18 counts/rev, 1e-5 rad noise, 1 % torque noise).
+# sensors (2^16 / 2^18 counts/rev, 1e-5 rad noise, 1 % torque noise), each encoder's count
+# grid at a random sub-count offset drawn from the seed.
 name: identify_stiff_gear_pd_fast_sine
 plant:
   J_m: 2.0e-4
@@ -30,4 +31,5 @@ sensor:
   noise_theta_m: 1.0e-5
   noise_theta_l: 1.0e-5
   noise_tau_relative: 0.01
+  encoder_phase: random   # each seed its own encoder grid offset (see results/identification/README.md)
   seed: 1

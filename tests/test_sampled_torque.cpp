@@ -198,8 +198,8 @@ TEST_CASE("A gts simulate --log of a sampled PD loop is reproduced by identify's
       const int n_sub = int(std::lround(h / 2e-5));  // RK4 sub-steps of 20 µs
       PlantState<double> xz(L.theta_l[k], L.omega_l[k], L.theta_m[k], L.omega_m[k]);
       PlantState<double> xl = xz;
-      advance_interval(xz, p, hard, L.tau[k], L.tau[k + 1], h, n_sub, InputHold::zoh);
-      advance_interval(xl, p, hard, L.tau[k], L.tau[k + 1], h, n_sub, InputHold::linear);
+      advance_interval(xz, p, hard, torque_piece(L.t, L.tau, k, InputHold::zoh), h, n_sub);
+      advance_interval(xl, p, hard, torque_piece(L.t, L.tau, k, InputHold::linear), h, n_sub);
       err_zoh = std::max({err_zoh, std::abs(xz[2] - L.theta_m[k + 1]),
                           std::abs(xz[0] - L.theta_l[k + 1])});
       err_linear = std::max({err_linear, std::abs(xl[2] - L.theta_m[k + 1]),

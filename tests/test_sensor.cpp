@@ -89,6 +89,39 @@ TEST_CASE("encoder quantisation: step 2π/counts, error at most π/counts", "[io
   CHECK(quantize_angle(1.234, 0) == 1.234);
 }
 
+TEST_CASE("encoder_phase random: a shifted grid, the same bound, other errors per seed", "[io]") {
+  const Trajectory tr = synthetic(20001, 1e-3);
+  SensorOptions s;
+  s.counts_motor = 4096;
+  s.counts_load = 1000;
+  s.random_encoder_phase = true;
+  const double qm = 2 * kPi / 4096;
+  const SensorLog a = sample_sensor(tr, s);
+  s.seed = 2;
+  const SensorLog b = sample_sensor(tr, s);
+  // The offset u of seed 1: every reading + u is a whole number of counts, the same u for all.
+  const double u = qm * std::ceil(a.theta_m[0] / qm) - a.theta_m[0];
+  double err = 0, off_grid = 0, differ = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    err = std::max(err, std::abs(a.theta_m[i] - tr.x[i][2]));
+    const double c = (a.theta_m[i] + u) / qm;
+    off_grid = std::max(off_grid, std::abs(c - std::round(c)));
+    differ += a.theta_m[i] != b.theta_m[i];
+  }
+  CHECK(err <= kPi / 4096 * (1 + 1e-9));  // still within half a count of the truth
+  CHECK(off_grid < 1e-6);
+  CHECK(u > 1e-6 * qm);                    // the grid is not the one through 0 …
+  CHECK(differ > 0.3 * double(a.size()));  // … and another seed shifts it elsewhere
+  // The noise draws are those of encoder_phase: zero (the torque channel is unchanged).
+  s.seed = 1;
+  s.random_encoder_phase = false;
+  s.noise_tau = 0.1;
+  const SensorLog z = sample_sensor(tr, s);
+  s.random_encoder_phase = true;
+  const SensorLog r = sample_sensor(tr, s);
+  CHECK(z.tau == r.tau);
+}
+
 TEST_CASE("sensor noise has the requested standard deviations", "[io]") {
   const size_t n = 200001;
   const Trajectory tr = synthetic(n, 1e-3, true);

@@ -17,7 +17,6 @@
 
 namespace gts {
 
-const char* to_string(InputHold h) { return h == InputHold::zoh ? "zoh" : "linear"; }
 
 const char* to_string(LossType t) {
   switch (t) {
@@ -57,11 +56,11 @@ std::vector<PlantState<double>> simulate_log(const PlantParams& p, const Experim
     out[k] = x;
     if (k + 1 >= log.size()) break;
     if (events)
-      advance_interval_events(x, mode, p, log.tau[k], log.tau[k + 1], log.t[k + 1] - log.t[k],
-                              n_sub, hold);
+      advance_interval_events(x, mode, p, torque_piece(log.t, log.tau, k, hold),
+                              log.t[k + 1] - log.t[k], n_sub);
     else
-      advance_interval(x, p, model, log.tau[k], log.tau[k + 1], log.t[k + 1] - log.t[k], n_sub,
-                       hold);
+      advance_interval(x, p, model, torque_piece(log.t, log.tau, k, hold), log.t[k + 1] - log.t[k],
+                       n_sub);
   }
   return out;
 }
@@ -805,9 +804,14 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     msg << " (" << u.note << ")";
   } else if (!converged) {
     r.status = Status::not_converged;
+    // The mismatch of the last continuation stage (with hard_events, r.stages ends with the
+    // hard-model stage, whose mismatch is 0 by construction).
+    const RhoStage& smooth_last = r.stages[r.stages.size() - (hard_events() ? 2 : 1)];
     msg << "continuation in rho stopped after " << o_.max_rho_stages
-        << " stages with smooth-vs-hard mismatch " << r.stages.back().mismatch
-        << " standard errors (tolerance " << o_.mismatch_tol << ")";
+        << " stages with smooth-vs-hard mismatch " << smooth_last.mismatch
+        << " standard errors (tolerance "
+        << (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch) : o_.mismatch_tol)
+        << ")";
   } else if (last.termination_type == ceres::FAILURE ||
              last.termination_type == ceres::USER_FAILURE) {
     r.status = Status::not_converged;

@@ -3,32 +3,26 @@
 // identification, templated on the scalar (double for simulation and checks, ceres::Jet
 // for the Jacobians of the multiple-shooting problem).
 //
-// Between two log samples t_k < t_{k+1} the torque is
-//   zoh:    τ(t) = τ_k                                   (a digital drive's held command)
-//   linear: τ(t) = τ_k + (τ_{k+1} − τ_k)(t − t_k)/(t_{k+1} − t_k)   (a continuous signal)
-// and the state is advanced by `n_sub` classical RK4 steps (sim/rk4.hpp) of equal size
+// Between two log samples t_k < t_{k+1} the torque is the piece of input_interpolation.hpp
+// (zoh, linear or cubic in the local time), and the state is advanced by `n_sub` classical RK4 steps (sim/rk4.hpp) of equal size
 // (t_{k+1} − t_k)/n_sub. The transmission torque is the hard deadzone (2) or the smooth
 // model T_s (3) with soft degree ϱ (PlantModel).
 #include <cmath>
 
+#include "identify/input_interpolation.hpp"
 #include "model/plant.hpp"
 #include "sim/rk4.hpp"
 #include "sim/rk4_events.hpp"
 
 namespace gts {
 
-enum class InputHold { zoh, linear };
-
-const char* to_string(InputHold h);
-
 template <class T, class P>
 struct OpenLoopRhs {
   const PlantParamsT<P>& p;
   const PlantModel& model;
-  double tau0;     // torque at the interval start      [N·m]
-  double tau_dot;  // its slope inside the interval     [N·m/s]
+  TorquePiece tau_s;  // the torque in the interval's local time  [N·m]
   void operator()(double s, const PlantState<T>& x, PlantState<T>& dx) const {
-    const T tau(tau0 + tau_dot * s);
+    const T tau(tau_s.at(s));
     dx = plant_rhs(x, tau, p, model);
   }
 };
@@ -36,9 +30,8 @@ struct OpenLoopRhs {
 // Advances x over one log interval of length h (local time s ∈ [0, h]).
 template <class T, class P>
 void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantModel& model,
-                      double tau_k, double tau_k1, double h, int n_sub, InputHold hold) {
-  const OpenLoopRhs<T, P> f{p, model, tau_k,
-                            hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
+                      const TorquePiece& tau, double h, int n_sub) {
+  const OpenLoopRhs<T, P> f{p, model, tau};
   const double hs = h / double(n_sub);
   for (int j = 0; j < n_sub; ++j) rk4_step<T, 4>(f, double(j) * hs, x, hs);
 }
@@ -48,10 +41,9 @@ void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantMod
 template <class T, class P>
 struct OpenLoopLockedRhs {
   const PlantParamsT<P>& p;
-  double tau0;
-  double tau_dot;
+  TorquePiece tau_s;
   void rhs(const T& s, const PlantState<T>& x, Contact mode, PlantState<T>& dx) const {
-    const T tau = T(tau0) + tau_dot * s;
+    const T tau = tau_s.at(s);
     dx = plant_rhs_given_torque(x, tau, dead_piece(theta(x), p, mode), p);
   }
   T theta(const PlantState<T>& x) const { return x[2] - p.N0 * x[0]; }
@@ -64,9 +56,9 @@ struct OpenLoopLockedRhs {
 // (the contact mode at the interval start, updated to the one at its end).
 template <class T, class P>
 void advance_interval_events(PlantState<T>& x, Contact& mode, const PlantParamsT<P>& p,
-                             double tau_k, double tau_k1, double h, int n_sub, InputHold hold,
+                             const TorquePiece& tau, double h, int n_sub,
                              EventStepStats* stats = nullptr) {
-  const OpenLoopLockedRhs<T, P> f{p, tau_k, hold == InputHold::linear ? (tau_k1 - tau_k) / h : 0.0};
+  const OpenLoopLockedRhs<T, P> f{p, tau};
   const double hs = h / double(n_sub);
   const EventStepOptions o;
   for (int j = 0; j < n_sub; ++j) rk4_events_step<T, 4>(f, double(j) * hs, x, hs, mode, o, stats);

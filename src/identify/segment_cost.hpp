@@ -136,11 +136,11 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
       res[r++] = robustify(T(s.w_omega_l) * (x[1] - L.omega_l[k]), loss, c.loss_scale);
     if (j + 1 < s.count || s.has_next) {
       if (c.events)
-        advance_interval_events(x, mode, p, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub,
-                                c.hold);
+        advance_interval_events(x, mode, p, torque_piece(L.t, L.tau, k, c.hold),
+                                L.t[k + 1] - L.t[k], s.n_sub);
       else
-        advance_interval(x, p, c.model, L.tau[k], L.tau[k + 1], L.t[k + 1] - L.t[k], s.n_sub,
-                         c.hold);
+        advance_interval(x, p, c.model, torque_piece(L.t, L.tau, k, c.hold), L.t[k + 1] - L.t[k],
+                         s.n_sub);
     }
   }
   if (s.has_next) {

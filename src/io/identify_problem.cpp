@@ -52,7 +52,9 @@ const std::vector<IdKey>& id_keys() {
        "hard_events (continuation until rho.events_switch, then the hard deadzone (2) "
        "itself, event-located mode-locked RK4: needed for stiff gears)"},
       {"input_hold", "linear", "",
-       "torque between samples: linear (continuous signal) or zoh (held command)"},
+       "torque between samples: linear (continuous signal), cubic (continuous signal, the "
+       "cubic through four samples: for torques with ringing near the log rate) or zoh (held "
+       "command)"},
       {"use_speeds", "false", "",
        "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
        "requested column missing → exit 2. Only for speeds measured independently of the "
@@ -265,8 +267,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
       o.hold = InputHold::linear;
     else if (h == "zoh")
       o.hold = InputHold::zoh;
+    else if (h == "cubic")
+      o.hold = InputHold::cubic;
     else
-      id.child("input_hold").fail("got '" + h + "': expected linear or zoh");
+      id.child("input_hold").fail("got '" + h + "': expected linear, cubic or zoh");
   } else {
     o.hold = InputHold::linear;
   }

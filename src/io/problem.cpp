@@ -400,6 +400,7 @@ SensorOptions parse_sensor(const YNode& node) {
   read_number(node, s, "noise_omega_l", o.noise_omega_l);
   read_number(node, s, "noise_tau", o.noise_tau);
   read_number(node, s, "noise_tau_relative", o.noise_tau_relative);
+  o.random_encoder_phase = read_choice(node, s, "encoder_phase", {"zero", "random"}, "zero") == "random";
   long seed = long(o.seed);
   read_integer(node, s, "seed", seed);
   o.seed = std::uint64_t(seed);

@@ -62,6 +62,10 @@ struct SensorOptions {
   double noise_tau = 0.0;           // std of additive noise on τ                 [N·m]
   double noise_tau_relative = 0.0;  // std of multiplicative noise on τ           [-]
   std::uint64_t seed = 1;           // std::mt19937_64 seed (same seed → same log)
+  // Position of each encoder's count grid relative to the angle's origin: false → the grid
+  // contains 0; true → shifted by a uniform fraction of one count drawn from the seed (a real
+  // encoder's zero is not aligned with the start position to a fraction of a count).
+  bool random_encoder_phase = false;
 };
 
 // A parsed problem file.

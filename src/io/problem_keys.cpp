@@ -99,6 +99,7 @@ const std::vector<KeyDoc>& problem_keys() {
       {"sensor.noise_omega_l", T::number, "0", "rad/s", R::nonnegative, "", "std of Gaussian noise on omega_l"},
       {"sensor.noise_tau", T::number, "0", "N·m", R::nonnegative, "", "std of additive Gaussian noise on tau"},
       {"sensor.noise_tau_relative", T::number, "0", "-", R::nonnegative, "", "std of relative Gaussian noise on tau (tau·(1 + n))"},
+      {"sensor.encoder_phase", T::choice, "zero", "", R::any, "", "zero: each encoder's count grid contains angle 0 | random: shifted by a uniform fraction of a count drawn from the seed (the quantisation error then differs between seeds of one trajectory)"},
       {"sensor.seed", T::integer, "1", "-", R::nonnegative, "", "seed of std::mt19937_64 (same seed → same log)"},
   };
   return keys;

@@ -50,6 +50,14 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
   const double period = 1.0 / s.rate;
   const long n_samples = long(std::floor((t_end - t0) * s.rate + 1e-9)) + 1;
   GaussianSource g(s.seed);
+  // Grid offsets u ∈ [0, q) of the two encoders: reading = q·round((θ + n + u)/q) − u. From
+  // their own generator, so the noise draws stay those of encoder_phase: zero.
+  double u_m = 0.0, u_l = 0.0;
+  if (s.random_encoder_phase) {
+    std::mt19937_64 r(s.seed ^ 0x9e3779b97f4a7c15ULL);
+    if (s.counts_motor > 0) u_m = double(r() >> 11) * 0x1.0p-53 * kTwoPi / double(s.counts_motor);
+    if (s.counts_load > 0) u_l = double(r() >> 11) * 0x1.0p-53 * kTwoPi / double(s.counts_load);
+  }
   size_t i = 0;  // tr.t[i] ≤ t_k < tr.t[i+1]
   for (long k = 0; k < n_samples; ++k) {
     const double tk = t0 + double(k) * period;
@@ -77,8 +85,8 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
     const double n_tm = g.next(), n_tl = g.next(), n_wm = g.next(), n_wl = g.next();
     const double n_ta = g.next(), n_tr = g.next();
     log.t.push_back(tk);
-    log.theta_m.push_back(quantize_angle(theta_m + s.noise_theta_m * n_tm, s.counts_motor));
-    log.theta_l.push_back(quantize_angle(theta_l + s.noise_theta_l * n_tl, s.counts_load));
+    log.theta_m.push_back(quantize_angle(theta_m + s.noise_theta_m * n_tm + u_m, s.counts_motor) - u_m);
+    log.theta_l.push_back(quantize_angle(theta_l + s.noise_theta_l * n_tl + u_l, s.counts_load) - u_l);
     log.omega_m.push_back(omega_m + s.noise_omega_m * n_wm);
     log.omega_l.push_back(omega_l + s.noise_omega_l * n_wl);
     log.tau.push_back(tau * (1.0 + s.noise_tau_relative * n_tr) + s.noise_tau * n_ta);
@@ -112,6 +120,7 @@ std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   md.push_back("sensor.noise_omega_l = " + num(s.noise_omega_l));
   md.push_back("sensor.noise_tau = " + num(s.noise_tau));
   md.push_back("sensor.noise_tau_relative = " + num(s.noise_tau_relative));
+  if (s.random_encoder_phase) md.push_back("sensor.encoder_phase = random");
   md.push_back("sensor.seed = " + std::to_string(s.seed));
   return md;
 }

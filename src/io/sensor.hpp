@@ -6,7 +6,8 @@
 //    taken exactly, otherwise states and τ are interpolated linearly between grid points;
 //  - angles: θ + n, n ~ N(0, noise_theta²), then encoder quantisation to the nearest
 //    multiple of q = 2π / counts (counts = 0: no quantisation), so |θ_log − θ| ≤ q/2 when
-//    the noise is zero;
+//    the noise is zero; with encoder_phase: random the grid is shifted by u ~ U[0, q) per
+//    encoder (drawn from the seed): θ_log = q·round((θ + n + u)/q) − u;
 //  - speeds: ω + n (not quantised: a speed estimate), n ~ N(0, noise_omega²);
 //  - torque: τ·(1 + n_rel) + n_abs, n_rel ~ N(0, noise_tau_relative²), n_abs ~ N(0, noise_tau²);
 //  - noise from std::mt19937_64(seed) through Box–Muller written here (std::normal_
