@@ -70,6 +70,10 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.sample_dt", "0.02", "s", "Ipopt: spacing of the per-sample constraints"},
       {"solver.print_level", "0", "-", "Ipopt: its own iteration output on stdout (5: per iteration)"},
       {"solver.mu_strategy", "monotone", "", "Ipopt: barrier parameter update, monotone | adaptive"},
+      {"solver.mu_init", "1e-4", "-", "Ipopt: initial barrier parameter"},
+      {"solver.trust_radius", "0", "-", "Ipopt: > 0: each start is a sequence of Ipopt solves with the design boxed to ± this (unit box) around the current point, the box grown when it binds and shrunk when a solve does not improve (0: one solve on the whole box)"},
+      {"solver.trust_inner_iter", "30", "-", "Ipopt: iterations per trust-region subproblem (solver.max_iter: per start, in all)"},
+      {"solver.ipopt_global", "false", "", "Ipopt: the first start is the best point of NLopt's global stage (global_algorithm, global_max_evals, seed)"},
       {"solver.screen_points", "0", "-", "quasi-random (Halton, seeded shift) screening of the design box with this many simulations (0: none): Ipopt starts from its best distinct points; NLopt (with local_starts > 1) adds them to its global stage's"},
       {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
@@ -317,6 +321,13 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     s.get("mu_strategy", o.mu_strategy);
     if (o.mu_strategy != "monotone" && o.mu_strategy != "adaptive")
       s.child("mu_strategy").fail("got '" + o.mu_strategy + "': expected monotone or adaptive");
+    s.get("mu_init", o.mu_init);
+    if (!(o.mu_init > 0)) s.child("mu_init").fail("must be > 0");
+    s.get("trust_radius", o.trust_radius);
+    if (!(o.trust_radius >= 0 && o.trust_radius <= 1)) s.child("trust_radius").fail("must be in [0, 1]");
+    s.get("trust_inner_iter", o.trust_inner_iter);
+    if (o.trust_inner_iter < 1) s.child("trust_inner_iter").fail("must be >= 1");
+    s.get("ipopt_global", o.ipopt_global);
     s.get("screen_points", o.screen_points);
     if (o.screen_points < 0) s.child("screen_points").fail("must be >= 0");
     s.get("local_starts", o.local_starts);

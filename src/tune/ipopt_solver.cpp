@@ -4,9 +4,11 @@
 #include <IpTNLP.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <random>
 #include <sstream>
 
+#include "tune/nlopt_solver.hpp"
 #include "tune/smooth_nlp.hpp"
 
 namespace gts::tune {
@@ -22,7 +24,16 @@ class TuneTnlp : public Ipopt::TNLP {
            const Stopwatch& clock, std::string stage, long* gradient_evals, long* evals_so_far,
            const BestTracker& tracker)
       : nlp_(nlp), x0_(std::move(x0)), control_(control), clock_(clock), stage_(std::move(stage)),
-        gradient_evals_(gradient_evals), evals_(evals_so_far), tracker_(tracker) {}
+        gradient_evals_(gradient_evals), evals_(evals_so_far), tracker_(tracker),
+        lo_(nlp.lower()), hi_(nlp.upper()) {}
+
+  // Trust-region subproblem: the design variables boxed to [lo, hi] (inside the unit box),
+  // and the objective multiplied by `scale` (Ipopt sees scale·f; the minimiser is the same).
+  void set_box(std::vector<double> lo, std::vector<double> hi) {
+    lo_ = std::move(lo);
+    hi_ = std::move(hi);
+  }
+  void set_objective_scale(double scale) { obj_scale_ = scale; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -35,10 +46,9 @@ class TuneTnlp : public Ipopt::TNLP {
   }
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
                        Number* g_u) override {
-    const auto lo = nlp_.lower(), hi = nlp_.upper();
     for (Index i = 0; i < n; ++i) {
-      x_l[i] = lo[size_t(i)];
-      x_u[i] = hi[size_t(i)];
+      x_l[i] = lo_[size_t(i)];
+      x_u[i] = hi_[size_t(i)];
     }
     for (Index j = 0; j < m; ++j) {
       g_l[j] = -1e19;
@@ -54,12 +64,12 @@ class TuneTnlp : public Ipopt::TNLP {
   }
   bool eval_f(Index n, const Number* x, bool, Number& f) override {
     if (!values(n, x)) return false;
-    f = f_;
+    f = obj_scale_ * f_;
     return true;
   }
   bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
     if (!derivatives(n, x)) return false;
-    std::copy(grad_.begin(), grad_.end(), grad);
+    for (Index i = 0; i < n; ++i) grad[i] = obj_scale_ * grad_[size_t(i)];
     return true;
   }
   bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
@@ -147,6 +157,8 @@ class TuneTnlp : public Ipopt::TNLP {
   long* gradient_evals_;
   long* evals_;
   const BestTracker& tracker_;
+  std::vector<double> lo_, hi_;
+  double obj_scale_ = 1.0;
   std::vector<double> xv_, xd_, g_, grad_, jac_, x_final_;
   double f_ = 0;
   bool ok_v_ = false, ok_d_ = false;
@@ -178,6 +190,128 @@ const char* status_name(Ipopt::SolverReturn s) {
   }
 }
 
+// The smooth program at x: objective and largest row (the constraint violation, ≤ 0 when
+// feasible). False when it cannot be evaluated.
+bool nlp_merit(const SmoothNlp& nlp, const std::vector<double>& x, double& f, double& viol) {
+  std::vector<double> g(size_t(nlp.m()));
+  if (!nlp.eval(x.data(), f, g.data())) return false;
+  viol = -1e300;
+  for (double v : g) viol = std::max(viol, v);
+  return true;
+}
+
+struct StartRun {
+  Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
+  std::vector<double> x;          // final point (empty: none)
+  long iterations = 0;
+  long value_evaluations = 0;
+  std::string note;               // trust-region summary
+};
+
+// One Ipopt solve from x0 on the whole box.
+StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app, const std::vector<double>& x0,
+                     const SolverControl& control, const Stopwatch& clock, const std::string& stage,
+                     long* gradient_evals, long* value_evals, const BestTracker& tracker) {
+  StartRun r;
+  Ipopt::SmartPtr<TuneTnlp> tnlp =
+      new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals, value_evals, tracker);
+  app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  r.status = tnlp->status();
+  r.x = tnlp->x_final();
+  r.iterations = tnlp->iterations();
+  r.value_evaluations = tnlp->value_evaluations();
+  return r;
+}
+
+// Trust region around Ipopt. Each subproblem is the smooth program with the design boxed to
+// x_k ± Δ (∩ the unit box), solved by Ipopt from x_k with at most trust_inner_iter
+// iterations and the objective scaled to 1 at x_k. Its result x⁺ is accepted when it is
+// feasible (largest row ≤ 1e-4: the rows are relative to their limits) and lowers the
+// objective, or, from an infeasible
+// x_k, lowers the violation; then Δ doubles if x⁺ lies on the box (up to 0.5), else stays.
+// A rejected x⁺ quarters Δ. Stops when Ipopt converges with no design variable on the trust
+// box (a KKT point of the program on the unit box: the box's multipliers are zero) and the
+// objective fell by at most 0.1 % in that subproblem, when Δ falls below 1e-6, or after
+// solver.max_iter Ipopt iterations in all.
+// Why: L-BFGS steps on this program are far longer than the region where its per-sample
+// rows are near-linear (the late trajectory's sensitivity is large); the filter line search
+// then accepts a jump into the hunting region and cannot return (results/tuning/README.md).
+StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
+                            const std::vector<double>& x0, const TuneProblem& p,
+                            const SolverControl& control, const Stopwatch& clock,
+                            const std::string& stage, long* gradient_evals, long* value_evals,
+                            const BestTracker& tracker) {
+  StartRun r;
+  const int nd = nlp.n_design();
+  const double vtol = 1e-4;  // rows are relative to their limits (Ipopt stops at 1e-7 in its own row scaling)
+  const std::vector<double> lo0 = nlp.lower(), hi0 = nlp.upper();
+  std::vector<double> x = x0;
+  double f = 0, v = 0;
+  if (!nlp_merit(nlp, x, f, v)) return r;
+  r.x = x;
+  double radius = p.solver.trust_radius;
+  int subproblems = 0, accepted = 0;
+  bool done = false;
+  while (r.iterations < p.solver.max_iter && radius >= 1e-6 && !control.interrupted()) {
+    std::vector<double> lo = lo0, hi = hi0;
+    for (int i = 0; i < nd; ++i) {
+      lo[size_t(i)] = std::max(lo0[size_t(i)], x[size_t(i)] - radius);
+      hi[size_t(i)] = std::min(hi0[size_t(i)], x[size_t(i)] + radius);
+    }
+    Ipopt::SmartPtr<TuneTnlp> tnlp =
+        new TuneTnlp(nlp, x, control, clock, stage, gradient_evals, value_evals, tracker);
+    tnlp->set_box(lo, hi);
+    tnlp->set_objective_scale(1.0 / std::max(std::abs(f), 1e-12));
+    app.Options()->SetIntegerValue(
+        "max_iter", int(std::min<long>(p.solver.trust_inner_iter, p.solver.max_iter - r.iterations)));
+    app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    ++subproblems;
+    r.iterations += std::max(1L, tnlp->iterations());
+    r.value_evaluations += tnlp->value_evaluations();
+    double f1 = 0, v1 = 0;
+    const std::vector<double>& x1 = tnlp->x_final();
+    const bool ok = !x1.empty() && nlp_merit(nlp, x1, f1, v1);
+    const bool better = ok && (v1 <= vtol ? (v > vtol || f1 < f) : (v > vtol && v1 < v));
+    if (p.solver.print_level > 0)  // with Ipopt's own output, on stdout
+      std::printf("trust region: radius %g, Ipopt status %d, objective %.6e -> %.6e, largest row "
+                  "%.3e -> %.3e: %s\n", radius, int(tnlp->status()), f, f1, v, v1,
+                  better ? "accepted" : "rejected");
+    if (!better) {
+      radius *= 0.25;
+      continue;
+    }
+    bool on_box = false;
+    for (int i = 0; i < nd; ++i) {
+      const double tol = 1e-6 * radius;
+      on_box |= (hi[size_t(i)] < hi0[size_t(i)] && x1[size_t(i)] >= hi[size_t(i)] - tol) ||
+                (lo[size_t(i)] > lo0[size_t(i)] && x1[size_t(i)] <= lo[size_t(i)] + tol);
+    }
+    // Converged off the trust box is a KKT point, but only to Ipopt's tolerances at the
+    // objective scale of the subproblem's start: when the objective fell by more than 0.1 %,
+    // re-solve at the new scale (else a variable held by a weak gradient at its bound sits
+    // ~μ/z inside it, e.g. 8 % of the objective on the shortened paper tune).
+    const bool settled = f - f1 <= 1e-3 * std::abs(f);
+    x = x1;
+    f = f1;
+    v = v1;
+    ++accepted;
+    if (converged(tnlp->status()) && !on_box && settled) {
+      done = true;
+      break;
+    }
+    if (on_box) radius = std::min(2.0 * radius, 0.5);
+  }
+  r.x = x;
+  r.status = done ? Ipopt::SUCCESS
+             : control.interrupted() ? Ipopt::USER_REQUESTED_STOP
+             : radius < 1e-6         ? Ipopt::STOP_AT_TINY_STEP
+                                     : Ipopt::MAXITER_EXCEEDED;
+  std::ostringstream os;
+  os << subproblems << " subproblems, " << accepted << " accepted, final radius " << radius;
+  r.note = os.str();
+  return r;
+}
+
 }  // namespace
 
 SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
@@ -202,11 +336,18 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   // Hundreds of rows share each epigraph variable: with the default initial barrier
   // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
   // to large s first; start with a small one.
-  app->Options()->SetNumericValue("mu_init", 1e-4);
+  app->Options()->SetNumericValue("mu_init", p.solver.mu_init);
   app->Options()->SetNumericValue("tol", p.solver.tol);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetNumericValue("acceptable_tol", 1e-5);
   app->Options()->SetIntegerValue("max_iter", p.solver.max_iter);
+  const bool trust = p.solver.trust_radius > 0;
+  if (trust) {
+    // Each subproblem starts at the current point: do not move it into the box's interior
+    // by more than a sliver (the default push, 1e-2, is larger than the epigraph variable).
+    app->Options()->SetNumericValue("bound_push", 1e-8);
+    app->Options()->SetNumericValue("bound_frac", 1e-8);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
     out.status = Status::not_converged;
     out.message = "Ipopt could not be initialised";
@@ -220,24 +361,47 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
     starts.push_back(p.design.unit_from_values(start ? *start
                                                : p.initial_values ? *p.initial_values
                                                                   : p.design.center_values()));
-  // The screening has its own tracker: the result is the best of Ipopt's final points only.
+  // The global stage and the screening have their own tracker: the result is the best of
+  // Ipopt's final points only.
+  std::string global_text;
+  long global_evals = 0;
+  if (p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0) {
+    BestTracker global_tracker;
+    UnitEvaluator global(p, global_tracker);
+    long it = 0;
+    nlopt_global_stage(p, control, global, global_tracker, it, global_text);
+    global_evals = global.evaluations();
+    if (const DesignEvaluation* b = global_tracker.best())
+      starts.push_back(p.design.unit_from_values(b->design.values));
+  }
   BestTracker screen_tracker;
   UnitEvaluator screen(p, screen_tracker);
   if (p.solver.screen_points > 0 && nd > 0) {
     screen_unit_box(screen, nd, p.solver.screen_points, p.solver.seed, control);
-    for (auto& u : best_distinct(screen.archive(), p.solver.multistart - int(starts.size()), 0.1))
-      starts.push_back(std::move(u));
+    for (auto& u : best_distinct(screen.archive(), p.solver.multistart, 0.1)) {
+      bool near = false;  // the global stage's point may be among the screening's best
+      for (const auto& q : starts) {
+        double d2 = 0;
+        for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - u[j]) * (q[j] - u[j]);
+        near |= d2 < 1e-2;
+      }
+      if (!near && int(starts.size()) < p.solver.multistart) starts.push_back(std::move(u));
+    }
   }
   while (int(starts.size()) < p.solver.multistart) starts.push_back(random_u());
-  const long screen_evals = screen.evaluations();
+  const long screen_evals = screen.evaluations() + global_evals;
   std::ostringstream desc;
   desc << "ipopt (limited-memory Hessian, mu_strategy " << p.solver.mu_strategy
-       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt << " s) × "
-       << starts.size() << " starts";
+       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt << " s";
+  if (trust)
+    desc << ", trust region from radius " << p.solver.trust_radius << ", "
+         << p.solver.trust_inner_iter << " iterations per subproblem";
+  desc << ") × " << starts.size() << " starts";
+  if (!global_text.empty()) desc << ", the first from the best point of " << global_text;
   if (p.solver.screen_points > 0) {
     long nf = 0;
     for (const auto& a : screen.archive()) nf += a.feasible ? 1 : 0;
-    desc << " from a screening of " << screen_evals << " designs (" << nf << " feasible";
+    desc << " from a screening of " << screen.evaluations() << " designs (" << nf << " feasible";
     if (screen_tracker.best_feasible()) desc << ", best " << screen_tracker.best_feasible()->objective;
     desc << ")";
   }
@@ -252,15 +416,18 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
     if (tries >= 20) continue;
     std::ostringstream stage;
     stage << "ipopt start " << k + 1 << "/" << starts.size();
-    Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage.str(),
-                                                  &out.gradient_evaluations, &value_evals, tracker);
-    app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-    value_evals += tnlp->value_evaluations();
-    out.iterations += tnlp->iterations();
-    desc << (k ? ", " : " ") << status_name(tnlp->status()) << " (" << tnlp->iterations() << " it";
-    if (!tnlp->x_final().empty()) {
-      const DesignEvaluation& e = eval(tnlp->x_final().data(), nd);
-      any_converged |= converged(tnlp->status());
+    const StartRun run =
+        trust ? trust_region_start(nlp, *app, x0, p, control, clock, stage.str(),
+                                   &out.gradient_evaluations, &value_evals, tracker)
+              : plain_start(nlp, *app, x0, control, clock, stage.str(), &out.gradient_evaluations,
+                            &value_evals, tracker);
+    value_evals += run.value_evaluations;
+    out.iterations += run.iterations;
+    desc << (k ? ", " : " ") << status_name(run.status) << " (" << run.iterations << " it";
+    if (!run.note.empty()) desc << ", " << run.note;
+    if (!run.x.empty()) {
+      const DesignEvaluation& e = eval(run.x.data(), nd);
+      any_converged |= converged(run.status);
       desc << ", " << (e.feasible ? "feasible " : "infeasible ") << e.objective;
     }
     desc << ")";

@@ -7,6 +7,11 @@
 // the problem's initial design (or the centre of the box), then points drawn uniformly in
 // the box by std::mt19937_64 seeded with `solver.seed`. Each start's result is re-evaluated
 // with the adaptive simulator (tune/evaluate.hpp), and the best feasible one is kept.
+// With solver.screen_points > 0 the starts after the first are the best distinct points of a
+// Halton screening of the box; with solver.ipopt_global the first start is the best point of
+// NLopt's global stage (the hybrid: the same global stage as the NLopt pipeline, Ipopt as
+// its local stage). With solver.trust_radius > 0 each start is a sequence of Ipopt solves in
+// a trust box around the current point (trust_region_start in ipopt_solver.cpp).
 #include "tune/solver_common.hpp"
 
 namespace gts::tune {

@@ -132,6 +132,25 @@ void check_nlopt_algorithms(const SolverOptions& o) {
   (void)l;
 }
 
+bool nlopt_global_stage(const TuneProblem& p, const SolverControl& control, UnitEvaluator& eval,
+                        BestTracker& tracker, long& iterations, std::string& description) {
+  check_nlopt_algorithms(p.solver);
+  Stopwatch clock;
+  const int n = p.design.num_free();
+  nlopt::srand(p.solver.seed);
+  Context ctx{&eval, &control, &clock, &tracker, "global", 0, 1, 0};
+  ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
+  std::vector<double> u = p.design.unit_from_values(p.initial_values ? *p.initial_values
+                                                                     : p.design.center_values());
+  std::string text;
+  const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
+  const nlopt::result r =
+      run_stage(g, p.solver.global_algorithm, ctx, p, u, p.solver.global_max_evals, false, text);
+  iterations += ctx.iteration;
+  description = text + " (" + std::to_string(ctx.stage_evals) + " evaluations)";
+  return r != nlopt::FORCED_STOP;
+}
+
 SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
                           const std::vector<double>* start) {
   check_nlopt_algorithms(p.solver);

@@ -16,6 +16,12 @@ namespace gts::tune {
 // Throws InputError for an unknown or unsuitable algorithm name.
 void check_nlopt_algorithms(const SolverOptions& o);
 
+// The global stage alone (solver.global_algorithm, global_max_evals, seed: the same run as
+// the first stage of solve_nlopt), on `eval`, whose tracker then holds its best point; for
+// Ipopt's hybrid mode (solver.ipopt_global). False when interrupted.
+bool nlopt_global_stage(const TuneProblem& p, const SolverControl& control, UnitEvaluator& eval,
+                        BestTracker& tracker, long& iterations, std::string& description);
+
 // `start`: optional starting values (all variables) for the local stage when the global
 // stage is skipped (global_max_evals = 0), e.g. warm starts along a Pareto front.
 SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,

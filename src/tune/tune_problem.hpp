@@ -77,6 +77,15 @@ struct SolverOptions {
   double sample_dt = 5e-3;           // spacing of the per-sample constraints           [s]
   int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
   std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
+  double mu_init = 1e-4;             // Ipopt's initial barrier parameter (ipopt_solver.cpp)
+  // Ipopt in a trust region (tune/ipopt_solver.hpp): each start is a sequence of Ipopt
+  // solves with the design boxed to ±radius (unit box) around the current point. 0: off
+  // (one Ipopt solve per start on the whole box).
+  double trust_radius = 0.0;
+  int trust_inner_iter = 30;         // Ipopt iterations per trust-region subproblem
+  // Ipopt's first start: the best point of NLopt's global stage (global_algorithm,
+  // global_max_evals, seed), i.e. the hybrid global + gradient-based local scheme.
+  bool ipopt_global = false;
   // Global screening: quasi-random points of the design box evaluated with the adaptive
   // simulation; the best distinct ones start Ipopt (and, with local_starts > 1, NLopt's
   // local runs). 0: none.
