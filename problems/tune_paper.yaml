@@ -47,10 +47,16 @@ solver:
   local_max_evals: 3000
   xtol_rel: 1.0e-5
   ftol_rel: 1.0e-5
-  # Ipopt (--solver ipopt): starts from the best distinct designs of a Halton screening
+  # Ipopt (--solver ipopt): the first start is the best point of the global stage above
+  # (ipopt_global), the others the best distinct designs of a Halton screening; each start
+  # runs Ipopt in a trust region (results/tuning/README.md, "NLopt and Ipopt")
   screen_points: 1000
   multistart: 4
-  max_iter: 150
+  ipopt_global: true
+  trust_radius: 0.05
+  trust_inner_iter: 30
+  max_iter: 600           # per start, over all its trust-region subproblems
+  mu_init: 1.0e-6
   mu_strategy: monotone   # adaptive: see results/tuning (feasible but worse here, fails the smooth short tune)
   rk4_dt: 0.001
   sample_dt: 0.02

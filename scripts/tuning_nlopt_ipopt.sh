@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# NLopt against Ipopt (trust region, hybrid start) on tune_paper: writes
+# results/tuning/nlopt_ipopt/ and its summary.md (results/tuning/README.md, "NLopt and Ipopt").
+# Needs results/tuning/report.json (the NLopt acceptance run, scripts/tuning_results.sh step 1).
+# About 2.5 minutes of CPU on one core.
+#   bash scripts/tuning_nlopt_ipopt.sh [build/gts]
+set -euo pipefail
+GTS=${1:-build/gts}
+OUT=results/tuning/nlopt_ipopt
+SIM=$(mktemp -d)   # scratch: CPU times
+trap 'rm -rf "$SIM"' EXIT
+mkdir -p "$OUT"
+run() { echo "== gts $*" >&2; /usr/bin/time -f "%U" -o "$SIM/cpu" "$GTS" "$@" || echo "(exit $?)" >&2; }
+# The design variables of a report, as a YAML list for design.initial.
+vars() { /usr/bin/python3 -c 'import json,sys; print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))' "$1"; }
+cpu() { tail -n 1 "$SIM/cpu" > "$OUT/$1/cpu_seconds.txt"; }  # user CPU [s]
+# 1. Ipopt on tune_paper.yaml as it stands: first start from NLopt's global stage (GN_ISRES,
+#    3000 evaluations, seed 1), three from the Halton screening, each in a trust region.
+run tune --solver ipopt --no-plots --out $OUT/ipopt_tr; cpu ipopt_tr
+# 2. Ipopt (trust region) started at NLopt's design: is NLopt's design a local optimum?
+run tune --solver ipopt --set solver.screen_points=0 --set solver.multistart=1 \
+    --set solver.max_iter=1500 --set "design.initial=$(vars results/tuning/report.json)" \
+    --no-plots --out $OUT/ipopt_tr_from_nlopt; cpu ipopt_tr_from_nlopt
+# 3. NLopt's local stage (LN_COBYLA with restarts) started at each Ipopt design.
+run tune --set solver.global_max_evals=0 --set "design.initial=$(vars $OUT/ipopt_tr/report.json)" \
+    --no-plots --out $OUT/nlopt_from_ipopt_tr; cpu nlopt_from_ipopt_tr
+run tune --set solver.global_max_evals=0 \
+    --set "design.initial=$(vars $OUT/ipopt_tr_from_nlopt/report.json)" \
+    --no-plots --out $OUT/nlopt_from_ipopt_tr_from_nlopt; cpu nlopt_from_ipopt_tr_from_nlopt
+# 4. The table (summary.md), with gts simulate of every written design.yaml against report.json.
+/usr/bin/python3 scripts/tuning_nlopt_ipopt_summary.py "$GTS" "$OUT" > "$OUT/summary.md"
+echo "wrote $OUT/summary.md" >&2
