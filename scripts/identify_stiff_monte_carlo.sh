@@ -6,11 +6,14 @@
 # seeds against the mean robust / model std, 95 % coverage, largest error.
 # Writes results/identification/stiff/monte_carlo/{seed_<s>.json,summary.json,summary.md}.
 # Usage: bash scripts/identify_stiff_monte_carlo.sh [build/gts] [seeds] [first seed]
+#   OUT=<folder> (default results/identification/stiff/monte_carlo) and
+#   SETS="--set identify.<key>=<value> ..." (overrides passed to every gts identify).
 set -euo pipefail
 GTS=${1:-build/gts}
 SEEDS=${2:-30}
 FIRST=${3:-1}
-OUT=results/identification/stiff/monte_carlo
+OUT=${OUT:-results/identification/stiff/monte_carlo}
+SETS=${SETS:-}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 mkdir -p "$OUT"
@@ -19,7 +22,7 @@ for ((s = FIRST; s < FIRST + SEEDS; ++s)); do
   sed "s#problem: ../../../problems/identify_stiff_gear_pd_fast_sine.yaml#problem: $TMP/sim_$s.yaml#" \
     results/identification/stiff/problem_events_factor2.yaml >"$TMP/id_$s.yaml"
   echo "== seed $s" >&2
-  "$GTS" identify "$TMP/id_$s.yaml" --out "$TMP/out_$s" --no-plots 2>/dev/null || true
+  "$GTS" identify "$TMP/id_$s.yaml" $SETS --out "$TMP/out_$s" --no-plots 2>/dev/null || true
   cp "$TMP/out_$s/report.json" "$OUT/seed_$s.json"
 done
 /usr/bin/python3 scripts/identify_stiff_summary.py "$OUT"
