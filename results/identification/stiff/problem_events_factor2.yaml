@@ -7,6 +7,7 @@ plant: {J_m: 2.0e-4, J_l: 0.05, c_m: 0.01, c_l: 0.2, N0: 10, k_l: 300, k_r: 400,
 identify:
   synthetic: {problem: ../../../problems/identify_stiff_gear_pd_fast_sine.yaml}
   model: hard_events
+  covariance: model   # the robust sandwich under-covers k on this gear (../README.md, the stiff gear)
   free:
     k_l: {initial: 600}
     k_r: {initial: 200}
