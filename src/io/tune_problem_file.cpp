@@ -57,7 +57,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.feasibility_tol", "0.001", "-", "a constraint counts as met within this fraction of its limit"},
       {"solver.theta_grid", "41", "-", "points of the equilibrium grid over each gap (rest analysis)"},
       {"solver.global_algorithm", "GN_ISRES", "", "NLopt global stage (GN_ISRES; GN_DIRECT_L, GN_CRS2_LM run inside AUGLAG)"},
-      {"solver.local_algorithm", "LN_COBYLA", "", "NLopt local stage (LN_COBYLA; LN_BOBYQA runs inside AUGLAG)"},
+      {"solver.local_algorithm", "LN_COBYLA", "", "NLopt local stage (LN_COBYLA; LN_BOBYQA runs inside AUGLAG; LD_SLSQP, LD_MMA, LD_CCSAQ: gradient-based, on Ipopt's smooth program with its forward-sensitivity derivatives, rk4_dt and sample_dt)"},
       {"solver.global_max_evals", "1500", "-", "evaluations of the global stage (0: skip it)"},
       {"solver.local_max_evals", "1500", "-", "evaluations of the local stage"},
       {"solver.population", "0", "-", "ISRES/CRS population (0: NLopt's default)"},
@@ -74,6 +74,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.trust_radius", "0", "-", "Ipopt: > 0: each start is a sequence of Ipopt solves with the design boxed to ± this (unit box) around the current point, the box grown when it binds and shrunk when a solve does not improve (0: one solve on the whole box)"},
       {"solver.trust_inner_iter", "30", "-", "Ipopt: iterations per trust-region subproblem (solver.max_iter: per start, in all)"},
       {"solver.ipopt_global", "false", "", "Ipopt: the first start is the best point of NLopt's global stage (global_algorithm, global_max_evals, seed)"},
+      {"solver.hessian", "limited_memory", "", "Ipopt: Hessian of the Lagrangian, exact_fd (central differences of the exact forward-sensitivity gradient, 2n gradient runs per iteration) | limited_memory (L-BFGS)"},
       {"solver.screen_points", "0", "-", "quasi-random (Halton, seeded shift) screening of the design box with this many simulations (0: none): Ipopt starts from its best distinct points; NLopt (with local_starts > 1) adds them to its global stage's"},
       {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
@@ -321,6 +322,9 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     s.get("mu_strategy", o.mu_strategy);
     if (o.mu_strategy != "monotone" && o.mu_strategy != "adaptive")
       s.child("mu_strategy").fail("got '" + o.mu_strategy + "': expected monotone or adaptive");
+    s.get("hessian", o.hessian);
+    if (o.hessian != "exact_fd" && o.hessian != "limited_memory")
+      s.child("hessian").fail("got '" + o.hessian + "': expected exact_fd or limited_memory");
     s.get("mu_init", o.mu_init);
     if (!(o.mu_init > 0)) s.child("mu_init").fail("must be > 0");
     s.get("trust_radius", o.trust_radius);

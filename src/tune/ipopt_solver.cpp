@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "tune/lagrangian_hessian.hpp"
 #include "tune/nlopt_solver.hpp"
 #include "tune/smooth_nlp.hpp"
 
@@ -22,10 +23,10 @@ class TuneTnlp : public Ipopt::TNLP {
  public:
   TuneTnlp(const SmoothNlp& nlp, std::vector<double> x0, const SolverControl& control,
            const Stopwatch& clock, std::string stage, long* gradient_evals, long* evals_so_far,
-           const BestTracker& tracker)
+           const BestTracker& tracker, bool exact_hessian)
       : nlp_(nlp), x0_(std::move(x0)), control_(control), clock_(clock), stage_(std::move(stage)),
         gradient_evals_(gradient_evals), evals_(evals_so_far), tracker_(tracker),
-        lo_(nlp.lower()), hi_(nlp.upper()) {}
+        exact_hessian_(exact_hessian), lo_(nlp.lower()), hi_(nlp.upper()) {}
 
   // Trust-region subproblem: the design variables boxed to [lo, hi] (inside the unit box),
   // and the objective multiplied by `scale` (Ipopt sees scale·f; the minimiser is the same).
@@ -40,7 +41,7 @@ class TuneTnlp : public Ipopt::TNLP {
     n = nlp_.n();
     m = nlp_.m();
     nnz_jac_g = n * m;
-    nnz_h_lag = 0;
+    nnz_h_lag = exact_hessian_ ? n * (n + 1) / 2 : 0;
     index_style = C_STYLE;
     return true;
   }
@@ -90,6 +91,24 @@ class TuneTnlp : public Ipopt::TNLP {
     if (!derivatives(n, x)) return false;
     std::copy(jac_.begin(), jac_.end(), values_out);
     return true;
+  }
+  // ∇²L by central differences of the exact ∇L (tune/lagrangian_hessian.hpp): the dense
+  // lower triangle, packed by rows. Ipopt sees obj_scale·f, so σ is scaled with it.
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele_hess, Index* iRow, Index* jCol, Number* values_out) override {
+    if (!exact_hessian_) return false;
+    if (!values_out) {
+      Index k = 0;
+      for (Index i = 0; i < n; ++i)
+        for (Index j = 0; j <= i; ++j, ++k) {
+          iRow[k] = i;
+          jCol[k] = j;
+        }
+      return k == nele_hess;
+    }
+    if (m != nlp_.m()) return false;
+    *gradient_evals_ += 2 * n;
+    return lagrangian_hessian_fd(nlp_, x, obj_scale_ * obj_factor, lambda, values_out);
   }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number obj,
@@ -157,6 +176,7 @@ class TuneTnlp : public Ipopt::TNLP {
   long* gradient_evals_;
   long* evals_;
   const BestTracker& tracker_;
+  bool exact_hessian_ = false;
   std::vector<double> lo_, hi_;
   double obj_scale_ = 1.0;
   std::vector<double> xv_, xd_, g_, grad_, jac_, x_final_;
@@ -211,10 +231,11 @@ struct StartRun {
 // One Ipopt solve from x0 on the whole box.
 StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app, const std::vector<double>& x0,
                      const SolverControl& control, const Stopwatch& clock, const std::string& stage,
-                     long* gradient_evals, long* value_evals, const BestTracker& tracker) {
+                     long* gradient_evals, long* value_evals, const BestTracker& tracker,
+                     bool exact_hessian) {
   StartRun r;
-  Ipopt::SmartPtr<TuneTnlp> tnlp =
-      new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals, value_evals, tracker);
+  Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals,
+                                                value_evals, tracker, exact_hessian);
   app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   r.status = tnlp->status();
   r.x = tnlp->x_final();
@@ -259,7 +280,8 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
       hi[size_t(i)] = std::min(hi0[size_t(i)], x[size_t(i)] + radius);
     }
     Ipopt::SmartPtr<TuneTnlp> tnlp =
-        new TuneTnlp(nlp, x, control, clock, stage, gradient_evals, value_evals, tracker);
+        new TuneTnlp(nlp, x, control, clock, stage, gradient_evals, value_evals, tracker,
+                     p.solver.hessian == "exact_fd");
     tnlp->set_box(lo, hi);
     tnlp->set_objective_scale(1.0 / std::max(std::abs(f), 1e-12));
     app.Options()->SetIntegerValue(
@@ -331,7 +353,9 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  const bool exact_hessian = p.solver.hessian == "exact_fd";
+  app->Options()->SetStringValue("hessian_approximation",
+                                 exact_hessian ? "exact" : "limited-memory");
   app->Options()->SetStringValue("mu_strategy", p.solver.mu_strategy);
   // Hundreds of rows share each epigraph variable: with the default initial barrier
   // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
@@ -357,7 +381,9 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   // of the screening of the box, or seeded random points without screening.
   std::vector<std::vector<double>> starts;
   const bool explicit_start = start || p.initial_values;
-  if (explicit_start || p.solver.screen_points <= 0)
+  const bool use_global = p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0;
+  // Without screening the first start is the box centre, or the global stage's best point.
+  if (explicit_start || (p.solver.screen_points <= 0 && !use_global))
     starts.push_back(p.design.unit_from_values(start ? *start
                                                : p.initial_values ? *p.initial_values
                                                                   : p.design.center_values()));
@@ -365,7 +391,7 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   // Ipopt's final points only.
   std::string global_text;
   long global_evals = 0;
-  if (p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0) {
+  if (use_global) {
     BestTracker global_tracker;
     UnitEvaluator global(p, global_tracker);
     long it = 0;
@@ -391,7 +417,8 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   while (int(starts.size()) < p.solver.multistart) starts.push_back(random_u());
   const long screen_evals = screen.evaluations() + global_evals;
   std::ostringstream desc;
-  desc << "ipopt (limited-memory Hessian, mu_strategy " << p.solver.mu_strategy
+  desc << "ipopt (" << (exact_hessian ? "exact_fd" : "limited-memory")
+       << " Hessian, mu_strategy " << p.solver.mu_strategy
        << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt << " s";
   if (trust)
     desc << ", trust region from radius " << p.solver.trust_radius << ", "
@@ -420,7 +447,7 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
         trust ? trust_region_start(nlp, *app, x0, p, control, clock, stage.str(),
                                    &out.gradient_evaluations, &value_evals, tracker)
               : plain_start(nlp, *app, x0, control, clock, stage.str(), &out.gradient_evaluations,
-                            &value_evals, tracker);
+                            &value_evals, tracker, exact_hessian);
     value_evals += run.value_evaluations;
     out.iterations += run.iterations;
     desc << (k ? ", " : " ") << status_name(run.status) << " (" << run.iterations << " it";

@@ -63,7 +63,9 @@ struct SolverOptions {
   int theta_grid = 41;               // equilibrium grid points over each scenario's gap
   // NLopt: a global stage, then a local one from its best point.
   std::string global_algorithm = "GN_ISRES";  // GN_ISRES, or GN_DIRECT_L/GN_CRS2_LM in AUGLAG
-  std::string local_algorithm = "LN_COBYLA";  // LN_COBYLA, or LN_BOBYQA in AUGLAG
+  // LN_COBYLA, or LN_BOBYQA in AUGLAG; or LD_SLSQP / LD_MMA / LD_CCSAQ on the smooth
+  // program of the Ipopt adapter (tune/smooth_nlp.hpp, exact derivatives)
+  std::string local_algorithm = "LN_COBYLA";
   long global_max_evals = 1500;
   long local_max_evals = 1500;
   long population = 0;               // ISRES/CRS population; 0: NLopt's default
@@ -78,6 +80,9 @@ struct SolverOptions {
   int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
   std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
   double mu_init = 1e-4;             // Ipopt's initial barrier parameter (ipopt_solver.cpp)
+  // Ipopt's Hessian of the Lagrangian: exact_fd (central differences of the exact
+  // forward-sensitivity gradient, tune/lagrangian_hessian.hpp) | limited_memory (L-BFGS).
+  std::string hessian = "limited_memory";
   // Ipopt in a trust region (tune/ipopt_solver.hpp): each start is a sequence of Ipopt
   // solves with the design boxed to ±radius (unit box) around the current point. 0: off
   // (one Ipopt solve per start on the whole box).
