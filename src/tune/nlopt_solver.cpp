@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "tune/smooth_nlp.hpp"
 
 namespace gts::tune {
 
@@ -116,6 +118,204 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   }
 }
 
+
+// Gradient-based local stage (solver.local_algorithm LD_SLSQP, LD_MMA or LD_CCSAQ) on the
+// smooth program of the Ipopt adapter (tune/smooth_nlp.hpp): variables (u, s), the same
+// epigraph objective, per-sample and per-θ rows g ≤ 0 as one vector constraint, and the same
+// forward-sensitivity derivatives. NLopt asks for f and g at the same point in two calls:
+// one eval_derivatives per point, cached.
+bool smooth_local(nlopt::algorithm a) {
+  return a == nlopt::LD_SLSQP || a == nlopt::LD_MMA || a == nlopt::LD_CCSAQ;
+}
+
+struct SmoothContext {
+  const SmoothNlp* nlp;
+  const SolverControl* control;
+  const Stopwatch* clock;
+  const BestTracker* tracker;
+  std::vector<double> x, grad, g, jac;
+  double f = 0;
+  bool ok = false;
+  long gradient_evals = 0;
+  bool at(const double* xx) {
+    const size_t n = size_t(nlp->n());
+    if (x.size() == n && std::equal(x.begin(), x.end(), xx)) return ok;
+    x.assign(xx, xx + n);
+    grad.resize(n);
+    g.resize(size_t(nlp->m()));
+    jac.resize(size_t(nlp->m()) * n);
+    ok = nlp->eval_derivatives(xx, f, grad.data(), g.data(), jac.data());
+    ++gradient_evals;
+    if (control->progress) {
+      Progress pr;
+      pr.stage = "local (smooth)";
+      pr.iteration = gradient_evals;
+      pr.evaluations = gradient_evals;
+      pr.objective = tracker->best_objective();
+      pr.current = f;
+      pr.violation = ok ? *std::max_element(g.begin(), g.end()) : HUGE_VAL;
+      pr.elapsed = clock->seconds();
+      control->progress(pr);
+    }
+    return ok;
+  }
+};
+
+double smooth_objective_cb(unsigned n, const double* x, double* grad, void* data) {
+  auto& c = *static_cast<SmoothContext*>(data);
+  if (c.control->interrupted()) throw nlopt::forced_stop();
+  // A point where the law is singular: an objective NLopt's line searches back off from.
+  if (!c.at(x)) {
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return HUGE_VAL;
+  }
+  if (grad) std::copy(c.grad.begin(), c.grad.end(), grad);
+  return c.f;
+}
+
+void smooth_constraints_cb(unsigned m, double* result, unsigned n, const double* x, double* grad,
+                           void* data) {
+  auto& c = *static_cast<SmoothContext*>(data);
+  if (c.control->interrupted()) throw nlopt::forced_stop();
+  if (!c.at(x)) {
+    std::fill(result, result + m, HUGE_VAL);
+    if (grad) std::fill(grad, grad + size_t(m) * n, 0.0);
+    return;
+  }
+  std::copy(c.g.begin(), c.g.end(), result);
+  if (grad) std::copy(c.jac.begin(), c.jac.end(), grad);  // row-major m × n, as NLopt wants
+}
+
+// One NLopt solve of the smooth program from x with the design boxed to [lo, hi]: x receives
+// NLopt's point (SLSQP: the best point it saw within the row tolerance).
+nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothContext& ctx,
+                           const std::vector<double>& lo, const std::vector<double>& hi,
+                           long max_evals, std::vector<double>& x) {
+  const SmoothNlp& nlp = *ctx.nlp;
+  nlopt::opt opt(alg, unsigned(nlp.n()));
+  opt.set_lower_bounds(lo);
+  opt.set_upper_bounds(hi);
+  opt.set_min_objective(smooth_objective_cb, &ctx);
+  // Rows are relative to their limits (or references): the same 1e-7 Ipopt's
+  // constr_viol_tol asks.
+  opt.add_inequality_mconstraint(smooth_constraints_cb, &ctx, std::vector<double>(size_t(nlp.m()), 1e-7));
+  opt.set_xtol_rel(p.solver.xtol_rel);
+  opt.set_ftol_rel(p.solver.ftol_rel);
+  opt.set_maxeval(int(std::max(1L, max_evals)));
+  double f = 0;
+  try {
+    return opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::runtime_error&) {
+    return nlopt::FAILURE;
+  }
+}
+
+// The gradient-based local stage from design u (unit box); u receives the final design.
+// solver.trust_radius = 0: one solve on the whole box. > 0: the trust region of the Ipopt
+// adapter (tune/ipopt_solver.cpp, trust_region_start) around NLopt: each subproblem boxes
+// the design to x_k ± Δ with at most solver.trust_inner_iter derivative evaluations; its
+// point is accepted when feasible (largest row ≤ 1e-4) and lower, or less violating from an
+// infeasible x_k; Δ doubles when the point lies on the box (up to 0.5), a rejection quarters
+// it. Converged: NLopt stopped on its tolerances off the trust box with < 0.1 % change of the
+// objective. Returns NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED
+// when the budget solver.local_max_evals ran out); `gradient_evals` counts derivative
+// evaluations, `note` summarises the trust region.
+nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
+                               const SolverControl& control, const Stopwatch& clock,
+                               const BestTracker& tracker, std::vector<double>& u,
+                               long& gradient_evals, std::string& note) {
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  if (!nlp.start_point(u, x)) return nlopt::FAILURE;
+  SmoothContext ctx{&nlp, &control, &clock, &tracker, {}, {}, {}, {}, 0, false, 0};
+  const std::vector<double> lo0 = nlp.lower(), hi0 = nlp.upper();
+  nlopt::result r = nlopt::FAILURE;
+  if (p.solver.trust_radius <= 0) {
+    r = smooth_solve(alg, p, ctx, lo0, hi0, p.solver.local_max_evals, x);
+    // SLSQP returns the best point it saw within the row tolerance, also when its iterates
+    // ended far outside the feasible set: then its stopping test certifies nothing.
+    if (ctx.ok && !ctx.g.empty()) {
+      const double last = *std::max_element(ctx.g.begin(), ctx.g.end());
+      if (last > 1e-4 && r != nlopt::FORCED_STOP) {
+        std::ostringstream os;
+        os << "the last iterate is infeasible, largest row " << last << "; returned its best feasible point";
+        note = os.str();
+        r = nlopt::FAILURE;
+      }
+    }
+  } else {
+    const int nd = nlp.n_design();
+    const double vtol = 1e-4;
+    auto merit = [&](const std::vector<double>& y, double& f, double& v) {
+      std::vector<double> g(size_t(nlp.m()));
+      if (!nlp.eval(y.data(), f, g.data())) return false;
+      v = *std::max_element(g.begin(), g.end());
+      return true;
+    };
+    double f = 0, v = 0;
+    if (!merit(x, f, v)) return nlopt::FAILURE;
+    double radius = p.solver.trust_radius;
+    int subproblems = 0, accepted = 0;
+    bool done = false;
+    r = nlopt::MAXEVAL_REACHED;
+    while (ctx.gradient_evals < p.solver.local_max_evals && radius >= 1e-6) {
+      std::vector<double> lo = lo0, hi = hi0;
+      for (int i = 0; i < nd; ++i) {
+        lo[size_t(i)] = std::max(lo0[size_t(i)], x[size_t(i)] - radius);
+        hi[size_t(i)] = std::min(hi0[size_t(i)], x[size_t(i)] + radius);
+      }
+      std::vector<double> x1 = x;
+      const long left = p.solver.local_max_evals - ctx.gradient_evals;
+      const nlopt::result rs = smooth_solve(alg, p, ctx, lo, hi, std::min<long>(p.solver.trust_inner_iter, left), x1);
+      ++subproblems;
+      if (rs == nlopt::FORCED_STOP) {
+        r = rs;
+        break;
+      }
+      double f1 = 0, v1 = 0;
+      const bool ok = merit(x1, f1, v1);
+      const bool better = ok && (v1 <= vtol ? (v > vtol || f1 < f) : (v > vtol && v1 < v));
+      if (p.solver.print_level > 0)
+        std::printf("trust region (NLopt): radius %g, result %s, objective %.6e -> %.6e, largest "
+                    "row %.3e -> %.3e: %s\n", radius, nlopt_result_to_string(nlopt_result(rs)), f,
+                    f1, v, v1, better ? "accepted" : "rejected");
+      if (!better) {
+        radius *= 0.25;
+        continue;
+      }
+      bool on_box = false;
+      for (int i = 0; i < nd; ++i) {
+        const double tol = 1e-6 * radius;
+        on_box |= (hi[size_t(i)] < hi0[size_t(i)] && x1[size_t(i)] >= hi[size_t(i)] - tol) ||
+                  (lo[size_t(i)] > lo0[size_t(i)] && x1[size_t(i)] <= lo[size_t(i)] + tol);
+      }
+      const bool settled = f - f1 <= 1e-3 * std::abs(f);
+      const bool stopped = rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
+      x = x1;
+      f = f1;
+      v = v1;
+      ++accepted;
+      if (stopped && !on_box && settled) {
+        done = true;
+        r = nlopt::SUCCESS;
+        break;
+      }
+      if (on_box) radius = std::min(2.0 * radius, 0.5);
+    }
+    if (!done && r != nlopt::FORCED_STOP && radius < 1e-6) r = nlopt::ROUNDOFF_LIMITED;
+    std::ostringstream os;
+    os << subproblems << " subproblems, " << accepted << " accepted, final radius " << radius;
+    note = os.str();
+  }
+  gradient_evals = ctx.gradient_evals;
+  u.assign(x.begin(), x.begin() + nlp.n_design());
+  return r;
+}
+
 }  // namespace
 
 void check_nlopt_algorithms(const SolverOptions& o) {
@@ -125,9 +325,10 @@ void check_nlopt_algorithms(const SolverOptions& o) {
   if (gn.rfind("GN_", 0) != 0)
     throw InputError("solver.global_algorithm = '" + gn + "': need a derivative-free global "
                      "algorithm (GN_ISRES, GN_DIRECT_L, GN_CRS2_LM, ...)");
-  if (ln.rfind("LN_", 0) != 0)
+  if (ln.rfind("LN_", 0) != 0 && !smooth_local(l))
     throw InputError("solver.local_algorithm = '" + ln + "': need a derivative-free local "
-                     "algorithm (LN_COBYLA, LN_BOBYQA, ...)");
+                     "algorithm (LN_COBYLA, LN_BOBYQA, ...) or a gradient-based one with "
+                     "inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
   (void)g;
   (void)l;
 }
@@ -205,6 +406,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
     long local_evals = 0;
     int runs = 0;
+    std::vector<std::string> smooth_results;  // NLopt's result per smooth run
     bool budget_out = false;
     nlopt::result r = nlopt::FAILURE;
     std::string text;
@@ -223,7 +425,22 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       // The best point of this start's runs (the first start: the best point so far).
       BestTracker own_tracker;
       BestTracker& own = k == 0 ? tracker : own_tracker;
-      while (true) {
+      if (smooth_local(l)) {
+        // One gradient-based run on the smooth program; its final design is offered to the
+        // record through the adaptive simulation like every other design.
+        long grads = 0;
+        std::string note;
+        std::vector<double> uu = u;
+        r = run_smooth_stage(l, p, control, clock, tracker, uu, grads, note);
+        ++runs;
+        ctx.stage_evals += grads;
+        if (r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
+        out.gradient_evaluations += grads;
+        text = p.solver.local_algorithm + " on the smooth program (forward-sensitivity gradients)";
+        smooth_results.push_back(std::string(nlopt_result_to_string(nlopt_result(r))) +
+                                 (note.empty() ? "" : " (" + note + ")"));
+      }
+      while (!smooth_local(l)) {
         const long left = p.solver.local_max_evals - ctx.stage_evals;
         if (left <= 0) break;
         const double before = own.best_objective();
@@ -244,7 +461,11 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       interrupted = r == nlopt::FORCED_STOP;
     }
     desc << text << " (" << starts.size() << " start" << (starts.size() > 1 ? "s" : "") << ", "
-         << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals << " evaluations)";
+         << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals
+         << (smooth_local(l) ? " derivative evaluations" : " evaluations");
+    for (size_t k = 0; k < smooth_results.size(); ++k)
+      desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
+    desc << ")";
     if (!interrupted) {
       if (budget_out) {
         out.status = Status::not_converged;

@@ -5,7 +5,11 @@
 //   1. global stage on the unit box: GN_ISRES with the inequality constraints, or
 //      GN_DIRECT_L / GN_CRS2_LM (which take no constraints) inside AUGLAG;
 //   2. local stage from the best point of stage 1 (best feasible, else least violating):
-//      LN_COBYLA with the constraints, or LN_BOBYQA inside AUGLAG.
+//      LN_COBYLA with the constraints, or LN_BOBYQA inside AUGLAG; or a gradient-based
+//      algorithm (LD_SLSQP, LD_MMA, LD_CCSAQ) on the smooth program of the Ipopt adapter
+//      (tune/smooth_nlp.hpp: epigraph variables, per-sample rows as one vector constraint,
+//      forward-sensitivity derivatives), one run per start, its final design re-evaluated
+//      by the adaptive simulation.
 // The objective handed to NLopt is log(Σ w_j m_j) (same minimiser, better scaled); the
 // constraints are the scaled g ≤ 0 of DesignEvaluation. The seed fixes NLopt's random
 // generator, so a seed gives the same design.
