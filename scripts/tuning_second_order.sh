@@ -24,10 +24,16 @@ run tune --set solver.local_algorithm=LD_SLSQP --no-plots --out $OUT/nlopt_slsqp
 # ... and in one solve on the whole box.
 run tune --set solver.local_algorithm=LD_SLSQP --set solver.trust_radius=0 --no-plots \
     --out $OUT/nlopt_slsqp_plain; cpu nlopt_slsqp_plain
-# 4. The table, with gts simulate of every design.yaml against its report.json.
+# 4. Is SLSQP's stopping point a KKT point? Ipopt (exact_fd, trust region, 150 iterations) from it.
+vars() { /usr/bin/python3 -c 'import json,sys; print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))' "$1"; }
+run tune --solver ipopt --set solver.hessian=exact_fd $ONE --set solver.max_iter=150 \
+    --set "design.initial=$(vars $OUT/nlopt_slsqp/report.json)" --no-plots \
+    --out $OUT/ipopt_exact_fd_from_slsqp; cpu ipopt_exact_fd_from_slsqp
+# 5. The table, with gts simulate of every design.yaml against its report.json.
 /usr/bin/python3 scripts/tuning_nlopt_ipopt_summary.py "$GTS" "$OUT" \
   "Ipopt, trust region, exact_fd Hessian, from ISRES's best=$OUT/ipopt_exact_fd" \
   "Ipopt, trust region, L-BFGS, from ISRES's best=$OUT/ipopt_lbfgs" \
   "NLopt GN_ISRES + LD_SLSQP (smooth program), trust region=$OUT/nlopt_slsqp" \
-  "NLopt GN_ISRES + LD_SLSQP (smooth program), whole box=$OUT/nlopt_slsqp_plain" > "$OUT/summary.md"
+  "NLopt GN_ISRES + LD_SLSQP (smooth program), whole box=$OUT/nlopt_slsqp_plain" \
+  "Ipopt exact_fd (trust region, 150 it) from row 3's design=$OUT/ipopt_exact_fd_from_slsqp" > "$OUT/summary.md"
 echo "wrote $OUT/summary.md" >&2
