@@ -18,7 +18,7 @@ rows = ["| parameter | truth | mean | bias | spread (std over seeds) | mean std 
         "|---|---|---|---|---|---|---|---|---|---|---|---|"]
 for name, t in truth.items():
     v = [r["estimates"][name]["value"] for r in ok]
-    sd = [r["estimates"][name]["std"] for r in ok]
+    sd = [r["estimates"][name].get("std_robust", r["estimates"][name]["std"]) for r in ok]
     sm = [r["estimates"][name]["std_model"] for r in ok]
     n = len(v)
     if n < 2:
@@ -45,7 +45,7 @@ for s, r in runs:
             "relative_errors": {n: (r["estimates"][n]["value"] - t) / t for n, t in truth.items()}}
 # Coverage over every run, the not-converged ones included (their estimates and std count).
 allr = [r for s, r in runs]
-cov_all = {n: sum(1 for r in allr if abs(r["estimates"][n]["value"] - t) <= 1.96 * r["estimates"][n]["std"]) / len(allr)
+cov_all = {n: sum(1 for r in allr if abs(r["estimates"][n]["value"] - t) <= 1.96 * r["estimates"][n].get("std_robust", r["estimates"][n]["std"])) / len(allr)
            for n, t in truth.items()} if allr else {}
 acc_all = sum(1 for r in allr if all(abs(r["estimates"][n]["value"] - t) / t < (0.005 if n.startswith("k") else 0.02)
                                     for n, t in truth.items()))

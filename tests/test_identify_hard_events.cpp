@@ -185,4 +185,39 @@ TEST_CASE("identify: the model key of problem files", "[identify]") {
     CHECK(msg.find("hard_events") != std::string::npos);  // names the choices
   }
   CHECK_THROWS_AS(parse("  rho: {events_switch: -1}\n"), InputError);
+  CHECK(parse("").settle_tolerance == 1e-6);
+  CHECK(parse("  solver: {settle_tolerance: 0, settle_window: 5}\n").settle_window == 5);
+  CHECK_THROWS_AS(parse("  solver: {settle_tolerance: -1}\n"), InputError);
+  CHECK_THROWS_AS(parse("  solver: {settle_window: 0}\n"), InputError);
+}
+
+TEST_CASE("identify: the settle rule of hard_events stops on the parameters, not the states",
+          "[identify]") {
+  const PlantParams truth;
+  const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
+  const std::vector<std::string> names = {"k_l", "k_r", "alpha_l", "alpha_r"};
+  IdentifyOptions o = free_options(truth, names, {2.0, 0.5, 0.5, 2.0});
+  o.model = IdentifyModel::hard_events;
+  o.settle_tolerance = 0.0;  // off: Ceres's own tolerances end the final stage
+  const IdentifyResult off = identify({log}, o);
+  o.settle_tolerance = 1e-6;  // the default
+  const IdentifyResult def = identify({log}, o);
+  o.settle_tolerance = 1e-3;  // loose: must fire
+  o.settle_window = 2;
+  const IdentifyResult loose = identify({log}, o);
+  REQUIRE(off.status == Status::ok);
+  REQUIRE(def.status == Status::ok);
+  REQUIRE(loose.status == Status::ok);
+  CHECK(off.message.find("settle rule") == std::string::npos);
+  INFO(loose.message);
+  CHECK(loose.message.find("settle rule") != std::string::npos);
+  CHECK(loose.stages.back().iterations <= off.stages.back().iterations);
+  for (size_t i = 0; i < names.size(); ++i) {
+    const auto& a = off.estimates[i];
+    const auto& b = def.estimates[i];
+    INFO(a.name << ": settle off " << a.value << ", default " << b.value << " ± " << a.std);
+    // The default rule stops where the parameters no longer move: the same estimate to a
+    // small fraction of its standard error.
+    CHECK(std::abs(b.value - a.value) < 0.05 * a.std);
+  }
 }

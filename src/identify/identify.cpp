@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -203,6 +204,7 @@ class Fit {
   std::vector<LogSetup> setup_;
   std::unique_ptr<MultipleShooting> ms_;
   double rho_ = 0;
+  bool settled_ = false;  // the hard_events final stage stopped by the settle rule
 };
 
 PlantParams Fit::current_plant() const {
@@ -422,6 +424,33 @@ class ProgressCallback : public ceres::IterationCallback {
   double rho_;
 };
 
+// The settle rule of IdentifyOptions::settle_tolerance: stops Levenberg–Marquardt once no
+// free parameter moved by more than tol·|value| over the last `window` successful
+// iterations (needs Solver::Options::update_state_every_iteration).
+class SettleCallback : public ceres::IterationCallback {
+ public:
+  SettleCallback(const std::vector<double>& theta, double tol, int window)
+      : theta_(theta), tol_(tol), window_(window) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (!s.step_is_successful && s.iteration > 0) return ceres::SOLVER_CONTINUE;
+    history_.push_back(theta_);
+    if (int(history_.size()) <= window_) return ceres::SOLVER_CONTINUE;
+    history_.pop_front();
+    const std::vector<double>& old = history_.front();
+    for (size_t i = 0; i < theta_.size(); ++i)
+      if (std::abs(theta_[i] - old[i]) > tol_ * std::abs(theta_[i])) return ceres::SOLVER_CONTINUE;
+    settled = true;
+    return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+  }
+  bool settled = false;
+
+ private:
+  const std::vector<double>& theta_;
+  double tol_;
+  int window_;
+  std::deque<std::vector<double>> history_;
+};
+
 ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   // Sub-steps for the current estimates (the stiffness may have grown since the start).
   if (o_.substeps <= 0) {
@@ -452,7 +481,14 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   so.logging_type = ceres::SILENT;
   ProgressCallback cb(o_, stage, rho_);
   so.callbacks.push_back(&cb);
-  return ms_->solve(so);
+  SettleCallback settle(ms_->theta(), o_.settle_tolerance, o_.settle_window);
+  if (events && !states_only && o_.settle_tolerance > 0) {
+    so.update_state_every_iteration = true;
+    so.callbacks.push_back(&settle);
+  }
+  ceres::Solver::Summary sum = ms_->solve(so);
+  if (settle.settled) settled_ = true;
+  return sum;
 }
 
 void Fit::segment_outputs(const SegmentContext& c, int s, std::vector<double>& res,
@@ -826,6 +862,9 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
         << r.rms_smooth << " with the smooth one";
   } else {
     msg << "ok: " << r.stages.size() << " stages, " << r.iterations << " iterations";
+    if (settled_)
+      msg << " (final stage stopped by the settle rule: no free parameter moved more than "
+          << o_.settle_tolerance << " relative over " << o_.settle_window << " iterations)";
   }
   r.message = msg.str();
   r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -89,6 +89,13 @@ struct IdentifyOptions {
   int max_iterations = 100;  // Levenberg–Marquardt iterations per stage
   double function_tolerance = 1e-10;
   double parameter_tolerance = 1e-10;
+  // hard_events' final stage also stops (successfully) once every free parameter has moved by
+  // less than settle_tolerance·|value| over the last settle_window successful iterations:
+  // there Levenberg–Marquardt can creep for hundreds of iterations in the segment states
+  // while the parameters no longer move (results/identification/README.md, the stiff gear:
+  // ≤ 0.012 standard errors over 200 iterations). 0 turns the rule off.
+  double settle_tolerance = 1e-6;  // [-]
+  int settle_window = 10;          // [iterations]
   int threads = 1;
 
   // --- uncertainty (uncertainty.hpp) ---

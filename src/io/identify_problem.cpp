@@ -86,6 +86,10 @@ const std::vector<IdKey>& id_keys() {
       {"solver.max_iterations", "100", "-", "Levenberg–Marquardt iterations per stage"},
       {"solver.function_tolerance", "1e-10", "-", "Ceres function tolerance"},
       {"solver.parameter_tolerance", "1e-10", "-", "Ceres parameter tolerance"},
+      {"solver.settle_tolerance", "1e-6", "-",
+       "hard_events final stage: stop once every free parameter moved less than this, "
+       "relative, over settle_window iterations (0: off)"},
+      {"solver.settle_window", "10", "-", "successful iterations of the settle rule"},
       {"solver.threads", "1", "-", "threads of the Jacobian evaluation"},
       {"covariance", "robust", "",
        "standard errors from the robust (cluster sandwich) or the model covariance"},
@@ -351,7 +355,8 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   }
   if (id.has("solver")) {
     const YNode n = id.child("solver");
-    check(n, {"max_iterations", "function_tolerance", "parameter_tolerance", "threads"});
+    check(n, {"max_iterations", "function_tolerance", "parameter_tolerance", "threads",
+              "settle_tolerance", "settle_window"});
     if (n.has("max_iterations")) {
       const long v = n.child("max_iterations").as_long();
       if (v < 1) n.child("max_iterations").fail("must be ≥ 1");
@@ -359,6 +364,16 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     }
     o.function_tolerance = positive(n.child("function_tolerance"), o.function_tolerance);
     o.parameter_tolerance = positive(n.child("parameter_tolerance"), o.parameter_tolerance);
+    if (n.has("settle_tolerance")) {
+      const double v = n.child("settle_tolerance").as_double();
+      if (!(v >= 0.0) || !std::isfinite(v)) n.child("settle_tolerance").fail("must be a number ≥ 0");
+      o.settle_tolerance = v;
+    }
+    if (n.has("settle_window")) {
+      const long v = n.child("settle_window").as_long();
+      if (v < 1 || v > 10000) n.child("settle_window").fail("must be in 1..10000");
+      o.settle_window = int(v);
+    }
     if (n.has("threads")) {
       const long v = n.child("threads").as_long();
       if (v < 1 || v > 64) n.child("threads").fail("must be in 1..64");

@@ -44,7 +44,7 @@ set autoscale x
 set autoscale y
 set key top right box opaque
 unset object 1
-set object 1 rectangle from graph 0, first -0.005002777200452479 to graph 1, first 0.0029984276679749047 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
+set object 1 rectangle from graph 0, first -0.00500277641753954 to graph 1, first 0.0029984272108967373 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
 plot "fit_1.csv" using "t":"theta" with lines linewidth 2.5 linecolor rgb "#999999" title "measured θ", \
      "fit_1.csv" using "t":"theta_sim" with lines linewidth 1.2 linecolor rgb "#9467bd" title "simulated θ", \
      NaN with boxes fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder title "identified gap (−α_l, α_r)"
@@ -56,12 +56,12 @@ set format x "% h"
 unset logscale y
 set format y "% h"
 set xrange [0.13399999999999998:0.18800000000000003]
-set yrange [-0.021005186937307248:0.019000837404829673]
+set yrange [-0.021005183674412092:0.01900083446776929]
 set key top right box opaque
 unset object 1
-set object 1 rectangle from graph 0, first -0.005002777200452479 to graph 1, first 0.0029984276679749047 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
+set object 1 rectangle from graph 0, first -0.00500277641753954 to graph 1, first 0.0029984272108967373 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
 plot "fit_1.csv" using "t":"theta" with linespoints linewidth 2.5 linecolor rgb "#999999" title "measured θ", \
      "fit_1.csv" using "t":"theta_sim" with lines linewidth 1.2 linecolor rgb "#9467bd" title "simulated θ", \
-     0.0029984276679749047 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "α_r = 0.00299843 rad", \
-     -0.005002777200452479 with lines linewidth 1.2 linecolor rgb "#ff7f0e" dashtype 2 title "−α_l = −0.00500278 rad"
+     0.0029984272108967373 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "α_r = 0.00299843 rad", \
+     -0.00500277641753954 with lines linewidth 1.2 linecolor rgb "#ff7f0e" dashtype 2 title "−α_l = −0.00500278 rad"
 unset multiplot
