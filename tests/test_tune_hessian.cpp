@@ -11,36 +11,14 @@
 
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/smooth_nlp.hpp"
+#include "support/tune_paper_like.hpp"
 
 using namespace gts;
 using namespace gts::tune;
+using gts::test::paper_like;
 
 namespace {
 
-PoleGroup complex_group() {
-  PoleGroup g;
-  g.kind = PoleGroup::Kind::complex;
-  g.omega_n = {0.5, 10};
-  g.zeta = {0.2, 3};
-  return g;
-}
-
-// The paper's tune without the tail rows: torque, settling and rest-decay constraints,
-// the worst steady-state error as the objective (5 design variables + 1 epigraph variable).
-TuneProblem paper_like() {
-  TuneProblem p;
-  Scenario s;
-  s.name = "nominal";
-  s.plant = p.plant;
-  p.scenarios = {s};
-  p.design = DesignSpace({complex_group(), complex_group()}, {-1, 4});
-  p.objective = {{TuneMetric::steady_state_error_worst, 1.0}};
-  p.constraints = {{TuneMetric::torque_peak, 0.15, true},
-                   {TuneMetric::settling_time, 4.0, true},
-                   {TuneMetric::rest_decay_rate, 0.01, false}};
-  p.solver.sample_dt = 0.02;
-  return p;
-}
 
 // ∇²L by second differences of L's value with step k on every coordinate (full matrix).
 std::vector<double> value_hessian(const SmoothNlp& nlp, const std::vector<double>& x,
