@@ -11,6 +11,7 @@
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/nlopt_solver.hpp"
 #include "tune/smooth_nlp.hpp"
+#include "tune/trust_box.hpp"
 
 namespace gts::tune {
 
@@ -274,15 +275,11 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
   int subproblems = 0, accepted = 0;
   bool done = false;
   while (r.iterations < p.solver.max_iter && radius >= 1e-6 && !control.interrupted()) {
-    std::vector<double> lo = lo0, hi = hi0;
-    for (int i = 0; i < nd; ++i) {
-      lo[size_t(i)] = std::max(lo0[size_t(i)], x[size_t(i)] - radius);
-      hi[size_t(i)] = std::min(hi0[size_t(i)], x[size_t(i)] + radius);
-    }
+    const TrustBox box = trust_box(x, lo0, hi0, nd, radius);
     Ipopt::SmartPtr<TuneTnlp> tnlp =
         new TuneTnlp(nlp, x, control, clock, stage, gradient_evals, value_evals, tracker,
                      p.solver.hessian == "exact_fd");
-    tnlp->set_box(lo, hi);
+    tnlp->set_box(box.lo, box.hi);
     tnlp->set_objective_scale(1.0 / std::max(std::abs(f), 1e-12));
     app.Options()->SetIntegerValue(
         "max_iter", int(std::min<long>(p.solver.trust_inner_iter, p.solver.max_iter - r.iterations)));
@@ -293,7 +290,7 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
     double f1 = 0, v1 = 0;
     const std::vector<double>& x1 = tnlp->x_final();
     const bool ok = !x1.empty() && nlp_merit(nlp, x1, f1, v1);
-    const bool better = ok && (v1 <= vtol ? (v > vtol || f1 < f) : (v > vtol && v1 < v));
+    const bool better = ok && trust_step_accepted(f, v, f1, v1, vtol);
     if (p.solver.print_level > 0)  // with Ipopt's own output, on stdout
       std::printf("trust region: radius %g, Ipopt status %d, objective %.6e -> %.6e, largest row "
                   "%.3e -> %.3e: %s\n", radius, int(tnlp->status()), f, f1, v, v1,
@@ -302,12 +299,7 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
       radius *= 0.25;
       continue;
     }
-    bool on_box = false;
-    for (int i = 0; i < nd; ++i) {
-      const double tol = 1e-6 * radius;
-      on_box |= (hi[size_t(i)] < hi0[size_t(i)] && x1[size_t(i)] >= hi[size_t(i)] - tol) ||
-                (lo[size_t(i)] > lo0[size_t(i)] && x1[size_t(i)] <= lo[size_t(i)] + tol);
-    }
+    const bool on_box = on_trust_box_face(x1, box, lo0, hi0, nd, radius);
     // Converged off the trust box is a KKT point, but only to Ipopt's tolerances at the
     // objective scale of the subproblem's start: when the objective fell by more than 0.1 %,
     // re-solve at the new scale (else a variable held by a weak gradient at its bound sits

@@ -9,10 +9,26 @@
 
 #include "model/errors.hpp"
 #include "tune/smooth_nlp.hpp"
+#include "tune/trust_box.hpp"
 
 namespace gts::tune {
 
 namespace {
+
+// opt.optimize(x) with NLopt's exceptions (Ctrl-C's forced stop, round-off, failure) mapped
+// to its result codes: x holds the best point either way.
+nlopt::result optimize_to_result(nlopt::opt& opt, std::vector<double>& x) {
+  double f = 0;
+  try {
+    return opt.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    return nlopt::FORCED_STOP;
+  } catch (const nlopt::roundoff_limited&) {
+    return nlopt::ROUNDOFF_LIMITED;
+  } catch (const std::runtime_error&) {
+    return nlopt::FAILURE;
+  }
+}
 
 nlopt::algorithm algorithm_of(const std::string& name, const std::string& key) {
   const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
@@ -106,16 +122,7 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
     opt.set_ftol_rel(p.solver.ftol_rel);
     opt.set_initial_step(std::vector<double>(n, 0.02));
   }
-  double f = 0;
-  try {
-    return opt.optimize(u, f);
-  } catch (const nlopt::forced_stop&) {
-    return nlopt::FORCED_STOP;
-  } catch (const nlopt::roundoff_limited&) {
-    return nlopt::ROUNDOFF_LIMITED;
-  } catch (const std::runtime_error&) {
-    return nlopt::FAILURE;
-  }
+  return optimize_to_result(opt, u);
 }
 
 
@@ -202,16 +209,7 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
   opt.set_xtol_rel(p.solver.xtol_rel);
   opt.set_ftol_rel(p.solver.ftol_rel);
   opt.set_maxeval(int(std::max(1L, max_evals)));
-  double f = 0;
-  try {
-    return opt.optimize(x, f);
-  } catch (const nlopt::forced_stop&) {
-    return nlopt::FORCED_STOP;
-  } catch (const nlopt::roundoff_limited&) {
-    return nlopt::ROUNDOFF_LIMITED;
-  } catch (const std::runtime_error&) {
-    return nlopt::FAILURE;
-  }
+  return optimize_to_result(opt, x);
 }
 
 // The gradient-based local stage from design u (unit box); u receives the final design.
@@ -263,14 +261,10 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
     bool done = false;
     r = nlopt::MAXEVAL_REACHED;
     while (ctx.gradient_evals < p.solver.local_max_evals && radius >= 1e-6) {
-      std::vector<double> lo = lo0, hi = hi0;
-      for (int i = 0; i < nd; ++i) {
-        lo[size_t(i)] = std::max(lo0[size_t(i)], x[size_t(i)] - radius);
-        hi[size_t(i)] = std::min(hi0[size_t(i)], x[size_t(i)] + radius);
-      }
+      const TrustBox box = trust_box(x, lo0, hi0, nd, radius);
       std::vector<double> x1 = x;
       const long left = p.solver.local_max_evals - ctx.gradient_evals;
-      const nlopt::result rs = smooth_solve(alg, p, ctx, lo, hi, std::min<long>(p.solver.trust_inner_iter, left), x1);
+      const nlopt::result rs = smooth_solve(alg, p, ctx, box.lo, box.hi, std::min<long>(p.solver.trust_inner_iter, left), x1);
       ++subproblems;
       if (rs == nlopt::FORCED_STOP) {
         r = rs;
@@ -278,7 +272,7 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
       }
       double f1 = 0, v1 = 0;
       const bool ok = merit(x1, f1, v1);
-      const bool better = ok && (v1 <= vtol ? (v > vtol || f1 < f) : (v > vtol && v1 < v));
+      const bool better = ok && trust_step_accepted(f, v, f1, v1, vtol);
       if (p.solver.print_level > 0)
         std::printf("trust region (NLopt): radius %g, result %s, objective %.6e -> %.6e, largest "
                     "row %.3e -> %.3e: %s\n", radius, nlopt_result_to_string(nlopt_result(rs)), f,
@@ -287,12 +281,7 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
         radius *= 0.25;
         continue;
       }
-      bool on_box = false;
-      for (int i = 0; i < nd; ++i) {
-        const double tol = 1e-6 * radius;
-        on_box |= (hi[size_t(i)] < hi0[size_t(i)] && x1[size_t(i)] >= hi[size_t(i)] - tol) ||
-                  (lo[size_t(i)] > lo0[size_t(i)] && x1[size_t(i)] <= lo[size_t(i)] + tol);
-      }
+      const bool on_box = on_trust_box_face(x1, box, lo0, hi0, nd, radius);
       const bool settled = f - f1 <= 1e-3 * std::abs(f);
       const bool stopped = rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
       x = x1;
