@@ -35,6 +35,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"law", "fl", "", "fl (law derived from (14)-(16)) | fl_printed ((17) as printed)"},
       {"settling_band", "0.02", "rad", "band |y - r| of the settling time"},
       {"tail_window", "3", "s", "tail [t_final - tail_window, t_final] of the tail_motion metric"},
+      {"contact_stiffness", "[0.01, 1]", "-", "[lo, hi]: contact stiffnesses N of contact_decay_rate, as fractions of each scenario's max(k_l, k_r)"},
       {"design", "required", "", "the design variables: poles (groups) and log10_rho, with bounds"},
       {"design.poles", "required", "", "list of pole groups adding up to 4 poles"},
       {"design.poles[].type", "required", "", "real: (s + a)^multiplicity | complex: s² + 2ζω_n s + ω_n²"},
@@ -45,7 +46,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"design.log10_rho", "[-1, 4]", "-", "[lo, hi] bounds of log10 ϱ (soft degree of (3) in the law), or one number"},
       {"design.initial", "box centre", "", "starting values of every variable (poles' rate/omega_n/zeta in order, then log10_rho)"},
       {"objective", "required", "", "metric: weight — minimise Σ weight·metric (worst case over scenarios); metrics: steady_state_error_worst [rad], final_error [rad], torque_peak [N·m], overshoot [%], iae [rad·s]"},
-      {"constraints", "none", "", "metric: {max: L} or {min: L}; metrics: the objective's, settling_time [s], tail_motion [rad], impacts [-] (nlopt only), rest_decay_rate [1/s] (min)"},
+      {"constraints", "none", "", "metric: {max: L} or {min: L}; metrics: the objective's, settling_time [s], tail_motion [rad], impacts [-] (nlopt only), rest_decay_rate [1/s] (min), contact_decay_rate [1/s] (min; no hunting: the loop at rest stays stable, decaying at least at L, against every contact stiffness of contact_stiffness)"},
       {"scenarios", "one: nominal", "", "list of true plants and initial states; metrics are worst cases over them"},
       {"scenarios[].name", "scenario<i>", "", "label in report.json"},
       {"scenarios[].plant", "nominal", "", "full plant of this scenario (all nine keys)"},
@@ -208,6 +209,14 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
   }
   if (root.has("settling_band")) p.settling_band = read_positive(root.child("settling_band"), "settling_band");
   if (root.has("tail_window")) p.tail_window = read_positive(root.child("tail_window"), "tail_window");
+  if (root.has("contact_stiffness")) {
+    const YNode cs = root.child("contact_stiffness");
+    const std::vector<double> v = cs.as_double_list();
+    if (v.size() != 2 || !(v[0] > 0) || !(v[1] > v[0]) || !std::isfinite(v[1]))
+      cs.fail("expected [lo, hi] with 0 < lo < hi (fractions of max(k_l, k_r))");
+    p.contact_lo = v[0];
+    p.contact_hi = v[1];
+  }
 
   // design
   if (!root.has("design")) root.fail("missing required block 'design'");

@@ -142,6 +142,7 @@ json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
     m.erase("problem");
     m["rest_decay_rate"] = json_number(s.rest_decay_rate);
     m["tail_motion"] = json_number(s.tail_motion);
+    m["contact_decay_rate"] = json_number(s.contact_decay_rate);
     sc.push_back({{"name", s.name}, {"plant", plant_json(p.scenarios[i].plant)},
                   {"initial_state", {p.scenarios[i].x0[0], p.scenarios[i].x0[1], p.scenarios[i].x0[2],
                                      p.scenarios[i].x0[3]}},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "tune/contact_stability.hpp"
 #include "tune/rest_analysis.hpp"
 
 namespace gts::tune {
@@ -100,6 +101,9 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   se.ss_error_grid = 0.0;
   se.rest_decay_rate = kInf;
   se.routh_d = se.routh_q = kInf;
+  se.contact_decay_rate = kInf;
+  const double kmax = std::max(s.plant.k_l, s.plant.k_r);
+  const double N_lo = p.contact_lo * kmax, N_hi = p.contact_hi * kmax;
   const int n = std::max(2, p.solver.theta_grid);
   for (int j = 0; j < n; ++j) {
     const RestPoint<double> rp =
@@ -114,12 +118,15 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
       se.ss_error_grid = kInf;
       se.rest_decay_rate = -kInf;
       se.routh_d = se.routh_q = -kInf;
+      se.contact_decay_rate = -kInf;
       break;
     }
     se.ss_error_grid = std::max(se.ss_error_grid, std::abs(rp.error));
     se.rest_decay_rate = std::min(se.rest_decay_rate, decay_rate(rp.d, rp.q));
     se.routh_d = std::min(se.routh_d, rp.d - 2.0 * sig);
     se.routh_q = std::min(se.routh_q, sig * sig - rp.d * sig + rp.q);
+    const ContactPolynomial<double> cp_j = contact_polynomial(rp, s.plant);
+    se.contact_decay_rate = std::min(se.contact_decay_rate, contact_decay_rate(cp_j, N_lo, N_hi));
   }
   return se;
 }
@@ -138,6 +145,7 @@ double metric_value(const ScenarioEvaluation& se, TuneMetric m, double t_final) 
     case TuneMetric::impacts: return double(mt.contact_switches);
     case TuneMetric::rest_decay_rate: return se.rest_decay_rate;
     case TuneMetric::tail_motion: return se.tail_motion;
+    case TuneMetric::contact_decay_rate: return se.contact_decay_rate;
   }
   return kInf;
 }
@@ -197,6 +205,10 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
         push(-gq / (1.0 + c.limit * c.limit));
         break;
       }
+      case TuneMetric::contact_decay_rate:
+        // The same scaling as the smooth program's rows (tune/smooth_nlp.hpp).
+        push((c.limit - v) / contact_rate_scale(c.limit));
+        break;
       default: {
         const double scale = std::max(std::abs(c.limit), 1e-12);
         push((c.upper ? v - c.limit : c.limit - v) / scale);

@@ -23,6 +23,7 @@ struct ScenarioEvaluation {
   double routh_q = 0.0;         // min over θ of σ_min² - dσ_min + q
   double settle_excess = 0.0;   // max |y - r| - band over t ≥ settling limit          [rad]
   double tail_motion = 0.0;     // max |y(t) - y(t_final)| over the tail window          [rad]
+  double contact_decay_rate = 0.0;  // min over the θ grid (tune/contact_stability.hpp)    [1/s]
 };
 
 struct DesignEvaluation {

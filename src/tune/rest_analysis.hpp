@@ -36,17 +36,20 @@ template <class T>
 struct RestPoint {
   T error;      // e(θ) = r - y*(θ)                               [rad]
   T d, q;       // λ² + d λ + q of the motor at rest                [1/s], [1/s²]
+  T tau_l, tau_wl;  // ∂τ/∂θ_l (θ_m fixed) and ∂τ/∂ω_l of the law at rest  [N·m/rad], [N·m·s/rad]
+                    // (with d, q: the linearised law, tune/contact_stability.hpp)
   bool singular = false;  // the law cannot be evaluated (ι too small) or y* undefined
 };
 
-// The law's torque at rest: load at y, relative displacement θ (plant's), motor speed w.
+// The law's torque near rest: load at y with speed w_l, relative displacement θ (plant's),
+// motor speed w.
 template <class T>
 T torque_at_rest(const T& y, const T& theta, const T& w, const T& r, const PlantParams& plant,
                  const PlantParams& law, const ControllerSpec& spec, const ControllerParamsT<T>& c,
-                 bool* singular) {
+                 bool* singular, const T& w_l = T(0.0)) {
   LoopState<T> X;
   X[0] = y;
-  X[1] = T(0.0);
+  X[1] = w_l;
   X[2] = theta + plant.N0 * y;
   X[3] = w;
   X[4] = w;
@@ -75,7 +78,7 @@ RestPoint<T> rest_point(double theta_d, double r_d, const PlantParams& plant,
   const T t1 = torque_at_rest(y1, theta, zero, r, plant, law, spec, c, &sing);
   if (sing || !(std::abs(value_of(t1 - t0)) > 0.0)) {
     rp.singular = true;
-    rp.error = rp.d = rp.q = T(std::numeric_limits<double>::quiet_NaN());
+    rp.error = rp.d = rp.q = rp.tau_l = rp.tau_wl = T(std::numeric_limits<double>::quiet_NaN());
     return rp;
   }
   const T y_star = y0 - t0 * (y1 - y0) / (t1 - t0);
@@ -95,6 +98,12 @@ RestPoint<T> rest_point(double theta_d, double r_d, const PlantParams& plant,
                      (12.0 * ht);
   rp.d = (plant.c_m - dtau_dw) / plant.J_m;
   rp.q = -dtau_dth / plant.J_m;
+  // τ is affine in y at rest: t1 - t0 = ∂τ/∂y at fixed θ = ∂τ/∂θ_l + N0 ∂τ/∂θ_m.
+  rp.tau_l = (t1 - t0) / (y1 - y0) - plant.N0 * dtau_dth;
+  // ∂τ/∂ω_l: central difference (like ∂τ/∂ω_m, exact for a quadratic dependence).
+  const T tl_p = torque_at_rest(y_star, theta, zero, r, plant, law, spec, c, &sing, T(hw));
+  const T tl_m = torque_at_rest(y_star, theta, zero, r, plant, law, spec, c, &sing, T(-hw));
+  rp.tau_wl = (tl_p - tl_m) / (2.0 * hw);
   rp.singular = sing;
   return rp;
 }

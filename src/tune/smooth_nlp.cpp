@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "model/errors.hpp"
+#include "tune/contact_stability.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/rest_analysis.hpp"
 #include "tune/sensitivity.hpp"
@@ -63,6 +64,7 @@ SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs) : p_(p), re
       case TuneMetric::settling_time: return n_settle;
       case TuneMetric::tail_motion: return n_tail;
       case TuneMetric::rest_decay_rate: return 2 * nth;
+      case TuneMetric::contact_decay_rate: return nth;
       case TuneMetric::impacts:
         throw InputError("constraints.impacts: the impact count is not differentiable; use solver nlopt");
     }
@@ -118,7 +120,8 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
     for (const auto& t : p.objective) need_rest |= t.metric == TuneMetric::steady_state_error_worst;
     for (const auto& cn : p.constraints)
       need_rest |= cn.metric == TuneMetric::steady_state_error_worst ||
-                   cn.metric == TuneMetric::rest_decay_rate;
+                   cn.metric == TuneMetric::rest_decay_rate ||
+                   cn.metric == TuneMetric::contact_decay_rate;
     if (need_rest) {
       for (int j = 0; j < nth; ++j) {
         rest[size_t(j)] = rest_point<T>(gap_point(sc.plant, j, nth), r, sc.plant, p.plant, spec, c,
@@ -217,6 +220,15 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
             g.push_back(-(L * L - rp.d * L + rp.q) / (1.0 + L * L));
           }
           break;
+        case TuneMetric::contact_decay_rate: {
+          const double kmax = std::max(sc.plant.k_l, sc.plant.k_r);
+          for (int j = 0; j < nth; ++j) {
+            const T rate = contact_decay_rate_t(contact_polynomial(rest[size_t(j)], sc.plant),
+                                                p.contact_lo * kmax, p.contact_hi * kmax);
+            g.push_back((L - rate) / contact_rate_scale(L));
+          }
+          break;
+        }
         default: rows(cn.metric, L, T(1.0), nullptr);
       }
     }

@@ -18,6 +18,7 @@ const char* to_string(TuneMetric m) {
     case TuneMetric::impacts: return "impacts";
     case TuneMetric::rest_decay_rate: return "rest_decay_rate";
     case TuneMetric::tail_motion: return "tail_motion";
+    case TuneMetric::contact_decay_rate: return "contact_decay_rate";
   }
   return "?";
 }
@@ -28,7 +29,9 @@ std::optional<TuneMetric> tune_metric_from_string(const std::string& s) {
   return std::nullopt;
 }
 
-bool larger_is_better(TuneMetric m) { return m == TuneMetric::rest_decay_rate; }
+bool larger_is_better(TuneMetric m) {
+  return m == TuneMetric::rest_decay_rate || m == TuneMetric::contact_decay_rate;
+}
 
 const char* to_string(SolverKind s) { return s == SolverKind::nlopt ? "nlopt" : "ipopt"; }
 
@@ -41,12 +44,14 @@ void validate(const TuneProblem& p, const std::string& where) {
   if (!std::isfinite(p.reference)) fail("reference.value must be finite");
   if (!(p.tail_window > 0) || p.tail_window > p.t_final)
     fail("tail_window must be in (0, simulation.t_final] s");
+  if (!(p.contact_lo > 0) || !(p.contact_hi > p.contact_lo) || !std::isfinite(p.contact_hi))
+    fail("contact_stiffness: need 0 < lo < hi (fractions of max(k_l, k_r))");
   const bool ipopt = p.solver.solver == SolverKind::ipopt;
   for (const auto& t : p.objective) {
     if (!(t.weight > 0) || !std::isfinite(t.weight))
       fail(std::string("objective.") + to_string(t.metric) + ": weight must be > 0");
     if (t.metric == TuneMetric::settling_time || t.metric == TuneMetric::impacts ||
-        t.metric == TuneMetric::rest_decay_rate)
+        larger_is_better(t.metric))
       fail(std::string("objective.") + to_string(t.metric) +
            ": not available as an objective (use it as a constraint); objectives: "
            "steady_state_error_worst, final_error, torque_peak, overshoot, iae");
@@ -56,8 +61,8 @@ void validate(const TuneProblem& p, const std::string& where) {
     if (!std::isfinite(c.limit)) fail(key + ": limit must be finite");
     if (c.upper == larger_is_better(c.metric))
       fail(key + (c.upper ? ": only a lower limit (min) makes sense" : ": only an upper limit (max) makes sense"));
-    if (c.metric == TuneMetric::rest_decay_rate ? c.limit < 0 : !(c.limit > 0))
-      fail(key + ": limit must be > 0 (rest_decay_rate: ≥ 0)");
+    if (larger_is_better(c.metric) ? c.limit < 0 : !(c.limit > 0))
+      fail(key + ": limit must be > 0 (rest_decay_rate, contact_decay_rate: ≥ 0)");
     if (ipopt && c.metric == TuneMetric::impacts)
       fail(key + ": the impact count is not differentiable; use solver nlopt");
     if (c.metric == TuneMetric::settling_time && c.limit > p.t_final)

@@ -28,12 +28,14 @@ enum class TuneMetric {
   impacts,                   // gap → flank contact switches (gear impacts)              [-]
   rest_decay_rate,           // slowest decay rate of the motor at rest in the gap       [1/s]
   tail_motion,               // max √(Δy² + (Δθ/N0)²) from t_final over the tail window [rad]
+  contact_decay_rate,        // slowest decay at rest against any contact stiffness       [1/s]
+                             // N ∈ contact_stiffness (no hunting, tune/contact_stability.hpp)
 };
-constexpr int kNumTuneMetrics = 9;
+constexpr int kNumTuneMetrics = 10;
 const char* to_string(TuneMetric m);
 // The metric of a name, or nullopt.
 std::optional<TuneMetric> tune_metric_from_string(const std::string& s);
-// Upper limit is the natural sense for every metric but rest_decay_rate (a lower limit).
+// Upper limit is the natural sense for every metric but the decay rates (lower limits).
 bool larger_is_better(TuneMetric m);
 
 struct Scenario {
@@ -118,6 +120,9 @@ struct TuneProblem {
   double t_final = 10.0;             // horizon                                [s]
   double settling_band = 0.02;       // |y - r| band of the settling time      [rad]
   double tail_window = 3.0;          // the tail [t_final - tail_window, t_final] of tail_motion [s]
+  // Contact stiffnesses N of contact_decay_rate, as fractions of each scenario plant's
+  // max(k_l, k_r) (the describing function of the deadzone lies in [0, max k]).
+  double contact_lo = 0.01, contact_hi = 1.0;
   IntegratorOptions integrator;      // adaptive simulation of every evaluation (DOPRI5)
   ControllerType law = ControllerType::fl;  // fl (derived) or fl_printed
   DesignSpace design;
