@@ -5,8 +5,11 @@
 # (see results/tuning/README.md):
 #   rest_decay_rate >= 0.01 1/s: every rest point in the gap attracts (a design driving the
 #     error to zero drives the motor's restoring stiffness in the gap to zero, then negative);
-#   tail_motion <= 1e-5 rad over the last 3 s: the loop has come to rest (no hunting: a load
-#     coasting through a small equilibrium set makes a limit cycle).
+#   contact_decay_rate >= 0.01 1/s: no hunting. The loop linearised at every rest point stays
+#     stable, every mode decaying at least at 0.01 1/s, when the gap is replaced by a contact
+#     of any stiffness from 1 % to 100 % of max(k_l, k_r) (the describing function of the
+#     deadzone). Designs unstable there hunt, a limit cycle through both flanks, from some
+#     initial state, however well they came to rest from this one (tune/contact_stability.hpp).
 # Compare: the paper's design (poles -3 x4, rho = 20), baseline below.
 name: tune_paper
 description: "paper plant and x0, r = 2, 10 s; min worst-case steady-state error s.t. torque <= 0.15 N·m, settling <= 4 s, at rest"
@@ -37,7 +40,8 @@ constraints:
   torque_peak: {max: 0.15}                 # N·m
   settling_time: {max: 4.0}                # s
   rest_decay_rate: {min: 0.01}             # 1/s
-  tail_motion: {max: 1.0e-5}               # rad
+  contact_decay_rate: {min: 0.01}          # 1/s, contact stiffness in contact_stiffness
+contact_stiffness: [0.01, 1.0]             # × max(k_l, k_r) (the default)
 solver:
   name: nlopt
   seed: 1
@@ -45,13 +49,15 @@ solver:
   local_algorithm: LN_COBYLA
   global_max_evals: 3000
   local_max_evals: 3000
+  local_starts: 4         # NLopt: COBYLA runs from the best distinct designs of the screening and ISRES
   xtol_rel: 1.0e-5
   ftol_rel: 1.0e-5
+  screen_points: 1000     # Halton screening: starts of NLopt's local runs and of Ipopt
   # Ipopt (--solver ipopt): the first start is the best point of the global stage above
-  # (ipopt_global), the others the best distinct designs of a Halton screening; each start
+  # (ipopt_global), the others the best distinct designs of the screening; each start
   # runs Ipopt in a trust region (results/tuning/README.md, "NLopt and Ipopt")
-  screen_points: 1000
-  multistart: 4
+  multistart: 1           # the hybrid start alone: starts 2-4 from the screening reach the same
+                          # KKT point (results/tuning/README.md, "NLopt and Ipopt"); 4 takes 2.3× as long
   ipopt_global: true
   trust_radius: 0.05
   trust_inner_iter: 30

@@ -25,9 +25,10 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of the shortened paper tune", 
   const double fn = rn.best.objective, fi = ri.best.objective;
   INFO("nlopt " << fn << ", ipopt " << fi);
   CHECK(std::abs(fn - fi) <= 0.01 * std::min(fn, fi));
-  // Both beat the paper's design on its own spec by far (the pole placement cancels most of
-  // the rest stiffness: see rest_analysis.hpp).
-  CHECK(fn < 0.05 * rn.baseline.objective);
+  // Both beat the paper's design on its own spec (the pole placement cancels part of the rest
+  // stiffness, rest_analysis.hpp; with one repeated pole the no-hunting condition
+  // contact_decay_rate ≥ 0.01 leaves a factor 3.2).
+  CHECK(fn < 0.5 * rn.baseline.objective);
   // The same design: the pole -a agrees to 1e-3.
   CHECK(rn.best.design.poles[0].real() == Approx(ri.best.design.poles[0].real()).epsilon(1e-3));
 }

@@ -69,13 +69,11 @@ template <class T>
 std::array<T, 4> shifted(const std::array<T, 4>& c, double sigma, bool monic) {
   static const double C[5][5] = {{1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0},
                                  {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
+  const double m[5] = {1.0, -sigma, sigma * sigma, -sigma * sigma * sigma, sigma * sigma * sigma * sigma};
   std::array<T, 4> out;
   for (int j = 0; j < 4; ++j) {
-    T sum(0.0);
-    for (int k = j; k <= 4; ++k) {
-      const T ck = k == 4 ? T(monic ? 1.0 : 0.0) : c[size_t(k)];
-      sum += C[k][j] * std::pow(-sigma, k - j) * ck;
-    }
+    T sum = monic ? T(C[4][j] * m[4 - j]) : T(0.0);
+    for (int k = j; k < 4; ++k) sum += (C[k][j] * m[k - j]) * c[size_t(k)];
     out[size_t(j)] = sum;
   }
   return out;
@@ -167,23 +165,33 @@ T contact_decay_rate_t(const ContactPolynomial<T>& P, double N_lo, double N_hi) 
     return rate;
   } else {
     if (!std::isfinite(rate)) return T(rate);
-    // N*: geometric grid, then golden section on the bracket of the grid's minimum.
-    const int n = 64;
+    // N*: an end of the interval when its rate is the minimum (the usual case: the root
+    // leaving 0 at N = 0 is slowest at N_lo); else a geometric grid, then golden section on
+    // the bracket of the grid's minimum.
     auto N_at = [&](double t) { return N_lo * std::pow(N_hi / N_lo, t); };
-    int ib = 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < n; ++i) {
-      const double r = contact_decay_rate_at(Pd, N_at(double(i) / (n - 1)));
-      if (r < best) best = r, ib = i;
+    const double tol = 1e-10 * (1.0 + std::abs(rate));
+    double Ns = 0.0;
+    if (std::abs(contact_decay_rate_at(Pd, N_lo) - rate) <= tol) {
+      Ns = N_lo;
+    } else if (std::abs(contact_decay_rate_at(Pd, N_hi) - rate) <= tol) {
+      Ns = N_hi;
+    } else {
+      const int n = 48;
+      int ib = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (int i = 0; i < n; ++i) {
+        const double r = contact_decay_rate_at(Pd, N_at(double(i) / (n - 1)));
+        if (r < best) best = r, ib = i;
+      }
+      double a = double(std::max(ib - 1, 0)) / (n - 1), b = double(std::min(ib + 1, n - 1)) / (n - 1);
+      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+      for (int it = 0; it < 60 && b - a > 1e-12; ++it) {
+        const double t1 = b - g * (b - a), t2 = a + g * (b - a);
+        if (contact_decay_rate_at(Pd, N_at(t1)) < contact_decay_rate_at(Pd, N_at(t2))) b = t2;
+        else a = t1;
+      }
+      Ns = N_at(0.5 * (a + b));
     }
-    double a = double(std::max(ib - 1, 0)) / (n - 1), b = double(std::min(ib + 1, n - 1)) / (n - 1);
-    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-    for (int it = 0; it < 60 && b - a > 1e-13; ++it) {
-      const double t1 = b - g * (b - a), t2 = a + g * (b - a);
-      if (contact_decay_rate_at(Pd, N_at(t1)) < contact_decay_rate_at(Pd, N_at(t2))) b = t2;
-      else a = t1;
-    }
-    const double Ns = N_at(0.5 * (a + b));
     // λ*: the root of p_{N*} with the largest real part.
     Eigen::Matrix4d C = Eigen::Matrix4d::Zero();
     for (int i = 1; i < 4; ++i) C(i, i - 1) = 1.0;

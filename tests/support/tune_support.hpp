@@ -1,7 +1,6 @@
 #pragma once
 // Shared set-up of the gts tune tests: the embedded tune_paper problem, shortened so that a
-// tune takes about a second — one repeated real pole (s + a)^4 and ϱ, without the
-// tail_motion constraint (its late-trajectory rows are not smooth enough for Ipopt).
+// tune takes about a second — one repeated real pole (s + a)^4 and ϱ, one local run.
 #include <string>
 #include <vector>
 
@@ -10,13 +9,13 @@
 namespace gts::test {
 
 inline std::vector<std::string> short_paper_overrides() {
-  return {"constraints.tail_motion=~",
-          "design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]",
+  return {"design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]",
           "design.log10_rho=[-1, 2]",
           "solver.global_max_evals=300",
           "solver.local_max_evals=600",
           "solver.multistart=1",
           "solver.screen_points=0",
+          "solver.local_starts=1",
           // Ipopt: one plain solve per start (tune_paper.yaml's trust region and hybrid start
           // are for the full problem; test_tune_trust_region.cpp sets them itself)
           "solver.ipopt_global=false",
