@@ -12,7 +12,7 @@ gts, out = sys.argv[1], sys.argv[2]
 # Other folders: further arguments "name=folder" replace the rows below
 # (scripts/tuning_second_order.sh).
 custom = [tuple(a.split("=", 1)) for a in sys.argv[3:]]
-rows = custom or [("NLopt pipeline (`gts tune`, results/tuning/)", "results/tuning"),
+rows = custom or [("NLopt pipeline (`gts tune`, results/tuning/tail_motion/nlopt/)", "results/tuning/tail_motion/nlopt"),
         ("Ipopt pipeline (`gts tune --solver ipopt`): hybrid start + screening, trust region", out + "/ipopt_tr"),
         ("Ipopt (trust region) started at NLopt's design", out + "/ipopt_tr_from_nlopt"),
         ("NLopt local stage (COBYLA) from row 2's design", out + "/nlopt_from_ipopt_tr"),

@@ -1,39 +1,32 @@
 #!/usr/bin/env bash
-# Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README
-# and the summary tables. About 9 minutes of CPU on one core.
+# Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README,
+# the hunting check and the summary tables. About 6 minutes of CPU on one core.
 #   bash scripts/tuning_results.sh [build/gts]
+# (results/tuning/tail_motion/{nlopt_ipopt,second_order}: scripts/tuning_nlopt_ipopt.sh and
+#  scripts/tuning_second_order.sh, the earlier formulation's solver studies.)
 set -euo pipefail
 GTS=${1:-build/gts}
 OUT=results/tuning
 run() { echo "== gts $*" >&2; "$GTS" "$@" || echo "(exit $?)" >&2; }
-# 1. The acceptance tune (NLopt), the main job's run.
+# 1. The acceptance tune (NLopt), the main job's run, and the same problem with Ipopt.
 run tune --out $OUT
-# 2. The same problem with Ipopt (starts from a 1000-point Halton screening, tune_paper.yaml),
-#    with the adaptive barrier update, and - a diagnostic, not an agreement - started at
-#    NLopt's design (does Ipopt stay at that optimum?).
-#    These three are Ipopt's plain mode (one solve per start on the whole box), the
-#    tune_paper.yaml of before the trust region; the trust-region runs are step 7.
-PLAIN="--set solver.trust_radius=0 --set solver.ipopt_global=false --set solver.mu_init=1e-4 --set solver.max_iter=150"
-run tune --solver ipopt $PLAIN --out $OUT/ipopt
-run tune --solver ipopt $PLAIN --set solver.mu_strategy=adaptive --out $OUT/ipopt_adaptive
-NLOPT_X=$(/usr/bin/python3 - "$OUT/report.json" <<'PY'
-import json, sys
-print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))
-PY
-)
-run tune --solver ipopt $PLAIN --set solver.screen_points=0 --set solver.multistart=1 \
-    --set "design.initial=$NLOPT_X" --out $OUT/ipopt_from_nlopt
-# 3. Without the two rest conditions' simulated half (tail_motion): both solvers. The designs
-#    hunt (limit cycle), which is why tune_paper requires tail_motion.
-run tune --set constraints.tail_motion=~ --out $OUT/no_tail_nlopt
-run tune --set constraints.tail_motion=~ --solver ipopt $PLAIN --out $OUT/no_tail_ipopt
-#    ... and without either rest condition: the bare spec of the issue.
-run tune --set constraints.tail_motion=~ --set constraints.rest_decay_rate=~ --out $OUT/bare_spec
+run tune --solver ipopt --out $OUT/ipopt
+#    Ipopt with four starts (ISRES's best and three of the Halton screening).
+run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_multistart4
+# 2. The no-hunting margin: contact_decay_rate >= 0.001 and >= 0 (Ipopt).
+run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
+run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
+# 3. The earlier formulation (sessions 2-3): tail_motion <= 1e-5 rad over the last 3 s instead
+#    of contact_decay_rate, one COBYLA start, four Ipopt starts; and the bare spec of the issue
+#    (neither rest condition).
+TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
+      --set solver.local_starts=1 --set solver.multistart=4)
+run tune "${TAIL[@]}" --no-plots --out $OUT/tail_motion/nlopt
+run tune --set constraints.contact_decay_rate=~ --set constraints.rest_decay_rate=~ --no-plots --out $OUT/bare_spec
 # 4. The paper's other design (rho = 2) on the same scenario.
 run simulate embedded:paper_fl_step_rho2 --no-plots --out $OUT/paper_rho2
 # 5. Pareto fronts, 15 torque-peak levels each: tune_paper's spec, and the same spec with the
-#    rest reached within a 2 s time constant (rest_decay_rate >= 0.5 1/s), where the torque
-#    limit binds.
+#    rest reached within a 2 s time constant (rest_decay_rate >= 0.5 1/s).
 run tune --pareto --out $OUT/pareto
 run tune --pareto --set "constraints.rest_decay_rate={min: 0.5}" --out $OUT/pareto_rest_2s
 # 6. Robust tune; its baseline is the nominal tune's design, so report.json compares the
@@ -49,7 +42,16 @@ print("%r|[%s]" % (d["rho"], ", ".join(ps)))
 PY
 )
 run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.poles=${BASE#*|}" --out $OUT/robust
-# 7. NLopt against Ipopt in a trust region (tune_paper.yaml's Ipopt mode): nlopt_ipopt/.
-bash scripts/tuning_nlopt_ipopt.sh "$GTS"
+# 7. Hunting check: contact_decay_rate against 1000 s runs from six initial states.
+/usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
+  "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \
+  "Ipopt, contact_decay_rate ≥ 0=contact_0" "robust (tune_robust)=robust" \
+  "tail_motion formulation, NLopt=tail_motion/nlopt" \
+  "tail_motion formulation, Ipopt pipeline=tail_motion/nlopt_ipopt/ipopt_tr" \
+  "tail_motion formulation, Ipopt from NLopt's design=tail_motion/nlopt_ipopt/ipopt_tr_from_nlopt" \
+  "tail_motion formulation, ISRES + SLSQP=tail_motion/second_order/nlopt_slsqp" \
+  "tail_motion formulation, Ipopt L-BFGS from ISRES=tail_motion/second_order/ipopt_lbfgs" \
+  "tail_motion formulation, Ipopt exact_fd=tail_motion/second_order/ipopt_exact_fd" \
+  "bare spec, NLopt=bare_spec" > $OUT/hunting.md
 /usr/bin/python3 scripts/tuning_summary.py $OUT > $OUT/summary.md
-echo "wrote $OUT/summary.md" >&2
+echo "wrote $OUT/summary.md, $OUT/hunting.md" >&2

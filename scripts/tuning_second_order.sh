@@ -6,11 +6,15 @@
 #   bash scripts/tuning_second_order.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
-OUT=results/tuning/second_order
+OUT=results/tuning/tail_motion/second_order
 SIM=$(mktemp -d)   # scratch: CPU times
 trap 'rm -rf "$SIM"' EXIT
 mkdir -p "$OUT"
-run() { echo "== gts $*" >&2; /usr/bin/time -f "%U" -o "$SIM/cpu" "$GTS" "$@" || echo "(exit $?)" >&2; }
+# The earlier formulation of tune_paper (sessions 2-3), which these studies are about:
+# tail_motion <= 1e-5 rad instead of contact_decay_rate, one COBYLA start, four Ipopt starts.
+TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
+      --set solver.local_starts=1 --set solver.multistart=4)
+run() { echo "== gts $*" >&2; /usr/bin/time -f "%U" -o "$SIM/cpu" "$GTS" "$1" "${TAIL[@]}" "${@:2}" || echo "(exit $?)" >&2; }
 cpu() { tail -n 1 "$SIM/cpu" > "$OUT/$1/cpu_seconds.txt"; }  # user CPU [s]
 ONE="--set solver.screen_points=0 --set solver.multistart=1"   # ISRES's best point alone
 # 1. Ipopt, trust region, Hessian by central differences of the exact Lagrangian gradient.

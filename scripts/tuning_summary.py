@@ -27,7 +27,7 @@ def poles(d):
 
 
 print("## Paper scenario: tuned designs against the paper's\n")
-print("| design | status | ρ | poles | worst-case steady-state error [rad] | × better than paper | torque peak [N·m] | settling [s] | rest decay [1/s] | tail motion [rad] | final error at 10 s [rad] | long run: final error [rad], limit cycle |")
+print("| design | status | ρ | poles | worst-case steady-state error [rad] | × better than paper | torque peak [N·m] | settling [s] | rest decay [1/s] | contact decay [1/s] | final error at 10 s [rad] | long run: final error [rad], limit cycle |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 main = load("report.json")
 base = main["baseline"] if main else None
@@ -35,9 +35,13 @@ rows = []
 if base:
     rows.append(("paper (−3 ×4, ϱ = 20)", "—", base, None))
 rho2 = load("paper_rho2/metrics.json")
-for name, rel in [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"), ("tuned, Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"), ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"),
-                  ("no tail_motion, NLopt", "no_tail_nlopt/report.json"), ("no tail_motion, Ipopt", "no_tail_ipopt/report.json"),
-                  ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]:
+RUNS = [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"),
+        ("Ipopt, 4 starts", "ipopt_multistart4/report.json"),
+        ("Ipopt, contact_decay_rate ≥ 0.001", "contact_0.001/report.json"),
+        ("Ipopt, contact_decay_rate ≥ 0", "contact_0/report.json"),
+        ("tail_motion formulation (sessions 2–3), NLopt", "tail_motion/nlopt/report.json"),
+        ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]
+for name, rel in RUNS:
     r = load(rel)
     if r:
         rows.append((name, r["status"], r["tuned"], r))
@@ -46,9 +50,9 @@ for name, status, e, r in rows:
     rc = r["rest_check"] if r else None
     ratio = base["objective"] / e["objective"] if base and e["objective"] else None
     print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
-        name, status, g(e["design"]["rho"], "%.4g"), poles(e["design"]), g(m["steady_state_error_worst"]),
+        name, status, g(e["design"]["rho"], "%.4g"), poles(e["design"]), g(m["steady_state_error_worst"], "%.5g"),
         g(ratio, "%.1f"), g(m["torque_peak"]), g(m["settling_time"]), g(m["rest_decay_rate"]),
-        g(m["tail_motion"]), g(m["final_error"]),
+        g(m.get("contact_decay_rate")), g(m["final_error"]),
         ("%s, %s" % (g(rc["final_error"]), "yes" if rc["limit_cycle"] else "no")) if rc else "—"))
 if rho2:
     print("| paper (−3 ×4, ϱ = 2), gts simulate | %s | 2 | −3 ×4 | %s | %s | %s | %s | — | — | %s | — |" % (
@@ -56,10 +60,7 @@ if rho2:
         g(base["objective"] / rho2["steady_state_error_worst"], "%.2f") if base else "—",
         g(rho2["torque_peak"]), g(rho2["settling_time"]), g(abs(rho2["final_error"]))))
 print()
-for name, rel in [("NLopt", "report.json"), ("Ipopt", "ipopt/report.json"),
-                  ("Ipopt, mu_strategy adaptive", "ipopt_adaptive/report.json"),
-                  ("Ipopt started at NLopt's design (diagnostic)", "ipopt_from_nlopt/report.json"), ("no tail, NLopt", "no_tail_nlopt/report.json"),
-                  ("no tail, Ipopt", "no_tail_ipopt/report.json")]:
+for name, rel in RUNS:
     r = load(rel)
     if r:
         print("- %s: %s, %d iterations, %d evaluations, %.1f s wall, seed %d; %s" % (
@@ -77,12 +78,12 @@ for rel, title in [("pareto/report.json", "tune_paper"), ("pareto_rest_2s/report
         print("payoff table: least torque peak %s N·m (%s); optimum %s rad at a torque peak of %s N·m (%s); levels %s … %s N·m; %d of %d points non-dominated\n" % (
             g(lt["torque_peak"]), lt["status"], g(ob["objective"]), g(ob["torque_peak"]), ob["status"],
             g(po["torque_lo"]), g(po["torque_hi"]), par["non_dominated"], par["levels"]))
-    print("| torque limit [N·m] | status | torque peak [N·m] | worst-case steady-state error [rad] | settling [s] | rest decay [1/s] | tail [rad] | on the front | file |")
+    print("| torque limit [N·m] | status | torque peak [N·m] | worst-case steady-state error [rad] | settling [s] | rest decay [1/s] | contact decay [1/s] | on the front | file |")
     print("|---|---|---|---|---|---|---|---|---|")
     for q in par["points"]:
         m = q["result"]["metrics"]
         print("| %.4g | %s | %s | %s | %s | %s | %s | %s | %s |" % (q["torque_limit"], q["status"], g(m["torque_peak"]),
-              g(m["steady_state_error_worst"]), g(m["settling_time"]), g(m["rest_decay_rate"]), g(m["tail_motion"]),
+              g(m["steady_state_error_worst"]), g(m["settling_time"]), g(m["rest_decay_rate"]), g(m.get("contact_decay_rate")),
               "no" if q["dominated"] else "yes", q["file"]))
     print()
 
@@ -92,16 +93,16 @@ if rob:
     print("robust: status %s, ρ = %.4g, poles %s; nominal (tune_paper's design): ρ = %.4g, poles %s\n" % (
         rob["status"], rob["tuned"]["design"]["rho"], poles(rob["tuned"]["design"]),
         rob["baseline"]["design"]["rho"], poles(rob["baseline"]["design"])))
-    print("| scenario | robust: ss error [rad] | torque [N·m] | settling [s] | tail [rad] | rest decay [1/s] | nominal design: ss error [rad] | torque [N·m] | settling [s] | tail [rad] | rest decay [1/s] |")
+    print("| scenario | robust: ss error [rad] | torque [N·m] | settling [s] | contact decay [1/s] | rest decay [1/s] | nominal design: ss error [rad] | torque [N·m] | settling [s] | contact decay [1/s] | rest decay [1/s] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for a, b in zip(rob["tuned"]["scenarios"], rob["baseline"]["scenarios"]):
         ma, mb = a["metrics"], b["metrics"]
         print("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             a["name"], g(ma["steady_state_error_worst"]), g(ma["torque_peak"]), g(ma["settling_time"]),
-            g(ma["tail_motion"]), g(ma["rest_decay_rate"]), g(mb["steady_state_error_worst"]), g(mb["torque_peak"]),
-            g(mb["settling_time"]), g(mb["tail_motion"]), g(mb["rest_decay_rate"])))
+            g(ma["contact_decay_rate"]), g(ma["rest_decay_rate"]), g(mb["steady_state_error_worst"]), g(mb["torque_peak"]),
+            g(mb["settling_time"]), g(mb["contact_decay_rate"]), g(mb["rest_decay_rate"])))
     print("| **worst case** | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s |" % tuple(
         g(e["metrics"][k]) for e in (rob["tuned"], rob["baseline"]) for k in
-        ["steady_state_error_worst", "torque_peak", "settling_time", "tail_motion", "rest_decay_rate"]))
+        ["steady_state_error_worst", "torque_peak", "settling_time", "contact_decay_rate", "rest_decay_rate"]))
     print("\nrobust design feasible for the robust spec: %s; nominal design: %s; %.1f s, %d evaluations\n" % (
         rob["tuned"]["feasible"], rob["baseline"]["feasible"], rob["wall_time"], rob["evaluations"]))

@@ -107,6 +107,8 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
       {sets({"design.poles=[{type: real, multiplicity: 3, rate: [1, 5]}]"}), "exactly 4"},
       {sets({"solver.global_algorithm=GN_NOPE"}), "unknown NLopt algorithm"},
       {sets({"plant.k_l=-1"}), "plant.k_l"},
+      {sets({"contact_stiffness=[0.5, 0.1]"}), "contact_stiffness: expected [lo, hi] with 0 < lo < hi"},
+      {sets({"constraints.contact_decay_rate={max: 0.1}"}), "only a lower limit (min) makes sense"},
       {sets() + " --solver cplex", "--solver cplex"},
   };
   for (const auto& c : cases) {

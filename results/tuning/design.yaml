@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 6.072202140217087e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 2.7743797938128978e-05 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.2211858049604354
-  poles: [{re: -2.0086276144134385, im: 3.3017168880480052}, -1.5493221332831724, -3.322913978886338]
-  k: [76.8940582565391, 93.45321656698646, 39.65719947438239, 8.889491340996386]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 76.8940582565391   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.9015308099588385, im: 4.41658094359437}, -0.28143400005580244, -9.459932456328094]
+  k: [54.096074862069635, 202.73466460000134, 40.54557564712738, 11.544428076301573]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 54.096074862069635   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

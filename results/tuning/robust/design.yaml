@@ -1,4 +1,4 @@
-# gts tune tune_robust: status ok, objective 0.000774499713786625 (baseline 1.3846112017379397e-05)
+# gts tune tune_robust: status ok, objective 0.00019034885632551735 (baseline 5.863580047771322e-05)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_robust_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 4.232109086806967
-  poles: [{re: -1.8886635932666078, im: 4.724665251426225}, -1.5655447228766282, -3.824047675217982]
-  k: [154.99319808715856, 162.14770792953752, 52.23448345418684, 9.166919584627825]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 154.99319808715856   # = k1, unit DC gain
+  rho: 0.1750868545477218
+  poles: [{re: -1.1251023685153763, im: 5.511853422518946}, -0.6732661234449135, -2.2070229071816128]
+  k: [47.02379659082169, 94.49434140303237, 39.61353726877854, 5.130493767657279]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 47.02379659082169   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

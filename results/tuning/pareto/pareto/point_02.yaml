@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper: torque_peak ≤ 0.03392612545359551 N·m, status ok
+# Pareto point 2 of tune_paper: torque_peak ≤ 0.035485833787228915 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.9890816544677489
-  poles: [{re: -1.6911667048149464, im: 4.413206013487224}, -1.4190452031128502, -2.527125388046723]
-  k: [80.10079454711558, 100.27277491773376, 39.269801931104816, 7.328504000789466]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 80.10079454711558   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.355113059188185, im: 4.0055349724019536}, -0.4486555235097067, -6.93885700346179]
+  k: [55.66523668435564, 140.5308235381306, 41.0156277401954, 10.097738645347867]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.66523668435564   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

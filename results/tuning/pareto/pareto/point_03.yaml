@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.03408285263625809 N·m, status ok (dominated)
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.039381801452067 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.9890816544677489
-  poles: [{re: -1.6911667048149464, im: 4.413206013487224}, -1.4190452031128502, -2.527125388046723]
-  k: [80.10079454711558, 100.27277491773376, 39.269801931104816, 7.328504000789466]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 80.10079454711558   # = k1, unit DC gain
+  rho: 0.10000010007626393
+  poles: [{re: -1.291762638359868, im: 3.9886954831311012}, -0.4357037439851563, -7.413141594753253]
+  k: [56.77687773403381, 146.31430554363115, 41.085966244233546, 10.432370615458145]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.77687773403381   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper: torque_peak ≤ 0.03424030384530025 N·m, status not_converged
+# Pareto point 4 of tune_paper: torque_peak ≤ 0.043705504988534136 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.9868806313780849
-  poles: [{re: -1.6812819604375109, im: 4.455724054614381}, -1.4390157276939477, -2.4429114816560795]
-  k: [79.72965427095346, 99.86354768881309, 39.2488023024525, 7.2444911302250485]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 79.72965427095346   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.230514200385095, im: 3.985535284932628}, -0.4231297519411723, -7.87416767966304]
+  k: [57.96875075273707, 152.56147076810345, 41.15033595064691, 10.758325832374403]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.96875075273707   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.034717035155594676 N·m, status not_converged
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.05973898445464457 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.8657573844109592
-  poles: [{re: -1.6718769512746336, im: 4.48776357352434}, -1.439323314105156, -2.401411469870866]
-  k: [79.27337840084724, 99.64537515068243, 39.234073869976534, 7.18448868652529]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 79.27337840084724   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.1123020310452936, im: 4.096358921186084}, -0.39182927232279674, -8.501986660336296]
+  k: [60.02176298349748, 167.65407623451253, 41.13391851714541, 11.11841999474968]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.02176298349748   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper: torque_peak ≤ 0.03536301796266317 N·m, status ok
+# Pareto point 11 of tune_paper: torque_peak ≤ 0.09061917261494282 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_11
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.7433956280722112
-  poles: [{re: -1.660079712970507, im: 4.5363211280968345}, -1.4596918781038624, -2.3075085858016937]
-  k: [78.59503081965, 99.08726661696333, 39.210031701629035, 7.08735988984657]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 78.59503081965   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.0255495065913092, im: 4.363043892765623}, -0.3415825623418014, -8.330086679369725]
+  k: [57.15836960962107, 180.03187998696777, 40.719768377458074, 10.722768254894143]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.15836960962107   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

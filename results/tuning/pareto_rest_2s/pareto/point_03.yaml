@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.035251443869237974 N·m, status ok (dominated)
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.03939622517316913 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.5583269455555346
-  poles: [{re: -1.8367234451739372, im: 4.383875442337412}, -1.4589681715211769, -2.9408819481969384]
-  k: [96.93407964051958, 115.16253481533623, 43.04518580687641, 8.073297010065989]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 96.93407964051958   # = k1, unit DC gain
+  rho: 0.10392170344288444
+  poles: [{re: -1.887669767254366, im: 0.5087604871551531}, {re: -1.7589137750275057, im: 4.719343874928724}]
+  k: [96.95220067944459, 109.21081291001492, 42.46911208661196, 7.293167084563743]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 96.95220067944459   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

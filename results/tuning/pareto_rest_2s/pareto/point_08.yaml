@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper: torque_peak ≤ 0.03619543236852166 N·m, status ok (dominated)
+# Pareto point 8 of tune_paper: torque_peak ≤ 0.06359216939379729 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_08
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.543194239800414
-  poles: [{re: -1.8569701909644178, im: 4.364707763529651}, -1.824399714968151, -2.478944878714131]
-  k: [101.75372479660453, 113.61761830612332, 43.00396374512602, 8.017284975611117]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 101.75372479660453   # = k1, unit DC gain
+  rho: 0.10381117165245952
+  poles: [{re: -1.5027760931026954, im: 0.6892648191165714}, {re: -1.2247340967956668, im: 5.432631381756044}]
+  k: [84.77286586620782, 99.90799469570986, 41.10888379905629, 5.455020379796725]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 84.77286586620782   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

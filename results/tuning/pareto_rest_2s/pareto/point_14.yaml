@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.03736164584112041 N·m, status not_converged
+# Pareto point 14 of tune_paper: torque_peak ≤ 0.11296462802108215 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.5621925108113361
-  poles: [{re: -1.8110566995692614, im: 4.580122926083739}, {re: -1.9943713773543743, im: 0.14326599745383442}]
-  k: [96.98232162739966, 111.23810017528773, 42.70317330147667, 7.610856153847271]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 96.98232162739966   # = k1, unit DC gain
+  rho: 0.10000900883418594
+  poles: [-1.2647989203649062, -2.877212087909613, {re: -1.0798301160447137, im: 5.29006558639979}]
+  k: [106.08262122980915, 128.60225448037846, 41.73525818582454, 6.301671240363946]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 106.08262122980915   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

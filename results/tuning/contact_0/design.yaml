@@ -1,4 +1,4 @@
-# gts tune tune_paper: status infeasible, objective 0.00040375600275277534 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 9.259723267263098e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 588.7027607336879
-  poles: [{re: -1.023607706721162, im: 3.396553388976952}, -1.1264718280572072, -11.895880075194693]
-  k: [168.63496237335042, 191.31125545736333, 52.644280971690925, 15.069567316694224]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 168.63496237335042   # = k1, unit DC gain
+  rho: 0.10000007469714006
+  poles: [{re: -0.9129470377921711, im: 4.472508809552419}, -0.2838433591308194, -8.932463271746041]
+  k: [52.83006600510935, 196.66781475476205, 40.20022740178933, 11.042200706461204]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 52.83006600510935   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status not_converged, objective 8.136241222977958e-07 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 1.0224854122053983e-05 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.8382294953090758
-  poles: [{re: -1.110087946870735, im: 5.116146394967228}, {re: -0.6625503616324356, im: 2.745200822385159}]
-  k: [218.5755676870903, 54.02349167935515, 38.32430640401934, 3.5452766170063414]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 218.5755676870903   # = k1, unit DC gain
+  rho: 0.10000001063902265
+  poles: [-0.28144207273251176, -9.401545341257346, {re: -0.8999007491830469, im: 4.408595309293541}]
+  k: [53.56948865626664, 200.79950801989202, 40.31897962359636, 11.482788912355952]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.56948865626664   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 6.90031159322757e-07 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 6.072202140217087e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10005094430980754
-  poles: [{re: -1.0537182563153495, im: 5.162046081848237}, {re: -0.6727589677789269, im: 2.6940069900543215}]
-  k: [214.01451770342305, 53.59651972781188, 38.30291383179961, 3.452954448188553]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 214.01451770342305   # = k1, unit DC gain
+  rho: 2.2211858049604354
+  poles: [{re: -2.0086276144134385, im: 3.3017168880480052}, -1.5493221332831724, -3.322913978886338]
+  k: [76.8940582565391, 93.45321656698646, 39.65719947438239, 8.889491340996386]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 76.8940582565391   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}
