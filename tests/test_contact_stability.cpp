@@ -24,6 +24,7 @@ inline double value_of(long double x) { return double(x); }
 #include "control/closed_loop_rhs.hpp"
 #include "control/pole_placement.hpp"
 #include "sim/simulate.hpp"
+#include "support/fl_designs.hpp"
 #include "tune/contact_stability.hpp"
 #include "tune/rest_analysis.hpp"
 
@@ -32,27 +33,9 @@ using namespace gts::tune;
 
 namespace {
 
-PlantParams paper_plant() {
-  PlantParams p;
-  p.J_m = 0.01; p.J_l = 0.5; p.c_m = 0.1; p.c_l = 0.12; p.N0 = 5;
-  p.k_l = 0.2; p.k_r = 0.3; p.alpha_l = 0.002; p.alpha_r = 0.001;
-  return p;
-}
+using test::fl_design;
 
-std::vector<std::complex<double>> pair(double wn, double zeta) {
-  if (zeta < 1) return {{-zeta * wn, wn * std::sqrt(1 - zeta * zeta)}, {-zeta * wn, -wn * std::sqrt(1 - zeta * zeta)}};
-  const double s = std::sqrt(zeta * zeta - 1);
-  return {-wn * (zeta - s), -wn * (zeta + s)};
-}
-
-ControllerSpec fl_design(double rho, std::vector<std::complex<double>> poles) {
-  ControllerSpec spec;
-  spec.type = ControllerType::fl;
-  spec.rho = rho;
-  spec.poles = poles;
-  spec.gains = place_poles(poles);
-  return spec;
-}
+PlantParams paper_plant() { return PlantParams{}; }  // Table I (the defaults)
 
 // Designs: the paper's; the NLopt design of tune_paper with tail_motion (results/tuning,
 // 6.07e-6 rad: it comes to rest from the paper's x0 but hunts from another one); a design of
@@ -64,7 +47,7 @@ ControllerSpec tail_design() {
                                          -1.5493221332831724, -3.322913978886338});
 }
 ControllerSpec contact_stable_design() {
-  std::vector<std::complex<double>> p = pair(4.685, 0.365), q = pair(1.121, 2.126);
+  std::vector<std::complex<double>> p = test::pole_pair(4.685, 0.365), q = test::pole_pair(1.121, 2.126);
   p.insert(p.end(), q.begin(), q.end());
   return fl_design(0.442, p);
 }

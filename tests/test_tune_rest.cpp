@@ -8,20 +8,14 @@
 
 #include "analysis/equilibrium.hpp"
 #include "control/closed_loop_rhs.hpp"
+#include "support/fl_designs.hpp"
 #include "tune/rest_analysis.hpp"
 
 using namespace gts;
 using namespace gts::tune;
 
 namespace {
-ControllerSpec fl_spec(double rho, std::vector<std::complex<double>> poles) {
-  ControllerSpec c;
-  c.type = ControllerType::fl;
-  c.rho = rho;
-  c.poles = poles;
-  c.gains = place_poles(poles);
-  return c;
-}
+const auto& fl_spec = test::fl_design;
 }  // namespace
 
 TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
