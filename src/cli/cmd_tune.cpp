@@ -167,7 +167,7 @@ const RegisterCommand reg{Command{
       sub.add_flag("--pareto", args->pareto,
                    "sweep the ε-constraint on the torque peak (pareto.* keys) instead of one tune");
       sub.add_option("--set", args->sets,
-                     "override a problem key, e.g. --set solver.seed=3, --set constraints.tail_motion=~ "
+                     "override a problem key, e.g. --set solver.seed=3, --set constraints.contact_decay_rate=~ "
                      "(removes it); repeatable, the value is YAML")
           ->allow_extra_args(false);
       sub.add_option("--out", args->out,
