@@ -1,4 +1,4 @@
-// The closed-form contact stability of tune/contact_stability.hpp against independent
+// The closed-form contact stability of analysis/contact_stability.hpp against independent
 // computations: the eigenvalues of a finite-difference Jacobian of the full closed loop
 // (control/closed_loop_rhs.hpp) with the deadzone replaced by a contact spring N (θ - θ0);
 // a dense grid in N for the bisection; and the simulation of the hard plant for what the
@@ -25,11 +25,10 @@ inline double value_of(long double x) { return double(x); }
 #include "control/pole_placement.hpp"
 #include "sim/simulate.hpp"
 #include "support/fl_designs.hpp"
-#include "tune/contact_stability.hpp"
-#include "tune/rest_analysis.hpp"
+#include "analysis/contact_stability.hpp"
+#include "analysis/rest_analysis.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 namespace {
 

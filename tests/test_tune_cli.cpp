@@ -92,6 +92,12 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
   }
   CHECK(m["steady_state_error_worst"].get<double>() ==
         Approx(rep["objective"].get<double>()).epsilon(1e-9));
+  // The rest conditions, by gts simulate's own analysis (analysis/rest_stability.hpp; the
+  // tune's θ step differs, so to 1e-6).
+  for (const char* k : {"rest_decay_rate", "contact_decay_rate"}) {
+    INFO(k);
+    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6));
+  }
   CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
 }
 

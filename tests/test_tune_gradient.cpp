@@ -27,7 +27,7 @@ inline double value_of(long double x) { return double(x); }
 #include <type_traits>
 
 #include "tune/evaluate.hpp"
-#include "tune/rest_analysis.hpp"
+#include "analysis/rest_analysis.hpp"
 #include "tune/sensitivity.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "support/tune_paper_like.hpp"

@@ -1,4 +1,4 @@
-// Rest analysis of gts tune (tune/rest_analysis.hpp) against independent expectations:
+// Rest analysis of gts tune (analysis/rest_analysis.hpp) against independent expectations:
 // the equilibrium error against the analysis layer and against the closed form derived for
 // the derived FL law, and the rest decay rate against the eigenvalues of a numerical Jacobian
 // of the full closed-loop right-hand side at the rest point.
@@ -7,12 +7,11 @@
 #include <Eigen/Eigenvalues>
 
 #include "analysis/equilibrium.hpp"
+#include "analysis/rest_analysis.hpp"
 #include "control/closed_loop_rhs.hpp"
 #include "support/fl_designs.hpp"
-#include "tune/rest_analysis.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 namespace {
 const auto& fl_spec = test::fl_design;

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "analysis/metrics.hpp"
+#include "analysis/rest_stability.hpp"
 #include "cli/command.hpp"
 #include "io/files.hpp"
 #include "io/plot.hpp"
@@ -169,6 +170,20 @@ int run_simulate(const SimulateArgs& a) {
     nlohmann::json lp;
     for (int i = 0; i < kNumPlantParams; ++i) lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
     report["law_plant"] = lp;
+  }
+  // The loop at rest (FL laws, step reference): does it attract, and can it hunt?
+  if (const auto rs = rest_stability(pf.sim)) {
+    report["rest_decay_rate"] = json_number(rs->rest_decay_rate);
+    report["contact_decay_rate"] = json_number(rs->contact_decay_rate);
+    report["contact_stiffness"] = {rs->contact_lo, rs->contact_hi};
+    if (rs->contact_decay_rate < 0)
+      std::cerr << "gts simulate: " << pf.name << ": note: contact_decay_rate " << rs->contact_decay_rate
+                << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can hunt "
+                   "(a limit cycle) from other initial states or after a disturbance"
+                << std::endl;
+  } else {
+    report["rest_decay_rate"] = nullptr;
+    report["contact_decay_rate"] = nullptr;
   }
   report["wall_time"] = wall;
   write_json((fs::path(out) / "metrics.json").string(), report);

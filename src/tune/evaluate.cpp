@@ -4,8 +4,8 @@
 #include <cmath>
 #include <limits>
 
-#include "tune/contact_stability.hpp"
-#include "tune/rest_analysis.hpp"
+#include "analysis/contact_stability.hpp"
+#include "analysis/rest_analysis.hpp"
 
 namespace gts::tune {
 

@@ -2,7 +2,7 @@
 // Evaluation of one design on every scenario of a tuning problem with the adaptive
 // simulator (DOPRI5 on the hard plant, events at θ = α_r and θ = -α_l) and the metrics of
 // analysis/metrics.hpp — exactly what `gts simulate` computes for the same problem — plus
-// the rest analysis of tune/rest_analysis.hpp. Metrics are taken in their worst case over
+// the rest analysis of analysis/rest_analysis.hpp. Metrics are taken in their worst case over
 // the scenarios; constraint functions are scaled so that g ≤ 0 means "met".
 #include <array>
 #include <string>
@@ -23,7 +23,7 @@ struct ScenarioEvaluation {
   double routh_q = 0.0;         // min over θ of σ_min² - dσ_min + q
   double settle_excess = 0.0;   // max |y - r| - band over t ≥ settling limit          [rad]
   double tail_motion = 0.0;     // max |y(t) - y(t_final)| over the tail window          [rad]
-  double contact_decay_rate = 0.0;  // min over the θ grid (tune/contact_stability.hpp)    [1/s]
+  double contact_decay_rate = 0.0;  // min over the θ grid (analysis/contact_stability.hpp)    [1/s]
 };
 
 struct DesignEvaluation {

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/contact_stability.hpp"
+#include "analysis/rest_analysis.hpp"
 #include "model/errors.hpp"
-#include "tune/contact_stability.hpp"
 #include "tune/evaluate.hpp"
-#include "tune/rest_analysis.hpp"
 #include "tune/sensitivity.hpp"
 
 namespace gts::tune {

@@ -18,7 +18,7 @@
 //     tail_motion ≤ L           √(Δy_i² + (Δθ_i/N0)² + (1e-3 L)²)/L - 1 ≤ 0 at tail samples
 //     rest_decay_rate ≥ σ       -(d - 2σ)/(1 + 2σ) ≤ 0, -(σ² - dσ + q)/(1 + σ²) ≤ 0 at every θ_k
 //     contact_decay_rate ≥ σ_c  (σ_c - rate(θ_k))/max(σ_c, 1e-3) ≤ 0 at every θ_k
-//                               (tune/contact_stability.hpp: exact value, implicit derivative)
+//                               (analysis/contact_stability.hpp: exact value, implicit derivative)
 //     steady_state_error_worst, final_error, overshoot, iae ≤ L  as above with ref = L, s = 1
 // all per scenario (robust: the worst case is the intersection of the constraints).
 // impacts (an integer count) has no derivative and is rejected for this formulation.

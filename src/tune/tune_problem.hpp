@@ -29,7 +29,7 @@ enum class TuneMetric {
   rest_decay_rate,           // slowest decay rate of the motor at rest in the gap       [1/s]
   tail_motion,               // max √(Δy² + (Δθ/N0)²) from t_final over the tail window [rad]
   contact_decay_rate,        // slowest decay at rest against any contact stiffness       [1/s]
-                             // N ∈ contact_stiffness (no hunting, tune/contact_stability.hpp)
+                             // N ∈ contact_stiffness (no hunting, analysis/contact_stability.hpp)
 };
 constexpr int kNumTuneMetrics = 10;
 const char* to_string(TuneMetric m);

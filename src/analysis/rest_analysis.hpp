@@ -30,14 +30,14 @@
 #include "control/closed_loop_rhs.hpp"
 #include "model/scalar.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 template <class T>
 struct RestPoint {
   T error;      // e(θ) = r - y*(θ)                               [rad]
   T d, q;       // λ² + d λ + q of the motor at rest                [1/s], [1/s²]
   T tau_l, tau_wl;  // ∂τ/∂θ_l (θ_m fixed) and ∂τ/∂ω_l of the law at rest  [N·m/rad], [N·m·s/rad]
-                    // (with d, q: the linearised law, tune/contact_stability.hpp)
+                    // (with d, q: the linearised law, analysis/contact_stability.hpp)
   bool singular = false;  // the law cannot be evaluated (ι too small) or y* undefined
 };
 
@@ -121,4 +121,4 @@ inline double gap_point(const PlantParams& plant, int j, int n) {
   return n <= 1 ? 0.5 * (a + b) : a + (b - a) * double(j) / double(n - 1);
 }
 
-}  // namespace gts::tune
+}  // namespace gts

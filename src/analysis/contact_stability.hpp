@@ -2,7 +2,7 @@
 // Hunting, in closed form: is the loop at rest stable against a contact of any stiffness?
 //
 // Why. At rest in the gap the load is decoupled and every rest point attracts the motor when
-// σ = rest_decay_rate > 0 (tune/rest_analysis.hpp). But a small motion about a rest point
+// σ = rest_decay_rate > 0 (analysis/rest_analysis.hpp). But a small motion about a rest point
 // touches a flank now and then: over one oscillation the deadzone acts like a spring whose
 // effective stiffness N (its describing function) runs from 0 (amplitude inside the gap) to
 // k (amplitude ≫ gap). If the loop is unstable for some N in between, a small motion grows
@@ -42,9 +42,9 @@
 
 #include "model/plant.hpp"
 #include "model/scalar.hpp"
-#include "tune/rest_analysis.hpp"
+#include "analysis/rest_analysis.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // p_N(s) = s⁴ + Σ_j (u_j + N v_j) s^j, j = 0..3.
 template <class T>
@@ -220,4 +220,4 @@ T contact_decay_rate_t(const ContactPolynomial<T>& P, double N_lo, double N_hi) 
   }
 }
 
-}  // namespace gts::tune
+}  // namespace gts
