@@ -9,7 +9,7 @@
 #     stable, every mode decaying at least at 0.01 1/s, when the gap is replaced by a contact
 #     of any stiffness from 1 % to 100 % of max(k_l, k_r) (the describing function of the
 #     deadzone). Designs unstable there hunt, a limit cycle through both flanks, from some
-#     initial state, however well they came to rest from this one (tune/contact_stability.hpp).
+#     initial state, however well they came to rest from this one (analysis/contact_stability.hpp).
 # Compare: the paper's design (poles -3 x4, rho = 20), baseline below.
 name: tune_paper
 description: "paper plant and x0, r = 2, 10 s; min worst-case steady-state error s.t. torque <= 0.15 N·m, settling <= 4 s, at rest"
