@@ -1,23 +1,13 @@
 #!/usr/bin/env bash
 # NLopt against Ipopt (trust region, hybrid start) on tune_paper: writes
-# results/tuning/nlopt_ipopt/ and its summary.md (results/tuning/README.md, "NLopt and Ipopt").
+# results/tuning/tail_motion/nlopt_ipopt/ and its summary.md (results/tuning/README.md, "NLopt and Ipopt").
 # Needs results/tuning/tail_motion/nlopt/report.json (the NLopt run of the tail_motion formulation, scripts/tuning_results.sh step 3).
 # About 2.5 minutes of CPU on one core.
 #   bash scripts/tuning_nlopt_ipopt.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
 OUT=results/tuning/tail_motion/nlopt_ipopt
-SIM=$(mktemp -d)   # scratch: CPU times
-trap 'rm -rf "$SIM"' EXIT
-mkdir -p "$OUT"
-# The earlier formulation of tune_paper (sessions 2-3), which these studies are about:
-# tail_motion <= 1e-5 rad instead of contact_decay_rate, one COBYLA start, four Ipopt starts.
-TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
-      --set solver.local_starts=1 --set solver.multistart=4)
-run() { echo "== gts $*" >&2; /usr/bin/time -f "%U" -o "$SIM/cpu" "$GTS" "$1" "${TAIL[@]}" "${@:2}" || echo "(exit $?)" >&2; }
-# The design variables of a report, as a YAML list for design.initial.
-vars() { /usr/bin/python3 -c 'import json,sys; print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))' "$1"; }
-cpu() { tail -n 1 "$SIM/cpu" > "$OUT/$1/cpu_seconds.txt"; }  # user CPU [s]
+source "$(dirname "$0")/tuning_tail_motion_common.sh"
 # 1. Ipopt on tune_paper.yaml as it stands: first start from NLopt's global stage (GN_ISRES,
 #    3000 evaluations, seed 1), three from the Halton screening, each in a trust region.
 run tune --solver ipopt --no-plots --out $OUT/ipopt_tr; cpu ipopt_tr

@@ -1,21 +1,13 @@
 #!/usr/bin/env bash
 # Second-order Ipopt and gradient-based NLopt on tune_paper, both from ISRES's best point
-# (GN_ISRES, 3000 evaluations, seed 1): writes results/tuning/second_order/ and its
+# (GN_ISRES, 3000 evaluations, seed 1): writes results/tuning/tail_motion/second_order/ and its
 # summary.md (results/tuning/README.md, "NLopt and Ipopt", "Second order and gradients").
 # About 2 minutes of CPU on one core (8 minutes of wall time under a load of 4).
 #   bash scripts/tuning_second_order.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
 OUT=results/tuning/tail_motion/second_order
-SIM=$(mktemp -d)   # scratch: CPU times
-trap 'rm -rf "$SIM"' EXIT
-mkdir -p "$OUT"
-# The earlier formulation of tune_paper (sessions 2-3), which these studies are about:
-# tail_motion <= 1e-5 rad instead of contact_decay_rate, one COBYLA start, four Ipopt starts.
-TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
-      --set solver.local_starts=1 --set solver.multistart=4)
-run() { echo "== gts $*" >&2; /usr/bin/time -f "%U" -o "$SIM/cpu" "$GTS" "$1" "${TAIL[@]}" "${@:2}" || echo "(exit $?)" >&2; }
-cpu() { tail -n 1 "$SIM/cpu" > "$OUT/$1/cpu_seconds.txt"; }  # user CPU [s]
+source "$(dirname "$0")/tuning_tail_motion_common.sh"
 ONE="--set solver.screen_points=0 --set solver.multistart=1"   # ISRES's best point alone
 # 1. Ipopt, trust region, Hessian by central differences of the exact Lagrangian gradient.
 run tune --solver ipopt --set solver.hessian=exact_fd $ONE --no-plots --out $OUT/ipopt_exact_fd
@@ -29,7 +21,6 @@ run tune --set solver.local_algorithm=LD_SLSQP --no-plots --out $OUT/nlopt_slsqp
 run tune --set solver.local_algorithm=LD_SLSQP --set solver.trust_radius=0 --no-plots \
     --out $OUT/nlopt_slsqp_plain; cpu nlopt_slsqp_plain
 # 4. Is SLSQP's stopping point a KKT point? Ipopt (exact_fd, trust region, 150 iterations) from it.
-vars() { /usr/bin/python3 -c 'import json,sys; print("[%s]" % ", ".join(repr(v["value"]) for v in json.load(open(sys.argv[1]))["design"]["variables"]))' "$1"; }
 run tune --solver ipopt --set solver.hessian=exact_fd $ONE --set solver.max_iter=150 \
     --set "design.initial=$(vars $OUT/nlopt_slsqp/report.json)" --no-plots \
     --out $OUT/ipopt_exact_fd_from_slsqp; cpu ipopt_exact_fd_from_slsqp
