@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "support/tune_support.hpp"
+#include "tune/evaluate.hpp"
 #include "tune/tuner.hpp"
 
 using namespace gts;
@@ -40,6 +41,25 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %", "[t
   for (const TuneResult* r : {&rn, &ri}) {
     CHECK(r->best.metric(TuneMetric::contact_decay_rate) >= 0.01 * (1 - 1e-3));
     CHECK(r->best.objective < r->baseline.objective / 20);
+  }
+  // ... and they come to rest from other initial states too (no hunting; 300 s runs).
+  for (const TuneResult* r : {&rn, &ri}) {
+    const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+    for (const PlantState<double>& x0 : {PlantState<double>{1.9, 0.0, 9.5, 0.0}, PlantState<double>{2.1, -0.5, 10.5, -1.0},
+                                         PlantState<double>{1.99, 0.0, 9.95, 0.0}}) {
+      Scenario sc = p.scenarios[0];
+      sc.x0 = x0;
+      SimulationProblem pb = scenario_problem(p, sc, r->best.design);
+      pb.t_final = 300.0;
+      pb.integrator.output_dt = 0.1;
+      const SimulationResult res = simulate(pb);
+      REQUIRE(res.stats.status == Status::ok);
+      double lo = 1e300, hi = -1e300;
+      for (size_t i = 0; i < res.traj.t.size(); ++i)
+        if (res.traj.t[i] >= 250.0) lo = std::min(lo, res.traj.x[i][0]), hi = std::max(hi, res.traj.x[i][0]);
+      CHECK(hi - lo < 1e-9);
+      CHECK(std::abs(2.0 - res.traj.x.back()[0]) <= r->best.objective * (1 + 1e-3));  // inside its set
+    }
   }
   // The same design: ω_n of the fast pair within 1 %.
   CHECK(std::abs(rn.best.design.poles[0]) == Approx(std::abs(ri.best.design.poles[0])).epsilon(0.01));
