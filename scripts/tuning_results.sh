@@ -53,5 +53,6 @@ run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.p
   "tail_motion formulation, Ipopt L-BFGS from ISRES=tail_motion/second_order/ipopt_lbfgs" \
   "tail_motion formulation, Ipopt exact_fd=tail_motion/second_order/ipopt_exact_fd" \
   "bare spec, NLopt=bare_spec" > $OUT/hunting.md
+bash scripts/tuning_hunting_plot.sh "$GTS"
 /usr/bin/python3 scripts/tuning_summary.py $OUT > $OUT/summary.md
-echo "wrote $OUT/summary.md, $OUT/hunting.md" >&2
+echo "wrote $OUT/summary.md, $OUT/hunting.md, $OUT/hunting.png" >&2
