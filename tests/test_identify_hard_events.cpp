@@ -50,6 +50,13 @@ int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams&
          contact_of(x[k - 1][2] - p.N0 * x[k - 1][0], p.alpha_l, p.alpha_r);
   return n;
 }
+// The acceptance log (20 s PD sine, the issue's sensors, seed 1) and the four backlash
+// parameters free from factor-2 guesses, as the hard_events tests fit them.
+const std::vector<std::string> kBacklashParams = {"k_l", "k_r", "alpha_l", "alpha_r"};
+ExperimentLog acceptance_log() { return experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1"); }
+IdentifyOptions backlash_options_from_factor2(const PlantParams& truth) {
+  return free_options(truth, kBacklashParams, {2.0, 0.5, 0.5, 2.0});
+}
 }  // namespace
 
 TEST_CASE("identify: hard_events segment on the stiff gear keeps order 4", "[identify]") {
@@ -137,9 +144,8 @@ TEST_CASE("identify: hard_events segment Jacobian equals central differences", "
 TEST_CASE("identify: hard_events on the acceptance log agrees with the smooth continuation",
           "[identify]") {
   const PlantParams truth;
-  const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
-  const std::vector<std::string> names = {"k_l", "k_r", "alpha_l", "alpha_r"};
-  IdentifyOptions o = free_options(truth, names, {2.0, 0.5, 0.5, 2.0});
+  const ExperimentLog log = acceptance_log();
+  IdentifyOptions o = backlash_options_from_factor2(truth);
   const IdentifyResult smooth = identify({log}, o);
   o.model = IdentifyModel::hard_events;
   const IdentifyResult hard = identify({log}, o);
@@ -148,7 +154,7 @@ TEST_CASE("identify: hard_events on the acceptance log agrees with the smooth co
   REQUIRE(hard.stages.back().hard_events);
   // The continuation stopped early (mismatch below events_switch), then the hard stage.
   CHECK(hard.stages.size() < smooth.stages.size());
-  for (size_t i = 0; i < names.size(); ++i) {
+  for (size_t i = 0; i < kBacklashParams.size(); ++i) {
     const auto& eh = hard.estimates[i];
     const auto& es = smooth.estimates[i];
     const double t = plant_param(truth, plant_param_index(eh.name));
@@ -194,9 +200,8 @@ TEST_CASE("identify: the model key of problem files", "[identify]") {
 TEST_CASE("identify: the settle rule of hard_events stops on the parameters, not the states",
           "[identify]") {
   const PlantParams truth;
-  const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
-  const std::vector<std::string> names = {"k_l", "k_r", "alpha_l", "alpha_r"};
-  IdentifyOptions o = free_options(truth, names, {2.0, 0.5, 0.5, 2.0});
+  const ExperimentLog log = acceptance_log();
+  IdentifyOptions o = backlash_options_from_factor2(truth);
   o.model = IdentifyModel::hard_events;
   o.settle_tolerance = 0.0;  // off: Ceres's own tolerances end the final stage
   const IdentifyResult off = identify({log}, o);
@@ -212,7 +217,7 @@ TEST_CASE("identify: the settle rule of hard_events stops on the parameters, not
   INFO(loose.message);
   CHECK(loose.message.find("settle rule") != std::string::npos);
   CHECK(loose.stages.back().iterations <= off.stages.back().iterations);
-  for (size_t i = 0; i < names.size(); ++i) {
+  for (size_t i = 0; i < kBacklashParams.size(); ++i) {
     const auto& a = off.estimates[i];
     const auto& b = def.estimates[i];
     INFO(a.name << ": settle off " << a.value << ", default " << b.value << " ± " << a.std);

@@ -14,13 +14,13 @@
 using namespace gts;
 
 namespace {
-const auto& fl_spec = test::fl_design;
+using test::fl_design;
 }  // namespace
 
 TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
   const PlantParams p;
-  for (const auto& spec : {fl_spec(20, {-3, -3, -3, -3}), fl_spec(0.5, {{-1.6, 4.7}, {-1.6, -4.7}, -1.7, -2.1}),
-                           fl_spec(300, {-2.5, -2.5, -4, -4})}) {
+  for (const auto& spec : {fl_design(20, {-3, -3, -3, -3}), fl_design(0.5, {{-1.6, 4.7}, {-1.6, -4.7}, -1.7, -2.1}),
+                           fl_design(300, {-2.5, -2.5, -4, -4})}) {
     const ControllerParamsT<double> c = controller_params<double>(spec);
     const double h = rest_theta_step(p, p, 1e4);
     for (double th : {-p.alpha_l, -0.0013, -0.0002, 0.0004, p.alpha_r}) {
@@ -40,8 +40,8 @@ TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
 
 TEST_CASE("rest decay rate equals the slowest motor eigenvalue of the linearised loop", "[tune][rest]") {
   const PlantParams p;
-  for (const auto& spec : {fl_spec(20, {-3, -3, -3, -3}), fl_spec(2, {-2.6, -2.6, -2.6, -2.6}),
-                           fl_spec(5, {{-1.59, 4.74}, {-1.59, -4.74}, {-1.72, 0.41}, {-1.72, -0.41}})}) {
+  for (const auto& spec : {fl_design(20, {-3, -3, -3, -3}), fl_design(2, {-2.6, -2.6, -2.6, -2.6}),
+                           fl_design(5, {{-1.59, 4.74}, {-1.59, -4.74}, {-1.72, 0.41}, {-1.72, -0.41}})}) {
     const ControllerParamsT<double> c = controller_params<double>(spec);
     const double th = -0.0007;
     const RestPoint<double> rp = rest_point<double>(th, 2.0, p, p, spec, c, rest_theta_step(p, p, 1e4));
