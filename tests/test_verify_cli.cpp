@@ -85,6 +85,8 @@ TEST_CASE("gts verify: bad input exits 2, names the problem and writes nothing",
   s.write("typo.yaml", "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\ncontroler: {}\n");
   s.write("pd.yaml", "controller: {type: pd, kp: 0.5, kd: 0.05}\n");
   s.write("nokey.yaml", "name: x\n");
+  s.write("badsim.yaml", "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\n"
+                         "simulation: {t_final: -5}\n");
   struct Case {
     std::string args, expect;
   };
@@ -93,6 +95,7 @@ TEST_CASE("gts verify: bad input exits 2, names the problem and writes nothing",
       {"verify --design pd.yaml --out out", "controller.type = pd"},
       {"verify --design nokey.yaml --out out", "missing required block 'controller'"},
       {"verify --design missing.yaml --out out", "missing.yaml"},
+      {"verify --design badsim.yaml --out out", "t_final"},
       {"verify --scenarios -3 --out out", "--scenarios"},
       {"verify --set controller.rhoo=3 --out out", "controller.rhoo: unknown key"},
       {"verify --set controller.rho=-1 --out out", "controller.rho"},

@@ -52,6 +52,7 @@ int run_verify(const VerifyArgs& a) {
     in.design = d.controller;
     if (d.x0) in.x0 = *d.x0;
     if (d.reference) in.reference = *d.reference;
+    if (d.t_final) in.t_final = *d.t_final;
   }
   const std::string where =
       a.design.empty() ? pf.source + ": controller.type" : a.design + ": controller.type";
@@ -121,7 +122,8 @@ const RegisterCommand reg{Command{
       sub.add_option("--design", args->design,
                      "design.yaml (as written by gts tune): controller: block (type fl, rho, poles "
                      "or k [, k_g]), "
-                     "optional plant:, initial_state:, reference:, name:, description:, tune: "
+                     "optional plant:, initial_state:, reference:, simulation: (its t_final is "
+                     "the horizon), metrics: (checked), name:, description:, tune: "
                      "(free-form, not read); "
                      "replaces the problem's");
       sub.add_option("--set", args->sets,

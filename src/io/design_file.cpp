@@ -15,8 +15,8 @@ DesignFile parse_design_text(const std::string& text, const std::string& source,
                              const std::string& base_dir) {
   const YNode root = load_yaml_text(text, source);
   if (!root.is_map()) root.fail("a design file is a mapping with a controller: block");
-  root.check_keys(
-      {"name", "description", "plant", "controller", "initial_state", "reference", "tune"});
+  root.check_keys({"name", "description", "plant", "controller", "initial_state", "reference",
+                   "simulation", "metrics", "tune"});
   DesignFile d;
   d.source = source;
   d.name = std::filesystem::path(source).stem().string();
@@ -26,6 +26,14 @@ DesignFile parse_design_text(const std::string& text, const std::string& source,
   if (root.has("plant")) d.plant = parse_plant(root.child("plant"));
   if (root.has("initial_state")) d.x0 = parse_initial_state(root.child("initial_state"));
   if (root.has("reference")) d.reference = parse_reference(root.child("reference"), base_dir);
+  // gts tune's design.yaml is also a complete gts simulate problem: its simulation: and
+  // metrics: blocks are checked by the same rules; t_final is the design's horizon.
+  if (root.has("simulation")) {
+    SimulationProblem pb;
+    parse_simulation(root.child("simulation"), pb);
+    if (root.child("simulation").has("t_final")) d.t_final = pb.t_final;
+  }
+  if (root.has("metrics")) parse_metrics(root.child("metrics"));
   if (root.has("tune") && !root.child("tune").is_map())
     root.child("tune").fail("expected a mapping (free-form record of the tuning run)");
   return d;

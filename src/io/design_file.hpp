@@ -8,6 +8,8 @@
 //   controller: {…}    required, as in problems/*.yaml: type (fl), rho, poles or k [, k_g]
 //   initial_state: {…} optional, replaces the problem's x0
 //   reference: {…}     optional, replaces the problem's reference
+//   simulation: {…}    optional, as in problems/*.yaml; t_final replaces the problem's horizon
+//   metrics: {…}       optional, as in problems/*.yaml (checked, not used by gts verify)
 //   tune: {…}          optional, free-form record of the tuning run (not read)
 // Other keys are rejected (InputError naming the file, line and key).
 #include <optional>
@@ -25,6 +27,7 @@ struct DesignFile {
   ControllerSpec controller;
   std::optional<PlantState<double>> x0;
   std::optional<Reference> reference;
+  std::optional<double> t_final;  // simulation.t_final                               [s]
 };
 
 DesignFile load_design(const std::string& path);
