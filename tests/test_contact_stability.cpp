@@ -36,20 +36,11 @@ using test::fl_design;
 
 PlantParams paper_plant() { return PlantParams{}; }  // Table I (the defaults)
 
-// Designs: the paper's; the NLopt design of tune_paper with tail_motion (results/tuning,
-// 6.07e-6 rad: it comes to rest from the paper's x0 but hunts from another one); a design of
-// similar error stable against every contact; and a large ϱ (the law nonlinear at rest).
+// Designs: the paper's; tail_design and contact_stable_design (tests/support/fl_designs.hpp);
+// and a large ϱ (the law nonlinear at rest).
+using test::contact_stable_design;
+using test::tail_design;
 ControllerSpec paper_design() { return fl_design(20, {-3, -3, -3, -3}); }
-ControllerSpec tail_design() {
-  return fl_design(2.2211858049604354, {{-2.0086276144134385, 3.3017168880480052},
-                                         {-2.0086276144134385, -3.3017168880480052},
-                                         -1.5493221332831724, -3.322913978886338});
-}
-ControllerSpec contact_stable_design() {
-  std::vector<std::complex<double>> p = test::pole_pair(4.685, 0.365), q = test::pole_pair(1.121, 2.126);
-  p.insert(p.end(), q.begin(), q.end());
-  return fl_design(0.442, p);
-}
 ControllerSpec stiff_rho_design() { return fl_design(500, {-2, -2.5, -3, -4}); }
 
 // Largest real part of the eigenvalues of the closed loop's Jacobian (plant states) at the

@@ -1,5 +1,6 @@
 // `gts tune` through the real binary (GTS_CLI): a short tune writes design.yaml and
-// report.json whose every metric `gts simulate design.yaml` reproduces; bad input exits 2
+// report.json whose every metric `gts simulate design.yaml` reproduces (and whose rest
+// conditions `gts verify --design design.yaml` reproduces); bad input exits 2
 // with a message naming the key and writes nothing; an infeasible spec exits 3 with status
 // infeasible and the least-violating design.
 #include <sys/wait.h>
@@ -99,6 +100,24 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
     CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6));
   }
   CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
+  // gts verify reads the same design.yaml (simulation: and metrics: blocks included); its
+  // claim 8.6 gives the rest conditions of the tune's report.
+  const Run ver = run("verify --design '" + (out / "design.yaml").string() +
+                          "' --scenarios 2 --no-plots --out '" + (s.dir / "verify").string() + "'",
+                      s.dir);
+  INFO(ver.err);
+  REQUIRE(ver.rc == 0);
+  const json vj = read_json(s.dir / "verify" / "verification.json");
+  bool found = false;
+  for (const auto& c : vj["claims"])
+    if (c["id"] == "8.6") {
+      found = true;
+      for (const char* k : {"rest_decay_rate", "contact_decay_rate"}) {
+        INFO(k);
+        CHECK(c["numbers"][k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6));
+      }
+    }
+  CHECK(found);
 }
 
 TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][cli]") {

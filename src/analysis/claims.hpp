@@ -46,6 +46,7 @@ struct VerifyInputs {
   double t_final = 10.0;   // horizon of the design simulations          [s]
   int n_rho_sweep = 41;    // ϱ grid of the sweeps, log-spaced 1 … 1e4    [-]
   double t_steady = 60.0;  // horizon of the steady-state simulations     [s]
+  int hunting_random_states = 4;  // random starts of the hunting runs (claim 8.6) [-]
 };
 
 struct ClaimContext {
@@ -67,6 +68,10 @@ void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
 // Claim 8: (23) steady state against ϱ, its torque cost.
 void claims_steady_state(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                          std::vector<DataTable>& tables);
+
+// Claim 8.6: the design comes to rest (rest and contact decay rates, long runs).
+void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
+                    std::vector<DataTable>& tables);
 
 // Number formatting for the table: `sig` significant digits, SI, no trailing noise.
 std::string fmt(double v, int sig = 4);

@@ -118,6 +118,8 @@ VerificationReport run_verification(const VerifyInputs& in, const VerifyOptions&
   claims_theorem4(ctx, rep.rows, rep.tables);
   log("claim 8: steady state against rho");
   claims_steady_state(ctx, rep.rows, rep.tables);
+  log("claim 8.6: the design at rest, hunting runs");
+  claims_at_rest(ctx, rep.rows, rep.tables);
   for (const auto& r : rep.rows)
     if (r.must_hold) {
       ++rep.must_hold;
