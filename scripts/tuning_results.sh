@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README,
-# the hunting check and the summary tables. About 6 minutes of CPU on one core.
+# the hunting check and the summary tables. About 7 minutes of CPU on one core.
 #   bash scripts/tuning_results.sh [build/gts]
 # (results/tuning/tail_motion/{nlopt_ipopt,second_order}: scripts/tuning_nlopt_ipopt.sh and
 #  scripts/tuning_second_order.sh, the earlier formulation's solver studies.)
@@ -16,6 +16,11 @@ run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_mu
 # 2. The no-hunting margin: contact_decay_rate >= 0.001 and >= 0 (Ipopt).
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
+#    The edge of both rest conditions in a wider pole box (NLopt): rest_decay_rate >= 0.001,
+#    contact_decay_rate >= 0, omega_n up to 20 rad/s, zeta in [0.05, 10].
+run tune --set "design.poles=[{type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}, {type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}]" \
+  --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
+  --no-plots --out $OUT/edge_wide
 # 3. The earlier formulation (sessions 2-3): tail_motion <= 1e-5 rad over the last 3 s instead
 #    of contact_decay_rate, one COBYLA start, four Ipopt starts; and the bare spec of the issue
 #    (neither rest condition).
@@ -42,10 +47,13 @@ print("%r|[%s]" % (d["rho"], ", ".join(ps)))
 PY
 )
 run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.poles=${BASE#*|}" --out $OUT/robust
-# 7. Hunting check: contact_decay_rate against 1000 s runs from six initial states.
+# 7. Hunting check: gts verify --design's claim 8.6 (rest and contact decay rates, 1000 s runs
+#    from 11 starts) for every design.
 /usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
   "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \
-  "Ipopt, contact_decay_rate ≥ 0=contact_0" "robust (tune_robust)=robust" \
+  "Ipopt, contact_decay_rate ≥ 0=contact_0" \
+  "NLopt, wider box, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge_wide" \
+  "robust (tune_robust)=robust" \
   "tail_motion formulation, NLopt=tail_motion/nlopt" \
   "tail_motion formulation, Ipopt pipeline=tail_motion/nlopt_ipopt/ipopt_tr" \
   "tail_motion formulation, Ipopt from NLopt's design=tail_motion/nlopt_ipopt/ipopt_tr_from_nlopt" \
