@@ -16,8 +16,10 @@ run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_mu
 # 2. The no-hunting margin: contact_decay_rate >= 0.001 and >= 0 (Ipopt).
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
-#    The edge of both rest conditions in a wider pole box (NLopt): rest_decay_rate >= 0.001,
-#    contact_decay_rate >= 0, omega_n up to 20 rad/s, zeta in [0.05, 10].
+#    The edge of both rest conditions (NLopt): rest_decay_rate >= 0.001, contact_decay_rate >= 0;
+#    in tune_paper's pole box, then in a wider one (omega_n up to 20 rad/s, zeta in [0.05, 10]).
+run tune --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
+  --no-plots --out $OUT/edge
 run tune --set "design.poles=[{type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}, {type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}]" \
   --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
   --no-plots --out $OUT/edge_wide
@@ -52,6 +54,7 @@ run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.p
 /usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
   "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \
   "Ipopt, contact_decay_rate ≥ 0=contact_0" \
+  "NLopt, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge" \
   "NLopt, wider box, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge_wide" \
   "robust (tune_robust)=robust" \
   "tail_motion formulation, NLopt=tail_motion/nlopt" \

@@ -5,6 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include "analysis/claims.hpp"
@@ -101,8 +104,9 @@ TEST_CASE("claim 8.6: holds for the paper's design, fails for the hunting one, w
     REQUIRE(rs);
     CHECK(number(r, "rest_decay_rate") == rs->rest_decay_rate);
     CHECK(number(r, "contact_decay_rate") == rs->contact_decay_rate);
-    REQUIRE(tables.size() == 1);
+    REQUIRE(tables.size() == 2);
     CHECK(tables[0].name == "hunting_runs");
+    CHECK(tables[1].name == "contact_rate_vs_stiffness");
     CHECK(tables[0].rows.size() == size_t(number(r, "runs")));
     CHECK(number(r, "runs") == 7 + in.hunting_random_states);
     if (hunting) {
@@ -115,4 +119,39 @@ TEST_CASE("claim 8.6: holds for the paper's design, fails for the hunting one, w
       CHECK(number(r, "runs_not_at_rest") == 0);
     }
   }
+}
+
+TEST_CASE("contact_rate_profile: never below contact_decay_rate in its range; finds the zero-margin design's soft-contact instability",
+          "[verify][hunting]") {
+  // The zero-margin Ipopt design of results/tuning (contact_0): contact_decay_rate ≈ 0 on
+  // [1 %, 100 %] of max k, but unstable for softer contacts, which the rate does not see.
+  const ControllerSpec zero_margin =
+      test::fl_design(0.10000007469714006, {{-0.9129470377921711, 4.472508809552419},
+                                            {-0.9129470377921711, -4.472508809552419},
+                                            -0.2838433591308194, -8.932463271746041});
+  std::vector<double> f;
+  for (int i = 0; i <= 60; ++i) f.push_back(std::pow(10.0, -5.0 + 5.0 * i / 60.0));
+  for (const ControllerSpec& spec : {test::fl_design(20, {-3, -3, -3, -3}), test::tail_design(),
+                                     test::contact_stable_design(), zero_margin}) {
+    const SimulationProblem pb = step_problem(spec);
+    const std::optional<RestStability> rs = rest_stability(pb);
+    REQUIRE(rs);
+    const std::vector<double> prof = contact_rate_profile(pb, f);
+    REQUIRE(prof.size() == f.size());
+    // The eigenvalues at each sampled N (companion matrix) against the bisection on the
+    // Liénard–Chipart rows (the exact minimum over the range): no sample lies below it, and
+    // the grid (12 points a decade) comes within 0.1 % of it.
+    double in_range = 1e300;
+    for (size_t i = 0; i < f.size(); ++i)
+      if (f[i] >= 0.01 * (1 - 1e-12)) {
+        CHECK(prof[i] >= rs->contact_decay_rate - 1e-9 * (1 + std::abs(rs->contact_decay_rate)));
+        in_range = std::min(in_range, prof[i]);
+      }
+    CHECK(in_range - rs->contact_decay_rate <= 1e-3 * std::abs(rs->contact_decay_rate) + 1e-6);
+  }
+  const SimulationProblem pb = step_problem(zero_margin);
+  const std::vector<double> prof = contact_rate_profile(pb, f);
+  CHECK(rest_stability(pb)->contact_decay_rate >= 0.0);
+  CHECK(rest_stability(pb)->contact_decay_rate < 1e-6);
+  CHECK(*std::min_element(prof.begin(), prof.begin() + 36) < -1e-3);  // f < 1 %: unstable somewhere
 }

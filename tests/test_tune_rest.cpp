@@ -34,6 +34,10 @@ TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
       const double B = k[2] - k[3] * p.c_l / p.J_l + p.c_l * p.c_l / (p.J_l * p.J_l) -
                        io * (p.N0 * p.N0 / p.J_l + 1.0 / p.J_m);
       CHECK(rp.error == Approx(p.N0 * Ts * B / (p.J_l * k[0])).epsilon(1e-9).margin(1e-15));
+      // B is the motor's restoring stiffness in the gap, q = -(∂τ/∂θ_m)/J_m, up to the terms
+      // in ι' = dι/dθ, small while ϱ k (α_l + α_r) ≪ 1: so e ∝ q ≈ d σ_rest
+      // (results/tuning/README.md, "Why").
+      if (spec.rho <= 20) CHECK(rp.q == Approx(B).epsilon(0.006));
     }
   }
 }

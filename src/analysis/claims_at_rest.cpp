@@ -39,6 +39,21 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   }
   tables.push_back(t);
 
+  // The slowest contact mode against the contact stiffness, 1e-5 … 1 × max k (61 points,
+  // log-spaced): where the loop is closest to hunting, below the analysed range too.
+  std::vector<double> fractions;
+  for (int i = 0; i <= 60; ++i) fractions.push_back(std::pow(10.0, -5.0 + 5.0 * i / 60.0));
+  const std::vector<double> profile = contact_rate_profile(pb, fractions);
+  DataTable tp{"contact_rate_vs_stiffness", {"stiffness_fraction", "stiffness", "slowest_decay_rate"}, {}};
+  const double kmax = std::max(pb.plant.k_l, pb.plant.k_r);
+  const double lo = rs ? rs->contact_lo : 0.01;
+  double below = std::numeric_limits<double>::infinity(), below_at = 0.0;
+  for (size_t i = 0; i < profile.size(); ++i) {
+    tp.rows.push_back({fractions[i], fractions[i] * kmax, profile[i]});
+    if (fractions[i] < lo * (1.0 - 1e-12) && profile[i] < below) below = profile[i], below_at = fractions[i];
+  }
+  if (!profile.empty()) tables.push_back(tp);
+
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double rest = rs ? rs->rest_decay_rate : nan;
   const double contact = rs ? rs->contact_decay_rate : nan;
@@ -62,7 +77,9 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   if (rs && !singular)
     rates = "rest_decay_rate " + fmt(rest, 4) + " 1/s, contact_decay_rate " + fmt(contact, 4) +
             " 1/s (contact stiffness " + fmt(rs->contact_lo, 2) + "…" + fmt(rs->contact_hi, 2) +
-            " × max k)";
+            " × max k); below that range the slowest contact mode decays at ≥ " + fmt(below, 3) +
+            " 1/s (least at " + fmt(below_at, 2) + " × max k" +
+            (below < 0 ? ": unstable there, contact_rate_vs_stiffness.csv)" : ")");
   r.toolkit = rates + "; " + std::to_string(moving) + " of " + std::to_string(n) + " runs of " +
               fmt(hc.options.t_final) + " s not at rest, " + std::to_string(cycles) +
               " in a limit cycle (largest load motion over the last " + fmt(hc.options.tail) +
@@ -85,7 +102,9 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                {"runs", double(n)},
                {"runs_not_at_rest", double(moving)},
                {"runs_limit_cycle", double(cycles)},
-               {"worst_tail_motion", worst_motion}};
+               {"worst_tail_motion", worst_motion},
+               {"contact_rate_min_below_range", below},
+               {"contact_rate_min_below_range_at", below_at}};
   rows.push_back(r);
 }
 

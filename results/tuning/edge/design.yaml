@@ -1,0 +1,25 @@
+# gts tune tune_paper: status ok, objective 8.162060310734631e-06 (baseline 0.0007676463861376881)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_paper_design
+description: "design tuned by gts tune from tune_paper"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 0.1
+  poles: [-0.2809510020878623, -9.478272480640332, {re: -0.8973944271471201, im: 4.396316889055313}]
+  k: [53.61255690127341, 201.26105271780673, 40.311594631732575, 11.554012337022435]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.61255690127341   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}
