@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README,
-# the hunting check and the summary tables. About 7 minutes of CPU on one core.
+# the hunting check and the summary tables. About 8 minutes of CPU on one core.
 #   bash scripts/tuning_results.sh [build/gts]
 # (results/tuning/tail_motion/{nlopt_ipopt,second_order}: scripts/tuning_nlopt_ipopt.sh and
 #  scripts/tuning_second_order.sh, the earlier formulation's solver studies.)
@@ -16,13 +16,16 @@ run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_mu
 # 2. The no-hunting margin: contact_decay_rate >= 0.001 and >= 0 (Ipopt).
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
 run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
-#    The edge of both rest conditions (NLopt): rest_decay_rate >= 0.001, contact_decay_rate >= 0;
-#    in tune_paper's pole box, then in a wider one (omega_n up to 20 rad/s, zeta in [0.05, 10]).
-run tune --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
-  --no-plots --out $OUT/edge
-run tune --set "design.poles=[{type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}, {type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}]" \
-  --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
-  --no-plots --out $OUT/edge_wide
+#    The edge of both rest conditions (NLopt): rest_decay_rate >= 0.001, contact_decay_rate >= 0,
+#    in tune_paper's pole box; then rest_decay_rate >= 0.005, contact_decay_rate >= 0 in a wider
+#    box (omega_n up to 20 rad/s, zeta in [0.05, 10]), with NLopt and with Ipopt (four starts and
+#    5 ms samples of the torque and settling rows; with one start or 20 ms it reports 12.6x).
+EDGE=(--set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}")
+run tune "${EDGE[@]}" --no-plots --out $OUT/edge
+WIDE=(--set "design.poles=[{type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}, {type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}]"
+      --set "constraints.rest_decay_rate={min: 0.005}" --set "constraints.contact_decay_rate={min: 0}")
+run tune "${WIDE[@]}" --no-plots --out $OUT/edge_wide
+run tune "${WIDE[@]}" --solver ipopt --set solver.multistart=4 --set solver.sample_dt=0.005 --no-plots --out $OUT/edge_wide_ipopt
 # 3. The earlier formulation (sessions 2-3): tail_motion <= 1e-5 rad over the last 3 s instead
 #    of contact_decay_rate, one COBYLA start, four Ipopt starts; and the bare spec of the issue
 #    (neither rest condition).
@@ -55,7 +58,8 @@ run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.p
   "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \
   "Ipopt, contact_decay_rate ≥ 0=contact_0" \
   "NLopt, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge" \
-  "NLopt, wider box, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge_wide" \
+  "NLopt, wider box, rest_decay_rate ≥ 0.005, contact_decay_rate ≥ 0=edge_wide" \
+  "Ipopt, wider box, rest_decay_rate ≥ 0.005, contact_decay_rate ≥ 0=edge_wide_ipopt" \
   "robust (tune_robust)=robust" \
   "tail_motion formulation, NLopt=tail_motion/nlopt" \
   "tail_motion formulation, Ipopt pipeline=tail_motion/nlopt_ipopt/ipopt_tr" \

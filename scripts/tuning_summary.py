@@ -40,7 +40,8 @@ RUNS = [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper
         ("Ipopt, contact_decay_rate ≥ 0.001", "contact_0.001/report.json"),
         ("Ipopt, contact_decay_rate ≥ 0", "contact_0/report.json"),
         ("NLopt, rest ≥ 0.001, contact ≥ 0 (edge)", "edge/report.json"),
-        ("NLopt, wider box, rest ≥ 0.001, contact ≥ 0 (edge_wide)", "edge_wide/report.json"),
+        ("NLopt, wider box, rest ≥ 0.005, contact ≥ 0 (edge_wide)", "edge_wide/report.json"),
+        ("Ipopt, wider box, rest ≥ 0.005, contact ≥ 0 (edge_wide_ipopt)", "edge_wide_ipopt/report.json"),
         ("tail_motion formulation (sessions 2–3), NLopt", "tail_motion/nlopt/report.json"),
         ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]
 for name, rel in RUNS:

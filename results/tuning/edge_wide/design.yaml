@@ -1,4 +1,4 @@
-# gts tune tune_paper: status not_converged, objective 4.021654916197548e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 6.946827648679488e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 4.849556465848242
-  poles: [{re: -0.8137928846723362, im: 4.3453008362279375}, -0.2676743310698386, -10.825650982049982]
-  k: [56.63330926562771, 221.52315565015155, 40.49698551582716, 12.720911082464493]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.63330926562771   # = k1, unit DC gain
+  rho: 3.586825954485988
+  poles: [{re: -0.8212095895582896, im: 4.4243405451515345}, -0.2734415916902293, -10.29661468154157]
+  k: [57.01201047141177, 218.6591819113239, 40.42516030449339, 12.212475452348379]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.01201047141177   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

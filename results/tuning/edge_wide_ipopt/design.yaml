@@ -1,0 +1,25 @@
+# gts tune tune_paper: status ok, objective 4.5692959473875305e-06 (baseline 0.0007676463861376881)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_paper_design
+description: "design tuned by gts tune from tune_paper"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 0.10000008872227255
+  poles: [{re: -0.8229144478046022, im: 4.556618045628744}, -0.2736428098058914, -9.567731158129178]
+  k: [56.13282488874264, 215.30763868481705, 40.25531468865667, 11.487202863544274]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.13282488874264   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}
