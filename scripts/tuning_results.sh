@@ -52,7 +52,9 @@ print("%r|[%s]" % (d["rho"], ", ".join(ps)))
 PY
 )
 run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.poles=${BASE#*|}" --out $OUT/robust
-# 7. Hunting check: gts verify --design's claim 8.6 (rest and contact decay rates, 1000 s runs
+# 7. gts verify of the shipped design: the paper's claims for it, and claim 8.6 (at rest).
+run verify --design $OUT/design.yaml --scenarios 1 --out $OUT/verify
+# 8. Hunting check: gts verify --design's claim 8.6 (rest and contact decay rates, 1000 s runs
 #    from 11 starts) for every design.
 /usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
   "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \

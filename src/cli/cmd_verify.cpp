@@ -3,7 +3,8 @@
 //
 // Checks the paper's claims (Theorems 1-4, (4), (7), (8), the ι range, (17), (18), Lemma 1,
 // (22), (23)) for the problem's plant and FL design, runs the scenario set against the
-// corrected Theorem-4 bounds and writes README.md, verification.json, CSVs and plots.
+// corrected Theorem-4 bounds, checks that the design comes to rest (claim 8.6) and writes
+// README.md, verification.json, CSVs and plots.
 // Exit 0 when every toolkit check ("must hold") passes, 3 when one fails, 2 on bad input
 // (nothing written).
 #include <chrono>
@@ -139,9 +140,9 @@ const RegisterCommand reg{Command{
           "verdict,\n"
           "evidence; then the toolkit checks), DIR/verification.json (status, every claim and "
           "check,\n"
-          "the design's bound, every scenario), DIR/*.csv and DIR/{eta_vs_theta, eta_sup_vs_rho,\n"
-          "iota_range, sigma_bound, scenario_bounds, steady_state_vs_rho}.png with their .gp "
-          "scripts.\n"
+          "the design's bound, every scenario), DIR/*.csv (hunting_runs.csv: the long runs of claim\n"
+          "8.6) and DIR/{eta_vs_theta, eta_sup_vs_rho, iota_range, sigma_bound, scenario_bounds,\n"
+          "steady_state_vs_rho, contact_rate_vs_stiffness}.png with their .gp scripts.\n"
           "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's "
           "claims),\n"
           "2 bad input (nothing written), 3 a toolkit check failed (the report says which).\n\n"

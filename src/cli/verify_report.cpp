@@ -271,7 +271,28 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
                   series("rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b")},
                  "top left")},
       950, 900));
-  (void)rep;
+  // Claim 8.6: the slowest contact mode against the contact stiffness (below 0: the loop at
+  // rest is unstable against such a contact; contact_decay_rate looks from 1 % of max k on).
+  for (const DataTable& t : rep.tables) {
+    if (t.name != "contact_rate_vs_stiffness" || t.rows.empty()) continue;
+    double lo = 0.0;
+    for (const auto& r : t.rows)
+      if (std::isfinite(r[2])) lo = std::min(lo, r[2]);
+    PlotPanel a;
+    a.title = "where the loop at rest is closest to hunting (claim 8.6)";
+    a.xlabel = "contact stiffness N / max(k_l, k_r) [-]";
+    a.ylabel = "slowest decay rate [1/s]";
+    a.logx = true;
+    a.series = {series("stiffness_fraction", "slowest_decay_rate", "min over the rest points of the gap",
+                       "linespoints", 1.8, "#1f77b4")};
+    a.hlines.push_back({0.0, "0: below, unstable (hunting predicted)", "#d62728", "2"});
+    // The interesting range is around 0: the curve climbs to the fast modes far above it.
+    a.yrange = std::make_pair(std::min(1.5 * lo, -0.01), std::max(-3.0 * lo, 0.05));
+    a.key = "top left";
+    out.push_back(figure("contact_rate_vs_stiffness",
+                         "The design at rest against a contact of stiffness N (linearised loop)",
+                         "contact_rate_vs_stiffness.csv", {a}, 900, 550));
+  }
   return out;
 }
 
