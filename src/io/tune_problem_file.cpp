@@ -68,7 +68,8 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.max_iter", "150", "-", "Ipopt: iterations per start"},
       {"solver.tol", "1e-7", "-", "Ipopt: convergence tolerance"},
       {"solver.rk4_dt", "0.001", "s", "Ipopt: RK4 step of the sensitivity simulation"},
-      {"solver.sample_dt", "0.02", "s", "Ipopt: spacing of the per-sample constraints"},
+      {"solver.sample_dt", "0.005", "s", "Ipopt and the smooth NLopt stages: spacing of the per-sample constraints"},
+      {"solver.band_margin", "0.001", "-", "smooth program: the settling rows bound |y - r| at the samples by band × (1 - band_margin), keeping the response between samples inside the band the adaptive check applies"},
       {"solver.print_level", "0", "-", "Ipopt: its own iteration output on stdout (5: per iteration)"},
       {"solver.mu_strategy", "monotone", "", "Ipopt: barrier parameter update, monotone | adaptive"},
       {"solver.mu_init", "1e-4", "-", "Ipopt: initial barrier parameter"},
@@ -77,6 +78,7 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.ipopt_global", "false", "", "Ipopt: the first start is the best point of NLopt's global stage (global_algorithm, global_max_evals, seed)"},
       {"solver.hessian", "limited_memory", "", "Ipopt: Hessian of the Lagrangian, exact_fd (central differences of the exact forward-sensitivity gradient, 2n gradient runs per iteration) | limited_memory (L-BFGS)"},
       {"solver.screen_points", "0", "-", "quasi-random (Halton, seeded shift) screening of the design box with this many simulations (0: none): Ipopt starts from its best distinct points; NLopt (with local_starts > 1) adds them to its global stage's"},
+      {"solver.polish_algorithm", "none", "", "NLopt: after the local stage, a gradient-based run (LD_SLSQP, LD_MMA, LD_CCSAQ) on the smooth program from the best feasible design (none: no polish)"},
       {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
       {"pareto.enabled", "false", "", "run the ε-constraint sweep on the torque peak (also: --pareto)"},
@@ -345,6 +347,9 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     if (o.screen_points < 0) s.child("screen_points").fail("must be >= 0");
     s.get("local_starts", o.local_starts);
     if (o.local_starts < 1) s.child("local_starts").fail("must be >= 1");
+    s.get("polish_algorithm", o.polish_algorithm);
+    s.get("band_margin", o.band_margin);
+    if (!(o.band_margin >= 0 && o.band_margin < 0.5)) s.child("band_margin").fail("must be in [0, 0.5)");
   }
   if (root.has("pareto")) {
     const YNode s = root.child("pareto");

@@ -61,7 +61,6 @@ json metrics_of(const DesignEvaluation& e) {
 
 json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
   json a = json::array();
-  const double tol = p.solver.feasibility_tol;
   for (size_t i = 0; i < p.constraints.size(); ++i) {
     const Constraint& c = p.constraints[i];
     const double margin = i < e.margins.size() ? e.margins[i] : -INFINITY;
@@ -70,7 +69,7 @@ json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
                  {"limit", c.limit},
                  {"value", json_number(e.metric(c.metric))},
                  {"margin", json_number(margin)},
-                 {"met", margin >= -tol * std::max(std::abs(c.limit), 1e-12)}});
+                 {"met", margin >= -constraint_tolerance(p, c)}});
   }
   return a;
 }

@@ -179,7 +179,7 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
     const double v = ev.metric(c.metric);
     const double margin = c.upper ? c.limit - v : v - c.limit;
     ev.margins.push_back(failed ? -kInf : margin);
-    const double tol = p.solver.feasibility_tol * std::max(std::abs(c.limit), 1e-12);
+    const double tol = constraint_tolerance(p, c);
     if (!(margin >= -tol)) ev.feasible = false;
     auto push = [&](double g) {
       g = failed || !std::isfinite(g) ? kFailed : g;
@@ -217,6 +217,12 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
   }
   if (failed) ev.violation = kInf;
   return ev;
+}
+
+double constraint_tolerance(const TuneProblem& p, const Constraint& c) {
+  const double scale = c.metric == TuneMetric::contact_decay_rate ? contact_rate_scale(c.limit)
+                                                                  : std::max(std::abs(c.limit), 1e-12);
+  return p.solver.feasibility_tol * scale;
 }
 
 RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, double t_final) {

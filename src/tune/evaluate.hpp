@@ -54,6 +54,11 @@ int num_constraint_functions(const TuneProblem& p);
 
 DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d);
 
+// How far past its limit a constraint still counts as met: solver.feasibility_tol times its
+// scale, |limit|, or for contact_decay_rate the scale of its rows, max(limit, 1e-3 1/s) (a
+// zero limit: within 1e-6 1/s, a growth time constant of 12 days, is met).
+double constraint_tolerance(const TuneProblem& p, const Constraint& c);
+
 // A long run of scenario `s` (horizon `t_final`): does the loop come to rest inside the
 // equilibrium set? (A small equilibrium set can be left by a coasting load: the loop then
 // hunts, a limit cycle, and the steady-state error is never reached.)

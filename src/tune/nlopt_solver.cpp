@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "model/errors.hpp"
@@ -318,6 +319,10 @@ void check_nlopt_algorithms(const SolverOptions& o) {
     throw InputError("solver.local_algorithm = '" + ln + "': need a derivative-free local "
                      "algorithm (LN_COBYLA, LN_BOBYQA, ...) or a gradient-based one with "
                      "inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
+  if (o.polish_algorithm != "none" &&
+      !smooth_local(algorithm_of(o.polish_algorithm, "solver.polish_algorithm")))
+    throw InputError("solver.polish_algorithm = '" + o.polish_algorithm + "': need none or a "
+                     "gradient-based algorithm with inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
   (void)g;
   (void)l;
 }
@@ -455,7 +460,47 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     for (size_t k = 0; k < smooth_results.size(); ++k)
       desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
     desc << ")";
-    if (!interrupted) {
+    // Polish (solver.polish_algorithm): one gradient-based run on the smooth program from the
+    // best feasible design. Where the rest, contact and settling rows are active together the
+    // optimum lies in a thin curved valley in which COBYLA's linear models stall short of it
+    // (results/tuning/README.md, "NLopt and Ipopt"); exact derivatives follow the valley. The
+    // polished design is checked by the adaptive simulation like every other and kept only if
+    // feasible and lower. Its NLopt result does not set the status: the local stage's does.
+    // The polish's result once its design is kept (the final stage then decides the status).
+    std::optional<nlopt::result> polish_kept;
+    if (!interrupted && p.solver.polish_algorithm != "none") {
+      if (const auto& best = tracker.best_feasible()) {
+        const nlopt::algorithm pa = algorithm_of(p.solver.polish_algorithm, "solver.polish_algorithm");
+        const double before = best->objective;
+        std::vector<double> uu = p.design.unit_from_values(best->design.values);
+        long grads = 0;
+        std::string note;
+        const nlopt::result rp = run_smooth_stage(pa, p, control, clock, tracker, uu, grads, note);
+        out.gradient_evaluations += grads;
+        interrupted = rp == nlopt::FORCED_STOP;
+        std::ostringstream pol;
+        if (!interrupted) {
+          const DesignEvaluation& e = eval(uu.data(), n);
+          const bool kept = e.feasible && e.objective <= before;
+          pol << ", its design " << (e.feasible ? "feasible" : "infeasible") << " at " << e.objective
+              << (kept ? ", kept" : ", not kept");
+          if (kept) polish_kept = rp;
+        }
+        desc << " + polish " << p.solver.polish_algorithm << " on the smooth program ("
+             << grads << " derivative evaluations, NLopt result "
+             << nlopt_result_to_string(nlopt_result(rp)) << (note.empty() ? "" : " (" + note + ")")
+             << "; from " << before << pol.str() << ")";
+      }
+    }
+    if (!interrupted && polish_kept) {
+      // The polished design is a stationary point of the smooth program when NLopt met its
+      // tolerances; a local run out of budget before it no longer matters.
+      const nlopt::result rp = *polish_kept;
+      if (!(rp == nlopt::SUCCESS || rp == nlopt::FTOL_REACHED || rp == nlopt::XTOL_REACHED)) {
+        out.status = Status::not_converged;
+        out.message = std::string("polish stopped: ") + nlopt_result_to_string(nlopt_result(rp));
+      }
+    } else if (!interrupted) {
       if (budget_out) {
         out.status = Status::not_converged;
         out.message = "a local run used up its budget of " + std::to_string(p.solver.local_max_evals) +

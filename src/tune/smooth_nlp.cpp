@@ -200,7 +200,8 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
         case TuneMetric::settling_time:
           for (size_t i = 0; i < ns; ++i)
             if (run.t[i] >= ts) {
-              const T e = (run.y[i] - r) / p.settling_band;
+              // band × (1 - band_margin): room for the response between samples.
+              const T e = (run.y[i] - r) / (p.settling_band * (1.0 - p.solver.band_margin));
               g.push_back(e * e - 1.0);
             }
           break;

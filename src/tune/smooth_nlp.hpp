@@ -14,7 +14,9 @@
 //   constraints (limit L)
 //     torque_peak ≤ L           (τ(t_i)/L)² - 1 ≤ 0 at every sample (the smooth epigraph of
 //                               the peak: τ(t_i)² ≤ s with s = L²)
-//     settling_time ≤ T_s       ((y(t_i) - r)/band)² - 1 ≤ 0 at every sample t_i ≥ T_s
+//     settling_time ≤ T_s       ((y(t_i) - r)/b)² - 1 ≤ 0 at every sample t_i ≥ T_s,
+//                               b = band (1 - solver.band_margin): between samples the
+//                               response passes a sampled peak by up to ≈ |ÿ| sample_dt²/8
 //     tail_motion ≤ L           √(Δy_i² + (Δθ_i/N0)² + (1e-3 L)²)/L - 1 ≤ 0 at tail samples
 //     rest_decay_rate ≥ σ       -(d - 2σ)/(1 + 2σ) ≤ 0, -(σ² - dσ + q)/(1 + σ²) ≤ 0 at every θ_k
 //     contact_decay_rate ≥ σ_c  (σ_c - rate(θ_k))/max(σ_c, 1e-3) ≤ 0 at every θ_k

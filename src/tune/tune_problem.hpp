@@ -98,6 +98,13 @@ struct SolverOptions {
   // local runs). 0: none.
   long screen_points = 0;
   int local_starts = 1;              // NLopt: local runs from the best distinct points seen
+  // NLopt: after the local stage, a gradient-based run (LD_SLSQP, LD_MMA, LD_CCSAQ) on the
+  // smooth program from the best feasible design; "none": no polish.
+  std::string polish_algorithm = "none";
+  // The smooth program's settling rows bound |y(t_i) - r| by band × (1 - band_margin): the
+  // rows see the samples, the adaptive check the continuous response, which between two
+  // samples can pass a sampled peak by about |ÿ| sample_dt²/8.
+  double band_margin = 1e-3;
 };
 
 // ε-constraint sweep on the torque peak. The range of the limits comes from the payoff
