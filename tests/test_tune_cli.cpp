@@ -68,7 +68,7 @@ struct Scratch {
 TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric", "[tune][cli]") {
   Scratch s("ok");
   const fs::path out = s.dir / "out";
-  const Run r = run("tune" + sets() + " --no-plots --out '" + out.string() + "'", s.dir);
+  const Run r = run("tune embedded:tune_paper_margins" + sets() + " --no-plots --out '" + out.string() + "'", s.dir);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   CHECK(r.err.find("global it 1,") != std::string::npos);  // progress lines on stderr
@@ -135,6 +135,8 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
       {sets({"contact_stiffness=[0.5, 0.1]"}), "contact_stiffness: expected [lo, hi] with 0 < lo < hi"},
       {sets({"constraints.contact_decay_rate={max: 0.1}"}), "only a lower limit (min) makes sense"},
       {sets() + " --solver cplex", "--solver cplex"},
+      {sets({"solver.polish_algorithm=LN_COBYLA"}), "solver.polish_algorithm = 'LN_COBYLA'"},
+      {sets({"solver.band_margin=0.7"}), "solver.band_margin"},
   };
   for (const auto& c : cases) {
     const Run r = run("tune" + c.args + " --out '" + out.string() + "'", s.dir);
@@ -148,7 +150,7 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
 TEST_CASE("gts tune: an infeasible spec exits 3 with the least-violating design", "[tune][cli]") {
   Scratch s("infeasible");
   const fs::path out = s.dir / "out";
-  const Run r = run("tune" + sets({"constraints.torque_peak={max: 0.02}"}) + " --no-plots --out '" +
+  const Run r = run("tune embedded:tune_paper_margins" + sets({"constraints.torque_peak={max: 0.02}"}) + " --no-plots --out '" +
                         out.string() + "'",
                     s.dir);
   INFO(r.err);

@@ -1,9 +1,14 @@
 // Ipopt in a trust region (solver.trust_radius, tune/ipopt_solver.cpp): on the smooth
 // shortened paper tune it reaches the optimum NLopt and the plain Ipopt solve reach; on the
-// full tune_paper problem the two pipelines reach the same optimum within 1 % (the
-// acceptance of issue 4; results/tuning/README.md, "NLopt and Ipopt").
+// full tune_paper problem the two pipelines reach the same optimum within 1 %, 100x below the
+// paper's design and at rest (the acceptance of issue 4; results/tuning/README.md).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "analysis/hunting_check.hpp"
 #include "support/tune_support.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/tuner.hpp"
@@ -24,43 +29,51 @@ TEST_CASE("Ipopt in a trust region reaches the optimum of the shortened paper tu
   CHECK(rt.best.design.poles[0].real() == Approx(rn.best.design.poles[0].real()).epsilon(1e-3));
 }
 
-TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %", "[tune][solvers]") {
+TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %, 100x below the paper",
+          "[tune][solvers]") {
   // The acceptance problem as shipped: NLopt (screening + ISRES + COBYLA on the adaptive
-  // simulation, no derivatives) and Ipopt (trust region, forward-sensitivity gradients of
-  // the RK4 program, from ISRES's best point) — two independent pipelines.
+  // simulation, then SLSQP on the smooth program) and Ipopt (trust region, forward-sensitivity
+  // gradients of the RK4 program, from the screening's two best designs).
   const TuneResult rn = run_tune(load_tune_problem("embedded:tune_paper").problem, {});
   const TuneResult ri =
       run_tune(load_tune_problem("embedded:tune_paper", {"solver.name=ipopt"}).problem, {});
-  INFO("nlopt " << rn.best.objective << ", ipopt " << ri.best.objective << "; " << ri.solver.solver);
+  INFO("nlopt " << rn.best.objective << " (" << rn.solver.solver << "), ipopt " << ri.best.objective
+                << " (" << ri.solver.solver << ")");
   REQUIRE(rn.best.feasible);
   REQUIRE(ri.best.feasible);  // both re-evaluated by the adaptive simulation
   CHECK(rn.status == Status::ok);
   CHECK(ri.status == Status::ok);
   CHECK(std::abs(rn.best.objective - ri.best.objective) <= 0.01 * std::min(rn.best.objective, ri.best.objective));
-  // Both hunting-free designs (the constraint of tune_paper) and far below the paper's design.
+  const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
   for (const TuneResult* r : {&rn, &ri}) {
-    CHECK(r->best.metric(TuneMetric::contact_decay_rate) >= 0.01 * (1 - 1e-3));
-    CHECK(r->best.objective < r->baseline.objective / 20);
-  }
-  // ... and they come to rest from other initial states too (no hunting; 300 s runs).
-  for (const TuneResult* r : {&rn, &ri}) {
-    const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
-    for (const PlantState<double>& x0 : {PlantState<double>{1.9, 0.0, 9.5, 0.0}, PlantState<double>{2.1, -0.5, 10.5, -1.0},
-                                         PlantState<double>{1.99, 0.0, 9.95, 0.0}}) {
-      Scenario sc = p.scenarios[0];
-      sc.x0 = x0;
-      SimulationProblem pb = scenario_problem(p, sc, r->best.design);
-      pb.t_final = 300.0;
-      pb.integrator.output_dt = 0.1;
-      const SimulationResult res = simulate(pb);
-      REQUIRE(res.stats.status == Status::ok);
-      double lo = 1e300, hi = -1e300;
-      for (size_t i = 0; i < res.traj.t.size(); ++i)
-        if (res.traj.t[i] >= 250.0) lo = std::min(lo, res.traj.x[i][0]), hi = std::max(hi, res.traj.x[i][0]);
-      CHECK(hi - lo < 1e-9);
-      CHECK(std::abs(2.0 - res.traj.x.back()[0]) <= r->best.objective * (1 + 1e-3));  // inside its set
+    // The issue's acceptance: at least 100x below the paper's design (poles -3, rho = 20).
+    CHECK(r->best.objective * 100 <= r->baseline.objective);
+    // Within the spec, checked on the adaptive simulation's metrics.
+    CHECK(r->best.metric(TuneMetric::torque_peak) <= 0.15 * (1 + 1e-3));
+    CHECK(r->best.metric(TuneMetric::settling_time) <= 4.0 * (1 + 1e-3));
+    CHECK(r->best.metric(TuneMetric::rest_decay_rate) >= 0.005 * (1 - 1e-3));
+    CHECK(r->best.metric(TuneMetric::contact_decay_rate) >= -1e-6);
+    // ... and it comes to rest (no hunting) from the 11 starts of gts verify's claim 8.6,
+    // 1000 s each, at a final error inside its equilibrium set.
+    const SimulationProblem pb = scenario_problem(p, p.scenarios[0], r->best.design);
+    const HuntingCheck hc = hunting_check(pb, hunting_starts(pb, 4, 1));
+    CHECK(hc.runs.size() == 11);
+    CHECK(hc.not_at_rest() == 0);
+    for (const HuntingRun& run : hc.runs) {
+      INFO(run.start.label);
+      CHECK(std::abs(run.final_error) <= r->best.objective * (1 + 1e-3));
     }
   }
-  // The same design: ω_n of the fast pair within 1 %.
-  CHECK(std::abs(rn.best.design.poles[0]) == Approx(std::abs(ri.best.design.poles[0])).epsilon(0.01));
+  // The same design: every pole's modulus (the two pole groups are interchangeable, so
+  // sorted) and rho within 1 %.
+  auto moduli = [](const Design& d) {
+    std::vector<double> m;
+    for (const auto& z : d.poles) m.push_back(std::abs(z));
+    std::sort(m.begin(), m.end());
+    return m;
+  };
+  const std::vector<double> mn = moduli(rn.best.design), mi = moduli(ri.best.design);
+  REQUIRE(mn.size() == mi.size());
+  for (size_t k = 0; k < mn.size(); ++k) CHECK(mn[k] == Approx(mi[k]).epsilon(0.01));
+  CHECK(rn.best.design.rho == Approx(ri.best.design.rho).epsilon(0.01));
 }

@@ -1,5 +1,6 @@
 #pragma once
-// Shared set-up of the gts tune tests: the embedded tune_paper problem, shortened so that a
+// Shared set-up of the gts tune tests: the embedded tune_paper_margins problem (tune_paper
+// with 0.01 1/s rest and contact margins, the narrower pole box), shortened so that a
 // tune takes about a second — one repeated real pole (s + a)^4 and ϱ, one local run.
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ inline std::vector<std::string> short_paper_overrides() {
 inline tune::TuneProblem short_paper(std::vector<std::string> extra = {}) {
   std::vector<std::string> o = short_paper_overrides();
   o.insert(o.end(), extra.begin(), extra.end());
-  return load_tune_problem("embedded:tune_paper", o).problem;
+  return load_tune_problem("embedded:tune_paper_margins", o).problem;
 }
 
 }  // namespace gts::test
