@@ -6,10 +6,11 @@
 #   rest_decay_rate >= 0.005 1/s: every rest point in the gap attracts, with a time constant of
 #     at most 200 s (a design driving the error to zero drives the motor's restoring stiffness
 #     in the gap to zero, then negative: the error is proportional to this rate);
-#   contact_decay_rate >= 0: no hunting. The loop linearised at every rest point stays stable
-#     when the gap is replaced by a contact of any stiffness from 1 % to 100 % of max(k_l, k_r)
-#     (the describing function of the deadzone). Designs unstable there hunt, a limit cycle
-#     through both flanks, from some initial state (analysis/contact_stability.hpp).
+#   contact_decay_rate >= 1e-5 1/s: no hunting. The loop linearised at every rest point stays
+#     (strictly) stable when the gap is replaced by a contact of any stiffness from 1 % to
+#     100 % of max(k_l, k_r) (the describing function of the deadzone). Designs unstable there
+#     hunt, a limit cycle through both flanks, from some initial state
+#     (analysis/contact_stability.hpp).
 # No margin beyond that: for a real axis take tune_paper_margins.yaml (every mode at rest
 # decaying at >= 0.01 1/s: 27.7x below the paper instead of 168x).
 # Compare: the paper's design (poles -3 x4, rho = 20), baseline below.
@@ -42,7 +43,7 @@ constraints:
   torque_peak: {max: 0.15}                 # N·m
   settling_time: {max: 4.0}                # s
   rest_decay_rate: {min: 0.005}            # 1/s
-  contact_decay_rate: {min: 0}             # 1/s, contact stiffness in contact_stiffness
+  contact_decay_rate: {min: 1.0e-5}        # 1/s (a 28 h time constant: no margin, but strictly stable)
 contact_stiffness: [0.01, 1.0]             # × max(k_l, k_r) (the default)
 solver:
   name: nlopt

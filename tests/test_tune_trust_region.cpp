@@ -52,7 +52,7 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %, 100x
     CHECK(r->best.metric(TuneMetric::torque_peak) <= 0.15 * (1 + 1e-3));
     CHECK(r->best.metric(TuneMetric::settling_time) <= 4.0 * (1 + 1e-3));
     CHECK(r->best.metric(TuneMetric::rest_decay_rate) >= 0.005 * (1 - 1e-3));
-    CHECK(r->best.metric(TuneMetric::contact_decay_rate) >= -1e-6);
+    CHECK(r->best.metric(TuneMetric::contact_decay_rate) >= 1e-5 - 1e-6);  // strictly stable
     // ... and it comes to rest (no hunting) from the 11 starts of gts verify's claim 8.6,
     // 1000 s each, at a final error inside its equilibrium set.
     const SimulationProblem pb = scenario_problem(p, p.scenarios[0], r->best.design);

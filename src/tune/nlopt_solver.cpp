@@ -220,7 +220,7 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
 // point is accepted when feasible (largest row ≤ 1e-4) and lower, or less violating from an
 // infeasible x_k; Δ doubles when the point lies on the box (up to 0.5), a rejection quarters
 // it. Converged: NLopt stopped on its tolerances off the trust box with < 0.1 % change of the
-// objective. Returns NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED
+// objective, or stopped on them from a feasible x_k without lowering the objective. Returns NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED
 // when the budget solver.local_max_evals ran out); `gradient_evals` counts derivative
 // evaluations, `note` summarises the trust region.
 nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
@@ -278,13 +278,21 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
         std::printf("trust region (NLopt): radius %g, result %s, objective %.6e -> %.6e, largest "
                     "row %.3e -> %.3e: %s\n", radius, nlopt_result_to_string(nlopt_result(rs)), f,
                     f1, v, v1, better ? "accepted" : "rejected");
+      const bool stopped = rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
       if (!better) {
+        // A subproblem that met its own tolerances from a feasible x_k without lowering the
+        // objective at all certifies x_k: no lower feasible point near it (to ftol_rel).
+        // Shrinking the region would only repeat that answer until Δ underflows.
+        if (stopped && ok && v <= vtol && f1 >= f && f1 - f <= 1e-3 * std::abs(f)) {
+          done = true;
+          r = nlopt::SUCCESS;
+          break;
+        }
         radius *= 0.25;
         continue;
       }
       const bool on_box = on_trust_box_face(x1, box, lo0, hi0, nd, radius);
       const bool settled = f - f1 <= 1e-3 * std::abs(f);
-      const bool stopped = rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
       x = x1;
       f = f1;
       v = v1;
