@@ -3,9 +3,10 @@
 # scenario is a true plant and an initial state, and every metric is taken in its worst case
 # over them: break points α_l, α_r scaled 0.5 (new gears) to 2 (worn), rigidities k_l, k_r
 # ±20 %, and a second initial state (a 0.2 rad step from rest in contact).
-# Spec as tune_paper (torque, settling, rest and contact decay), worst case over the scenarios.
+# Spec as tune_paper_margins (torque, settling, rest and contact decay >= 0.01 1/s, its pole
+# box), worst case over the scenarios.
 name: tune_robust
-description: "tune_paper worst-case over wear (alpha x0.5..x2), rigidity (+-20 %) and two initial states"
+description: "tune_paper_margins worst-case over wear (alpha x0.5..x2), rigidity (+-20 %) and two initial states"
 plant:            # Table I (SI units): the law's model and the simulated plant
   J_m: 0.01       # kg·m²
   J_l: 0.5        # kg·m²
@@ -33,7 +34,7 @@ constraints:
   torque_peak: {max: 0.15}                 # N·m
   settling_time: {max: 4.0}                # s
   rest_decay_rate: {min: 0.01}             # 1/s
-  contact_decay_rate: {min: 0.01}          # 1/s: no hunting (tune_paper.yaml)
+  contact_decay_rate: {min: 0.01}          # 1/s: no hunting (tune_paper_margins.yaml)
 scenarios:
   - {name: nominal}
   - {name: worn_alpha_x2, plant_scale: {alpha_l: 2.0, alpha_r: 2.0}}

@@ -8,40 +8,45 @@ set -euo pipefail
 GTS=${1:-build/gts}
 OUT=results/tuning
 run() { echo "== gts $*" >&2; "$GTS" "$@" || echo "(exit $?)" >&2; }
-# 1. The acceptance tune (NLopt), the main job's run, and the same problem with Ipopt.
+# 1. The acceptance tune (NLopt), the main job's run, and the same problem with Ipopt; then
+#    Ipopt with four starts, and the two ways the pipelines fell short before: NLopt without
+#    the SLSQP polish (COBYLA alone, four starts, 3000 evaluations each) and Ipopt from ISRES's
+#    best point (another KKT point).
 run tune --out $OUT
 run tune --solver ipopt --out $OUT/ipopt
-#    Ipopt with four starts (ISRES's best and three of the Halton screening).
 run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_multistart4
-# 2. The no-hunting margin: contact_decay_rate >= 0.001 and >= 0 (Ipopt).
-run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
-run tune --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
-#    The edge of both rest conditions (NLopt): rest_decay_rate >= 0.001, contact_decay_rate >= 0,
-#    in tune_paper's pole box; then rest_decay_rate >= 0.005, contact_decay_rate >= 0 in a wider
-#    box (omega_n up to 20 rad/s, zeta in [0.05, 10]), with NLopt and with Ipopt (four starts and
-#    5 ms samples of the torque and settling rows; with one start or 20 ms it reports 12.6x).
-EDGE=(--set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}")
-run tune "${EDGE[@]}" --no-plots --out $OUT/edge
-WIDE=(--set "design.poles=[{type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}, {type: complex, omega_n: [0.5, 20], zeta: [0.05, 10]}]"
-      --set "constraints.rest_decay_rate={min: 0.005}" --set "constraints.contact_decay_rate={min: 0}")
-run tune "${WIDE[@]}" --no-plots --out $OUT/edge_wide
-run tune "${WIDE[@]}" --solver ipopt --set solver.multistart=4 --set solver.sample_dt=0.005 --no-plots --out $OUT/edge_wide_ipopt
-# 3. The earlier formulation (sessions 2-3): tail_motion <= 1e-5 rad over the last 3 s instead
-#    of contact_decay_rate, one COBYLA start, four Ipopt starts; and the bare spec of the issue
-#    (neither rest condition).
+run tune --set solver.polish_algorithm=none --set solver.local_starts=4 --set solver.local_max_evals=3000 \
+  --no-plots --out $OUT/no_polish
+run tune --solver ipopt --set solver.ipopt_global=true --set solver.multistart=1 --no-plots --out $OUT/ipopt_from_isres
+# 2. With margins (tune_paper_margins: every mode at rest decays at >= 0.01 1/s, narrower
+#    pole box), NLopt and Ipopt; then the contact margin lowered to 0.001 and 0 (Ipopt), and
+#    both rest conditions at their edge in that box (NLopt: rest >= 0.001, contact >= 0).
+M=embedded:tune_paper_margins
+run tune $M --out $OUT/margins
+run tune $M --solver ipopt --no-plots --out $OUT/margins_ipopt
+run tune $M --solver ipopt --set "constraints.contact_decay_rate={min: 0.001}" --no-plots --out $OUT/contact_0.001
+run tune $M --solver ipopt --set "constraints.contact_decay_rate={min: 0}" --no-plots --out $OUT/contact_0
+run tune $M --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.contact_decay_rate={min: 0}" \
+  --no-plots --out $OUT/edge
+# 3. The earlier formulation (sessions 2-3, the narrower box): tail_motion <= 1e-5 rad over the
+#    last 3 s instead of contact_decay_rate, one COBYLA start, four Ipopt starts; and the bare
+#    spec of the issue (neither rest condition).
 TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
       --set solver.local_starts=1 --set solver.multistart=4)
-run tune "${TAIL[@]}" --no-plots --out $OUT/tail_motion/nlopt
-run tune --set constraints.contact_decay_rate=~ --set constraints.rest_decay_rate=~ --no-plots --out $OUT/bare_spec
+run tune $M "${TAIL[@]}" --no-plots --out $OUT/tail_motion/nlopt
+run tune $M --set constraints.contact_decay_rate=~ --set constraints.rest_decay_rate=~ --no-plots --out $OUT/bare_spec
 # 4. The paper's other design (rho = 2) on the same scenario.
 run simulate embedded:paper_fl_step_rho2 --no-plots --out $OUT/paper_rho2
 # 5. Pareto fronts, 15 torque-peak levels each: tune_paper's spec, and the same spec with the
 #    rest reached within a 2 s time constant (rest_decay_rate >= 0.5 1/s).
 run tune --pareto --out $OUT/pareto
 run tune --pareto --set "constraints.rest_decay_rate={min: 0.5}" --out $OUT/pareto_rest_2s
-# 6. Robust tune; its baseline is the nominal tune's design, so report.json compares the
-#    robust and the nominal design scenario by scenario (wear, rigidity, initial state).
-BASE=$(/usr/bin/python3 - "$OUT/report.json" <<'PY'
+# 6. Robust tune (tune_paper_margins' spec, worst case over the scenarios); its baseline is
+#    the nominal tune of the same spec (margins/), so report.json compares the robust and the
+#    nominal design scenario by scenario (wear, rigidity, initial state).
+# design_of REPORT: "rho|[poles]" of a report's design, for baseline.rho and baseline.poles.
+design_of() {
+  /usr/bin/python3 - "$1" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))["design"]
 ps = []
@@ -50,18 +55,25 @@ for z in d["poles"]:
     elif z["im"] == 0: ps.append(repr(z["re"]))
 print("%r|[%s]" % (d["rho"], ", ".join(ps)))
 PY
-)
+}
+BASE=$(design_of $OUT/margins/report.json)
 run tune embedded:tune_robust --set "baseline.rho=${BASE%%|*}" --set "baseline.poles=${BASE#*|}" --out $OUT/robust
-# 7. gts verify of the shipped design: the paper's claims for it, and claim 8.6 (at rest).
+#    The same robust tune against the shipped tune_paper design (no margins) under wear.
+SHIP=$(design_of $OUT/report.json)
+run tune embedded:tune_robust --set "baseline.rho=${SHIP%%|*}" --set "baseline.poles=${SHIP#*|}" --no-plots \
+  --out $OUT/robust_vs_shipped
+# 7. gts verify of the shipped design and of the margins design: the paper's claims for it,
+#    and claim 8.6 (at rest; the slowest contact mode against the contact stiffness).
 run verify --design $OUT/design.yaml --scenarios 1 --out $OUT/verify
+run verify --design $OUT/margins/design.yaml --scenarios 1 --out $OUT/margins/verify
 # 8. Hunting check: gts verify --design's claim 8.6 (rest and contact decay rates, 1000 s runs
 #    from 11 starts) for every design.
 /usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
-  "tuned, NLopt=." "tuned, Ipopt=ipopt" "Ipopt, contact_decay_rate ≥ 0.001=contact_0.001" \
-  "Ipopt, contact_decay_rate ≥ 0=contact_0" \
-  "NLopt, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0=edge" \
-  "NLopt, wider box, rest_decay_rate ≥ 0.005, contact_decay_rate ≥ 0=edge_wide" \
-  "Ipopt, wider box, rest_decay_rate ≥ 0.005, contact_decay_rate ≥ 0=edge_wide_ipopt" \
+  "tuned, NLopt (tune_paper)=." "tuned, Ipopt (tune_paper)=ipopt" \
+  "COBYLA without the polish (tune_paper)=no_polish" "Ipopt from ISRES's best (tune_paper)=ipopt_from_isres" \
+  "margins, NLopt (tune_paper_margins)=margins" "margins, Ipopt (tune_paper_margins)=margins_ipopt" \
+  "margins, contact_decay_rate ≥ 0.001, Ipopt=contact_0.001" "margins, contact_decay_rate ≥ 0, Ipopt=contact_0" \
+  "margins box, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0, NLopt=edge" \
   "robust (tune_robust)=robust" \
   "tail_motion formulation, NLopt=tail_motion/nlopt" \
   "tail_motion formulation, Ipopt pipeline=tail_motion/nlopt_ipopt/ipopt_tr" \

@@ -37,11 +37,13 @@ if base:
 rho2 = load("paper_rho2/metrics.json")
 RUNS = [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"),
         ("Ipopt, 4 starts", "ipopt_multistart4/report.json"),
-        ("Ipopt, contact_decay_rate ≥ 0.001", "contact_0.001/report.json"),
-        ("Ipopt, contact_decay_rate ≥ 0", "contact_0/report.json"),
-        ("NLopt, rest ≥ 0.001, contact ≥ 0 (edge)", "edge/report.json"),
-        ("NLopt, wider box, rest ≥ 0.005, contact ≥ 0 (edge_wide)", "edge_wide/report.json"),
-        ("Ipopt, wider box, rest ≥ 0.005, contact ≥ 0 (edge_wide_ipopt)", "edge_wide_ipopt/report.json"),
+        ("NLopt without the polish (COBYLA, 4 starts)", "no_polish/report.json"),
+        ("Ipopt from ISRES's best (1 start)", "ipopt_from_isres/report.json"),
+        ("margins, NLopt (tune_paper_margins)", "margins/report.json"),
+        ("margins, Ipopt (tune_paper_margins)", "margins_ipopt/report.json"),
+        ("margins, contact_decay_rate ≥ 0.001, Ipopt", "contact_0.001/report.json"),
+        ("margins, contact_decay_rate ≥ 0, Ipopt", "contact_0/report.json"),
+        ("margins box, rest ≥ 0.001, contact ≥ 0, NLopt (edge)", "edge/report.json"),
         ("tail_motion formulation (sessions 2–3), NLopt", "tail_motion/nlopt/report.json"),
         ("bare spec (no rest conditions), NLopt", "bare_spec/report.json")]
 for name, rel in RUNS:
@@ -90,11 +92,14 @@ for rel, title in [("pareto/report.json", "tune_paper"), ("pareto_rest_2s/report
               "no" if q["dominated"] else "yes", q["file"]))
     print()
 
-rob = load("robust/report.json")
-if rob:
-    print("## Robust against nominal design under wear (tune_robust scenarios; law on the nominal plant)\n")
-    print("robust: status %s, ρ = %.4g, poles %s; nominal (tune_paper's design): ρ = %.4g, poles %s\n" % (
-        rob["status"], rob["tuned"]["design"]["rho"], poles(rob["tuned"]["design"]),
+for rel, nominal in [("robust/report.json", "tune_paper_margins' design"),
+                     ("robust_vs_shipped/report.json", "tune_paper's design")]:
+    rob = load(rel)
+    if not rob:
+        continue
+    print("## Robust against nominal design under wear (%s; tune_robust scenarios; law on the nominal plant)\n" % rel)
+    print("robust: status %s, ρ = %.4g, poles %s; nominal (%s): ρ = %.4g, poles %s\n" % (
+        rob["status"], rob["tuned"]["design"]["rho"], poles(rob["tuned"]["design"]), nominal,
         rob["baseline"]["design"]["rho"], poles(rob["baseline"]["design"])))
     print("| scenario | robust: ss error [rad] | torque [N·m] | settling [s] | contact decay [1/s] | rest decay [1/s] | nominal design: ss error [rad] | torque [N·m] | settling [s] | contact decay [1/s] | rest decay [1/s] |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")

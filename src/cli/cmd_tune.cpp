@@ -162,7 +162,7 @@ const RegisterCommand reg{Command{
       auto args = std::make_shared<TuneArgs>();
       sub.add_option("problem", args->problem,
                      "tuning problem (YAML), or embedded:NAME (default embedded:tune_paper; "
-                     "also embedded:tune_robust)");
+                     "also embedded:tune_paper_margins, embedded:tune_robust)");
       sub.add_option("--solver", args->solver, "nlopt or ipopt (overrides solver.name)");
       sub.add_flag("--pareto", args->pareto,
                    "sweep the ε-constraint on the torque peak (pareto.* keys) instead of one tune");

@@ -1,8 +1,8 @@
-# gts tune tune_paper: status ok, objective 1.0224854122053983e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper_margins: status ok, objective 1.0224854122053983e-05 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_design
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_margins_design
+description: "design tuned by gts tune from tune_paper_margins"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 2.796583668152053e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 4.572551342008069e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000005468796892
-  poles: [{re: -0.9031439289125015, im: 4.424483580256144}, -0.28199308158324055, -9.401973373570648]
-  k: [54.06440313821485, 202.26176583451232, 40.53504637639361, 11.490254312978891]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.06440313821485   # = k1, unit DC gain
+  rho: 0.1000000884898933
+  poles: [{re: -0.8228037546268739, im: 4.554751153715669}, -0.2736072439303783, -9.57950188064441]
+  k: [56.14951686943899, 215.3940043545727, 40.25813556358818, 11.498716633828536]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951686943899   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -20,7 +20,7 @@ set key top right box opaque
 unset object 1
 plot "tuned.csv" using "t":"ref" with lines linewidth 1.2 linecolor rgb "#555555" dashtype 2 title "reference r", \
      "baseline.csv" using "t":"theta_l" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline (ϱ = 20, poles -3 -3 -3 -3)", \
-     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1, poles -0.9031±4.424i -0.282 -9.402)"
+     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1, poles -0.8228±4.555i -0.2736 -9.58)"
 set title ""
 set xlabel "t [s]"
 set ylabel "|r − y| [rad] (log)"

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 2.7965836229881802e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper: status ok, objective 4.572551311365913e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000005468804275
-  poles: [{re: -0.9031439297038095, im: 4.424483584132745}, -0.28199308166768056, -9.401973342485114]
-  k: [54.06440307039093, 202.2617655381824, 40.53504636348394, 11.490254283560414]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.06440307039093   # = k1, unit DC gain
+  rho: 0.10000008829082267
+  poles: [{re: -0.8228037546181771, im: 4.554751154815402}, -0.273607243909038, -9.579501874692344]
+  k: [56.149516856391855, 215.39400432211156, 40.25813556175767, 11.498716627837737]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.149516856391855   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

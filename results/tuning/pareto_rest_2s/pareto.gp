@@ -6,7 +6,7 @@ set datafile commentschars "#"
 set datafile columnheaders
 set grid xtics ytics linecolor rgb "#cccccc"
 set samples 2
-set multiplot layout 2,1 title "Pareto front — tune\\_paper (settling\\_time ≤ 4, rest\\_decay\\_rate ≥ 0.5, contact\\_decay\\_rate ≥ 0.01)" font ",12"
+set multiplot layout 2,1 title "Pareto front — tune\\_paper (settling\\_time ≤ 4, rest\\_decay\\_rate ≥ 0.5, contact\\_decay\\_rate ≥ 1e-05)" font ",12"
 set title "against the paper's design"
 set xlabel "torque peak [N·m]"
 set ylabel "objective (worst-case steady-state error) [rad]"

@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper: torque_peak ≤ 0.028812031800231848 N·m, status ok
+# Pareto point 0 of tune_paper: torque_peak ≤ 0.020280974200884212 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.4716962107865543, im: 4.051931798920548}, -0.4729653405454024, -6.123372269629144]
-  k: [53.82203759665689, 131.11109377964237, 40.895794022663864, 9.539730031747656]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.82203759665689   # = k1, unit DC gain
+  rho: 0.10000000000000542
+  poles: [{re: -1.605856012281036, im: 4.037947087668304}, -0.4985736106620222, -5.972996597587086]
+  k: [56.23552088354226, 131.77218346766665, 42.64658855075039, 9.68328223281118]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.23552088354226   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

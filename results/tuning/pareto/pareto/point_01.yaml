@@ -1,4 +1,4 @@
-# Pareto point 1 of tune_paper: torque_peak ≤ 0.03197528688746015 N·m, status ok
+# Pareto point 1 of tune_paper: torque_peak ≤ 0.023397012974949942 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_01
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.4160770993341831, im: 4.028601567931017}, -0.4612787862113277, -6.500506975136707]
-  k: [54.6782006841904, 135.43984615246904, 40.95030168587578, 9.793939960016402]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.6782006841904   # = k1, unit DC gain
+  rho: 0.10000072996714769
+  poles: [{re: -1.5584536532874564, im: 4.07530426337175}, -0.4911065896145166, -5.550794824860468]
+  k: [51.89514962809842, 123.51575687754277, 40.5949612089705, 9.158808721049898]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 51.89514962809842   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

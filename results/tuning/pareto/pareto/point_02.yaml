@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper: torque_peak ≤ 0.035485833787228915 N·m, status ok
+# Pareto point 2 of tune_paper: torque_peak ≤ 0.026991810685608453 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_02
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.355113059188185, im: 4.0055349724019536}, -0.4486555235097067, -6.93885700346179]
-  k: [55.66523668435564, 140.5308235381306, 41.0156277401954, 10.097738645347867]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.66523668435564   # = k1, unit DC gain
+  poles: [{re: -1.491326421534577, im: 4.034798185800761}, -0.47656195355495257, -5.992675391346916]
+  k: [52.844226717158314, 128.2226112486351, 40.655021146489915, 9.451890187971022]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 52.844226717158314   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.039381801452067 N·m, status ok
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.0311389255059079 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000010007626393
-  poles: [{re: -1.291762638359868, im: 3.9886954831311012}, -0.4357037439851563, -7.413141594753253]
-  k: [56.77687773403381, 146.31430554363115, 41.085966244233546, 10.432370615458145]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.77687773403381   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.4112538333746847, im: 3.9850209051603906}, -0.45962481656404863, -6.571418978210678]
+  k: [53.98044837813481, 134.1840847261428, 40.737591255207924, 9.853551461524095]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.98044837813481   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper: torque_peak ≤ 0.043705504988534136 N·m, status ok
+# Pareto point 4 of tune_paper: torque_peak ≤ 0.035923217340119835 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.230514200385095, im: 3.985535284932628}, -0.4231297519411723, -7.87416767966304]
-  k: [57.96875075273707, 152.56147076810345, 41.15033595064691, 10.758325832374403]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.96875075273707   # = k1, unit DC gain
+  rho: 0.10001655401302399
+  poles: [{re: -1.3283084035844817, im: 3.9574111119432667}, -0.4427301392710965, -7.168082873203826]
+  k: [55.30030184167197, 141.05311061805097, 40.818046017886616, 10.267429819643885]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.30030184167197   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

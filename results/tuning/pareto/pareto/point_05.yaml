@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper: torque_peak ≤ 0.048503905252473535 N·m, status ok
+# Pareto point 5 of tune_paper: torque_peak ≤ 0.041442584260675534 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_05
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.168106980372467, im: 3.9878654071374555}, -0.41012265883044696, -8.37247008183409]
-  k: [59.29225265045967, 159.6757609024185, 41.21929988625624, 11.118806701409472]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 59.29225265045967   # = k1, unit DC gain
+  rho: 0.10030909644746151
+  poles: [{re: -1.237537222146708, im: 3.934100191310076}, -0.42450914809245033, -7.8834301501009865]
+  k: [56.92092321953607, 149.5898259969819, 40.91799915022983, 10.783013742486853]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.92092321953607   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper: torque_peak ≤ 0.053829118902942015 N·m, status ok
+# Pareto point 6 of tune_paper: torque_peak ≤ 0.047809965737257695 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_06
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10141236393806893
-  poles: [{re: -1.1096295362156257, im: 4.003590074997977}, -0.39709654140044304, -8.841818967157423]
-  k: [60.60086123721047, 167.2557274050972, 41.2746139896043, 11.458174580989118]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.60086123721047   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.1503811781516446, im: 3.938178063743934}, -0.40724159761529943, -8.58242582519662]
+  k: [58.832051948316916, 159.3611278491488, 41.01083252335903, 11.29042977911521]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.832051948316916   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

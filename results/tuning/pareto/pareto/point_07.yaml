@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.05973898445464457 N·m, status ok
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.055155653648914026 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.1123020310452936, im: 4.096358921186084}, -0.39182927232279674, -8.501986660336296]
-  k: [60.02176298349748, 167.65407623451253, 41.13391851714541, 11.11841999474968]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.02176298349748   # = k1, unit DC gain
+  rho: 0.10089476380076136
+  poles: [{re: -1.0752387922773883, im: 3.9768650475345737}, -0.39049466855887527, -9.150262127800605]
+  k: [60.641687754026464, 169.60578434830444, 41.06190627380232, 11.691234380914256]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.641687754026464   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper: torque_peak ≤ 0.07357647276226839 N·m, status ok
+# Pareto point 9 of tune_paper: torque_peak ≤ 0.07340628447067252 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.0780262028131726, im: 4.2288353292201375}, -0.3717599887970593, -8.346754215429707]
-  k: [59.09701597976836, 172.73595595851435, 40.9457515127427, 10.874566609853112]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 59.09701597976836   # = k1, unit DC gain
+  rho: 0.1000363785242166
+  poles: [{re: -1.062574778703595, im: 4.216695440610075}, -0.3675221737887533, -8.429344992490753]
+  k: [58.58135150053694, 172.92876480000115, 40.70221515944307, 10.922016723686696]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.58135150053694   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper: torque_peak ≤ 0.08165438803666732 N·m, status ok
+# Pareto point 10 of tune_paper: torque_peak ≤ 0.08468467900956711 N·m, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10054283324229729
-  poles: [{re: -1.0537452360799469, im: 4.294857880465426}, -0.357910584935512, -8.32704392736747]
-  k: [58.28401966119304, 176.12559401303366, 40.83997928460556, 10.792444984462875]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.28401966119304   # = k1, unit DC gain
+  rho: 0.10152245407494084
+  poles: [{re: -1.0290530810063134, im: 4.3078868429076556}, -0.3474643935788624, -8.406643175742712]
+  k: [57.30096752728282, 177.7396683354354, 40.554731199260914, 10.8122137313342]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.30096752728282   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

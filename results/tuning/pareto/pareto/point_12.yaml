@@ -1,4 +1,4 @@
-# Pareto point 12 of tune_paper: torque_peak ≤ 0.10056819532747262 N·m, status ok
+# Pareto point 12 of tune_paper: torque_peak ≤ 0.11270626357278728 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_12
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10104804266373929
-  poles: [{re: -0.9925325750329695, im: 4.431260543654417}, -0.3233300750031791, -8.37367132296951]
-  k: [55.83104496309619, 184.71701029222683, 40.592765080348045, 10.682066548038629]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.83104496309619   # = k1, unit DC gain
+  rho: 0.10129313644321261
+  poles: [{re: -0.9380222421042583, im: 4.4765460561075745}, -0.2959688853479392, -8.632184217146998]
+  k: [53.4459682806212, 191.56418960185985, 40.223820642106446, 10.804197586703454]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.4459682806212   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.11160951506808314 N·m, status ok
+# Pareto point 13 of tune_paper: torque_peak ≤ 0.1300228423472707 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10141939183154569
-  poles: [{re: -0.9568429793418003, im: 4.502078585277445}, -0.3041770043327334, -8.426608987107972]
-  k: [54.29908611038664, 189.86036397676526, 40.45542331360281, 10.644471950124307]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.29908611038664   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.8778723591947727, im: 4.48471336390605}, -0.27555443543887037, -9.277002217628661]
+  k: [53.384414209330075, 203.97728229030838, 40.21148383481977, 11.308301371457077]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.384414209330075   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

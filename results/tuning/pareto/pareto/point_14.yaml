@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.12386305444947995 N·m, status ok
+# Pareto point 14 of tune_paper: torque_peak ≤ 0.14999999996579708 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_14
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -0.9015308099588385, im: 4.41658094359437}, -0.28143400005580244, -9.459932456328094]
-  k: [54.096074862069635, 202.73466460000134, 40.54557564712738, 11.544428076301573]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.096074862069635   # = k1, unit DC gain
+  poles: [{re: -0.822803733469604, im: 4.55475125122225}, -0.2736072468520945, -9.579501600447687]
+  k: [56.14951806351162, 215.39400663240679, 40.25813549511718, 11.498716314238989]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951806351162   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

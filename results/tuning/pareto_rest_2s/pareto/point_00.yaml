@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper: torque_peak ≤ 0.029558690703861745 N·m, status ok
+# Pareto point 0 of tune_paper: torque_peak ≤ 0.02084328925938582 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10327525654898458
-  poles: [-0.9199754180240585, -4.291598477640841, {re: -1.7680991487862519, im: 4.247989417395188}]
-  k: [83.58892765159443, 124.29879366519697, 43.54891253122274, 8.747772193237402]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 83.58892765159443   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.6228629734280808, im: 4.007916929988791}, -0.5003933332033803, -6.494446650434976]
+  k: [60.76136326569432, 141.33098733546757, 44.65019378393923, 10.240565930494519]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.76136326569432   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper: torque_peak ≤ 0.03579849798163988 N·m, status ok (dominated)
+# Pareto point 2 of tune_paper: torque_peak ≤ 0.026988965098633938 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10327525654898458
-  poles: [-0.9199754180240585, -4.291598477640841, {re: -1.7680991487862519, im: 4.247989417395188}]
-  k: [83.58892765159443, 124.29879366519697, 43.54891253122274, 8.747772193237402]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 83.58892765159443   # = k1, unit DC gain
+  rho: 0.10000000000009406
+  poles: [{re: -1.7139726557945731, im: 4.099093886641033}, -0.8027428321003356, -5.073742472827868]
+  k: [80.40036306178766, 129.965138060033, 43.95745360794615, 9.30443061651735]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 80.40036306178766   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.03939622517316913 N·m, status ok
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.03071115993798337 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10392170344288444
-  poles: [{re: -1.887669767254366, im: 0.5087604871551531}, {re: -1.7589137750275057, im: 4.719343874928724}]
-  k: [96.95220067944459, 109.21081291001492, 42.46911208661196, 7.293167084563743]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 96.95220067944459   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.7838103037644866, im: 4.183106304620775}, -1.0662879523883408, -4.113296093231609]
+  k: [90.70318108693145, 122.76308444264555, 43.54510640397534, 8.747204653148923]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 90.70318108693145   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper: torque_peak ≤ 0.04335552175097005 N·m, status ok
+# Pareto point 4 of tune_paper: torque_peak ≤ 0.03494670289466321 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1003093290850439
-  poles: [{re: -1.7670422447534766, im: 0.6120124833699725}, {re: -1.6624923012868498, im: 4.912863705399825}]
-  k: [94.06962096250436, 106.69472616146889, 42.14788452602218, 6.859069092080652]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 94.06962096250436   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.8558906237834045, im: 4.338257290080978}, -1.6928223327347203, -2.684770276040296]
+  k: [101.18996191698254, 114.33570006877402, 43.05831155866946, 8.089373856341826]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 101.18996191698254   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

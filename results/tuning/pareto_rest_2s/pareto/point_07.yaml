@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.05778482932528192 N·m, status ok
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.051491574508562635 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10283816612616267
-  poles: [{re: -1.5465217212343731, im: 0.6937058691980151}, {re: -1.3355713651305574, im: 5.33094788958499}]
-  k: [86.77122812377672, 101.09251615280796, 41.33767404576907, 5.764186172729861]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 86.77122812377672   # = k1, unit DC gain
+  rho: 0.10281213902409016
+  poles: [{re: -1.4787254992891963, im: 5.174811657022681}, {re: -1.5992607771749325, im: 0.8032312322501646}]
+  k: [92.77052556910353, 102.11832143108768, 41.627590998664715, 6.155972552928258]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 92.77052556910353   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper: torque_peak ≤ 0.0699831435937131 N·m, status ok
+# Pareto point 9 of tune_paper: torque_peak ≤ 0.06667394430845489 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000004898687181
-  poles: [{re: -1.4795554437495329, im: 0.6699427970613666}, {re: -1.1248397897755058, im: 5.510561091129382}]
-  k: [83.44110308675374, 99.53570534767702, 40.92650709142825, 5.208790467050077]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 83.44110308675374   # = k1, unit DC gain
+  rho: 0.10314004800450408
+  poles: [{re: -1.1760611682841782, im: 5.46761595210421}, {re: -1.4743129497045497, im: 0.7795194346606907}]
+  k: [86.99175763520154, 98.76879438898774, 40.99472213411473, 5.300748235977456]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 86.99175763520154   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

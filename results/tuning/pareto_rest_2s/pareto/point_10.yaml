@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper: torque_peak ≤ 0.07701640679891601 N·m, status ok
+# Pareto point 10 of tune_paper: torque_peak ≤ 0.07586931028551355 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000037331561987
-  poles: [{re: -1.5561184571554336, im: 0.5865374166081154}, {re: -1.1189465647671808, im: 5.481662245780097}]
-  k: [86.56294570975862, 103.60403930048511, 41.03104679341581, 5.350130043845229]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 86.56294570975862   # = k1, unit DC gain
+  rho: 0.10000000000242056
+  poles: [{re: -1.0343535381884288, im: 5.572094901631342}, {re: -1.4451473076442942, im: 0.745710231354522}]
+  k: [84.9374994557775, 98.30162203727811, 40.741836248148715, 4.959001691665446]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 84.9374994557775   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

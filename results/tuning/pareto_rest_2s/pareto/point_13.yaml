@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.10264851493852152 N·m, status ok
+# Pareto point 13 of tune_paper: torque_peak ≤ 0.11178823522365451 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [-1.3921081942248648, -2.396767364856868, {re: -1.0931368943333408, im: 5.355255220254754}]
-  k: [99.67539968582292, 120.48238989435657, 41.493785555426726, 5.975149347748415]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 99.67539968582292   # = k1, unit DC gain
+  rho: 0.10046923194143648
+  poles: [{re: -0.3527558706779094, im: 6.038494287220286}, {re: -0.7287193471755479, im: 0.7250042407442563}]
+  k: [38.661028622248146, 54.07003645499096, 38.67275310830587, 2.1629504357069145]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 38.661028622248146   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.11296462802108215 N·m, status ok
+# Pareto point 14 of tune_paper: torque_peak ≤ 0.1272055582195084 N·m, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000900883418594
-  poles: [-1.2647989203649062, -2.877212087909613, {re: -1.0798301160447137, im: 5.29006558639979}]
-  k: [106.08262122980915, 128.60225448037846, 41.73525818582454, 6.301671240363946]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 106.08262122980915   # = k1, unit DC gain
+  rho: 0.10000000053428947
+  poles: [{re: -0.30361289173968875, im: 6.064661508955637}, {re: -0.5894608687867734, im: 0.6768928809014519}]
+  k: [29.706098001881866, 43.95876628316025, 38.39381977004349, 1.7861475210529243]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 29.706098001881866   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02}

@@ -1,0 +1,25 @@
+# gts tune tune_paper_margins: status ok, objective 2.796583668152053e-05 (baseline 0.0007676463861376881)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_paper_margins_design
+description: "design tuned by gts tune from tune_paper_margins"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 0.10000005468796892
+  poles: [{re: -0.9031439289125015, im: 4.424483580256144}, -0.28199308158324055, -9.401973373570648]
+  k: [54.06440313821485, 202.26176583451232, 40.53504637639361, 11.490254312978891]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 54.06440313821485   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}

@@ -1,0 +1,25 @@
+# gts tune tune_paper: status not_converged, objective 6.995671702370032e-06 (baseline 0.0007676463861376881)
+# Simulate it: gts simulate design.yaml (the controller block can be copied into any
+# gts simulate problem).
+name: tune_paper_design
+description: "design tuned by gts tune from tune_paper"
+plant:   # nominal plant: the law's model and the simulated plant
+  J_m: 0.01
+  J_l: 0.5
+  c_m: 0.1
+  c_l: 0.12
+  N0: 5
+  k_l: 0.2
+  k_r: 0.3
+  alpha_l: 0.002
+  alpha_r: 0.001
+initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
+reference: {type: step, value: 2}
+controller:
+  type: fl
+  rho: 3.6687688703580803
+  poles: [{re: -0.821935800927209, im: 4.427511156060562}, -0.2734407675823718, -10.270046564360484]
+  k: [56.94689902105039, 218.4218081619495, 40.41882232304469, 12.187358933797274]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.94689902105039   # = k1, unit DC gain
+simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
+metrics: {settling_band: 0.02}
