@@ -63,6 +63,31 @@ struct Scratch {
   }
 };
 
+// gts simulate of the tune's design.yaml reproduces every metric of its report.json: the
+// trajectory metrics to 1e-9, the rest and contact rates (gts simulate's own analysis,
+// analysis/rest_stability.hpp, on its own θ grid) to 1e-6 relative or 1e-9 1/s.
+void check_design_reruns(const fs::path& out, const json& rep, const fs::path& dir) {
+  const Run sim = run("simulate '" + (out / "design.yaml").string() + "' --no-plots --out '" +
+                          (dir / "sim").string() + "'",
+                      dir);
+  INFO(sim.err);
+  REQUIRE(sim.rc == 0);
+  const json m = read_json(dir / "sim" / "metrics.json");
+  const json& t = rep["tuned"]["scenarios"][0]["metrics"];
+  for (const char* k : {"steady_state_error_worst", "final_error", "torque_peak", "settling_time", "iae",
+                        "contact_switches", "peak_deviation"}) {
+    INFO(k);
+    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-9));
+  }
+  CHECK(m["steady_state_error_worst"].get<double>() ==
+        Approx(rep["objective"].get<double>()).epsilon(1e-9));
+  for (const char* k : {"rest_decay_rate", "contact_decay_rate"}) {
+    INFO(k);
+    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6).margin(1e-9));
+  }
+  CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
+}
+
 }  // namespace
 
 TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric", "[tune][cli]") {
@@ -79,27 +104,8 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
     CHECK(rep.contains(k));
   CHECK(rep["seed"] == 1);
   for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
-  const Run sim = run("simulate '" + (out / "design.yaml").string() + "' --no-plots --out '" +
-                          (s.dir / "sim").string() + "'",
-                      s.dir);
-  INFO(sim.err);
-  REQUIRE(sim.rc == 0);
-  const json m = read_json(s.dir / "sim" / "metrics.json");
+  check_design_reruns(out, rep, s.dir);
   const json& t = rep["tuned"]["scenarios"][0]["metrics"];
-  for (const char* k : {"steady_state_error_worst", "final_error", "torque_peak", "settling_time", "iae",
-                        "contact_switches", "peak_deviation"}) {
-    INFO(k);
-    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-9));
-  }
-  CHECK(m["steady_state_error_worst"].get<double>() ==
-        Approx(rep["objective"].get<double>()).epsilon(1e-9));
-  // The rest conditions, by gts simulate's own analysis (analysis/rest_stability.hpp; the
-  // tune's θ step differs, so to 1e-6).
-  for (const char* k : {"rest_decay_rate", "contact_decay_rate"}) {
-    INFO(k);
-    CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6));
-  }
-  CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
   // gts verify reads the same design.yaml (simulation: and metrics: blocks included); its
   // claim 8.6 gives the rest conditions of the tune's report.
   const Run ver = run("verify --design '" + (out / "design.yaml").string() +
@@ -118,6 +124,22 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
       }
     }
   CHECK(found);
+}
+
+TEST_CASE("gts tune on tune_paper as shipped: 100x below the paper, confirmed by gts simulate",
+          "[tune][cli][acceptance]") {
+  // The acceptance through the binary: the default problem, the default solver.
+  Scratch s("accept");
+  const fs::path out = s.dir / "out";
+  const Run r = run("tune --no-plots --out '" + out.string() + "'", s.dir);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const json rep = read_json(out / "report.json");
+  CHECK(rep["status"] == "ok");
+  for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
+  // At least 100x below the paper's design (poles -3 x4, rho = 20) on the same spec.
+  CHECK(rep["objective"].get<double>() * 100 <= rep["baseline"]["objective"].get<double>());
+  check_design_reruns(out, rep, s.dir);
 }
 
 TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][cli]") {
