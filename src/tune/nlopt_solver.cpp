@@ -220,9 +220,10 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
 // point is accepted when feasible (largest row ≤ 1e-4) and lower, or less violating from an
 // infeasible x_k; Δ doubles when the point lies on the box (up to 0.5), a rejection quarters
 // it. Converged: NLopt stopped on its tolerances off the trust box with < 0.1 % change of the
-// objective, or stopped on them from a feasible x_k without lowering the objective. Returns NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED
-// when the budget solver.local_max_evals ran out); `gradient_evals` counts derivative
-// evaluations, `note` summarises the trust region.
+// objective, or stopped on them from a feasible x_k without lowering the objective. Returns
+// NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED when the budget
+// solver.local_max_evals ran out); `gradient_evals` counts derivative evaluations, `note`
+// summarises the trust region.
 nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
                                const SolverControl& control, const Stopwatch& clock,
                                const BestTracker& tracker, std::vector<double>& u,
@@ -312,6 +313,46 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
   gradient_evals = ctx.gradient_evals;
   u.assign(x.begin(), x.begin() + nlp.n_design());
   return r;
+}
+
+// Polish (solver.polish_algorithm): one gradient-based run on the smooth program from the best
+// feasible design. Where the rest, contact, torque and settling rows are active together the
+// optimum lies in a thin curved valley in which COBYLA's linear models stall short of it
+// (results/tuning/README.md, "NLopt and Ipopt"); exact derivatives follow the valley. The
+// polished design is checked by the adaptive simulation like every other and kept only if
+// feasible and not higher; `kept` then holds NLopt's result, which sets the status.
+struct PolishOutcome {
+  bool interrupted = false;
+  std::optional<nlopt::result> kept;
+  long gradient_evals = 0;
+  std::string text;  // for the solver description
+};
+
+PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& control,
+                                 const Stopwatch& clock, BestTracker& tracker, UnitEvaluator& eval) {
+  PolishOutcome out;
+  const auto& best = tracker.best_feasible();
+  if (!best) return out;
+  const nlopt::algorithm a = algorithm_of(p.solver.polish_algorithm, "solver.polish_algorithm");
+  const double before = best->objective;
+  std::vector<double> u = p.design.unit_from_values(best->design.values);
+  std::string note;
+  const nlopt::result r = run_smooth_stage(a, p, control, clock, tracker, u, out.gradient_evals, note);
+  out.interrupted = r == nlopt::FORCED_STOP;
+  std::ostringstream os;
+  os << " + polish " << p.solver.polish_algorithm << " on the smooth program (" << out.gradient_evals
+     << " derivative evaluations, NLopt result " << nlopt_result_to_string(nlopt_result(r))
+     << (note.empty() ? "" : " (" + note + ")") << "; from " << before;
+  if (!out.interrupted) {
+    const DesignEvaluation& e = eval(u.data(), p.design.num_free());
+    const bool kept = e.feasible && e.objective <= before;
+    os << ", its design " << (e.feasible ? "feasible" : "infeasible") << " at " << e.objective
+       << (kept ? ", kept" : ", not kept");
+    if (kept) out.kept = r;
+  }
+  os << ")";
+  out.text = os.str();
+  return out;
 }
 
 }  // namespace
@@ -468,41 +509,17 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     for (size_t k = 0; k < smooth_results.size(); ++k)
       desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
     desc << ")";
-    // Polish (solver.polish_algorithm): one gradient-based run on the smooth program from the
-    // best feasible design. Where the rest, contact and settling rows are active together the
-    // optimum lies in a thin curved valley in which COBYLA's linear models stall short of it
-    // (results/tuning/README.md, "NLopt and Ipopt"); exact derivatives follow the valley. The
-    // polished design is checked by the adaptive simulation like every other and kept only if
-    // feasible and lower. Its NLopt result does not set the status: the local stage's does.
-    // The polish's result once its design is kept (the final stage then decides the status).
-    std::optional<nlopt::result> polish_kept;
+    std::optional<nlopt::result> polish_kept;  // the polish's result, when its design is kept
     if (!interrupted && p.solver.polish_algorithm != "none") {
-      if (const auto& best = tracker.best_feasible()) {
-        const nlopt::algorithm pa = algorithm_of(p.solver.polish_algorithm, "solver.polish_algorithm");
-        const double before = best->objective;
-        std::vector<double> uu = p.design.unit_from_values(best->design.values);
-        long grads = 0;
-        std::string note;
-        const nlopt::result rp = run_smooth_stage(pa, p, control, clock, tracker, uu, grads, note);
-        out.gradient_evaluations += grads;
-        interrupted = rp == nlopt::FORCED_STOP;
-        std::ostringstream pol;
-        if (!interrupted) {
-          const DesignEvaluation& e = eval(uu.data(), n);
-          const bool kept = e.feasible && e.objective <= before;
-          pol << ", its design " << (e.feasible ? "feasible" : "infeasible") << " at " << e.objective
-              << (kept ? ", kept" : ", not kept");
-          if (kept) polish_kept = rp;
-        }
-        desc << " + polish " << p.solver.polish_algorithm << " on the smooth program ("
-             << grads << " derivative evaluations, NLopt result "
-             << nlopt_result_to_string(nlopt_result(rp)) << (note.empty() ? "" : " (" + note + ")")
-             << "; from " << before << pol.str() << ")";
-      }
+      const PolishOutcome pol = polish_best_design(p, control, clock, tracker, eval);
+      out.gradient_evaluations += pol.gradient_evals;
+      interrupted = pol.interrupted;
+      polish_kept = pol.kept;
+      desc << pol.text;
     }
     if (!interrupted && polish_kept) {
-      // The polished design is a stationary point of the smooth program when NLopt met its
-      // tolerances; a local run out of budget before it no longer matters.
+      // The final design is the polish's: a stationary point of the smooth program when NLopt
+      // met its tolerances (a local run out of budget before it no longer matters).
       const nlopt::result rp = *polish_kept;
       if (!(rp == nlopt::SUCCESS || rp == nlopt::FTOL_REACHED || rp == nlopt::XTOL_REACHED)) {
         out.status = Status::not_converged;
