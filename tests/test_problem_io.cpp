@@ -141,6 +141,7 @@ TEST_CASE("the key table's defaults are the defaults the parser applies", "[io]"
       {"metrics.tail_fraction", pf.metrics.tail_fraction},
       {"metrics.limit_cycle_tol", pf.metrics.limit_cycle_tol},
       {"metrics.impact_speed_tol", pf.metrics.impact_speed_tol},
+      {"metrics.rest_tol", pf.metrics.rest_tol},
       {"sensor.rate", pf.sensor.rate},         {"sensor.counts_motor", double(pf.sensor.counts_motor)},
       {"sensor.counts_load", double(pf.sensor.counts_load)},
       {"sensor.noise_theta_m", pf.sensor.noise_theta_m},

@@ -1,5 +1,7 @@
 #include "analysis/metrics.hpp"
 
+#include "analysis/finite_time_metrics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -103,17 +105,33 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
       const auto t10 = crossing(0.1), t90 = crossing(0.9);
       if (t10 && t90) m.rise_time = *t90 - *t10;
     }
-    // Settling: last sample outside the band (interpolated to the band crossing).
-    long last_out = -1;
-    for (size_t i = 0; i < n; ++i)
-      if (std::abs(tr.x[i][0] - rf) > opt.settling_band) last_out = long(i);
-    if (last_out < 0) {
-      m.settling_time = 0.0;
-    } else if (size_t(last_out) + 1 < n && complete) {
-      const size_t i = size_t(last_out);
-      const double a = std::abs(tr.x[i][0] - rf) - opt.settling_band;
-      const double b = std::abs(tr.x[i + 1][0] - rf) - opt.settling_band;
-      m.settling_time = tr.t[i] + (tr.t[i + 1] - tr.t[i]) * a / (a - b);
+    // Settling: the last time outside the band, exact on the per-step polynomials of y
+    // (on the output grid, interpolated, where a run has none).
+    const auto& segs = tr.y_segments;
+    if (!segs.empty()) {
+      const auto ts = last_time_outside(segs, rf, opt.settling_band);
+      if (ts && (complete || *ts == 0.0)) m.settling_time = ts;
+      const LoadRange all = load_range(segs, tr.t.front(), tr.t.back());
+      m.peak_deviation = std::max(m.peak_deviation, std::max(std::abs(all.lo - rf), std::abs(all.hi - rf)));
+      for (const auto& w : opt.windows)
+        if (const auto e = window_error(segs, rf, w[0], std::min(w[1], tr.t.back())); e && w[0] <= tr.t.back())
+          m.window_error.push_back({w[0], w[1], *e});
+      for (double t : opt.error_times)
+        if (t <= tr.t.back() + 1e-12)
+          if (const auto y = load_at(segs, t)) m.error_at.push_back({t, std::abs(rf - *y)});
+      if (complete) m.time_to_rest = last_time_outside(segs, tr.x.back()[0], opt.rest_tol);
+    } else {
+      long last_out = -1;
+      for (size_t i = 0; i < n; ++i)
+        if (std::abs(tr.x[i][0] - rf) > opt.settling_band) last_out = long(i);
+      if (last_out < 0) {
+        m.settling_time = 0.0;
+      } else if (size_t(last_out) + 1 < n && complete) {
+        const size_t i = size_t(last_out);
+        const double a = std::abs(tr.x[i][0] - rf) - opt.settling_band;
+        const double b = std::abs(tr.x[i + 1][0] - rf) - opt.settling_band;
+        m.settling_time = tr.t[i] + (tr.t[i + 1] - tr.t[i]) * a / (a - b);
+      }
     }
     // Equilibrium-set analysis (worst steady-state error over θ ∈ [-α_l, α_r]).
     const EquilibriumSet es = equilibrium_set(rf, pb.plant, law_params(pb), pb.controller);

@@ -16,11 +16,18 @@
 //    below the threshold or with θ̇ of the wrong sign are the integrator grazing the break
 //    point while the state rests on it (θ within ~1e-13 rad of α_r, |θ̇| ~ 1e-12 rad/s,
 //    seen on the FL loop for ϱ ≥ 2000), not impacts.
+//  - finite-time accuracy (constant r only), exact on the per-step polynomials of y
+//    (analysis/finite_time_metrics.hpp): window_error = max |r_f - y| over each window
+//    [t_a, t_b] of MetricsOptions::windows; error_at = |r_f - y(t)| at each error_times entry
+//    (t ≤ t_final); time_to_rest = last time |y - y(t_final)| > rest_tol (0: never; null:
+//    still moving at the end). Settling time and peak deviation use the same polynomials.
 //  - limit cycle: on the tail (last tail_fraction of the horizon) y - mean(y) must cross
 //    zero upwards at least 4 times, with regular spacing (relative std of periods ≤ 0.2), an
 //    amplitude above limit_cycle_tol and no decay (last-cycle amplitude ≥ 0.5 of the first).
+#include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/equilibrium.hpp"
 #include "sim/simulate.hpp"
@@ -32,6 +39,18 @@ struct MetricsOptions {
   double tail_fraction = 0.3;      // fraction of the horizon used for limit cycles [-]
   double limit_cycle_tol = 1e-6;   // minimal amplitude of y for a limit cycle [rad]
   double impact_speed_tol = 1e-8;  // minimal |θ̇| of a gap→flank transition counted as an impact [rad/s]
+  std::vector<std::array<double, 2>> windows;  // [t_a, t_b] of window_error                [s]
+  std::vector<double> error_times;             // times of error_at                        [s]
+  double rest_tol = 1e-6;          // band |y - y(t_final)| of time_to_rest                   [rad]
+};
+
+struct WindowError {
+  double t_a = 0.0, t_b = 0.0;  // [s]
+  double value = 0.0;           // max |r - y| over [t_a, t_b] [rad]
+};
+struct ErrorAt {
+  double t = 0.0;      // [s]
+  double value = 0.0;  // |r - y(t)| [rad]
 };
 
 struct LimitCycle {
@@ -56,6 +75,9 @@ struct Metrics {
   double iae = 0.0;                      // [rad·s]
   long contact_switches = 0;
   double impact_speed_max = 0.0;         // [rad/s]
+  std::vector<WindowError> window_error; // constant r only
+  std::vector<ErrorAt> error_at;         // constant r only, times within the run
+  std::optional<double> time_to_rest;    // [s] constant r, complete runs
   LimitCycle limit_cycle;
 };
 

@@ -383,6 +383,25 @@ MetricsOptions parse_metrics(const YNode& node) {
   read_number(node, "metrics", "tail_fraction", m.tail_fraction);
   read_number(node, "metrics", "limit_cycle_tol", m.limit_cycle_tol);
   read_number(node, "metrics", "impact_speed_tol", m.impact_speed_tol);
+  read_number(node, "metrics", "rest_tol", m.rest_tol);
+  if (node.has("windows")) {
+    const YNode w = node.child("windows");
+    if (!w.is_seq()) w.fail("expected a list of windows [[t_a, t_b], ...]");
+    for (size_t i = 0; i < w.size(); ++i) {
+      const YNode wi = w.at(i);
+      const std::vector<double> v = wi.is_seq() ? wi.as_double_list() : std::vector<double>{};
+      if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !(v[0] >= 0) || !(v[1] > v[0]))
+        wi.fail("expected [t_a, t_b] with 0 <= t_a < t_b (seconds)");
+      m.windows.push_back({v[0], v[1]});
+    }
+  }
+  if (node.has("error_times")) {
+    const YNode e = node.child("error_times");
+    for (double t : e.as_double_list()) {
+      if (!std::isfinite(t) || t < 0) e.fail("got " + num_text(t) + ": times must be finite and >= 0");
+      m.error_times.push_back(t);
+    }
+  }
   return m;
 }
 

@@ -89,6 +89,9 @@ const std::vector<KeyDoc>& problem_keys() {
       {"metrics.tail_fraction", T::number, "0.3", "-", R::fraction, "", "tail of the horizon searched for a limit cycle"},
       {"metrics.limit_cycle_tol", T::number, "1e-06", "rad", R::positive, "", "smallest amplitude of y counted as a limit cycle"},
       {"metrics.impact_speed_tol", T::number, "1e-08", "rad/s", R::positive, "", "smallest relative speed into a flank counted as a gear impact"},
+      {"metrics.windows", T::number_list, "none", "s", R::any, "", "windows [[t_a, t_b], ...] of window_error = max |r - y| over [t_a, t_b], exact on the integrator's dense output (constant r only)"},
+      {"metrics.error_times", T::number_list, "none", "s", R::any, "", "times t of error_at = |r - y(t)|, e.g. [10, 100, 1000] (constant r only)"},
+      {"metrics.rest_tol", T::number, "1e-06", "rad", R::positive, "", "band of time_to_rest = last time |y - y(t_final)| > rest_tol"},
       // sensor (--log)
       {"sensor.rate", T::number, "1000", "Hz", R::positive, "", "sample rate of the log (<= 1/simulation.output_dt)"},
       {"sensor.counts_motor", T::integer, "0", "-", R::nonnegative, "", "motor encoder counts per revolution (0: no quantisation)"},

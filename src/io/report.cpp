@@ -46,6 +46,12 @@ nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s, const st
   j["iae"] = json_number(m.iae);
   j["contact_switches"] = m.contact_switches;
   j["impact_speed_max"] = json_number(m.impact_speed_max);
+  j["window_error"] = nlohmann::json::array();
+  for (const auto& w : m.window_error)
+    j["window_error"].push_back({{"t_a", w.t_a}, {"t_b", w.t_b}, {"value", json_number(w.value)}});
+  j["error_at"] = nlohmann::json::array();
+  for (const auto& e : m.error_at) j["error_at"].push_back({{"t", e.t}, {"value", json_number(e.value)}});
+  j["time_to_rest"] = json_number(m.time_to_rest);
   j["limit_cycle"] = limit_cycle_json(m.limit_cycle);
   j["integrator"] = integrator_stats_json(s);
   return j;

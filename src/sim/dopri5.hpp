@@ -29,6 +29,9 @@
 //                                                       // at this (t, x) (at a time stop:
 //                                                       // after on_time_stop)
 //   void event(double t, const State& x, int i, int old_mode, int new_mode);
+//   void dense(const Dopri5Dense<State>& d, double s_end);  // optional: each accepted step's
+//                                                       // dense output, valid on [0, s_end]
+//                                                       // (s_end < 1: cut at an event)
 // No heap allocation happens inside the step loop.
 //
 // Failures raised by the right-hand side (e.g. the FL law singular) are trusted only at
@@ -49,6 +52,12 @@
 namespace gts {
 
 namespace detail_dp5 {
+template <class Obs, class Dense, class = void>
+struct has_dense_hook : std::false_type {};
+template <class Obs, class Dense>
+struct has_dense_hook<Obs, Dense,
+                      std::void_t<decltype(std::declval<Obs&>().dense(std::declval<const Dense&>(), 1.0))>>
+    : std::true_type {};
 template <class Sys, class = void>
 struct has_clear_failure : std::false_type {};
 template <class Sys>
@@ -286,6 +295,8 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     }
     const double t_new = (ev >= 0) ? (s_hi >= 1.0 ? t + h : t + s_hi * h)
                                    : (hits_stop ? t_stop : t + h);
+    if constexpr (detail_dp5::has_dense_hook<Obs, Dopri5Dense<State>>::value)
+      obs.dense(dense, ev >= 0 ? std::min(s_hi, 1.0) : 1.0);
     // Output samples in (t, t_new]. At a time stop the system changes its input (a new ZOH
     // sample, a reference edge): the samples at the stop itself are taken after
     // on_time_stop below, so a recorded input is right-continuous, u(t_k) = u(t_k⁺).

@@ -35,6 +35,10 @@ struct Recorder {
   void step(double, const ClosedLoop::State&, int) {
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.last_torque()));
   }
+  void dense(const Dopri5Dense<ClosedLoop::State>& d, double s_end) {
+    tr.y_segments.push_back(
+        LoadSegment::from_dopri5(d.t0, d.h, s_end, d.r1[0], d.r2[0], d.r3[0], d.r4[0], d.r5[0]));
+  }
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
     tr.events.push_back({t, from, to, x[3] - p.N0 * x[1]});
@@ -44,6 +48,7 @@ struct Recorder {
 SimulationResult simulate_rk4(const SimulationProblem& pb) {
   SimulationResult res;
   Trajectory& tr = res.traj;
+  tr.y_segments.reserve(size_t(std::ceil(pb.t_final / pb.rk4_dt)) + 1);
   const ControllerParamsT<double> c = controller_params<double>(pb.controller);
   const double h = pb.rk4_dt;
   const long n = long(std::ceil(pb.t_final / h - 1e-9));
@@ -87,6 +92,7 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
     const double t0 = double(i - 1) * h;
     t_step0 = t0;
     t_step_end = double(i) * h;
+    const double y0 = X[0], v0 = X[1];
     rk4_step<double, 6>(f, t0, X, h);
     // The law was singular at a stage of this step (τ = 0 was substituted there): the step
     // is not valid, stop at the previous one (as the adaptive path does).
@@ -94,6 +100,7 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
     const double t = double(i) * h;
     ++res.stats.steps_accepted;
     res.stats.rhs_evals += 4;
+    tr.y_segments.push_back(LoadSegment::hermite(t0, h, y0, v0, X[0], X[1]));
     const int m = int(contact_of(X[2] - pb.plant.N0 * X[0], pb.plant.alpha_l, pb.plant.alpha_r));
     if (m != mode) {
       tr.events.push_back({t, mode, m, X[3] - pb.plant.N0 * X[1]});
@@ -131,6 +138,7 @@ SimulationResult simulate(const SimulationProblem& pb) {
     res.traj.ref.reserve(n_out);
     res.traj.tau.reserve(n_out);
     res.traj.x.reserve(n_out);
+    res.traj.y_segments.reserve(1024);
     res.traj.has_observer = pb.controller.has_observer();
     Recorder rec{loop, res.traj};
     res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);

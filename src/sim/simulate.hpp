@@ -6,6 +6,7 @@
 
 #include "control/closed_loop_rhs.hpp"
 #include "sim/integrator_options.hpp"
+#include "sim/load_segment.hpp"
 #include "sim/reference.hpp"
 
 namespace gts {
@@ -55,6 +56,9 @@ struct Trajectory {
   std::vector<double> t, ref, tau;            // samples on the output grid
   std::vector<LoopState<double>> x;
   std::vector<ContactEvent> events;
+  // θ_l over every accepted step as a polynomial (sim/load_segment.hpp): the exact
+  // finite-time metrics (window errors, settling, time to rest) need no output grid.
+  std::vector<LoadSegment> y_segments;
   bool has_observer = false;
   double torque_peak_all_steps = 0.0;         // max |τ| over samples and step ends
   double theta(size_t i, double N0) const { return x[i][2] - N0 * x[i][0]; }
