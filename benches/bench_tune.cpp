@@ -20,7 +20,7 @@ using namespace gts::tune;
 namespace {
 
 const TuneProblem& paper() {
-  static const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+  static const TuneProblem p = load_tune_problem("embedded:tune_paper_equilibrium").problem;
   return p;
 }
 // The paper's design (poles -3 ×4, ϱ = 20) in the unit box of tune_paper's design space.

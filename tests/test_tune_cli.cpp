@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -126,9 +128,42 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
   CHECK(found);
 }
 
-TEST_CASE("gts tune on tune_paper as shipped: 100x below the paper, confirmed by gts simulate",
+// |ref - theta_l| of every row of a trajectory.csv, with its times.
+struct ErrorSeries {
+  std::vector<double> t, e;
+};
+ErrorSeries error_series(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  ErrorSeries s;
+  int it = -1, ir = -1, iy = -1;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) f.push_back(c);
+    if (it < 0) {
+      for (size_t i = 0; i < f.size(); ++i) {
+        if (f[i] == "t") it = int(i);
+        if (f[i] == "ref") ir = int(i);
+        if (f[i] == "theta_l") iy = int(i);
+      }
+      REQUIRE(it >= 0);
+      REQUIRE(ir >= 0);
+      REQUIRE(iy >= 0);
+      continue;
+    }
+    s.t.push_back(std::stod(f[size_t(it)]));
+    s.e.push_back(std::abs(std::stod(f[size_t(ir)]) - std::stod(f[size_t(iy)])));
+  }
+  return s;
+}
+
+TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design from any start, at every t in [4, 100] s",
           "[tune][cli][acceptance]") {
-  // The issue's acceptance through the binary: the default problem, the default solver.
+  // The issue's acceptance through the binary: the default problem and solver, then every
+  // start re-simulated by gts simulate (its scenarios/<start>.yaml) with the tuned design and
+  // with the paper's (poles -3 x4, rho = 20), on the hard plant, 1 ms output grid.
   Scratch s("accept");
   const fs::path out = s.dir / "out";
   const Run r = run("tune --no-plots --out '" + out.string() + "'", s.dir);
@@ -137,9 +172,67 @@ TEST_CASE("gts tune on tune_paper as shipped: 100x below the paper, confirmed by
   const json rep = read_json(out / "report.json");
   CHECK(rep["status"] == "ok");
   for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
-  // At least 100x below the paper's design (poles -3 x4, rho = 20) on the same spec.
-  CHECK(rep["objective"].get<double>() * 100 <= rep["baseline"]["objective"].get<double>());
-  check_design_reruns(out, rep, s.dir);
+  REQUIRE(rep["tuned"]["scenarios"].size() == 8);
+  const std::string paper = " --set controller.rho=20 --set 'controller.poles=[-3, -3, -3, -3]' "
+                            "--set controller.k=~ --set controller.k_g=~";
+  std::vector<double> t;
+  std::vector<double> env_tuned, env_paper;  // worst case over the starts at each row
+  double window_max = 0.0;
+  for (const auto& sc : rep["tuned"]["scenarios"]) {
+    const std::string name = sc["name"].get<std::string>();
+    INFO("start " << name);
+    const fs::path yaml = out / "scenarios" / (name + ".yaml");
+    REQUIRE(fs::exists(yaml));
+    for (int k = 0; k < 2; ++k) {
+      const fs::path o = s.dir / (name + (k ? "_paper" : "_tuned"));
+      const Run sim = run("simulate '" + yaml.string() + "'" + (k ? paper : std::string()) + " --no-plots --out '" +
+                              o.string() + "'",
+                          s.dir);
+      INFO(sim.err);
+      REQUIRE(sim.rc == 0);
+      const ErrorSeries es = error_series(o / "trajectory.csv");
+      if (t.empty()) {
+        t = es.t;
+        env_tuned.assign(t.size(), 0.0);
+        env_paper.assign(t.size(), 0.0);
+      }
+      REQUIRE(es.t.size() == t.size());
+      std::vector<double>& env = k ? env_paper : env_tuned;
+      for (size_t i = 0; i < t.size(); ++i) env[i] = std::max(env[i], es.e[i]);
+      if (k == 0) {
+        // gts simulate reproduces the tune's metrics of this start (the window exactly).
+        const json m = read_json(o / "metrics.json");
+        const json& tm = sc["metrics"];
+        for (const char* key : {"torque_peak", "settling_time", "final_error", "iae"}) {
+          INFO(key);
+          if (tm[key].is_null()) CHECK(m[key].is_null());
+          else CHECK(m[key].get<double>() == Approx(tm[key].get<double>()).epsilon(1e-9).margin(1e-15));
+        }
+        REQUIRE(m["window_error"].size() == 1);
+        CHECK(m["window_error"][0]["value"].get<double>() ==
+              Approx(tm["window_error"][0]["value"].get<double>()).epsilon(1e-9).margin(1e-15));
+        window_max = std::max(window_max, m["window_error"][0]["value"].get<double>());
+      }
+    }
+  }
+  // The objective is the worst window error over the starts.
+  CHECK(rep["objective"].get<double>() == Approx(window_max).epsilon(1e-9));
+  // At every output time in [4, 100] s the tuned design's worst case over the starts is no
+  // larger than the paper design's.
+  size_t rows = 0, worse = 0;
+  double worst_ratio = 0.0, t_worst = 0.0;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < 4.0 - 1e-12 || t[i] > 100.0 + 1e-12) continue;
+    ++rows;
+    const double ratio = env_tuned[i] / std::max(env_paper[i], 1e-300);
+    if (ratio > worst_ratio) { worst_ratio = ratio; t_worst = t[i]; }
+    if (env_tuned[i] > env_paper[i]) ++worse;
+  }
+  INFO("largest ratio tuned/paper " << worst_ratio << " at t = " << t_worst << " s, over " << rows << " rows");
+  CHECK(rows == 96001);
+  CHECK(worse == 0);
+  // The tuned design's worst window error is below the paper design's on the same set.
+  CHECK(rep["objective"].get<double>() < rep["baseline"]["objective"].get<double>());
 }
 
 TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][cli]") {
@@ -159,9 +252,15 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
       {sets() + " --solver cplex", "--solver cplex"},
       {sets({"solver.polish_algorithm=LN_COBYLA"}), "solver.polish_algorithm = 'LN_COBYLA'"},
       {sets({"solver.band_margin=0.7"}), "solver.band_margin"},
+      {sets({"initial_states=[{generate: spiral}]"}), "expected gap_edges or perturb"},
+      {sets({"initial_states=[{name: a, theta_l: 1}]"}), "missing required key 'omega_l' of start 'a'"},
+      {sets({"constraints.torque_peak={vs_baseline: 1.1, starts: [nope]}"}), "no initial state named 'nope'"},
+      {sets({"objective={window_error: 1}"}), "use solver nlopt with a derivative-free local_algorithm"},
+      {sets({"window=[5, 2]"}), "window: expected [t_a, t_b]"},
+      {sets({"constraints.torque_peak=[]"}), "expected a non-empty list of limits"},
   };
   for (const auto& c : cases) {
-    const Run r = run("tune" + c.args + " --out '" + out.string() + "'", s.dir);
+    const Run r = run("tune embedded:tune_paper_equilibrium" + c.args + " --out '" + out.string() + "'", s.dir);
     INFO(c.args << "\n" << r.err);
     CHECK(r.rc == 2);
     CHECK(r.err.find(c.needle) != std::string::npos);

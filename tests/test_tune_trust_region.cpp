@@ -34,9 +34,9 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %, 100x
   // The acceptance problem as shipped: NLopt (screening + ISRES + COBYLA on the adaptive
   // simulation, then SLSQP on the smooth program) and Ipopt (trust region, forward-sensitivity
   // gradients of the RK4 program, from the screening's two best designs).
-  const TuneResult rn = run_tune(load_tune_problem("embedded:tune_paper").problem, {});
+  const TuneResult rn = run_tune(load_tune_problem("embedded:tune_paper_equilibrium").problem, {});
   const TuneResult ri =
-      run_tune(load_tune_problem("embedded:tune_paper", {"solver.name=ipopt"}).problem, {});
+      run_tune(load_tune_problem("embedded:tune_paper_equilibrium", {"solver.name=ipopt"}).problem, {});
   INFO("nlopt " << rn.best.objective << " (" << rn.solver.solver << "), ipopt " << ri.best.objective
                 << " (" << ri.solver.solver << ")");
   REQUIRE(rn.best.feasible);
@@ -44,7 +44,7 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %, 100x
   CHECK(rn.status == Status::ok);
   CHECK(ri.status == Status::ok);
   CHECK(std::abs(rn.best.objective - ri.best.objective) <= 0.01 * std::min(rn.best.objective, ri.best.objective));
-  const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+  const TuneProblem p = load_tune_problem("embedded:tune_paper_equilibrium").problem;
   for (const TuneResult* r : {&rn, &ri}) {
     // The issue's acceptance: at least 100x below the paper's design (poles -3, rho = 20).
     CHECK(r->best.objective * 100 <= r->baseline.objective);

@@ -52,7 +52,13 @@ class SigintScope {
   void (*prev_)(int) = SIG_DFL;
 };
 
+// One line when a stage starts and at most one every 2 s within it: a human reads these.
 void print_progress(const tune::Progress& pr) {
+  static std::string last_stage;
+  static double last_time = -1e9;
+  if (pr.stage == last_stage && pr.elapsed - last_time < 2.0) return;
+  last_stage = pr.stage;
+  last_time = pr.elapsed;
   std::ostringstream os;
   os << "gts tune: " << pr.stage << " it " << pr.iteration << ", " << pr.evaluations
      << " evaluations, best " << std::setprecision(6) << pr.objective << ", current " << pr.current
@@ -100,7 +106,8 @@ int run_tune_cmd(const TuneArgs& a) {
   }
   if (a.pareto) sets.push_back("pareto.enabled=true");
   const TuneProblemFile f = load_tune_problem(a.problem, sets);
-  const tune::TuneProblem& p = f.problem;
+  tune::TuneProblem p = f.problem;
+  tune::resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
   if (p.solver.solver == tune::SolverKind::nlopt) tune::check_nlopt_algorithms(p.solver);
   if (p.solver.solver == tune::SolverKind::ipopt)
     for (const auto& c : p.constraints)
@@ -182,7 +189,7 @@ const RegisterCommand reg{Command{
           "scenario (plant: its true plant, law_plant: the nominal plant, the tuned controller, its\n"
           "initial state) that reproduces that scenario's metrics in report.json; with\n"
           "--pareto DIR/pareto.csv, DIR/pareto.png, DIR/pareto/point_NN.yaml, DIR/report.json.\n"
-          "Progress goes to stderr, one line per iteration. Exit codes: 0 ok, 2 bad input (nothing\n"
+          "Progress goes to stderr, one line per stage and at most one per 2 s. Exit codes: 0 ok, 2 bad input (nothing\n"
           "written), 3 infeasible / not converged / interrupted (results written with that status).\n\n" +
           tune_problem_keys_help());
       return [args]() { return run_tune_cmd(*args); };

@@ -30,6 +30,10 @@ const std::vector<TuneKey>& tune_keys() {
       {"description", "\"\"", "", "free text, copied into report.json"},
       {"plant", "required", "", "nominal plant, Table I keys (J_m, J_l, c_m, c_l, N0, k_l, k_r, alpha_l, alpha_r): the law's model"},
       {"initial_state", "paper x0", "", "{theta_l, omega_l, theta_m, omega_m}: x(0) of every scenario without its own"},
+      {"initial_states", "none", "", "a set of starts: every scenario (plant) is run from each, metrics are worst cases over plants × starts; list items: {name, theta_l, omega_l, theta_m, omega_m} (a start), {generate: gap_edges} (at rest at r with θ = -α_l and θ = α_r: gap_left, gap_right), {generate: perturb, of: NAME, position: d, velocity: v} (NAME with θ_l ± d and θ_m ± N0 d, and with ω_l ± v and ω_m ± N0 v: NAME_pos_plus/minus, NAME_vel_plus/minus)"},
+      {"window", "[settling limit, t_final]", "s", "[t_a, t_b] of the window_error metric (max |r - y| over the window, exact on the dense output)"},
+      {"error_time", "t_final", "s", "time t of the error_at metric |r - y(t)|"},
+      {"rest_tol", "1e-6", "rad", "band of the time_to_rest metric (last time |y - y(t_final)| > rest_tol)"},
       {"reference", "{type: step, value: 2}", "rad", "constant reference r: a step at t = 0 (type step, value)"},
       {"simulation", "t_final 10", "", "t_final [s] and DOPRI5 options (rtol, atol, output_dt, ...) of every evaluation, as in gts simulate"},
       {"law", "fl", "", "fl (law derived from (14)-(16)) | fl_printed ((17) as printed)"},
@@ -45,8 +49,8 @@ const std::vector<TuneKey>& tune_keys() {
       {"design.poles[].zeta", "required (complex)", "-", "[lo, hi] bounds of ζ (ζ ≥ 1 gives two real poles), or one number"},
       {"design.log10_rho", "[-1, 4]", "-", "[lo, hi] bounds of log10 ϱ (soft degree of (3) in the law), or one number"},
       {"design.initial", "box centre", "", "starting values of every variable (poles' rate/omega_n/zeta in order, then log10_rho)"},
-      {"objective", "required", "", "metric: weight — minimise Σ weight·metric (worst case over scenarios); metrics: steady_state_error_worst [rad], final_error [rad], torque_peak [N·m], overshoot [%], iae [rad·s]"},
-      {"constraints", "none", "", "metric: {max: L} or {min: L}; metrics: the objective's, settling_time [s], tail_motion [rad], impacts [-] (nlopt only), rest_decay_rate [1/s] (min), contact_decay_rate [1/s] (min; no hunting: the loop at rest stays stable, decaying at least at L, against every contact stiffness of contact_stiffness)"},
+      {"objective", "required", "", "metric: weight — minimise Σ weight·metric (worst case over scenarios); metrics: steady_state_error_worst [rad], final_error [rad], torque_peak [N·m], overshoot [%], iae [rad·s]; nlopt only: window_error [rad], error_at [rad], time_to_rest [s], rest_time_constant [s] (1/rest_decay_rate)"},
+      {"constraints", "none", "", "metric: {max: L} or {min: L}, optionally with starts: [names] (only those initial_states); or {vs_baseline: f, at_least: L, starts: [...]}: at most max(L, f × the baseline design's value) from each start (nlopt only); a metric may carry a list of such limits; metrics: the objective's, settling_time [s], tail_motion [rad], impacts [-] (nlopt only), rest_decay_rate [1/s] (min), contact_decay_rate [1/s] (min; no hunting: the loop at rest stays stable, decaying at least at L, against every contact stiffness of contact_stiffness)"},
       {"scenarios", "one: nominal", "", "list of true plants and initial states; metrics are worst cases over them"},
       {"scenarios[].name", "scenario<i>", "", "label in report.json"},
       {"scenarios[].plant", "nominal", "", "full plant of this scenario (all nine keys)"},
@@ -80,12 +84,14 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.screen_points", "0", "-", "quasi-random (Halton, seeded shift) screening of the design box with this many simulations (0: none): Ipopt starts from its best distinct points; NLopt (with local_starts > 1) adds them to its global stage's"},
       {"solver.polish_algorithm", "none", "", "NLopt: after the local stage, a gradient-based run (LD_SLSQP, LD_MMA, LD_CCSAQ) on the smooth program from the best feasible design (none: no polish)"},
       {"solver.local_starts", "1", "-", "NLopt: local runs, each from one of the best distinct points of the global stage and screening"},
+      {"solver.eval_output_dt", "0 (simulation.output_dt)", "s", "output grid of the DOPRI5 evaluations while tuning; the window, settling and rest metrics are exact on the dense output, the torque peak is taken at every step end and sample"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
       {"pareto.enabled", "false", "", "run the ε-constraint sweep on the torque peak (also: --pareto)"},
       {"pareto.levels", "15", "-", "number of torque-peak limits"},
       {"pareto.torque_min", "payoff table", "N·m", "smallest limit (default: the front's left end, the least torque peak meeting the other constraints)"},
       {"pareto.torque_max", "payoff table", "N·m", "largest limit (default: the front's right end, the torque peak of the optimum without a torque limit)"},
       {"pareto.log_spacing", "true", "", "geometric (true) or even spacing of the limits"},
+      {"pareto.metric", "torque_peak", "", "the ε-constrained metric, the front's x axis: torque_peak, or any metric with an upper limit (e.g. rest_time_constant: accuracy at rest against the time to get there)"},
       {"pareto.local_max_evals", "600", "-", "local-stage budget of each level of the two warm-started sweeps (the payoff runs use solver.*)"},
       {"baseline", "the paper's", "", "the design compared against in reports and plots"},
       {"baseline.rho", "20", "-", "ϱ of the design compared against (the paper's)"},
@@ -179,6 +185,71 @@ PlantParams scaled_plant(const PlantParams& nominal, const YNode& n) {
   return p;
 }
 
+// initial_states: a list of named starts and generators (see the key table).
+std::vector<std::pair<std::string, PlantState<double>>> read_initial_states(const YNode& n,
+                                                                            const PlantState<double>& x0,
+                                                                            double r, const PlantParams& pl) {
+  if (!n.is_seq() || n.size() == 0) n.fail("expected a non-empty list of starts and generators");
+  std::vector<std::pair<std::string, PlantState<double>>> out;
+  auto add = [&](const YNode& at, const std::string& name, const PlantState<double>& x) {
+    for (const auto& o : out)
+      if (o.first == name) at.fail("initial state '" + name + "' appears twice");
+    out.emplace_back(name, x);
+  };
+  for (size_t i = 0; i < n.size(); ++i) {
+    const YNode e = n.at(i);
+    if (!e.is_map()) e.fail("expected {name, theta_l, omega_l, theta_m, omega_m} or {generate: ...}");
+    if (!e.has("generate")) {
+      e.check_keys({"name", "theta_l", "omega_l", "theta_m", "omega_m"});
+      if (!e.has("name")) e.fail("missing required key 'name'");
+      const std::string name = e.child("name").as_string();
+      // The state keys of initial_state, read by the simulate parser from a copy without name.
+      YAML::Node copy(YAML::NodeType::Map);
+      for (const char* k : {"theta_l", "omega_l", "theta_m", "omega_m"}) {
+        if (!e.has(k)) e.fail(std::string("missing required key '") + k + "' of start '" + name + "'");
+        copy[k] = e.node[k];
+      }
+      add(e, name, parse_initial_state(YNode{copy, e.file, e.path}));
+      continue;
+    }
+    const std::string g = e.child("generate").as_string();
+    if (g == "gap_edges") {
+      e.check_keys({"generate"});
+      // At rest at the reference, the motor on either edge of the gap: θ = -α_l, θ = α_r.
+      add(e, "gap_left", PlantState<double>{r, 0.0, pl.N0 * r - pl.alpha_l, 0.0});
+      add(e, "gap_right", PlantState<double>{r, 0.0, pl.N0 * r + pl.alpha_r, 0.0});
+    } else if (g == "perturb") {
+      e.check_keys({"generate", "of", "position", "velocity"});
+      std::string of;
+      PlantState<double> base = x0;
+      if (e.has("of")) {
+        of = e.child("of").as_string();
+        bool found = false;
+        for (const auto& o : out)
+          if (o.first == of) { base = o.second; found = true; }
+        if (!found) e.child("of").fail("no earlier initial state named '" + of + "'");
+      } else {
+        of = "x0";
+      }
+      // Position: the load and the motor moved together (θ kept); velocity likewise.
+      if (e.has("position")) {
+        const double d = read_positive(e.child("position"), "position");
+        add(e, of + "_pos_plus", PlantState<double>{base[0] + d, base[1], base[2] + pl.N0 * d, base[3]});
+        add(e, of + "_pos_minus", PlantState<double>{base[0] - d, base[1], base[2] - pl.N0 * d, base[3]});
+      }
+      if (e.has("velocity")) {
+        const double v = read_positive(e.child("velocity"), "velocity");
+        add(e, of + "_vel_plus", PlantState<double>{base[0], base[1] + v, base[2], base[3] + pl.N0 * v});
+        add(e, of + "_vel_minus", PlantState<double>{base[0], base[1] - v, base[2], base[3] - pl.N0 * v});
+      }
+      if (!e.has("position") && !e.has("velocity")) e.fail("perturb: give position and/or velocity");
+    } else {
+      e.child("generate").fail("got '" + g + "': expected gap_edges or perturb");
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) {
@@ -211,6 +282,15 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
   }
   if (root.has("settling_band")) p.settling_band = read_positive(root.child("settling_band"), "settling_band");
   if (root.has("tail_window")) p.tail_window = read_positive(root.child("tail_window"), "tail_window");
+  if (root.has("window")) {
+    const YNode w = root.child("window");
+    const std::vector<double> v = w.as_double_list();
+    if (v.size() != 2 || !(v[0] >= 0) || !(v[1] > v[0]) || !std::isfinite(v[1]))
+      w.fail("expected [t_a, t_b] with 0 <= t_a < t_b (seconds)");
+    p.window = std::array<double, 2>{v[0], v[1]};
+  }
+  if (root.has("error_time")) p.error_time = root.child("error_time").as_double();
+  if (root.has("rest_tol")) p.rest_tol = read_positive(root.child("rest_tol"), "rest_tol");
   if (root.has("contact_stiffness")) {
     const YNode cs = root.child("contact_stiffness");
     const std::vector<double> v = cs.as_double_list();
@@ -260,21 +340,45 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     if (!cs.is_map()) cs.fail("expected a mapping metric: {max: L} or {min: L}");
     for (const auto& kv : cs.node) {
       const std::string k = kv.first.as<std::string>();
-      const YNode c = cs.child(k);
-      if (!c.defined()) continue;  // removed with --set constraints.<metric>=~
+      const YNode ck = cs.child(k);
+      if (!ck.defined()) continue;  // removed with --set constraints.<metric>=~
       const auto m = tune_metric_from_string(k);
-      if (!m) c.fail("unknown metric '" + k + "'");
-      c.check_keys({"max", "min"});
-      if (c.has("max") == c.has("min")) c.fail("give exactly one of max or min");
-      Constraint cn;
-      cn.metric = *m;
-      cn.upper = c.has("max");
-      cn.limit = c.child(cn.upper ? "max" : "min").as_double();
-      p.constraints.push_back(cn);
+      if (!m) ck.fail("unknown metric '" + k + "'");
+      // One limit, or a list of them (e.g. one per group of starts).
+      std::vector<YNode> specs;
+      if (ck.is_seq()) {
+        if (ck.size() == 0) ck.fail("expected a non-empty list of limits");
+        for (size_t j = 0; j < ck.size(); ++j) specs.push_back(ck.at(j));
+      } else {
+        specs.push_back(ck);
+      }
+      for (const YNode& c : specs) {
+        if (!c.is_map()) c.fail("expected {max: L}, {min: L} or {vs_baseline: f}");
+        c.check_keys({"max", "min", "vs_baseline", "at_least", "starts"});
+        if (int(c.has("max")) + int(c.has("min")) + int(c.has("vs_baseline")) != 1)
+          c.fail("give exactly one of max, min or vs_baseline");
+        Constraint cn;
+        cn.metric = *m;
+        cn.upper = !c.has("min");
+        if (c.has("vs_baseline")) cn.vs_baseline = read_positive(c.child("vs_baseline"), "vs_baseline");
+        if (c.has("at_least")) {
+          if (!c.has("vs_baseline")) c.child("at_least").fail("at_least goes with vs_baseline");
+          cn.at_least = read_positive(c.child("at_least"), "at_least");
+        }
+        else cn.limit = c.child(cn.upper ? "max" : "min").as_double();
+        if (c.has("starts")) {
+          const YNode st = c.child("starts");
+          if (!st.is_seq() || st.size() == 0) st.fail("expected a non-empty list of initial_states names");
+          for (size_t j = 0; j < st.size(); ++j) cn.starts.push_back(st.at(j).as_string());
+        }
+        p.constraints.push_back(cn);
+      }
     }
   }
 
-  // scenarios
+  // initial states (a set of starts) and scenarios (plants): plants × starts
+  std::vector<std::pair<std::string, PlantState<double>>> starts;
+  if (root.has("initial_states")) starts = read_initial_states(root.child("initial_states"), x0, p.reference, p.plant);
   if (root.has("scenarios")) {
     const YNode sl = root.child("scenarios");
     if (!sl.is_seq() || sl.size() == 0) sl.fail("expected a non-empty list of scenarios");
@@ -289,6 +393,8 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
       if (s.has("plant") && s.has("plant_scale")) s.fail("give plant or plant_scale, not both");
       if (s.has("plant")) sc.plant = parse_plant(s.child("plant"));
       if (s.has("plant_scale")) sc.plant = scaled_plant(p.plant, s.child("plant_scale"));
+      if (s.has("initial_state") && !starts.empty())
+        s.child("initial_state").fail("give the scenario's own initial_state or the problem's initial_states, not both");
       sc.x0 = s.has("initial_state") ? parse_initial_state(s.child("initial_state")) : x0;
       p.scenarios.push_back(sc);
     }
@@ -298,6 +404,18 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     sc.plant = p.plant;
     sc.x0 = x0;
     p.scenarios.push_back(sc);
+  }
+  if (!starts.empty()) {
+    const std::vector<Scenario> plants = p.scenarios;
+    p.scenarios.clear();
+    for (const Scenario& pl : plants)
+      for (const auto& [nm, xs] : starts) {
+        Scenario sc = pl;
+        sc.name = plants.size() == 1 ? nm : pl.name + "/" + nm;
+        sc.start = nm;
+        sc.x0 = xs;
+        p.scenarios.push_back(sc);
+      }
   }
 
   // solver
@@ -349,6 +467,8 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     if (o.local_starts < 1) s.child("local_starts").fail("must be >= 1");
     s.get("polish_algorithm", o.polish_algorithm);
     s.get("band_margin", o.band_margin);
+    s.get("eval_output_dt", o.eval_output_dt);
+    if (!(o.eval_output_dt >= 0) || !std::isfinite(o.eval_output_dt)) s.child("eval_output_dt").fail("must be >= 0 s");
     if (!(o.band_margin >= 0 && o.band_margin < 0.5)) s.child("band_margin").fail("must be in [0, 0.5)");
   }
   if (root.has("pareto")) {
@@ -359,6 +479,13 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     if (s.has("torque_min")) p.pareto.torque_min = s.child("torque_min").as_double();
     if (s.has("torque_max")) p.pareto.torque_max = s.child("torque_max").as_double();
     s.get("log_spacing", p.pareto.log_spacing);
+    if (s.has("metric")) {
+      const std::string mn = s.child("metric").as_string();
+      const auto m = tune_metric_from_string(mn);
+      if (!m || larger_is_better(*m) || *m == TuneMetric::settling_time || *m == TuneMetric::impacts)
+        s.child("metric").fail("got '" + mn + "': expected a metric with an upper limit that is also an objective (torque_peak, rest_time_constant, window_error, ...)");
+      p.pareto.metric = *m;
+    }
     s.get("local_max_evals", p.pareto.local_max_evals);
     if (p.pareto.local_max_evals < 1) s.child("local_max_evals").fail("must be >= 1");
   }

@@ -69,7 +69,9 @@ json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
                  {"limit", c.limit},
                  {"value", json_number(e.metric(c.metric))},
                  {"margin", json_number(margin)},
-                 {"met", margin >= -constraint_tolerance(p, c)}});
+                 {"met", margin >= -constraint_tolerance(p, c)},
+                 {"starts", c.starts},
+                 {"vs_baseline", c.vs_baseline > 0 ? json(c.vs_baseline) : json(nullptr)}});
   }
   return a;
 }
@@ -102,7 +104,10 @@ std::string design_yaml(const TuneProblem& p, const Design& d, const std::string
   if (std::isfinite(o.h_max)) os << ", h_max: " << num(o.h_max);
   os << ", max_steps: " << o.max_steps << ", event_tol: " << num(o.event_tol)
      << ", event_probes: " << o.event_probes << "}\n";
-  os << "metrics: {settling_band: " << num(p.settling_band) << "}\n";
+  const std::array<double, 2> w = error_window(p);
+  os << "metrics: {settling_band: " << num(p.settling_band) << ", windows: [[" << num(w[0]) << ", "
+     << num(w[1]) << "]], error_times: [" << num(p.error_time.value_or(p.t_final))
+     << "], rest_tol: " << num(p.rest_tol) << "}\n";
   return os.str();
 }
 
@@ -318,7 +323,11 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
                           const std::string& source, bool plots) {
   make_dirs(dir);
   make_dirs((fs::path(dir) / "pareto").string());
-  std::vector<CsvColumn> cols = {{"torque_limit", {}}, {"torque_peak", {}}, {"objective", {}},
+  // The front's x axis: the ε-constrained metric (torque_peak unless pareto.metric says otherwise).
+  const TuneMetric em = p.pareto.metric;
+  const std::string en = to_string(em);
+  const std::string lim = em == TuneMetric::torque_peak ? "torque_limit" : en + "_limit";
+  std::vector<CsvColumn> cols = {{lim, {}}, {en, {}}, {"objective", {}},
                                  {"steady_state_error_worst", {}}, {"settling_time", {}},
                                  {"feasible", {}}, {"dominated", {}}, {"rho", {}}};
   for (int i = 0; i < 4; ++i) {
@@ -329,7 +338,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   for (size_t i = 0; i < r.points.size(); ++i) {
     const ParetoPoint& q = r.points[i];
     const DesignEvaluation& e = q.result.best;
-    const double vals[8] = {q.torque_limit, e.metric(TuneMetric::torque_peak), e.objective,
+    const double vals[8] = {q.torque_limit, e.metric(em), e.objective,
                             e.metric(TuneMetric::steady_state_error_worst),
                             e.metric(TuneMetric::settling_time), e.feasible ? 1.0 : 0.0,
                             q.dominated ? 1.0 : 0.0, e.design.rho};
@@ -342,15 +351,17 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
     std::ostringstream nm;
     nm << "point_" << std::setw(2) << std::setfill('0') << i;
     TuneProblem pi = p;
-    for (auto& c : pi.constraints)
-      if (c.metric == TuneMetric::torque_peak) c.limit = q.torque_limit;
+    pi.constraints.clear();  // as the level was solved: the front's metric at its level
+    for (const auto& c : p.constraints)
+      if (!(c.metric == em && c.upper)) pi.constraints.push_back(c);
+    pi.constraints.push_back(Constraint::bound(em, q.torque_limit, true));
     std::ostringstream cm;
-    cm << "Pareto point " << i << " of " << p.name << ": torque_peak ≤ " << num(q.torque_limit)
-       << " N·m, status " << to_string(q.result.status) << (q.dominated ? " (dominated)" : "");
+    cm << "Pareto point " << i << " of " << p.name << ": " << en << " ≤ " << num(q.torque_limit)
+       << ", status " << to_string(q.result.status) << (q.dominated ? " (dominated)" : "");
     write_file_atomic((fs::path(dir) / "pareto" / (nm.str() + ".yaml")).string(),
                       design_yaml(pi, e.design, p.name + "_" + nm.str(), cm.str()));
     pts.push_back({{"file", "pareto/" + nm.str() + ".yaml"},
-                   {"torque_limit", q.torque_limit},
+                   {lim, q.torque_limit},
                    {"status", to_string(q.result.status)},
                    {"dominated", q.dominated},
                    {"wall_time", q.result.wall_time},
@@ -358,7 +369,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
                    {"result", evaluation_json(pi, e)}});
   }
   write_csv((fs::path(dir) / "pareto.csv").string(), cols,
-            {"Pareto front of " + p.name + ": minimal objective under torque_peak <= torque_limit",
+            {"Pareto front of " + p.name + ": minimal objective under " + en + " <= " + lim,
              "dominated = 1: dropped from the front (dominated, duplicate or infeasible)"});
   json j;
   j["status"] = to_string(r.status);
@@ -371,13 +382,14 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   j["evaluations"] = r.evaluations;
   auto payoff = [&](const TuneResult& t) {
     return json{{"status", to_string(t.status)},
-                {"torque_peak", t.best.metric(TuneMetric::torque_peak)},
+                {en, t.best.metric(em)},
                 {"objective", t.best.objective},
                 {"feasible", t.best.feasible},
                 {"evaluations", t.solver.evaluations},
                 {"wall_time", t.wall_time}};
   };
-  j["payoff"] = {{"least_torque_peak", payoff(r.min_torque)},
+  j["metric"] = en;
+  j["payoff"] = {{"least_" + en, payoff(r.min_torque)},
                  {"optimum_of_objective", payoff(r.min_objective)},
                  {"torque_lo", r.torque_lo},
                  {"torque_hi", r.torque_hi}};
@@ -388,32 +400,35 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   write_json((fs::path(dir) / "report.json").string(), j);
   if (!plots) return;
   // The kept points as their own data file, so the front line joins only them.
-  std::vector<CsvColumn> front = {{"torque_peak", {}}, {"objective", {}}};
+  std::vector<CsvColumn> front = {{en, {}}, {"objective", {}}};
   for (size_t i = 0; i < r.points.size(); ++i)
     if (!r.points[i].dominated) {
-      front[0].values.push_back(r.points[i].result.best.metric(TuneMetric::torque_peak));
+      front[0].values.push_back(r.points[i].result.best.metric(em));
       front[1].values.push_back(r.points[i].result.best.objective);
     }
   write_csv((fs::path(dir) / "pareto_front.csv").string(), front);
   if (!r.points.empty()) {
     const DesignEvaluation& b = r.points.front().result.baseline;
     write_csv((fs::path(dir) / "pareto_baseline.csv").string(),
-              {{"torque_peak", {b.metric(TuneMetric::torque_peak)}}, {"objective", {b.objective}}});
+              {{en, {b.metric(em)}}, {"objective", {b.objective}}});
   }
   std::ostringstream cons;
   for (const auto& c : p.constraints)
-    if (c.metric != TuneMetric::torque_peak)
+    if (c.metric != em)
       cons << (cons.tellp() > 0 ? ", " : "") << to_string(c.metric) << (c.upper ? " ≤ " : " ≥ ") << short_num(c.limit);
   PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name) + " (" + plot_literal(cons.str()) + ")",
                 "pareto.csv", {}, 900, 600};
   PlotPanel pn;
-  pn.xlabel = "torque peak [N·m]";
-  pn.ylabel = "objective (worst-case steady-state error) [rad]";
+  pn.xlabel = em == TuneMetric::torque_peak ? "torque peak [N·m]"
+              : em == TuneMetric::rest_time_constant ? "rest time constant 1/σ_rest [s]" : en;
+  std::string obj;
+  for (const auto& t : p.objective) obj += (obj.empty() ? "" : " + ") + std::string(to_string(t.metric));
+  pn.ylabel = "objective (" + plot_literal(obj) + ")";
   pn.logx = pn.logy = true;
-  pn.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
-  pn.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
+  pn.series.push_back({en, "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
+  pn.series.push_back({en, "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
                        "", "pareto_front.csv"});
-  pn.series.push_back({"torque_peak", "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
+  pn.series.push_back({en, "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
                        "pareto_baseline.csv"});
   pn.key = "top left";
   pn.title = "against the paper's design";
@@ -422,8 +437,8 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   zoom.title = "the front (levels and kept points)";
   zoom.xlabel = pn.xlabel;
   zoom.ylabel = pn.ylabel;
-  zoom.series.push_back({"torque_peak", "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
-  zoom.series.push_back({"torque_peak", "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
+  zoom.series.push_back({en, "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
+  zoom.series.push_back({en, "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
                          "", "pareto_front.csv"});
   zoom.key = "top right";
   spec.panels = {pn, zoom};

@@ -5,6 +5,8 @@
 #include <limits>
 
 #include "analysis/contact_stability.hpp"
+#include "analysis/finite_time_metrics.hpp"
+#include "model/errors.hpp"
 #include "analysis/rest_analysis.hpp"
 
 namespace gts::tune {
@@ -70,22 +72,33 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
                                      std::string& message) {
   ScenarioEvaluation se;
   se.name = s.name;
-  const SimulationProblem pb = scenario_problem(p, s, d);
+  SimulationProblem pb = scenario_problem(p, s, d);
+  if (p.solver.eval_output_dt > 0)
+    pb.integrator.output_dt = std::max(pb.integrator.output_dt, std::min(p.solver.eval_output_dt, p.t_final));
   const SimulationResult res = simulate(pb);
   MetricsOptions mo;
   mo.settling_band = p.settling_band;
+  const std::array<double, 2> w = error_window(p);
+  mo.windows = {w};
+  mo.error_times = {p.error_time.value_or(p.t_final)};
+  mo.rest_tol = p.rest_tol;
   se.metrics = compute_metrics(pb, res, mo);
   if (res.stats.status != Status::ok && status == Status::ok) {
     status = res.stats.status;
     message = s.name + ": " + (res.stats.message.empty() ? to_string(status) : res.stats.message);
   }
-  // Settling constraint on the samples after the limit.
+  // Settling constraint: max |y - r| - band over t ≥ the limit, exact on the dense output.
   const double ts = settling_limit(p);
-  double excess = -p.settling_band;
   const Trajectory& tr = res.traj;
-  for (size_t i = 0; i < tr.t.size(); ++i)
-    if (tr.t[i] >= ts) excess = std::max(excess, std::abs(tr.x[i][0] - p.reference) - p.settling_band);
-  se.settle_excess = excess;
+  const auto& segs = tr.y_segments;
+  se.settle_excess = window_error(segs, p.reference, ts, p.t_final).value_or(0.0) - p.settling_band;
+  // Finite-time accuracy (analysis/finite_time_metrics.hpp).
+  se.window_error = window_error(segs, p.reference, w[0], w[1]).value_or(kInf);
+  const auto y_at = load_at(segs, p.error_time.value_or(p.t_final));
+  se.error_at = y_at ? std::abs(p.reference - *y_at) : kInf;
+  const auto t_rest = tr.x.empty() ? std::nullopt : last_time_outside(segs, tr.x.back()[0], p.rest_tol);
+  se.time_to_rest = t_rest ? *t_rest : 2.0 * p.t_final;
+  if (res.stats.status != Status::ok) se.window_error = se.error_at = kInf;
   se.tail_motion = 0.0;
   if (!tr.t.empty()) {
     // Load motion plus the motor's motion in the gap, seen at the load side (θ/N0).
@@ -131,7 +144,9 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   return se;
 }
 
-double metric_value(const ScenarioEvaluation& se, TuneMetric m, double t_final) {
+}  // namespace
+
+double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_final) {
   const Metrics& mt = se.metrics;
   switch (m) {
     case TuneMetric::steady_state_error_worst:
@@ -146,11 +161,14 @@ double metric_value(const ScenarioEvaluation& se, TuneMetric m, double t_final) 
     case TuneMetric::rest_decay_rate: return se.rest_decay_rate;
     case TuneMetric::tail_motion: return se.tail_motion;
     case TuneMetric::contact_decay_rate: return se.contact_decay_rate;
+    case TuneMetric::window_error: return se.window_error;
+    case TuneMetric::error_at: return se.error_at;
+    case TuneMetric::time_to_rest: return se.time_to_rest;
+    case TuneMetric::rest_time_constant:
+      return se.rest_decay_rate > 0 ? 1.0 / se.rest_decay_rate : kInf;
   }
   return kInf;
 }
-
-}  // namespace
 
 DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
   DesignEvaluation ev;
@@ -163,7 +181,7 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
     const ScenarioEvaluation& se = ev.scenarios.back();
     if (!se.metrics.settling_time) ev.settled = false;
     for (int m = 0; m < kNumTuneMetrics; ++m) {
-      const double v = metric_value(se, TuneMetric(m), p.t_final);
+      const double v = scenario_metric(se, TuneMetric(m), p.t_final);
       double& w = ev.worst[size_t(m)];
       w = larger_is_better(TuneMetric(m)) ? std::min(w, v) : std::max(w, v);
     }
@@ -176,8 +194,17 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
   ev.feasible = !failed;
   ev.violation = 0.0;
   for (const auto& c : p.constraints) {
-    const double v = ev.metric(c.metric);
-    const double margin = c.upper ? c.limit - v : v - c.limit;
+    // The worst case over the scenarios the constraint applies to, against each one's limit.
+    double v = larger_is_better(c.metric) ? kInf : 0.0;
+    double margin = kInf, g_rel = -kInf;
+    for (size_t i = 0; i < ev.scenarios.size(); ++i) {
+      if (!c.applies_to(p.scenarios[i])) continue;
+      const double vi = scenario_metric(ev.scenarios[i], c.metric, p.t_final);
+      const double li = c.limit_for(i);
+      v = larger_is_better(c.metric) ? std::min(v, vi) : std::max(v, vi);
+      margin = std::min(margin, c.upper ? li - vi : vi - li);
+      g_rel = std::max(g_rel, (c.upper ? vi - li : li - vi) / std::max(std::abs(li), 1e-12));
+    }
     ev.margins.push_back(failed ? -kInf : margin);
     const double tol = constraint_tolerance(p, c);
     if (!(margin >= -tol)) ev.feasible = false;
@@ -189,17 +216,19 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
     switch (c.metric) {
       case TuneMetric::settling_time: {
         double ex = -kInf;
-        for (const auto& se : ev.scenarios) ex = std::max(ex, se.settle_excess);
+        for (size_t i = 0; i < ev.scenarios.size(); ++i)
+          if (c.applies_to(p.scenarios[i])) ex = std::max(ex, ev.scenarios[i].settle_excess);
         push(ex / p.settling_band);
-        // The settle excess and the settling time agree up to interpolation between
-        // samples; the reported margin is the settling time's.
+        // The settle excess and the settling time agree (both exact on the dense output)
+        // when the limit is the settling limit; the reported margin is the settling time's.
         break;
       }
       case TuneMetric::rest_decay_rate: {
         double gd = kInf, gq = kInf;
-        for (const auto& se : ev.scenarios) {
-          gd = std::min(gd, se.routh_d);
-          gq = std::min(gq, se.routh_q);
+        for (size_t i = 0; i < ev.scenarios.size(); ++i) {
+          if (!c.applies_to(p.scenarios[i])) continue;
+          gd = std::min(gd, ev.scenarios[i].routh_d);
+          gq = std::min(gq, ev.scenarios[i].routh_q);
         }
         push(-gd / (1.0 + 2.0 * c.limit));
         push(-gq / (1.0 + c.limit * c.limit));
@@ -209,14 +238,33 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
         // The same scaling as the smooth program's rows (tune/smooth_nlp.hpp).
         push((c.limit - v) / contact_rate_scale(c.limit));
         break;
-      default: {
-        const double scale = std::max(std::abs(c.limit), 1e-12);
-        push((c.upper ? v - c.limit : c.limit - v) / scale);
-      }
+      default:
+        push(g_rel);
     }
   }
   if (failed) ev.violation = kInf;
   return ev;
+}
+
+void resolve_baseline_limits(TuneProblem& p) {
+  bool any = false;
+  for (const auto& c : p.constraints) any |= c.vs_baseline > 0 && c.scenario_limits.empty();
+  if (!any) return;
+  TuneProblem fine = p;  // on simulation.output_dt: the limits gts simulate would give
+  fine.solver.eval_output_dt = 0.0;
+  const DesignEvaluation b = evaluate_design(fine, baseline_design(p));
+  if (b.status != Status::ok)
+    throw InputError("baseline: the baseline design cannot be simulated (" + b.message +
+                     "), so vs_baseline limits have nothing to refer to");
+  for (auto& c : p.constraints) {
+    if (!(c.vs_baseline > 0)) continue;
+    c.scenario_limits.clear();
+    for (const auto& se : b.scenarios)
+      c.scenario_limits.push_back(std::max(c.at_least, c.vs_baseline * scenario_metric(se, c.metric, p.t_final)));
+    double lo = kInf;
+    for (double l : c.scenario_limits) lo = std::min(lo, l);
+    c.limit = lo;  // the tightest, for scaling and display
+  }
 }
 
 double constraint_tolerance(const TuneProblem& p, const Constraint& c) {

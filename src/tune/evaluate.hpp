@@ -24,6 +24,9 @@ struct ScenarioEvaluation {
   double settle_excess = 0.0;   // max |y - r| - band over t ≥ settling limit          [rad]
   double tail_motion = 0.0;     // max |y(t) - y(t_final)| over the tail window          [rad]
   double contact_decay_rate = 0.0;  // min over the θ grid (analysis/contact_stability.hpp)    [1/s]
+  double window_error = 0.0;    // max |r - y| over error_window(p), exact (dense output)   [rad]
+  double error_at = 0.0;        // |r - y(error_time)|                                     [rad]
+  double time_to_rest = 0.0;    // last time |y - y(t_final)| > rest_tol (2 t_final: moving) [s]
 };
 
 struct DesignEvaluation {
@@ -53,6 +56,14 @@ Design baseline_design(const TuneProblem& p);
 int num_constraint_functions(const TuneProblem& p);
 
 DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d);
+
+// The value of metric `m` in one scenario (what ev.worst takes the worst case of).
+double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_final);
+
+// Fills Constraint::scenario_limits of every vs_baseline constraint from the baseline design's
+// metrics per scenario (evaluated once). Idempotent. Throws InputError when the baseline
+// cannot be simulated from some start.
+void resolve_baseline_limits(TuneProblem& p);
 
 // How far past its limit a constraint still counts as met: solver.feasibility_tol times its
 // scale, |limit|, or for contact_decay_rate the scale of its rows, max(limit, 1e-3 1/s) (a

@@ -67,6 +67,12 @@ SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs) : p_(p), re
       case TuneMetric::contact_decay_rate: return nth;
       case TuneMetric::impacts:
         throw InputError("constraints.impacts: the impact count is not differentiable; use solver nlopt");
+      case TuneMetric::window_error:
+      case TuneMetric::error_at:
+      case TuneMetric::time_to_rest:
+      case TuneMetric::rest_time_constant:  // rejected by validate() (smooth_program_lacks)
+        throw InputError(std::string(to_string(m)) + ": not in the smooth program; use solver nlopt "
+                         "with a derivative-free local stage and no polish");
     }
     return 0;
   };

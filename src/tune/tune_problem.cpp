@@ -19,6 +19,10 @@ const char* to_string(TuneMetric m) {
     case TuneMetric::rest_decay_rate: return "rest_decay_rate";
     case TuneMetric::tail_motion: return "tail_motion";
     case TuneMetric::contact_decay_rate: return "contact_decay_rate";
+    case TuneMetric::window_error: return "window_error";
+    case TuneMetric::error_at: return "error_at";
+    case TuneMetric::time_to_rest: return "time_to_rest";
+    case TuneMetric::rest_time_constant: return "rest_time_constant";
   }
   return "?";
 }
@@ -31,6 +35,26 @@ std::optional<TuneMetric> tune_metric_from_string(const std::string& s) {
 
 bool larger_is_better(TuneMetric m) {
   return m == TuneMetric::rest_decay_rate || m == TuneMetric::contact_decay_rate;
+}
+
+bool smooth_program_lacks(TuneMetric m) {
+  return m == TuneMetric::window_error || m == TuneMetric::error_at || m == TuneMetric::time_to_rest ||
+         m == TuneMetric::rest_time_constant;
+}
+
+bool Constraint::applies_to(const Scenario& s) const {
+  if (starts.empty()) return true;
+  for (const auto& n : starts)
+    if (n == s.start) return true;
+  return false;
+}
+
+std::array<double, 2> error_window(const TuneProblem& p) {
+  if (p.window) return *p.window;
+  double ts = 0.0;
+  for (const auto& c : p.constraints)
+    if (c.metric == TuneMetric::settling_time && c.upper) ts = c.limit;
+  return {ts, p.t_final};
 }
 
 const char* to_string(SolverKind s) { return s == SolverKind::nlopt ? "nlopt" : "ipopt"; }
@@ -47,6 +71,8 @@ void validate(const TuneProblem& p, const std::string& where) {
   if (!(p.contact_lo > 0) || !(p.contact_hi > p.contact_lo) || !std::isfinite(p.contact_hi))
     fail("contact_stiffness: need 0 < lo < hi (fractions of max(k_l, k_r))");
   const bool ipopt = p.solver.solver == SolverKind::ipopt;
+  // Ipopt, NLopt's gradient-based local stages and its polish run the smooth program.
+  const bool smooth = ipopt || p.solver.polish_algorithm != "none" || p.solver.local_algorithm.rfind("LD_", 0) == 0;
   for (const auto& t : p.objective) {
     if (!(t.weight > 0) || !std::isfinite(t.weight))
       fail(std::string("objective.") + to_string(t.metric) + ": weight must be > 0");
@@ -54,10 +80,32 @@ void validate(const TuneProblem& p, const std::string& where) {
         larger_is_better(t.metric))
       fail(std::string("objective.") + to_string(t.metric) +
            ": not available as an objective (use it as a constraint); objectives: "
-           "steady_state_error_worst, final_error, torque_peak, overshoot, iae");
+           "steady_state_error_worst, final_error, torque_peak, overshoot, iae, window_error, error_at, "
+           "time_to_rest, rest_time_constant");
+    if (smooth && smooth_program_lacks(t.metric))
+      fail(std::string("objective.") + to_string(t.metric) +
+           ": not in the smooth program of Ipopt and NLopt's LD_ stages (tune/smooth_nlp.hpp); use solver "
+           "nlopt with a derivative-free local_algorithm and polish_algorithm: none");
   }
+  if (p.window && !((*p.window)[0] >= 0 && (*p.window)[1] > (*p.window)[0] && (*p.window)[1] <= p.t_final))
+    fail("window: need 0 <= t_a < t_b <= simulation.t_final");
+  if (p.error_time && !(*p.error_time >= 0 && *p.error_time <= p.t_final))
+    fail("error_time: must be in [0, simulation.t_final]");
+  if (!(p.rest_tol > 0)) fail("rest_tol must be > 0 rad");
+  if (!(p.solver.eval_output_dt >= 0)) fail("solver.eval_output_dt must be >= 0 s");
   for (const auto& c : p.constraints) {
     const std::string key = std::string("constraints.") + to_string(c.metric);
+    if (smooth && (smooth_program_lacks(c.metric) || !c.starts.empty() || c.vs_baseline > 0))
+      fail(key + ": not in the smooth program of Ipopt and NLopt's LD_ stages (this metric, starts: or "
+           "vs_baseline:); use solver nlopt with a derivative-free local_algorithm and polish_algorithm: none");
+    if (c.vs_baseline < 0 || !std::isfinite(c.vs_baseline)) fail(key + ": vs_baseline must be > 0");
+    for (const auto& st : c.starts) {
+      bool found = false;
+      for (const auto& sc : p.scenarios) found |= sc.start == st;
+      if (!found) fail(key + ": starts: no initial state named '" + st + "' (initial_states)");
+    }
+    if (c.vs_baseline > 0 && !c.upper) fail(key + ": vs_baseline is an upper limit (max) only");
+    if (c.vs_baseline > 0) continue;  // the limits come from the baseline design
     if (!std::isfinite(c.limit)) fail(key + ": limit must be finite");
     if (c.upper == larger_is_better(c.metric))
       fail(key + (c.upper ? ": only a lower limit (min) makes sense" : ": only an upper limit (max) makes sense"));
@@ -78,6 +126,8 @@ void validate(const TuneProblem& p, const std::string& where) {
     fail("solver.rk4_dt must be > 0 s and solver.sample_dt ≥ rk4_dt");
   if (p.pareto.enabled) {
     if (p.pareto.levels < 2) fail("pareto.levels must be ≥ 2");
+    if (ipopt && smooth_program_lacks(p.pareto.metric))
+      fail(std::string("pareto.metric ") + to_string(p.pareto.metric) + ": not in Ipopt's smooth program; use solver nlopt");
     if ((p.pareto.torque_min && !(*p.pareto.torque_min > 0)) ||
         (p.pareto.torque_max && !(*p.pareto.torque_max > 0)) ||
         (p.pareto.torque_min && p.pareto.torque_max && !(*p.pareto.torque_max > *p.pareto.torque_min)))

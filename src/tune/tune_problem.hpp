@@ -6,6 +6,7 @@
 // controller's model). Each scenario is a true plant (e.g. worn: α_l, α_r scaled, k_l, k_r
 // off by ±20 %) and an initial state; every metric is taken in its worst case over the
 // scenarios (robust tuning). Without a scenario list there is one: the nominal plant at x0.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,8 +31,13 @@ enum class TuneMetric {
   tail_motion,               // max √(Δy² + (Δθ/N0)²) from t_final over the tail window [rad]
   contact_decay_rate,        // slowest decay at rest against any contact stiffness       [1/s]
                              // N ∈ contact_stiffness (no hunting, analysis/contact_stability.hpp)
+  // Finite-time accuracy, exact on the integrator's dense output (analysis/finite_time_metrics):
+  window_error,              // max |r - y(t)| over the problem's window [t_a, t_b]          [rad]
+  error_at,                  // |r - y(error_time)|                                        [rad]
+  time_to_rest,              // last time |y - y(t_final)| > rest_tol                       [s]
+  rest_time_constant,        // 1/rest_decay_rate (inf when a rest point does not attract)  [s]
 };
-constexpr int kNumTuneMetrics = 10;
+constexpr int kNumTuneMetrics = 14;
 const char* to_string(TuneMetric m);
 // The metric of a name, or nullopt.
 std::optional<TuneMetric> tune_metric_from_string(const std::string& s);
@@ -40,6 +46,8 @@ bool larger_is_better(TuneMetric m);
 
 struct Scenario {
   std::string name;
+  std::string start;                    // name of its initial state (initial_states), or ""
+
   PlantParams plant;                    // the true plant of this scenario
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m]
 };
@@ -53,6 +61,27 @@ struct Constraint {
   TuneMetric metric = TuneMetric::torque_peak;
   double limit = 0.0;   // in the metric's unit
   bool upper = true;    // true: metric ≤ limit; false: metric ≥ limit
+  // Only the scenarios whose start (Scenario::start) is listed; empty: every scenario.
+  std::vector<std::string> starts;
+  // > 0: the limit of each scenario is vs_baseline × the baseline design's value there (e.g.
+  // 1.1: at most 10 % above the paper design's torque peak from the same start), resolved by
+  // resolve_baseline_limits (tune/evaluate.hpp) into scenario_limits.
+  double vs_baseline = 0.0;
+  double at_least = 0.0;  // with vs_baseline: no scenario's limit below this (a move of nothing
+                          // from rest still gets the spec's own torque)
+  std::vector<double> scenario_limits;  // per scenario (resolved vs_baseline), else empty
+  bool applies_to(const Scenario& s) const;
+  double limit_for(size_t scenario) const {
+    return scenario < scenario_limits.size() ? scenario_limits[scenario] : limit;
+  }
+  // metric ≤ limit (upper) or ≥ limit on every scenario.
+  static Constraint bound(TuneMetric m, double limit, bool upper) {
+    Constraint c;
+    c.metric = m;
+    c.limit = limit;
+    c.upper = upper;
+    return c;
+  }
 };
 
 enum class SolverKind { nlopt, ipopt };
@@ -105,15 +134,22 @@ struct SolverOptions {
   // rows see the samples, the adaptive check the continuous response, which between two
   // samples can pass a sampled peak by about |ÿ| sample_dt²/8.
   double band_margin = 1e-3;
+  // Output grid of the DOPRI5 evaluations [s]; 0: simulation.output_dt. The window, settling
+  // and rest metrics are exact on the dense output and need no grid; the torque peak is taken
+  // at every step end and grid sample, so a coarse grid changes it only between step ends.
+  double eval_output_dt = 0.0;
 };
 
 // ε-constraint sweep on the torque peak. The range of the limits comes from the payoff
 // table (tune/tuner.hpp) unless torque_min / torque_max override its ends.
 struct ParetoOptions {
   bool enabled = false;
+  // The ε-constrained metric (an upper limit; its levels are the front's x axis): torque_peak,
+  // or e.g. rest_time_constant (accuracy at rest against the time it takes to get there).
+  TuneMetric metric = TuneMetric::torque_peak;
   int levels = 15;                   // number of torque-peak limits (≥ 2)
-  std::optional<double> torque_min;  // smallest limit [N·m] (default: the front's left end)
-  std::optional<double> torque_max;  // largest limit  [N·m] (default: the front's right end)
+  std::optional<double> torque_min;  // smallest limit of `metric` (default: the front's left end)
+  std::optional<double> torque_max;  // largest limit of `metric` (default: the front's right end)
   bool log_spacing = true;           // geometric spacing of the levels
   long local_max_evals = 600;        // local-stage budget of each warm-started level
 };
@@ -127,6 +163,10 @@ struct TuneProblem {
   double t_final = 10.0;             // horizon                                [s]
   double settling_band = 0.02;       // |y - r| band of the settling time      [rad]
   double tail_window = 3.0;          // the tail [t_final - tail_window, t_final] of tail_motion [s]
+  // Window [t_a, t_b] of window_error; unset: [settling-time limit (or 0), t_final].
+  std::optional<std::array<double, 2>> window;
+  std::optional<double> error_time;  // time of error_at; unset: t_final              [s]
+  double rest_tol = 1e-6;            // band of time_to_rest                            [rad]
   // Contact stiffnesses N of contact_decay_rate, as fractions of each scenario plant's
   // max(k_l, k_r) (the describing function of the deadzone lies in [0, max k]).
   double contact_lo = 0.01, contact_hi = 1.0;
@@ -146,5 +186,10 @@ struct TuneProblem {
 // Throws InputError naming `where` when the problem is inconsistent (no scenario, no
 // objective term, a metric the solver cannot use, non-positive limits, ...).
 void validate(const TuneProblem& p, const std::string& where);
+
+// The window of window_error: p.window, or [settling-time limit (0 without one), t_final].
+std::array<double, 2> error_window(const TuneProblem& p);
+// The metrics only the adaptive (NLopt) path evaluates: not in Ipopt's smooth program.
+bool smooth_program_lacks(TuneMetric m);
 
 }  // namespace gts::tune

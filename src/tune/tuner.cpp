@@ -9,9 +9,11 @@
 
 namespace gts::tune {
 
-TuneResult run_tune(const TuneProblem& p, const SolverControl& control,
+TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
                     const std::vector<double>* start) {
   Stopwatch clock;
+  TuneProblem p = problem;
+  resolve_baseline_limits(p);  // vs_baseline limits: the baseline's metrics per start
   TuneResult res;
   BestTracker tracker;
   res.baseline = evaluate_design(p, baseline_design(p));
@@ -24,6 +26,14 @@ TuneResult run_tune(const TuneProblem& p, const SolverControl& control,
     const std::vector<double> v =
         start ? *start : p.initial_values ? *p.initial_values : p.design.center_values();
     res.best = evaluate_design(p, p.design.decode(v));
+  }
+  // Evaluations ran on solver.eval_output_dt; the report holds the design as gts simulate of
+  // design.yaml sees it, on simulation.output_dt (the torque peak and iae use that grid).
+  if (p.solver.eval_output_dt > 0) {
+    TuneProblem fine = p;
+    fine.solver.eval_output_dt = 0.0;
+    res.baseline = evaluate_design(fine, res.baseline.design);
+    res.best = evaluate_design(fine, res.best.design);
   }
   res.status = res.solver.status;
   res.message = res.solver.message;
@@ -49,8 +59,8 @@ std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing)
   return v;
 }
 
-void mark_dominated(std::vector<ParetoPoint>& pts) {
-  auto tq = [](const ParetoPoint& q) { return q.result.best.metric(TuneMetric::torque_peak); };
+void mark_dominated(std::vector<ParetoPoint>& pts, TuneMetric metric) {
+  auto tq = [&](const ParetoPoint& q) { return q.result.best.metric(metric); };
   auto ob = [](const ParetoPoint& q) { return q.result.best.objective; };
   for (size_t i = 0; i < pts.size(); ++i) {
     ParetoPoint& a = pts[i];
@@ -67,14 +77,18 @@ void mark_dominated(std::vector<ParetoPoint>& pts) {
 
 namespace {
 
-// `base` with the torque-peak constraint at `limit` (added when absent; removed when
-// limit is empty).
+// `base` with the upper limits of the front's metric (pareto.metric) replaced by one at
+// `limit` on every scenario (none when limit is empty).
 TuneProblem with_torque_limit(const TuneProblem& base, std::optional<double> limit) {
   TuneProblem p = base;
+  const TuneMetric m = base.pareto.metric;
   std::vector<Constraint> cs;
   for (const auto& c : p.constraints)
-    if (!(c.metric == TuneMetric::torque_peak && c.upper)) cs.push_back(c);
-  if (limit) cs.push_back({TuneMetric::torque_peak, *limit, true});
+    if (!(c.metric == m && c.upper)) cs.push_back(c);
+  // A rest time constant ≤ T is the rest rate ≥ 1/T, which the smooth program has (its Routh
+  // rows); an existing rest_decay_rate limit stays, the tighter one binds.
+  if (limit && m == TuneMetric::rest_time_constant) cs.push_back(Constraint::bound(TuneMetric::rest_decay_rate, 1.0 / *limit, false));
+  else if (limit) cs.push_back(Constraint::bound(m, *limit, true));
   p.constraints = cs;
   return p;
 }
@@ -119,7 +133,12 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   // Left end: the least torque peak under the other constraints — a global run, and a local
   // one from the right end's design; the better of the two.
   TuneProblem pt = with_torque_limit(base, std::nullopt);
-  pt.objective = {{TuneMetric::torque_peak, 1.0}};
+  pt.objective = {{base.pareto.metric, 1.0}};
+  if (smooth_program_lacks(base.pareto.metric)) {
+    // Not in the smooth program: this payoff run stays derivative-free.
+    pt.solver.polish_algorithm = "none";
+    if (pt.solver.local_algorithm.rfind("LD_", 0) == 0) pt.solver.local_algorithm = "LN_COBYLA";
+  }
   out.min_torque = run_tune(pt, tagged(control, "payoff: least torque peak, global "));
   out.evaluations = out.min_torque.solver.evaluations + out.min_objective.solver.evaluations;
   if (out.min_objective.best.feasible) {
@@ -132,8 +151,8 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   std::vector<double> levels;
   constexpr int kMaxPasses = 3;
   for (int pass = 0; pass < kMaxPasses && !control.interrupted(); ++pass) {
-    const double t_lo = out.min_torque.best.metric(TuneMetric::torque_peak);
-    const double t_hi = out.min_objective.best.metric(TuneMetric::torque_peak);
+    const double t_lo = out.min_torque.best.metric(base.pareto.metric);
+    const double t_hi = out.min_objective.best.metric(base.pareto.metric);
     out.torque_lo = base.pareto.torque_min.value_or(t_lo);
     out.torque_hi = base.pareto.torque_max.value_or(std::max(t_hi, out.torque_lo * (1.0 + 1e-3)));
     levels = pareto_levels(out.torque_lo, out.torque_hi, base.pareto.levels, base.pareto.log_spacing);
@@ -142,7 +161,8 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     bwd.assign(n, std::nullopt);
     auto level_tag = [&](size_t i, const char* dir) {
       std::ostringstream tag;
-      tag << "pareto " << dir << " " << i + 1 << "/" << n << " (torque ≤ " << levels[i] << " N·m) ";
+      tag << "pareto " << dir << " " << i + 1 << "/" << n << " (" << to_string(base.pareto.metric) << " ≤ "
+          << levels[i] << ") ";
       return tag.str();
     };
     // 2. Forward sweep from the least-torque design, backward from the right end's design.
@@ -166,8 +186,8 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
         out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
         moved = true;
       }
-      if (r->best.metric(TuneMetric::torque_peak) <
-              out.min_torque.best.metric(TuneMetric::torque_peak) * (1.0 - 1e-3) &&
+      if (r->best.metric(base.pareto.metric) <
+              out.min_torque.best.metric(base.pareto.metric) * (1.0 - 1e-3) &&
           !base.pareto.torque_min) {
         out.min_torque = *r;
         out.min_torque.message = "left end found by the forward sweep (less torque than the payoff run)";
@@ -202,7 +222,7 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     out.points.push_back(std::move(q));
   }
   if (control.interrupted()) out.status = Status::interrupted;
-  mark_dominated(out.points);
+  mark_dominated(out.points, base.pareto.metric);
   if (out.status != Status::interrupted) {
     bool any = false;
     for (const auto& q : out.points) any |= !q.dominated;

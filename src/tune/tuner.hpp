@@ -66,6 +66,6 @@ std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing)
 ParetoResult run_pareto(const TuneProblem& p, const SolverControl& control);
 
 // Marks the dominated points (and duplicates) of `points` in place.
-void mark_dominated(std::vector<ParetoPoint>& points);
+void mark_dominated(std::vector<ParetoPoint>& points, TuneMetric metric = TuneMetric::torque_peak);
 
 }  // namespace gts::tune

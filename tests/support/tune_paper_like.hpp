@@ -24,9 +24,9 @@ inline tune::TuneProblem paper_like() {
   p.scenarios = {s};
   p.design = DesignSpace({paper_complex_group(), paper_complex_group()}, {-1, 4});
   p.objective = {{TuneMetric::steady_state_error_worst, 1.0}};
-  p.constraints = {{TuneMetric::torque_peak, 0.15, true},
-                   {TuneMetric::settling_time, 4.0, true},
-                   {TuneMetric::rest_decay_rate, 0.01, false}};
+  p.constraints = {Constraint::bound(TuneMetric::torque_peak, 0.15, true),
+                   Constraint::bound(TuneMetric::settling_time, 4.0, true),
+                   Constraint::bound(TuneMetric::rest_decay_rate, 0.01, false)};
   p.solver.sample_dt = 0.02;
   return p;
 }

@@ -1,0 +1,104 @@
+// Tuning over a set of starts (initial_states) with per-start limits: the generated starts
+// are the states the key table promises, plants × starts make the scenarios, a vs_baseline
+// limit is f × the baseline design's own metric from that start (checked against a direct
+// simulation), and a limit scoped to some starts ignores the others.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "analysis/metrics.hpp"
+#include "io/tune_problem_file.hpp"
+#include "tune/evaluate.hpp"
+
+using namespace gts;
+using namespace gts::tune;
+
+namespace {
+const Scenario& named(const TuneProblem& p, const std::string& n) {
+  for (const auto& s : p.scenarios)
+    if (s.name == n) return s;
+  FAIL("no scenario " << n);
+  return p.scenarios.front();
+}
+}  // namespace
+
+TEST_CASE("initial_states: listed and generated starts, plants x starts", "[tune][starts]") {
+  const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+  REQUIRE(p.scenarios.size() == 8);
+  const PlantParams& pl = p.plant;
+  CHECK(named(p, "move").x0 == PlantState<double>(1.5, -0.3, 7.5, -1.0));
+  // At rest at r = 2 with the motor on either edge of the gap.
+  CHECK(named(p, "gap_left").x0 == PlantState<double>(2.0, 0.0, pl.N0 * 2.0 - pl.alpha_l, 0.0));
+  CHECK(named(p, "gap_right").x0 == PlantState<double>(2.0, 0.0, pl.N0 * 2.0 + pl.alpha_r, 0.0));
+  // The paper's x0 moved by ±0.5 rad (θ kept) and ±0.5 rad/s (θ̇ kept).
+  const PlantState<double> x0(2.0, 0.5, 10.0, 1.0);
+  const PlantState<double> up = named(p, "paper_pos_plus").x0, fast = named(p, "paper_vel_minus").x0;
+  CHECK(up[0] == Approx(x0[0] + 0.5));
+  CHECK(up[2] - pl.N0 * up[0] == Approx(x0[2] - pl.N0 * x0[0]));
+  CHECK(fast[1] == Approx(x0[1] - 0.5));
+  CHECK(fast[3] - pl.N0 * fast[1] == Approx(x0[3] - pl.N0 * x0[1]));
+  // Two plants × the eight starts.
+  const TuneProblem q = load_tune_problem(
+      "embedded:tune_paper",
+      {"scenarios=[{name: nominal}, {name: worn, plant_scale: {alpha_l: 2, alpha_r: 2}}]"}).problem;
+  REQUIRE(q.scenarios.size() == 16);
+  CHECK(q.scenarios[9].name == "worn/move");
+  CHECK(q.scenarios[9].start == "move");
+  CHECK(q.scenarios[9].plant.alpha_l == Approx(2 * pl.alpha_l));
+}
+
+TEST_CASE("vs_baseline limits are f x the baseline's own metric from each start, at least at_least", "[tune][starts]") {
+  TuneProblem p = load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
+  resolve_baseline_limits(p);
+  const Constraint* rel = nullptr;
+  for (const auto& c : p.constraints)
+    if (c.vs_baseline > 0) rel = &c;
+  REQUIRE(rel);
+  REQUIRE(rel->scenario_limits.size() == p.scenarios.size());
+  // Independently: simulate the baseline from each start and take its torque peak.
+  const Design b = baseline_design(p);
+  for (size_t i = 0; i < p.scenarios.size(); ++i) {
+    INFO(p.scenarios[i].name);
+    const SimulationProblem pb = scenario_problem(p, p.scenarios[i], b);
+    const Metrics m = compute_metrics(pb, simulate(pb));
+    CHECK(rel->scenario_limits[i] == Approx(std::max(0.15, 1.1 * m.torque_peak)).epsilon(1e-12));
+  }
+  // From rest on a gap edge the paper's design needs ~2e-4 N·m: the floor of 0.15 applies.
+  CHECK(rel->scenario_limits[2] == 0.15);
+  // The far starts need more than 0.15 N·m: their own limit is above the spec's.
+  CHECK(rel->scenario_limits[1] > 0.15);
+}
+
+TEST_CASE("a limit scoped to some starts ignores the others", "[tune][starts]") {
+  // The paper's design meets torque <= 0.15 from the paper's x0 (0.061 N·m) but not from the
+  // move (0.19 N·m): scoped to [paper] it is met, on every start it is not.
+  const std::vector<std::string> base = {"simulation.t_final=12", "window=[4, 12]", "constraints.rest_decay_rate=~",
+                                         "constraints.contact_decay_rate=~", "constraints.settling_time=~"};
+  auto with = [&](const std::string& c) {
+    std::vector<std::string> o = base;
+    o.push_back(c);
+    TuneProblem p = load_tune_problem("embedded:tune_paper", o).problem;
+    resolve_baseline_limits(p);
+    return evaluate_design(p, baseline_design(p));
+  };
+  const DesignEvaluation scoped = with("constraints.torque_peak={max: 0.15, starts: [paper]}");
+  const DesignEvaluation all = with("constraints.torque_peak={max: 0.15}");
+  CHECK(scoped.feasible);
+  CHECK(scoped.margins[0] == Approx(0.15 - scoped.scenarios[0].metrics.torque_peak));
+  CHECK_FALSE(all.feasible);
+  CHECK(all.margins[0] == Approx(0.15 - all.metric(TuneMetric::torque_peak)));
+  CHECK(all.metric(TuneMetric::torque_peak) > 0.19);
+}
+
+TEST_CASE("window_error of a tune evaluation is the worst start's exact window error", "[tune][starts]") {
+  const TuneProblem p = load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
+  const DesignEvaluation e = evaluate_design(p, baseline_design(p));
+  double worst = 0.0;
+  for (const auto& se : e.scenarios) {
+    REQUIRE(se.metrics.window_error.size() == 1);
+    CHECK(se.window_error == Approx(se.metrics.window_error[0].value).epsilon(1e-15));
+    worst = std::max(worst, se.window_error);
+  }
+  CHECK(e.objective == Approx(worst).epsilon(1e-15));
+  // The gap-edge starts never move the load (y = r throughout: the motor stays in the gap).
+  CHECK(e.scenarios[2].window_error < 1e-12);
+}
