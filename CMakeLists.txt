@@ -54,6 +54,10 @@ if(GTS_TUNE_SOURCES)
   add_library(gts_tune STATIC ${GTS_TUNE_SOURCES})
   target_link_libraries(gts_tune PUBLIC gts_core gts_io NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
   list(APPEND GTS_LAYERS gts_tune)
+  # The tuning-problem parser (io/tune_problem_file.cpp) builds tune:: types and draws robust
+  # scenarios from an identification (tune/identified_scenarios.hpp): io needs tune at link
+  # time, a static-library cycle CMake resolves by repeating both (issue 12 untangles it).
+  target_link_libraries(gts_io PUBLIC gts_tune)
 endif()
 if(GTS_IDENTIFY_SOURCES)
   add_library(gts_identify STATIC ${GTS_IDENTIFY_SOURCES})

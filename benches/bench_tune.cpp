@@ -1,5 +1,7 @@
 // gts tune speed (one core): objective evaluations per second — the adaptive DOPRI5
-// evaluation NLopt uses, the RK4 values and the RK4 forward-sensitivity Jacobian Ipopt uses,
+// evaluation NLopt uses (on the 1 ms output grid, the old path, beside the dense-output path
+// of solver.eval_output_dt that the finite-time metrics allow; and per start of the new
+// tune_paper's eight), the RK4 values and the RK4 forward-sensitivity Jacobian Ipopt uses,
 // side by side with the Jacobian by central differences — and the wall time of the full
 // paper tune (NLopt and Ipopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10 s,
 // the front ≤ 60 s on the 2-core machine.
@@ -7,6 +9,9 @@
 //   build/bench_tune --benchmark_filter=evaluation     # evaluations per second
 //   build/bench_tune --benchmark_filter=paper_tune     # the full tune, NLopt and Ipopt
 //   build/bench_tune --benchmark_filter=pareto         # the 15-point front
+//   build/bench_tune --benchmark_filter=window         # the new tune_paper (8 starts, 100 s) and its front
+// Goals (issue 14): one design evaluation from one start ≤ 0.45 ms CPU (old path 1.04 ms);
+// the single-start tune at that cost ≤ 3 s.
 #include <benchmark/benchmark.h>
 
 #include "io/tune_problem_file.hpp"
@@ -27,6 +32,78 @@ const TuneProblem& paper() {
 std::vector<double> paper_u() {
   const TuneProblem& p = paper();
   return p.design.unit_from_values({3.0, 1.0, 3.0, 1.0, std::log10(20.0)});
+}
+
+// The paper's single-start tune (tune_paper_equilibrium) with evaluations on a coarse output
+// grid: the window, settling and rest metrics come from the dense output (eval_output_dt).
+const TuneProblem& paper_dense() {
+  static const TuneProblem p = [] {
+    TuneProblem q = paper();
+    q.solver.eval_output_dt = 0.5;
+    return q;
+  }();
+  return p;
+}
+// The finite-time tune_paper: worst-case window error over [4, 100] s from 8 starts.
+const TuneProblem& window_problem() {
+  static const TuneProblem p = [] {
+    TuneProblem q = load_tune_problem("embedded:tune_paper").problem;
+    resolve_baseline_limits(q);
+    return q;
+  }();
+  return p;
+}
+
+void BM_evaluation_dopri5_dense(benchmark::State& st) {
+  const TuneProblem& p = paper_dense();
+  const Design d = p.design.decode_unit(paper_u());
+  for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
+  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+// One evaluation of the paper's design on the new tune_paper (8 starts × 100 s); the counter
+// per_start is its CPU time divided by the number of starts.
+void BM_evaluation_window_8_starts(benchmark::State& st) {
+  const TuneProblem& p = window_problem();
+  const Design d = baseline_design(p);
+  for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
+  st.counters["starts"] = double(p.scenarios.size());
+  st.counters["per_start_ms"] =
+      benchmark::Counter(double(st.iterations()) * double(p.scenarios.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_window_tune(benchmark::State& st) {
+  for (auto _ : st) {
+    const TuneResult r = run_tune(window_problem(), {});
+    st.counters["objective"] = r.best.objective;
+    st.counters["improvement"] = r.baseline.objective / r.best.objective;
+    st.counters["evaluations"] = double(r.solver.evaluations);
+    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+  }
+}
+
+void BM_window_pareto_15_points(benchmark::State& st) {
+  TuneProblem p = window_problem();
+  p.pareto.enabled = true;
+  p.pareto.levels = 15;
+  for (auto _ : st) {
+    const ParetoResult r = run_pareto(p, {});
+    int kept = 0;
+    for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+    st.counters["kept"] = kept;
+    st.counters["evaluations"] = double(r.evaluations);
+  }
+}
+
+void BM_paper_tune_nlopt_dense(benchmark::State& st) {
+  for (auto _ : st) {
+    const TuneResult r = run_tune(paper_dense(), {});
+    st.counters["objective"] = r.best.objective;
+    st.counters["improvement"] = r.baseline.objective / r.best.objective;
+    st.counters["evaluations"] = double(r.solver.evaluations);
+    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+  }
 }
 
 void BM_evaluation_dopri5(benchmark::State& st) {
@@ -124,12 +201,17 @@ void BM_pareto_15_points(benchmark::State& st) {
 }  // namespace
 
 BENCHMARK(BM_evaluation_dopri5)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_dopri5_dense)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_window_8_starts)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_values)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_jacobian_jets)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_jacobian_central_differences)
     ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_paper_tune_nlopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
+BENCHMARK(BM_paper_tune_nlopt_dense)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_paper_tune_ipopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_pareto_15_points)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_window_tune)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_window_pareto_15_points)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -33,6 +33,7 @@ namespace fs = std::filesystem;
 struct TuneArgs {
   std::string problem = "embedded:tune_paper";
   std::string solver;
+  std::string plant;
   bool pareto = false;
   std::vector<std::string> sets;
   std::string out;
@@ -77,8 +78,11 @@ std::vector<std::string> write_scenario_problems(const std::string& out, const t
   if (p.scenarios.size() < 2) return names;
   const fs::path dir = fs::path(out) / "scenarios";
   make_dirs(dir.string());
-  MetricsOptions mo;
-  mo.settling_band = p.settling_band;  // as tune/evaluate.cpp
+  MetricsOptions mo;  // as tune/evaluate.cpp
+  mo.settling_band = p.settling_band;
+  mo.windows = {tune::error_window(p)};
+  mo.error_times = {p.error_time.value_or(p.t_final)};
+  mo.rest_tol = p.rest_tol;
   for (const tune::Scenario& s : p.scenarios) {
     std::string stem = s.name;
     for (char& ch : stem)
@@ -105,6 +109,8 @@ int run_tune_cmd(const TuneArgs& a) {
     sets.push_back("solver.name=" + a.solver);
   }
   if (a.pareto) sets.push_back("pareto.enabled=true");
+  // --plant FILE: the nominal plant (the law's model) from identified.yaml of gts identify.
+  if (!a.plant.empty()) sets.insert(sets.begin(), plant_override_from_file(a.plant));
   const TuneProblemFile f = load_tune_problem(a.problem, sets);
   tune::TuneProblem p = f.problem;
   tune::resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
@@ -171,6 +177,9 @@ const RegisterCommand reg{Command{
                      "tuning problem (YAML), or embedded:NAME (default embedded:tune_paper; "
                      "also embedded:tune_paper_margins, embedded:tune_robust)");
       sub.add_option("--solver", args->solver, "nlopt or ipopt (overrides solver.name)");
+      sub.add_option("--plant", args->plant,
+                     "take the nominal plant (the law's model, and the simulated plant of scenarios without "
+                     "their own) from the plant: block of FILE, e.g. identified.yaml of gts identify");
       sub.add_flag("--pareto", args->pareto,
                    "sweep the ε-constraint on the torque peak (pareto.* keys) instead of one tune");
       sub.add_option("--set", args->sets,

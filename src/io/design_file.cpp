@@ -139,7 +139,19 @@ std::string simulation_problem_yaml(const SimulationProblem& pb, const MetricsOp
   os << "metrics: {settling_band: " << num(metrics.settling_band)
      << ", tail_fraction: " << num(metrics.tail_fraction)
      << ", limit_cycle_tol: " << num(metrics.limit_cycle_tol)
-     << ", impact_speed_tol: " << num(metrics.impact_speed_tol) << "}\n";
+     << ", impact_speed_tol: " << num(metrics.impact_speed_tol) << ", rest_tol: " << num(metrics.rest_tol);
+  if (!metrics.windows.empty()) {
+    os << ", windows: [";
+    for (size_t i = 0; i < metrics.windows.size(); ++i)
+      os << (i ? ", " : "") << "[" << num(metrics.windows[i][0]) << ", " << num(metrics.windows[i][1]) << "]";
+    os << "]";
+  }
+  if (!metrics.error_times.empty()) {
+    os << ", error_times: [";
+    for (size_t i = 0; i < metrics.error_times.size(); ++i) os << (i ? ", " : "") << num(metrics.error_times[i]);
+    os << "]";
+  }
+  os << "}\n";
   return os.str();
 }
 

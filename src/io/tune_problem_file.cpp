@@ -1,6 +1,7 @@
 #include "io/tune_problem_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -10,6 +11,9 @@
 #include "io/files.hpp"
 #include "io/problem.hpp"
 #include "model/errors.hpp"
+#include "tune/identified_scenarios.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace gts {
 
@@ -56,6 +60,10 @@ const std::vector<TuneKey>& tune_keys() {
       {"scenarios[].plant", "nominal", "", "full plant of this scenario (all nine keys)"},
       {"scenarios[].plant_scale", "none", "-", "factors on nominal parameters, e.g. {alpha_l: 2, alpha_r: 2, k_l: 0.8}"},
       {"scenarios[].initial_state", "problem's", "", "x(0) of this scenario"},
+      {"robust", "none", "", "robust scenarios drawn from an identification, instead of scenarios:"},
+      {"robust.from_identification", "required", "", "a report.json of gts identify (path relative to the working directory): its plant and the covariance of its free parameters"},
+      {"robust.scenarios", "4", "-", "plants drawn on the boundary of the 95 % confidence region of the estimate (plus the identified plant itself, scenario 'identified')"},
+      {"robust.seed", "1", "-", "seed of the draw"},
       {"solver", "nlopt defaults", "", "solver and its options"},
       {"solver.name", "nlopt", "", "nlopt (global + local, derivative-free, DOPRI5) | ipopt (forward-sensitivity gradients, RK4)"},
       {"solver.seed", "1", "-", "random seed (NLopt's generator, Ipopt's multistart points)"},
@@ -183,6 +191,68 @@ PlantParams scaled_plant(const PlantParams& nominal, const YNode& n) {
   }
   validate(p, n.file + ": " + n.path);
   return p;
+}
+
+// robust.from_identification: the identified plant and plants on its 95 % boundary.
+std::vector<std::pair<std::string, PlantParams>> identified_scenarios(const YNode& n) {
+  check(n, "robust");
+  if (!n.has("from_identification")) n.fail("missing required key 'from_identification' (a gts identify report.json)");
+  const YNode fn = n.child("from_identification");
+  const std::string file = fn.as_string();
+  long count = 4, seed = 1;
+  n.get("scenarios", count);
+  n.get("seed", seed);
+  if (count < 1 || count > 1000) n.child("scenarios").fail("must be in 1..1000");
+  if (seed < 0) n.child("seed").fail("must be >= 0");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_text_file(file, "identification report"));
+  } catch (const nlohmann::json::exception& e) {
+    fn.fail(file + ": not a JSON report of gts identify (" + e.what() + ")");
+  }
+  auto need = [&](const nlohmann::json& o, const char* k) -> const nlohmann::json& {
+    if (!o.is_object() || !o.contains(k)) fn.fail(file + ": no '" + k + "' (not a gts identify report.json?)");
+    return o.at(k);
+  };
+  if (need(j, "status").get<std::string>() != "ok")
+    fn.fail(file + ": the identification ended with status '" + j["status"].get<std::string>() +
+            "': its covariance is no uncertainty to design against");
+  tune::IdentifiedUncertainty u;
+  const nlohmann::json& pl = need(j, "plant");
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    const std::string& nm = plant_param_names()[size_t(i)];
+    const nlohmann::json& v = need(pl, nm.c_str());
+    if (!v.is_number()) fn.fail(file + ": plant." + nm + " is not a number");
+    plant_param(u.plant, i) = v.get<double>();
+  }
+  validate(u.plant, file + ": plant");
+  const nlohmann::json& corr = need(j, "correlation");
+  const nlohmann::json& names = need(corr, "names");
+  const nlohmann::json& mat = need(corr, "matrix");
+  const nlohmann::json& est = need(j, "estimates");
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string nm = names[i].get<std::string>();
+    const nlohmann::json& e = need(need(est, nm.c_str()), "std");
+    if (!e.is_number() || !(e.get<double>() > 0) || !std::isfinite(e.get<double>()))
+      fn.fail(file + ": estimates." + nm + ".std is not a positive number");
+    u.names.push_back(nm);
+    u.std.push_back(e.get<double>());
+    if (!mat.is_array() || mat.size() != names.size() || mat[i].size() != names.size())
+      fn.fail(file + ": correlation.matrix is not " + std::to_string(names.size()) + " x " +
+              std::to_string(names.size()));
+    std::vector<double> row;
+    for (const auto& c : mat[i]) row.push_back(c.get<double>());
+    u.corr.push_back(row);
+  }
+  std::vector<std::pair<std::string, PlantParams>> out{{"identified", u.plant}};
+  try {
+    int k = 0;
+    for (const PlantParams& p : tune::identified_plants(u, int(count), (unsigned long)seed, file))
+      out.emplace_back("ci95_" + std::to_string(++k), p);
+  } catch (const InputError& e) {
+    fn.fail(e.what());
+  }
+  return out;
 }
 
 // initial_states: a list of named starts and generators (see the key table).
@@ -379,7 +449,16 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
   // initial states (a set of starts) and scenarios (plants): plants × starts
   std::vector<std::pair<std::string, PlantState<double>>> starts;
   if (root.has("initial_states")) starts = read_initial_states(root.child("initial_states"), x0, p.reference, p.plant);
-  if (root.has("scenarios")) {
+  if (root.has("robust")) {
+    if (root.has("scenarios")) root.child("robust").fail("give scenarios or robust, not both");
+    for (const auto& [name, plant] : identified_scenarios(root.child("robust"))) {
+      Scenario sc;
+      sc.name = name;
+      sc.plant = plant;
+      sc.x0 = x0;
+      p.scenarios.push_back(sc);
+    }
+  } else if (root.has("scenarios")) {
     const YNode sl = root.child("scenarios");
     if (!sl.is_seq() || sl.size() == 0) sl.fail("expected a non-empty list of scenarios");
     for (size_t i = 0; i < sl.size(); ++i) {
@@ -517,6 +596,21 @@ TuneProblemFile load_tune_problem(const std::string& path, const std::vector<std
   if (path.rfind("embedded:", 0) == 0)
     return load_tune_problem_text(embedded_problem(path.substr(9)), path, overrides);
   return load_tune_problem_text(read_text_file(path, "tuning problem file"), path, overrides);
+}
+
+std::string plant_override_from_file(const std::string& path) {
+  const YNode root = load_yaml_with_overrides(read_text_file(path, "plant file (--plant)"), path, {});
+  if (!root.is_map() || !root.has("plant")) root.fail("--plant " + path + ": no 'plant:' block");
+  const PlantParams pl = parse_plant(root.child("plant"));
+  std::ostringstream os;
+  os << "plant={";
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", plant_param(pl, i));
+    os << (i ? ", " : "") << plant_param_names()[size_t(i)] << ": " << buf;
+  }
+  os << "}";
+  return os.str();
 }
 
 std::string tune_problem_keys_help() {

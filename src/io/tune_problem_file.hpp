@@ -29,6 +29,11 @@ TuneProblemFile load_tune_problem_text(const std::string& text, const std::strin
                                        const std::vector<std::string>& overrides = {});
 tune::TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem);
 
+// The `plant:` block of a YAML file (gts identify's identified.yaml, or any problem file) as
+// the override "plant={J_m: ..., ...}" (doubles written to round-trip): `gts tune --plant`.
+// Throws InputError naming the file when it has no valid plant block.
+std::string plant_override_from_file(const std::string& path);
+
 // Every key of a tuning problem file, for `gts tune --help`.
 std::string tune_problem_keys_help();
 

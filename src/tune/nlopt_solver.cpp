@@ -415,7 +415,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     eval.set_archive(p.solver.local_starts > 1);
     // A given start (design.initial, e.g. the baseline design) is a candidate of the local
     // stage like the screening's points: evaluated first, kept if it is among the best.
-    if (p.initial_values && !start) eval(u.data(), 0);
+    if (p.initial_values && !start) eval(u.data(), n);
     if (p.solver.screen_points > 0 && p.solver.local_starts > 1) {
       interrupted = !screen_unit_box(eval, n, p.solver.screen_points, p.solver.seed, control);
       desc << "Halton screening (" << eval.evaluations() << " evaluations) + ";
