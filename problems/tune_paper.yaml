@@ -31,9 +31,9 @@ initial_states:
   - {generate: gap_edges}                                  # gap_left, gap_right: at rest at r
   - {generate: perturb, of: paper, position: 0.5, velocity: 0.5}  # paper_pos_plus/minus, paper_vel_plus/minus
 reference: {type: step, value: 2.0}
-simulation: {t_final: 100, rtol: 1.0e-8, atol: 1.0e-10, output_dt: 0.001, max_steps: 20000}
+simulation: {t_final: 100, rtol: 1.0e-8, atol: 1.0e-10, output_dt: 0.001, max_steps: 5000}
                                            # (the paper's design takes ~500 steps per start;
-                                           # designs 40x stiffer fail as max_steps_exceeded)
+                                           # designs 10x stiffer fail as max_steps_exceeded)
 law: fl
 settling_band: 0.02
 window: [4, 100]                           # s: window_error = max |r - y| over it
@@ -62,12 +62,12 @@ solver:
   global_algorithm: GN_ISRES
   local_algorithm: LN_COBYLA
   polish_algorithm: none
-  global_max_evals: 1500
-  local_max_evals: 800
-  local_starts: 3
+  global_max_evals: 600
+  local_max_evals: 1200
+  local_starts: 2
   xtol_rel: 1.0e-5
   ftol_rel: 1.0e-6
-  screen_points: 400
+  screen_points: 300
   eval_output_dt: 0.5     # s: evaluations need no 1 ms grid (window, settling exact)
 pareto:
   levels: 15

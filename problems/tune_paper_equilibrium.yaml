@@ -14,7 +14,7 @@
 # No margin beyond that: for a real axis take tune_paper_margins.yaml (every mode at rest
 # decaying at >= 0.01 1/s: 27.7x below the paper instead of 168x).
 # Compare: the paper's design (poles -3 x4, rho = 20), baseline below.
-name: tune_paper
+name: tune_paper_equilibrium
 description: "paper plant and x0, r = 2, 10 s; min worst-case steady-state error s.t. torque <= 0.15 N·m, settling <= 4 s, at rest"
 plant:            # Table I (SI units): the law's model and the simulated plant
   J_m: 0.01       # kg·m²

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# results/tuning/hunting.png: load error of three designs from x0 = (1.9, 0, 9.5, 0), 300 s —
+# results/tuning/equilibrium/hunting.png: load error of three designs from x0 = (1.9, 0, 9.5, 0), 300 s —
 # the tail_motion formulation's 126x design (contact_decay_rate < 0: it hunts), the shipped
 # tune_paper design (contact_decay_rate >= 1e-5) and tune_paper_margins' (>= 0.01): both come to rest.
 #   bash scripts/tuning_hunting_plot.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
-OUT=results/tuning
+OUT=results/tuning/equilibrium
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 X0="{theta_l: 1.9, omega_l: 0.0, theta_m: 9.5, omega_m: 0.0}"

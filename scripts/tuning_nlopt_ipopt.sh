@@ -1,19 +1,19 @@
 #!/usr/bin/env bash
 # NLopt against Ipopt (trust region, hybrid start) on tune_paper: writes
-# results/tuning/tail_motion/nlopt_ipopt/ and its summary.md (results/tuning/README.md, "NLopt and Ipopt").
-# Needs results/tuning/tail_motion/nlopt/report.json (the NLopt run of the tail_motion formulation, scripts/tuning_results.sh step 3).
+# results/tuning/equilibrium/tail_motion/nlopt_ipopt/ and its summary.md (results/tuning/README.md, "NLopt and Ipopt").
+# Needs results/tuning/equilibrium/tail_motion/nlopt/report.json (the NLopt run of the tail_motion formulation, scripts/tuning_results.sh step 3).
 # About 2.5 minutes of CPU on one core.
 #   bash scripts/tuning_nlopt_ipopt.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
-OUT=results/tuning/tail_motion/nlopt_ipopt
+OUT=results/tuning/equilibrium/tail_motion/nlopt_ipopt
 source "$(dirname "$0")/tuning_tail_motion_common.sh"
 # 1. Ipopt on tune_paper.yaml as it stands: first start from NLopt's global stage (GN_ISRES,
 #    3000 evaluations, seed 1), three from the Halton screening, each in a trust region.
 run tune --solver ipopt --no-plots --out $OUT/ipopt_tr; cpu ipopt_tr
 # 2. Ipopt (trust region) started at NLopt's design: is NLopt's design a local optimum?
 run tune --solver ipopt --set solver.screen_points=0 --set solver.multistart=1 \
-    --set solver.max_iter=1500 --set "design.initial=$(vars results/tuning/tail_motion/nlopt/report.json)" \
+    --set solver.max_iter=1500 --set "design.initial=$(vars results/tuning/equilibrium/tail_motion/nlopt/report.json)" \
     --no-plots --out $OUT/ipopt_tr_from_nlopt; cpu ipopt_tr_from_nlopt
 # 3. NLopt's local stage (LN_COBYLA with restarts) started at each Ipopt design.
 run tune --set solver.global_max_evals=0 --set "design.initial=$(vars $OUT/ipopt_tr/report.json)" \

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""Table of results/tuning/nlopt_ipopt/ (scripts/tuning_nlopt_ipopt.sh): each run's design,
+"""Table of results/tuning/equilibrium/tail_motion/nlopt_ipopt/ (scripts/tuning_nlopt_ipopt.sh): each run's design,
 and whether `gts simulate` of its design.yaml reproduces the metrics of its report.json.
-    python3 scripts/tuning_nlopt_ipopt_summary.py build/gts results/tuning/nlopt_ipopt ["name=folder" ...]"""
+    python3 scripts/tuning_nlopt_ipopt_summary.py build/gts results/tuning/equilibrium/tail_motion/nlopt_ipopt ["name=folder" ...]"""
 import json
 import os
 import subprocess
@@ -12,7 +12,7 @@ gts, out = sys.argv[1], sys.argv[2]
 # Other folders: further arguments "name=folder" replace the rows below
 # (scripts/tuning_second_order.sh).
 custom = [tuple(a.split("=", 1)) for a in sys.argv[3:]]
-rows = custom or [("NLopt pipeline (`gts tune`, results/tuning/tail_motion/nlopt/)", "results/tuning/tail_motion/nlopt"),
+rows = custom or [("NLopt pipeline (`gts tune`, results/tuning/equilibrium/tail_motion/nlopt/)", "results/tuning/equilibrium/tail_motion/nlopt"),
         ("Ipopt pipeline (`gts tune --solver ipopt`): hybrid start + screening, trust region", out + "/ipopt_tr"),
         ("Ipopt (trust region) started at NLopt's design", out + "/ipopt_tr_from_nlopt"),
         ("NLopt local stage (COBYLA) from row 2's design", out + "/nlopt_from_ipopt_tr"),

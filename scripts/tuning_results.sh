@@ -1,23 +1,42 @@
 #!/usr/bin/env bash
-# Regenerates results/tuning/ (see results/tuning/README.md): every tuning run of the README,
-# the hunting check and the summary tables. About 8 minutes of CPU on one core.
-#   bash scripts/tuning_results.sh [build/gts]
-# (results/tuning/tail_motion/{nlopt_ipopt,second_order}: scripts/tuning_nlopt_ipopt.sh and
-#  scripts/tuning_second_order.sh, the earlier formulation's solver studies.)
+# Regenerates results/tuning/ (see results/tuning/README.md): the finite-time tune_paper, its
+# two fronts, the error over 10-1000 s of the named designs and their headlines; then every
+# run of the equilibrium-set studies (results/tuning/equilibrium/README.md), the hunting check
+# and their summary tables. About 25 minutes of CPU on one core.
+#   bash scripts/tuning_results.sh [build/gts]          (EQUILIBRIUM=0: skip the equilibrium studies)
+# (results/tuning/equilibrium/tail_motion/{nlopt_ipopt,second_order}: scripts/tuning_nlopt_ipopt.sh
+#  and scripts/tuning_second_order.sh, the earlier formulation's solver studies.)
 set -euo pipefail
 GTS=${1:-build/gts}
-OUT=results/tuning
+TOP=results/tuning
 run() { echo "== gts $*" >&2; "$GTS" "$@" || echo "(exit $?)" >&2; }
-# 1. The acceptance tune (NLopt), the main job's run, and the same problem with Ipopt; then
+# A. The shipped problem: worst-case |r - y| over [4, 100] s from 8 starts (tune_paper.yaml).
+run tune --out $TOP
+# B. The two fronts: the equilibrium-set error against the rest time constant 1/rest_decay_rate
+#    (tune_paper_equilibrium's spec, torque <= 0.15 N·m: "how accurate at rest, if you can wait
+#    T seconds"), and the finite-time error against the torque peak (tune_paper's, the torque of
+#    every start limited by each level).
+run tune embedded:tune_paper_equilibrium --pareto --set pareto.metric=rest_time_constant --out $TOP/pareto_rest
+run tune --pareto --set pareto.local_max_evals=300 --out $TOP/pareto_window
+# C. The equilibrium optimum (168x below the paper at rest), the designs' error over 10-1000 s
+#    from every start, and the headline table.
+run tune embedded:tune_paper_equilibrium --out $TOP/equilibrium
+/usr/bin/python3 scripts/tuning_error_vs_time.py "$GTS" $TOP $TOP/report.json \
+  "paper=$TOP/report.json" "finite-time optimum=$TOP/report.json" "equilibrium optimum=$TOP/equilibrium/report.json" \
+  "margins=$TOP/equilibrium/margins/report.json" > /dev/null
+run verify --design $TOP/design.yaml --scenarios 1 --out $TOP/verify
+if [ "${EQUILIBRIUM:-1}" = 0 ]; then exit 0; fi
+OUT=$TOP/equilibrium
+E=embedded:tune_paper_equilibrium
+# 1. The equilibrium tune (NLopt; run in C above), the same problem with Ipopt; then
 #    Ipopt with four starts, and the two ways the pipelines fell short before: NLopt without
 #    the SLSQP polish (COBYLA alone, four starts, 3000 evaluations each) and Ipopt from ISRES's
 #    best point (another KKT point).
-run tune --out $OUT
-run tune --solver ipopt --out $OUT/ipopt
-run tune --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_multistart4
-run tune --set solver.polish_algorithm=none --set solver.local_starts=4 --set solver.local_max_evals=3000 \
+run tune $E --solver ipopt --out $OUT/ipopt
+run tune $E --solver ipopt --set solver.multistart=4 --no-plots --out $OUT/ipopt_multistart4
+run tune $E --set solver.polish_algorithm=none --set solver.local_starts=4 --set solver.local_max_evals=3000 \
   --no-plots --out $OUT/no_polish
-run tune --solver ipopt --set solver.ipopt_global=true --set solver.multistart=1 --no-plots --out $OUT/ipopt_from_isres
+run tune $E --solver ipopt --set solver.ipopt_global=true --set solver.multistart=1 --no-plots --out $OUT/ipopt_from_isres
 # 2. With margins (tune_paper_margins: every mode at rest decays at >= 0.01 1/s, narrower
 #    pole box), NLopt and Ipopt; then the contact margin lowered to 0.001 and 0 (Ipopt), and
 #    both rest conditions at their edge in that box (NLopt: rest >= 0.001, contact >= 0).
@@ -39,8 +58,8 @@ run tune $M --set constraints.contact_decay_rate=~ --set constraints.rest_decay_
 run simulate embedded:paper_fl_step_rho2 --no-plots --out $OUT/paper_rho2
 # 5. Pareto fronts, 15 torque-peak levels each: tune_paper's spec, and the same spec with the
 #    rest reached within a 2 s time constant (rest_decay_rate >= 0.5 1/s).
-run tune --pareto --out $OUT/pareto
-run tune --pareto --set "constraints.rest_decay_rate={min: 0.5}" --out $OUT/pareto_rest_2s
+run tune $E --pareto --out $OUT/pareto
+run tune $E --pareto --set "constraints.rest_decay_rate={min: 0.5}" --out $OUT/pareto_rest_2s
 # 6. Robust tune (tune_paper_margins' spec, worst case over the scenarios); its baseline is
 #    the nominal tune of the same spec (margins/), so report.json compares the robust and the
 #    nominal design scenario by scenario (wear, rigidity, initial state).
@@ -69,8 +88,8 @@ run verify --design $OUT/margins/design.yaml --scenarios 1 --out $OUT/margins/ve
 # 8. Hunting check: gts verify --design's claim 8.6 (rest and contact decay rates, 1000 s runs
 #    from 11 starts) for every design.
 /usr/bin/python3 scripts/tuning_hunting.py "$GTS" $OUT \
-  "tuned, NLopt (tune_paper)=." "tuned, Ipopt (tune_paper)=ipopt" \
-  "COBYLA without the polish (tune_paper)=no_polish" "Ipopt from ISRES's best (tune_paper)=ipopt_from_isres" \
+  "tuned, NLopt (tune_paper_equilibrium)=." "tuned, Ipopt (tune_paper_equilibrium)=ipopt" \
+  "COBYLA without the polish (tune_paper_equilibrium)=no_polish" "Ipopt from ISRES's best (tune_paper_equilibrium)=ipopt_from_isres" \
   "margins, NLopt (tune_paper_margins)=margins" "margins, Ipopt (tune_paper_margins)=margins_ipopt" \
   "margins, contact_decay_rate ≥ 0.001, Ipopt=contact_0.001" "margins, contact_decay_rate ≥ 0, Ipopt=contact_0" \
   "margins box, rest_decay_rate ≥ 0.001, contact_decay_rate ≥ 0, NLopt=edge" \

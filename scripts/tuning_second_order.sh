@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Second-order Ipopt and gradient-based NLopt on tune_paper, both from ISRES's best point
-# (GN_ISRES, 3000 evaluations, seed 1): writes results/tuning/tail_motion/second_order/ and its
+# (GN_ISRES, 3000 evaluations, seed 1): writes results/tuning/equilibrium/tail_motion/second_order/ and its
 # summary.md (results/tuning/README.md, "NLopt and Ipopt", "Second order and gradients").
 # About 2 minutes of CPU on one core (8 minutes of wall time under a load of 4).
 #   bash scripts/tuning_second_order.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
-OUT=results/tuning/tail_motion/second_order
+OUT=results/tuning/equilibrium/tail_motion/second_order
 source "$(dirname "$0")/tuning_tail_motion_common.sh"
 ONE="--set solver.screen_points=0 --set solver.multistart=1"   # ISRES's best point alone
 # 1. Ipopt, trust region, Hessian by central differences of the exact Lagrangian gradient.

@@ -35,7 +35,7 @@ rows = []
 if base:
     rows.append(("paper (−3 ×4, ϱ = 20)", "—", base, None))
 rho2 = load("paper_rho2/metrics.json")
-RUNS = [("tuned, NLopt (tune_paper)", "report.json"), ("tuned, Ipopt (tune_paper)", "ipopt/report.json"),
+RUNS = [("tuned, NLopt (tune_paper_equilibrium)", "report.json"), ("tuned, Ipopt (tune_paper_equilibrium)", "ipopt/report.json"),
         ("Ipopt, 4 starts", "ipopt_multistart4/report.json"),
         ("NLopt without the polish (COBYLA, 4 starts)", "no_polish/report.json"),
         ("Ipopt from ISRES's best (1 start)", "ipopt_from_isres/report.json"),

@@ -2,8 +2,12 @@
 // are the states the key table promises, plants × starts make the scenarios, a vs_baseline
 // limit is f × the baseline design's own metric from that start (checked against a direct
 // simulation), and a limit scoped to some starts ignores the others.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "analysis/metrics.hpp"
 #include "io/tune_problem_file.hpp"
@@ -101,4 +105,53 @@ TEST_CASE("window_error of a tune evaluation is the worst start's exact window e
   CHECK(e.objective == Approx(worst).epsilon(1e-15));
   // The gap-edge starts never move the load (y = r throughout: the motor stays in the gap).
   CHECK(e.scenarios[2].window_error < 1e-12);
+}
+
+TEST_CASE("robust.from_identification: plants on the 95 % boundary of the identification's covariance", "[tune][starts]") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("gts_tune_ident_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  // A report.json as gts identify writes it (the keys the parser reads): two free parameters
+  // with std 1e-3 and 2e-5 and correlation 0.6.
+  const std::string report = (dir / "report.json").string();
+  {
+    std::ofstream o(report);
+    o << R"({"status": "ok",
+      "plant": {"J_m": 0.01, "J_l": 0.5, "c_m": 0.1, "c_l": 0.12, "N0": 5, "k_l": 0.21, "k_r": 0.3, "alpha_l": 0.0021, "alpha_r": 0.001},
+      "estimates": {"k_l": {"value": 0.21, "std": 1e-3}, "alpha_l": {"value": 0.0021, "std": 2e-5}},
+      "correlation": {"names": ["k_l", "alpha_l"], "matrix": [[1.0, 0.6], [0.6, 1.0]]}})";
+  }
+  const TuneProblem p = load_tune_problem(
+      "embedded:tune_paper", {"robust={from_identification: '" + report + "', scenarios: 6, seed: 3}"}).problem;
+  REQUIRE(p.scenarios.size() == 7 * 8);  // (identified + 6 drawn) × 8 starts
+  CHECK(p.scenarios[0].name == "identified/paper");
+  CHECK(p.scenarios[0].plant.k_l == 0.21);
+  // Every drawn plant: (θ - θ̂)ᵀ Σ⁻¹ (θ - θ̂) = χ²_{2, 0.95} = 5.991 (Σ⁻¹ in closed form for 2 × 2).
+  const double s1 = 1e-3, s2 = 2e-5, rho = 0.6, det = s1 * s1 * s2 * s2 * (1 - rho * rho);
+  for (size_t k = 8; k < p.scenarios.size(); k += 8) {
+    const double d1 = p.scenarios[k].plant.k_l - 0.21, d2 = p.scenarios[k].plant.alpha_l - 0.0021;
+    const double m2 = (s2 * s2 * d1 * d1 - 2 * rho * s1 * s2 * d1 * d2 + s1 * s1 * d2 * d2) / det;
+    INFO(p.scenarios[k].name);
+    CHECK(m2 == Approx(5.991465).epsilon(1e-6));
+    CHECK(p.scenarios[k].plant.k_r == 0.3);  // not free: the identified value
+  }
+  // A failed identification is no uncertainty to design against: exit 2 material.
+  {
+    std::ofstream o(report);
+    o << R"({"status": "not_identifiable"})";
+  }
+  CHECK_THROWS_WITH(load_tune_problem("embedded:tune_paper", {"robust={from_identification: '" + report + "'}"}),
+                    Catch::Contains("status 'not_identifiable'"));
+  // --plant FILE: the plant block as an override, doubles exact.
+  const std::string ident = (dir / "identified.yaml").string();
+  {
+    std::ofstream o(ident);
+    o << "name: x\nplant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2000019246, k_r: 0.3, "
+         "alpha_l: 0.00200467429, alpha_r: 0.001}\n";
+  }
+  const TuneProblem q = load_tune_problem("embedded:tune_paper", {plant_override_from_file(ident)}).problem;
+  CHECK(q.plant.k_l == 0.2000019246);
+  CHECK(q.plant.alpha_l == 0.00200467429);
+  CHECK(q.scenarios[2].x0[2] == Approx(5 * 2.0 - 0.00200467429).epsilon(1e-15));  // gap_left on the new gap
+  fs::remove_all(dir);
 }

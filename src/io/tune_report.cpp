@@ -296,10 +296,27 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
       cols.push_back(std::move(c));
     }
   }
+  // The worst case over the scenarios at each time: what the acceptance compares.
+  CsvColumn env_t{"worst_tuned", std::vector<double>(1001, 0.0)}, env_b{"worst_baseline", std::vector<double>(1001, 0.0)};
+  for (size_t c = 1; c < cols.size(); ++c) {
+    CsvColumn& env = cols[c].name.rfind("err_tuned_", 0) == 0 ? env_t : env_b;
+    for (size_t k = 0; k < 1001; ++k) env.values[k] = std::max(env.values[k], cols[c].values[k]);
+  }
+  cols.push_back(env_t);
+  cols.push_back(env_b);
   write_csv((fs::path(dir) / "scenarios.csv").string(), cols,
-            {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant)"});
+            {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant);",
+             "worst_*: the largest over the scenarios at each time"});
   if (!plots) return;
-  PlotSpec spec{"scenarios", "Every scenario — " + plot_literal(p.name), "scenarios.csv", {pt, pb}, 1000, 900};
+  PlotPanel pw;
+  pw.title = "worst case over the scenarios";
+  pw.xlabel = "t [s]";
+  pw.ylabel = "max over scenarios |r − y| [rad] (log)";
+  pw.logy = true;
+  pw.key = "outside right top";
+  pw.series.push_back({"t", "worst_baseline", "baseline", "lines", 1.8, "#ff7f0e", "", ""});
+  pw.series.push_back({"t", "worst_tuned", "tuned", "lines", 2.0, "#1f77b4", "", ""});
+  PlotSpec spec{"scenarios", "Every scenario — " + plot_literal(p.name), "scenarios.csv", {pw, pt, pb}, 1000, 1200};
   write_plot(dir, spec);
 }
 
