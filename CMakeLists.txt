@@ -87,7 +87,7 @@ if(BUILD_TESTING)
   include(Catch)
   catch_discover_tests(gts_tests)
   # The README's worked example, end to end through the binary (small budgets).
-  add_test(NAME "workflow: log -> gts identify -> gts tune --plant, robust -> gts verify --design"
+  add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
 endif()

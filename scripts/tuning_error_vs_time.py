@@ -11,16 +11,17 @@ Writes OUT_DIR/error_vs_time.csv, error_vs_time.gp, error_vs_time.png and headli
 """
 import json
 import os
+import re
 import subprocess
 import sys
+import tempfile
 
 import numpy as np
 
 gts, out, starts_report = sys.argv[1], sys.argv[2], sys.argv[3]
 designs = [a.split("=", 1) for a in sys.argv[4:]]
 os.makedirs(out, exist_ok=True)
-work = os.path.join(out, "runs")
-os.makedirs(work, exist_ok=True)
+work = tempfile.mkdtemp(prefix="gts_error_vs_time_")  # the 1000 s runs: scratch, not results
 sr = json.load(open(starts_report))
 starts = [(s["name"], s["initial_state"]) for s in sr["tuned"]["scenarios"]]
 plant = sr["tuned"]["scenarios"][0]["plant"]
@@ -40,10 +41,11 @@ def design_of(label, path):
 
 
 def run(label, rho, poles, name, x0):
-    d = os.path.join(work, f"{label}_{name}")
-    y = os.path.join(work, f"{label}_{name}.yaml")
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", f"{label}_{name}")
+    d = os.path.join(work, stem)
+    y = os.path.join(work, stem + ".yaml")
     with open(y, "w") as f:
-        f.write("name: %s_%s\n" % (label, name))
+        f.write("name: %s\n" % stem)
         f.write("plant: {%s}\n" % ", ".join("%s: %r" % kv for kv in plant.items()))
         f.write("initial_state: {theta_l: %r, omega_l: %r, theta_m: %r, omega_m: %r}\n" % tuple(x0))
         f.write("reference: {type: step, value: 2.0}\n")
@@ -64,11 +66,12 @@ for label, path in designs:
     for name, x0 in starts:
         t, e, m = run(label, rho, poles, name, x0)
         cols.setdefault("t", t)
+        label_col = re.sub(r"[^A-Za-z0-9_]", "_", label)
         worst = e if worst is None else np.maximum(worst, e)
         if name == "paper":
-            cols[f"{label}_paper_x0"] = e
+            cols[f"{label_col}_paper_x0"] = e
         m_all[name] = m
-    cols[f"{label}_worst"] = worst
+    cols[f"{label_col}_worst"] = worst
     per_start[label] = m_all
     def wmax(key, i):
         return max(m[key][i]["value"] for m in m_all.values())
@@ -90,19 +93,21 @@ colors = ["#ff7f0e", "#1f77b4", "#2ca02c", "#d62728", "#9467bd"]
 plots = []
 for i, (label, _) in enumerate(designs):
     c = colors[i % len(colors)]
-    plots.append(f"'error_vs_time.csv' using 1:'{label}_worst' with lines lw 2.2 lc rgb '{c}' title '{label}: worst over the 8 starts'")
-    plots.append(f"'error_vs_time.csv' using 1:'{label}_paper_x0' with lines lw 1.2 dt 2 lc rgb '{c}' title '{label}: from the paper x0'")
+    lc_ = re.sub(r"[^A-Za-z0-9_]", "_", label)
+    plots.append(f"'error_vs_time.csv' using 1:'{lc_}_worst' with lines lw 2.2 lc rgb '{c}' title '{label}: worst over the 8 starts'")
+    plots.append(f"'error_vs_time.csv' using 1:'{lc_}_paper_x0' with lines lw 1.2 dt 2 lc rgb '{c}' title '{label}: from the paper x0'")
 with open(os.path.join(out, "error_vs_time.gp"), "w") as f:
-    f.write("""set terminal pngcairo size 1000,650 enhanced font ',11'
+    f.write("""set terminal pngcairo size 1000,700 enhanced font ',11'
 set output 'error_vs_time.png'
 set datafile separator ','
 set logscale xy
 set xrange [10:1000]
+set format y '10^{%L}'
 set grid
-set key outside right top
+set key bottom left opaque box font ',10'
 set xlabel 't [s]'
 set ylabel '|r - y(t)| [rad]'
-set title 'Error over 10-1000 s on the hard plant: paper design, finite-time optimum, equilibrium optimum'
+set title 'Load error over 10-1000 s on the hard plant, from the 8 starts of tune\\_paper'
 plot """ + ", \\\n     ".join(plots) + "\n")
 subprocess.run(["gnuplot", "error_vs_time.gp"], cwd=out, check=True)
 
@@ -136,3 +141,4 @@ with open(os.path.join(out, "headlines.md"), "w") as h:
             h.write(f"| {name} | {wa:.3g} | {wb:.3g} | {ratio} | {ma['error_at'][0]['value']:.3g} | "
                     f"{mb['error_at'][0]['value']:.3g} | {ma['error_at'][1]['value']:.3g} | {mb['error_at'][1]['value']:.3g} |\n")
 print(open(os.path.join(out, "headlines.md")).read())
+subprocess.run(["rm", "-rf", work])

@@ -433,11 +433,10 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   for (const auto& c : p.constraints)
     if (c.metric != em)
       cons << (cons.tellp() > 0 ? ", " : "") << to_string(c.metric) << (c.upper ? " ≤ " : " ≥ ") << short_num(c.limit);
-  PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name) + " (" + plot_literal(cons.str()) + ")",
-                "pareto.csv", {}, 900, 600};
+  PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name), "pareto.csv", {}, 900, 600};
   PlotPanel pn;
   pn.xlabel = em == TuneMetric::torque_peak ? "torque peak [N·m]"
-              : em == TuneMetric::rest_time_constant ? "rest time constant 1/σ_rest [s]" : en;
+              : em == TuneMetric::rest_time_constant ? "rest time constant 1/σ_{rest} [s]" : plot_literal(en);
   std::string obj;
   for (const auto& t : p.objective) obj += (obj.empty() ? "" : " + ") + std::string(to_string(t.metric));
   pn.ylabel = "objective (" + plot_literal(obj) + ")";
@@ -448,7 +447,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   pn.series.push_back({en, "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
                        "pareto_baseline.csv"});
   pn.key = "top left";
-  pn.title = "against the paper's design";
+  pn.title = "against the paper's design (" + plot_literal(cons.str()) + ")";
   // The front itself, on linear axes: it may span only a few per cent in torque.
   PlotPanel zoom;
   zoom.title = "the front (levels and kept points)";
@@ -458,6 +457,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   zoom.series.push_back({en, "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
                          "", "pareto_front.csv"});
   zoom.key = "top right";
+  zoom.logx = em != TuneMetric::torque_peak;  // a time constant spans decades
   spec.panels = {pn, zoom};
   spec.height = 1000;
   write_plot(dir, spec);
