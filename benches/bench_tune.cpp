@@ -54,6 +54,21 @@ const TuneProblem& window_problem() {
   return p;
 }
 
+void tune_counters(benchmark::State& st, const TuneResult& r) {
+  st.counters["objective"] = r.best.objective;
+  st.counters["improvement"] = r.baseline.objective / r.best.objective;
+  st.counters["evaluations"] = double(r.solver.evaluations);
+  st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+}
+
+void pareto_counters(benchmark::State& st, const ParetoResult& r) {
+  int kept = 0;
+  for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
+  st.counters["points"] = double(r.points.size());
+  st.counters["kept"] = kept;
+  st.counters["evaluations"] = double(r.evaluations);
+}
+
 void BM_evaluation_dopri5_dense(benchmark::State& st) {
   const TuneProblem& p = paper_dense();
   const Design d = p.design.decode_unit(paper_u());
@@ -73,13 +88,32 @@ void BM_evaluation_window_8_starts(benchmark::State& st) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// The peer of the 8-start evaluation: the same eight starts as eight one-start problems,
+// evaluated in turn. Equal per-start times: the set adds no cost per start.
+void BM_evaluation_window_starts_one_by_one(benchmark::State& st) {
+  static const std::vector<TuneProblem> single = [] {
+    std::vector<TuneProblem> v;
+    const TuneProblem& q = window_problem();
+    for (size_t i = 0; i < q.scenarios.size(); ++i) {
+      TuneProblem one = q;
+      one.scenarios = {q.scenarios[i]};
+      for (auto& c : one.constraints)
+        if (!c.scenario_limits.empty()) c.scenario_limits = {c.scenario_limits[i]};
+      for (auto& c : one.constraints) c.starts.clear();
+      v.push_back(one);
+    }
+    return v;
+  }();
+  const Design d = baseline_design(window_problem());
+  for (auto _ : st)
+    for (const TuneProblem& one : single) benchmark::DoNotOptimize(evaluate_design(one, d).objective);
+  st.counters["per_start_ms"] = benchmark::Counter(double(st.iterations()) * double(single.size()),
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_window_tune(benchmark::State& st) {
   for (auto _ : st) {
-    const TuneResult r = run_tune(window_problem(), {});
-    st.counters["objective"] = r.best.objective;
-    st.counters["improvement"] = r.baseline.objective / r.best.objective;
-    st.counters["evaluations"] = double(r.solver.evaluations);
-    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+    tune_counters(st, run_tune(window_problem(), {}));
   }
 }
 
@@ -88,21 +122,13 @@ void BM_window_pareto_15_points(benchmark::State& st) {
   p.pareto.enabled = true;
   p.pareto.levels = 15;
   for (auto _ : st) {
-    const ParetoResult r = run_pareto(p, {});
-    int kept = 0;
-    for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
-    st.counters["kept"] = kept;
-    st.counters["evaluations"] = double(r.evaluations);
+    pareto_counters(st, run_pareto(p, {}));
   }
 }
 
 void BM_paper_tune_nlopt_dense(benchmark::State& st) {
   for (auto _ : st) {
-    const TuneResult r = run_tune(paper_dense(), {});
-    st.counters["objective"] = r.best.objective;
-    st.counters["improvement"] = r.baseline.objective / r.best.objective;
-    st.counters["evaluations"] = double(r.solver.evaluations);
-    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+    tune_counters(st, run_tune(paper_dense(), {}));
   }
 }
 
@@ -161,11 +187,7 @@ void BM_evaluation_rk4_jacobian_central_differences(benchmark::State& st) {
 
 void BM_paper_tune_nlopt(benchmark::State& st) {
   for (auto _ : st) {
-    const TuneResult r = run_tune(paper(), {});
-    st.counters["objective"] = r.best.objective;
-    st.counters["improvement"] = r.baseline.objective / r.best.objective;
-    st.counters["evaluations"] = double(r.solver.evaluations);
-    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
+    tune_counters(st, run_tune(paper(), {}));
   }
 }
 
@@ -174,11 +196,8 @@ void BM_paper_tune_ipopt(benchmark::State& st) {
   p.solver.solver = SolverKind::ipopt;
   for (auto _ : st) {
     const TuneResult r = run_tune(p, {});
-    st.counters["objective"] = r.best.objective;
-    st.counters["improvement"] = r.baseline.objective / r.best.objective;
-    st.counters["evaluations"] = double(r.solver.evaluations);
+    tune_counters(st, r);
     st.counters["gradient_evaluations"] = double(r.solver.gradient_evaluations);
-    st.counters["ok"] = r.status == Status::ok ? 1 : 0;
   }
 }
 
@@ -188,11 +207,7 @@ void BM_pareto_15_points(benchmark::State& st) {
   p.pareto.levels = 15;
   for (auto _ : st) {
     const ParetoResult r = run_pareto(p, {});
-    int kept = 0;
-    for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
-    st.counters["points"] = double(r.points.size());
-    st.counters["kept"] = kept;
-    st.counters["evaluations"] = double(r.evaluations);
+    pareto_counters(st, r);
     st.counters["torque_lo"] = r.torque_lo;
     st.counters["torque_hi"] = r.torque_hi;
   }
@@ -203,6 +218,7 @@ void BM_pareto_15_points(benchmark::State& st) {
 BENCHMARK(BM_evaluation_dopri5)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_dopri5_dense)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_window_8_starts)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_window_starts_one_by_one)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_values)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_jacobian_jets)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_jacobian_central_differences)

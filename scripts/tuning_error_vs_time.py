@@ -87,7 +87,21 @@ for label, path in designs:
     })
 
 names = list(cols)
-np.savetxt(os.path.join(out, "error_vs_time.csv"), np.column_stack([cols[n] for n in names]), delimiter=",",
+# For the plot (log time axis): the largest error of each design in each of 1500 log-spaced
+# bins of [10, 1000] s, so the file stays small and no peak is lost.
+t_all = cols["t"]
+edges = np.geomspace(10.0, T, 1501)
+idx = np.digitize(t_all, edges) - 1
+keep = (idx >= 0) & (idx < 1500)
+binned = {"t": []}
+for n in names[1:]:
+    binned[n] = []
+for b in np.unique(idx[keep]):
+    sel = idx == b
+    binned["t"].append(t_all[sel].mean())
+    for n in names[1:]:
+        binned[n].append(cols[n][sel].max())
+np.savetxt(os.path.join(out, "error_vs_time.csv"), np.column_stack([binned[n] for n in names]), delimiter=",",
            header=",".join(names), comments="", fmt="%.9g")
 colors = ["#ff7f0e", "#1f77b4", "#2ca02c", "#d62728", "#9467bd"]
 plots = []

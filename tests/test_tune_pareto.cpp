@@ -92,3 +92,37 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("Pareto front over the rest time constant: accuracy at rest against the time to get there", "[tune][pareto]") {
+  // pareto.metric rest_time_constant: each level is the rest rate >= 1/T; the objective
+  // (equilibrium-set error) may only fall as the allowed time constant grows, every kept
+  // point meets its level, and its written problem reruns to the reported rest rate.
+  const TuneProblem p = test::short_paper({"pareto.enabled=true", "pareto.levels=5", "pareto.metric=rest_time_constant",
+                                           "constraints.rest_decay_rate={min: 0.02}"});
+  const ParetoResult r = run_pareto(p, {});
+  REQUIRE(r.points.size() == 5);
+  CHECK(r.status == Status::ok);
+  CHECK(r.torque_hi == Approx(r.min_objective.best.metric(TuneMetric::rest_time_constant)).epsilon(1e-12));
+  CHECK(r.torque_hi <= 1.0 / 0.02 * (1 + 1e-3));  // the problem's own rest limit bounds the right end
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const auto& q = r.points[i];
+    INFO("level " << i << ": T <= " << q.torque_limit);
+    CHECK(q.result.best.feasible);
+    CHECK(q.result.best.metric(TuneMetric::rest_time_constant) <= q.torque_limit * (1 + p.solver.feasibility_tol));
+    if (i > 0) CHECK(q.result.best.objective <= r.points[i - 1].result.best.objective);
+  }
+  CHECK(r.points.front().result.best.objective > 2.0 * r.points.back().result.best.objective);
+  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_rest_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_pareto_outputs(dir.string(), p, r, "test", false);
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    std::ostringstream nm;
+    nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
+    const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
+    const Metrics m = compute_metrics(pf.sim, simulate(pf.sim), pf.metrics);
+    INFO(nm.str());
+    CHECK(m.steady_state_error_worst.value() ==
+          Approx(r.points[i].result.best.metric(TuneMetric::steady_state_error_worst)).epsilon(1e-9));
+  }
+  fs::remove_all(dir);
+}

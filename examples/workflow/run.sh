@@ -32,9 +32,13 @@ TUNE_SETS=(--set robust.from_identification="$OUT/identify/report.json" --set ro
 if [ "$QUICK" = 1 ]; then
   # CI: from the paper's design (design.initial), a short local search only.
   TUNE_SETS+=(--set solver.screen_points=0 --set solver.global_max_evals=0 --set solver.local_starts=1
-              --set solver.local_max_evals=40)
+              --set solver.local_max_evals=100)
 fi
-"$GTS" tune --plant "$OUT/identify/identified.yaml" "${TUNE_SETS[@]}" --no-plots --out "$OUT/tune"
+# Exit 3 is a valid result (status not_converged: the budget ran out, the best design is kept);
+# QUICK's budget is meant to run out. The check below reads the status.
+rc=0
+"$GTS" tune --plant "$OUT/identify/identified.yaml" "${TUNE_SETS[@]}" --no-plots --out "$OUT/tune" || rc=$?
+if [ "$rc" != 0 ] && [ "$rc" != 3 ]; then exit "$rc"; fi
 
 # 4. Verify the design (Theorem 4's corrected bound, claim 8.6: at rest from 11 starts).
 VERIFY_SETS=()
@@ -42,7 +46,7 @@ if [ "$QUICK" = 1 ]; then VERIFY_SETS=(--scenarios 2); fi
 "$GTS" verify --design "$OUT/tune/design.yaml" "${VERIFY_SETS[@]}" --no-plots --out "$OUT/verify"
 
 # What a user reads: the identified gear, the design, its verdicts.
-/usr/bin/python3 - "$OUT" <<'PY'
+/usr/bin/python3 - "$OUT" "$QUICK" <<'PY'
 import json, sys
 out = sys.argv[1]
 ident = json.load(open(f"{out}/identify/report.json"))
@@ -56,7 +60,10 @@ for k, v in ident["estimates"].items():
 assert ident["status"] == "ok", ident["status"]
 print(f"tuned over {len(tune['tuned']['scenarios'])} scenarios: window error {tune['objective']:.4g} rad "
       f"(paper's design {tune['baseline']['objective']:.4g}), status {tune['status']}")
-assert tune["status"] == "ok", tune["status"]
+quick = len(sys.argv) > 2 and sys.argv[2] == "1"
+assert tune["status"] == "ok" or (quick and tune["status"] == "not_converged"), tune["status"]
+assert tune["tuned"]["feasible"], "the tuned design misses a constraint"
+assert tune["objective"] < tune["baseline"]["objective"], "no better than the paper's design"
 assert len(tune["tuned"]["scenarios"]) == 5 * 8
 print("verify:", ver["status"])
 PY

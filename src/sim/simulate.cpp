@@ -38,7 +38,12 @@ struct Recorder {
   void dense(const Dopri5Dense<ClosedLoop::State>& d, double s_end) {
     tr.y_segments.push_back(
         LoadSegment::from_dopri5(d.t0, d.h, s_end, d.r1[0], d.r2[0], d.r3[0], d.r4[0], d.r5[0]));
+    // The torque at the step's midpoint too: the peak between step ends then depends little
+    // on the output grid (a tune's coarse grid and gts simulate's 1 ms grid agree).
+    d.eval(0.5 * s_end, mid);
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(d.t0 + 0.5 * s_end * d.h, mid)));
   }
+  ClosedLoop::State mid;
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
     tr.events.push_back({t, from, to, x[3] - p.N0 * x[1]});
