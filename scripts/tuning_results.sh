@@ -21,8 +21,12 @@ run tune --pareto --set pareto.local_max_evals=300 --out $TOP/pareto_window
 # C. The equilibrium optimum (168x below the paper at rest), the designs' error over 10-1000 s
 #    from every start, and the headline table.
 run tune embedded:tune_paper_equilibrium --out $TOP/equilibrium
+#    The minimax objective leaves the error at 4 s and at rest equal; with the error at 100 s
+#    added to it, the tune trades a little at 4 s for less at rest.
+run tune --set "objective={window_error: 1, error_at: 1}" --set error_time=100 --no-plots --out $TOP/window_plus_rest
 /usr/bin/python3 scripts/tuning_error_vs_time.py "$GTS" $TOP $TOP/report.json \
   "paper=$TOP/report.json" "finite-time optimum=$TOP/report.json" "equilibrium optimum=$TOP/equilibrium/report.json" \
+  "window + error at 100 s=$TOP/window_plus_rest/report.json" \
   "margins=$TOP/equilibrium/margins/report.json" > /dev/null
 run verify --design $TOP/design.yaml --scenarios 1 --out $TOP/verify
 if [ "${EQUILIBRIUM:-1}" = 0 ]; then exit 0; fi

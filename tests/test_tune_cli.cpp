@@ -254,7 +254,7 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
       {sets({"solver.band_margin=0.7"}), "solver.band_margin"},
       {sets({"initial_states=[{generate: spiral}]"}), "expected gap_edges or perturb"},
       {sets({"initial_states=[{name: a, theta_l: 1}]"}), "missing required key 'omega_l' of start 'a'"},
-      {sets({"constraints.overshoot={vs_baseline: 1.1, starts: [nope]}"}), "no initial state named 'nope'"},
+      {sets({"constraints.overshoot={vs_baseline: 1.1, starts: [nope]}", "solver.polish_algorithm=none"}), "no initial state named 'nope'"},
       {sets({"objective={window_error: 1}"}), "use solver nlopt with a derivative-free local_algorithm"},
       {sets({"window=[5, 2]"}), "window: expected [t_a, t_b]"},
       {sets({"constraints.torque_peak=[]"}), "expected a non-empty list of limits"},

@@ -126,3 +126,50 @@ TEST_CASE("Pareto front over the rest time constant: accuracy at rest against th
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("Pareto front of the window error: every point reruns to its window error from every start", "[tune][pareto]") {
+  // A small finite-time front: tune_paper with two starts and a 12 s horizon, 4 torque levels
+  // (the torque of every start), short budgets. Each point's problem file (the paper's x0)
+  // re-simulates to its window error and torque peak; the front is monotone.
+  const TuneProblem p = load_tune_problem(
+      "embedded:tune_paper",
+      {"initial_states=[{name: paper, theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}, "
+       "{name: move, theta_l: 1.5, omega_l: -0.3, theta_m: 7.5, omega_m: -1.0}]",
+       "constraints.torque_peak=[{max: 0.15, starts: [paper]}, {vs_baseline: 1.1, at_least: 0.15, starts: [move]}]",
+       "simulation.t_final=12", "window=[4, 12]", "solver.screen_points=0", "solver.global_max_evals=0",
+       "solver.local_starts=1", "solver.local_max_evals=150", "pareto.enabled=true", "pareto.levels=4",
+       "pareto.local_max_evals=80"}).problem;
+  const ParetoResult r = run_pareto(p, {});
+  REQUIRE(r.points.size() == 4);
+  std::vector<const ParetoPoint*> kept;
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    const auto& q = r.points[i];
+    if (!q.dominated) kept.push_back(&q);
+    if (i > 0 && q.result.best.feasible && r.points[i - 1].result.best.feasible)
+      CHECK(q.result.best.objective <= r.points[i - 1].result.best.objective);
+  }
+  REQUIRE(kept.size() >= 2);
+  for (const auto* a : kept)
+    for (const auto* b : kept)
+      if (a != b) {
+        const double ta = a->result.best.metric(TuneMetric::torque_peak), tb = b->result.best.metric(TuneMetric::torque_peak);
+        const bool dominates = tb <= ta && b->result.best.objective <= a->result.best.objective &&
+                               (tb < ta || b->result.best.objective < a->result.best.objective);
+        CHECK_FALSE(dominates);
+      }
+  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_window_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  write_pareto_outputs(dir.string(), p, r, "test", false);
+  for (size_t i = 0; i < r.points.size(); ++i) {
+    std::ostringstream nm;
+    nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
+    const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
+    const Metrics m = compute_metrics(pf.sim, simulate(pf.sim), pf.metrics);
+    const ScenarioEvaluation& se = r.points[i].result.best.scenarios.front();
+    INFO(nm.str());
+    REQUIRE(m.window_error.size() == 1);
+    CHECK(m.window_error[0].value == Approx(se.window_error).epsilon(1e-9));
+    CHECK(m.torque_peak == Approx(se.metrics.torque_peak).epsilon(1e-9));
+  }
+  fs::remove_all(dir);
+}

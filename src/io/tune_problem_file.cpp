@@ -431,11 +431,11 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
         cn.metric = *m;
         cn.upper = !c.has("min");
         if (c.has("vs_baseline")) cn.vs_baseline = read_positive(c.child("vs_baseline"), "vs_baseline");
+        else cn.limit = c.child(cn.upper ? "max" : "min").as_double();
         if (c.has("at_least")) {
           if (!c.has("vs_baseline")) c.child("at_least").fail("at_least goes with vs_baseline");
           cn.at_least = read_positive(c.child("at_least"), "at_least");
         }
-        else cn.limit = c.child(cn.upper ? "max" : "min").as_double();
         if (c.has("starts")) {
           const YNode st = c.child("starts");
           if (!st.is_seq() || st.size() == 0) st.fail("expected a non-empty list of initial_states names");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -453,7 +454,8 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     long local_evals = 0;
     int runs = 0;
     std::vector<std::string> smooth_results;  // NLopt's result per smooth run
-    bool budget_out = false;
+    bool budget_out = false;  // the start holding the best design used up its budget
+    double best_start_value = std::numeric_limits<double>::infinity();
     nlopt::result r = nlopt::FAILURE;
     std::string text;
     ctx.iteration = 0;
@@ -502,7 +504,15 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
         if (!improved) break;
       }
       local_evals += ctx.stage_evals;
-      if (ctx.stage_evals >= p.solver.local_max_evals) budget_out = true;
+      // Not converged when the start that holds the best design ran out of budget; another
+      // start running out (from a poor point) does not make the best design less converged.
+      const bool this_budget_out = ctx.stage_evals >= p.solver.local_max_evals;
+      const DesignEvaluation* ob = own.best();
+      const double ob_value = ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
+      if (k == 0 || ob_value < best_start_value) {
+        best_start_value = ob_value;
+        budget_out = this_budget_out;
+      }
       out.iterations += ctx.iteration;
       interrupted = r == nlopt::FORCED_STOP;
     }
@@ -531,8 +541,8 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     } else if (!interrupted) {
       if (budget_out) {
         out.status = Status::not_converged;
-        out.message = "a local run used up its budget of " + std::to_string(p.solver.local_max_evals) +
-                      " evaluations (solver.local_max_evals)";
+        out.message = "the local run that found the best design used up its budget of " +
+                      std::to_string(p.solver.local_max_evals) + " evaluations (solver.local_max_evals)";
       } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
         out.status = Status::not_converged;
         out.message = std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));

@@ -1,8 +1,8 @@
-# gts tune tune_paper: status ok, objective 4.572551837611627e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_equilibrium: status ok, objective 4.572551869141961e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_design
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_design
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000804608
-  poles: [{re: -0.8228037334071316, im: 4.554751250207396}, -0.27360724684319226, -9.579501606832558]
-  k: [56.14951807460883, 215.39400667930153, 40.258135496692475, 11.498716320490013]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.14951807460883   # = k1, unit DC gain
+  rho: 0.10000000000000007
+  poles: [{re: -0.8228037333985173, im: 4.554751251289061}, -0.2736072468486741, -9.579501601266745]
+  k: [56.14951806889919, 215.39400665466644, 40.25813549574153, 11.498716314912455]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951806889919   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,5 +1,5 @@
 set terminal pngcairo size 900,520 font ",10" noenhanced
-set output "results/tuning/hunting.png"
+set output "results/tuning/equilibrium/hunting.png"
 set datafile separator ","
 set title "From x0 = (1.9, 0, 9.5, 0): load error r - θ_l (300 s, hard plant)"
 set xlabel "t [s]"; set ylabel "r - θ_l [rad]"

@@ -1,4 +1,4 @@
-# gts tune tune_paper_margins: status ok, objective 8.162060310734631e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_margins: status ok, objective 8.100662059362662e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_margins_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [-0.2809510020878623, -9.478272480640332, {re: -0.8973944271471201, im: 4.396316889055313}]
-  k: [53.61255690127341, 201.26105271780673, 40.311594631732575, 11.554012337022435]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.61255690127341   # = k1, unit DC gain
+  rho: 0.10033976074727469
+  poles: [{re: -0.9020457719124336, im: 4.41910373164088}, -0.2812732941129994, -9.31425719082029]
+  k: [53.293455975518604, 199.92031078246546, 40.273231574287045, 11.399622028758158]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.293455975518604   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -6,7 +6,7 @@ set datafile commentschars "#"
 set datafile columnheaders
 set grid xtics ytics linecolor rgb "#cccccc"
 set samples 2
-set multiplot layout 3,1 title "Tuned design against the baseline — tune\\_paper, scenario nominal" font ",12"
+set multiplot layout 3,1 title "Tuned design against the baseline — tune\\_paper\\_equilibrium, scenario nominal" font ",12"
 set title ""
 set xlabel "t [s]"
 set ylabel "y = θ_l [rad]"

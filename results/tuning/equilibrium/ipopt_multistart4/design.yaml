@@ -1,8 +1,8 @@
-# gts tune tune_paper: status ok, objective 4.572551311365913e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_equilibrium: status ok, objective 4.572551311365913e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_design
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_design
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -22,4 +22,4 @@ controller:
   k: [56.149516856391855, 215.39400432211156, 40.25813556175767, 11.498716627837737]   # coefficients of the pole polynomial (reference; agree with poles)
   k_g: 56.149516856391855   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

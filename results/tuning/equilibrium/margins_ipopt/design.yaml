@@ -22,4 +22,4 @@ controller:
   k: [54.06440313821485, 202.26176583451232, 40.53504637639361, 11.490254312978891]   # coefficients of the pole polynomial (reference; agree with poles)
   k_g: 54.06440313821485   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,8 +1,8 @@
-# gts tune tune_paper: status not_converged, objective 6.995671702370032e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_equilibrium: status not_converged, objective 7.138105465820388e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_design
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_design
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 3.6687688703580803
-  poles: [{re: -0.821935800927209, im: 4.427511156060562}, -0.2734407675823718, -10.270046564360484]
-  k: [56.94689902105039, 218.4218081619495, 40.41882232304469, 12.187358933797274]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.94689902105039   # = k1, unit DC gain
+  rho: 3.8483395007766736
+  poles: [{re: -0.8187462691638673, im: 4.401104360070632}, -0.2733176210611221, -10.453197847187102]
+  k: [57.25533091459176, 219.63845452177895, 40.4616972510904, 12.364008006575958]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.25533091459176   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -6,10 +6,10 @@ set datafile commentschars "#"
 set datafile columnheaders
 set grid xtics ytics linecolor rgb "#cccccc"
 set samples 2
-set multiplot layout 2,1 title "Pareto front — tune\\_paper (settling\\_time ≤ 4, rest\\_decay\\_rate ≥ 0.5, contact\\_decay\\_rate ≥ 1e-05)" font ",12"
-set title "against the paper's design"
+set multiplot layout 2,1 title "Pareto front — tune\\_paper\\_equilibrium" font ",12"
+set title "against the paper's design (settling\\_time ≤ 4, rest\\_decay\\_rate ≥ 0.5, contact\\_decay\\_rate ≥ 1e-05)"
 set xlabel "torque peak [N·m]"
-set ylabel "objective (worst-case steady-state error) [rad]"
+set ylabel "objective (steady\\_state\\_error\\_worst)"
 set logscale x
 set format x "10^{%L}"
 set logscale y
@@ -23,7 +23,7 @@ plot "pareto.csv" using "torque_peak":"objective" with points linecolor rgb "#aa
      "pareto_baseline.csv" using "torque_peak":"objective" with points linecolor rgb "#ff7f0e" title "baseline (paper's design)"
 set title "the front (levels and kept points)"
 set xlabel "torque peak [N·m]"
-set ylabel "objective (worst-case steady-state error) [rad]"
+set ylabel "objective (steady\\_state\\_error\\_worst)"
 unset logscale x
 set format x "% h"
 unset logscale y

@@ -1,4 +1,4 @@
-# gts tune tune_robust: status ok, objective 0.00019034885632551735 (baseline 9.716561649941724e-06)
+# gts tune tune_robust: status ok, objective 0.00019034885632551735 (baseline 9.716561716111016e-06)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_robust_design
@@ -22,4 +22,4 @@ controller:
   k: [47.02379659082169, 94.49434140303237, 39.61353726877854, 5.130493767657279]   # coefficients of the pole polynomial (reference; agree with poles)
   k_g: 47.02379659082169   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

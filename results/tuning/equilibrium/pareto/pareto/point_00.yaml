@@ -1,8 +1,8 @@
-# Pareto point 0 of tune_paper: torque_peak ≤ 0.020280974200884212 N·m, status ok
+# Pareto point 0 of tune_paper_equilibrium: torque_peak ≤ 0.020280974346948907, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_00
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_00
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000000542
-  poles: [{re: -1.605856012281036, im: 4.037947087668304}, -0.4985736106620222, -5.972996597587086]
-  k: [56.23552088354226, 131.77218346766665, 42.64658855075039, 9.68328223281118]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.23552088354226   # = k1, unit DC gain
+  rho: 0.10000000000003016
+  poles: [{re: -1.6053606325608205, im: 4.041309357614618}, -0.4986237308670667, -5.910324588825206]
+  k: [55.72642725566366, 130.6512229562503, 42.433738838736524, 9.619669584813913]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.72642725566366   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

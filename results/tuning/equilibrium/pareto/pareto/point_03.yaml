@@ -1,8 +1,8 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.0311389255059079 N·m, status ok
+# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.031138925683636774, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_03
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_03
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.4112538333746847, im: 3.9850209051603906}, -0.45962481656404863, -6.571418978210678]
-  k: [53.98044837813481, 134.1840847261428, 40.737591255207924, 9.853551461524095]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.98044837813481   # = k1, unit DC gain
+  poles: [{re: -1.4127375072767805, im: 3.9893445990419822}, -0.45996842306281494, -6.551018577732576]
+  k: [53.96961880656121, 134.08556361162354, 40.73332787713408, 9.836462015348951]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.96961880656121   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

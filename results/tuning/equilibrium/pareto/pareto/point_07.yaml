@@ -1,8 +1,8 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.055155653648914026 N·m, status ok
+# Pareto point 7 of tune_paper_equilibrium: torque_peak ≤ 0.05515565385381832, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_07
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_07
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10089476380076136
-  poles: [{re: -1.0752387922773883, im: 3.9768650475345737}, -0.39049466855887527, -9.150262127800605]
-  k: [60.641687754026464, 169.60578434830444, 41.06190627380232, 11.691234380914256]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.641687754026464   # = k1, unit DC gain
+  rho: 0.10008995219329124
+  poles: [{re: -1.0750053003720783, im: 3.975614769545477}, -0.3905173072993451, -9.156820201133648]
+  k: [60.65131858230108, 169.6220318227915, 41.063922812040396, 11.697348109177149]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.65131858230108   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,8 +1,8 @@
-# Pareto point 10 of tune_paper: torque_peak ≤ 0.08468467900956711 N·m, status not_converged
+# Pareto point 10 of tune_paper_equilibrium: torque_peak ≤ 0.08468467919761574, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_10
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_10
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10152245407494084
-  poles: [{re: -1.0290530810063134, im: 4.3078868429076556}, -0.3474643935788624, -8.406643175742712]
-  k: [57.30096752728282, 177.7396683354354, 40.554731199260914, 10.8122137313342]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.30096752728282   # = k1, unit DC gain
+  rho: 0.10088376635879655
+  poles: [{re: -1.0292871827711383, im: 4.308495019079968}, -0.3474871736148675, -8.402026541352775]
+  k: [57.28996081053323, 177.69807681105263, 40.55368253413858, 10.808088080509918]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.28996081053323   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

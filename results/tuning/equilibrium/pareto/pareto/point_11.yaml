@@ -1,8 +1,8 @@
-# Pareto point 11 of tune_paper: torque_peak ≤ 0.09769592495610631 N·m, status ok
+# Pareto point 11 of tune_paper_equilibrium: torque_peak ≤ 0.09769592512438037, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_11
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_11
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10516629422487057
-  poles: [{re: -0.9888437535821484, im: 4.405646218212985}, -0.3231834523592383, -8.410094662201438]
-  k: [55.4133779669499, 183.42533595183647, 40.37722902040909, 10.710965621724974]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.4133779669499   # = k1, unit DC gain
+  rho: 0.10559498322365751
+  poles: [{re: -0.9882588046735497, im: 4.402870382081606}, -0.32312439065314, -8.427785048772046]
+  k: [55.45005535438696, 183.56784279954798, 40.381472579691966, 10.727427048772284]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.45005535438696   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,8 +1,8 @@
-# Pareto point 12 of tune_paper: torque_peak ≤ 0.11270626357278728 N·m, status ok
+# Pareto point 12 of tune_paper_equilibrium: torque_peak ≤ 0.11270626371077115, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_12
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_12
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10129313644321261
-  poles: [{re: -0.9380222421042583, im: 4.4765460561075745}, -0.2959688853479392, -8.632184217146998]
-  k: [53.4459682806212, 191.56418960185985, 40.223820642106446, 10.804197586703454]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.4459682806212   # = k1, unit DC gain
+  rho: 0.1067414910292186
+  poles: [{re: -0.9382647129130252, im: 4.480287468966897}, -0.2960732426844741, -8.612106687220454]
+  k: [53.4270670984782, 191.44071496138793, 40.2195925983292, 10.784709355730978]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.4270670984782   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

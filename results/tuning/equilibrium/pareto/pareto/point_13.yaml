@@ -1,8 +1,8 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.1300228423472707 N·m, status ok
+# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.13002284244168427, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_13
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_13
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -0.8778723591947727, im: 4.48471336390605}, -0.27555443543887037, -9.277002217628661]
-  k: [53.384414209330075, 203.97728229030838, 40.21148383481977, 11.308301371457077]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.384414209330075   # = k1, unit DC gain
+  poles: [{re: -0.8780518814409379, im: 4.486444590741204}, -0.2755638534251563, -9.266205712085043]
+  k: [53.364570828036115, 203.8990608833614, 40.20892896348955, 11.297873328392075]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.364570828036115   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

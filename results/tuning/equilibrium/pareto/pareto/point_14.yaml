@@ -1,8 +1,8 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.14999999996579708 N·m, status ok
+# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.14999999999999444, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_14
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_14
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -0.822803733469604, im: 4.55475125122225}, -0.2736072468520945, -9.579501600447687]
-  k: [56.14951806351162, 215.39400663240679, 40.25813549511718, 11.498716314238989]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.14951806351162   # = k1, unit DC gain
+  poles: [{re: -0.8228037333745942, im: 4.55475125133283}, -0.27360724684885884, -9.579501600993744]
+  k: [56.14951806827881, 215.3940066521172, 40.25813549510757, 11.498716314591793]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951806827881   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,8 +1,8 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.03071115993798337 N·m, status ok
+# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.03071115993798337, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_03
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_03
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.7838103037644866, im: 4.183106304620775}, -1.0662879523883408, -4.113296093231609]
-  k: [90.70318108693145, 122.76308444264555, 43.54510640397534, 8.747204653148923]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 90.70318108693145   # = k1, unit DC gain
+  rho: 0.10000000001641551
+  poles: [{re: -1.783810310950381, im: 4.183106302273415}, -1.0662879578919924, -4.113296096996731]
+  k: [90.70318166442905, 122.76308482351571, 43.545106544133574, 8.747204676789485]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 90.70318166442905   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

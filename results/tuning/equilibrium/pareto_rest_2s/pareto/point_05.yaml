@@ -1,8 +1,8 @@
-# Pareto point 5 of tune_paper: torque_peak ≤ 0.039766392597154886 N·m, status ok
+# Pareto point 5 of tune_paper_equilibrium: torque_peak ≤ 0.039766392597154886, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_05
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_05
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1000000000000001
-  poles: [{re: -1.7706645928770137, im: 4.716329128021902}, {re: -1.8500710455317428, im: 0.7250283811649151}]
-  k: [100.20723375516708, 107.88864319614777, 42.430863749825754, 7.241471276817514]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 100.20723375516708   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.770664592959454, im: 4.7163291280135065}, {re: -1.8500710456304554, im: 0.7250283810473471}]
+  k: [100.20723376095017, 107.88864320328621, 42.43086375154251, 7.241471277179819]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 100.20723376095017   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

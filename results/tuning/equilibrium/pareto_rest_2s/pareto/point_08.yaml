@@ -1,8 +1,8 @@
-# Pareto point 8 of tune_paper: torque_peak ≤ 0.05859305736295521 N·m, status ok
+# Pareto point 8 of tune_paper_equilibrium: torque_peak ≤ 0.05859305736295521, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_08
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_08
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10025201563553687
-  poles: [{re: -1.3259999133163942, im: 5.336117840886262}, {re: -1.526052400623815, im: 0.7986011738614051}]
-  k: [89.6875178799644, 100.13996493072345, 41.29321055005608, 5.704104627880419]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 89.6875178799644   # = k1, unit DC gain
+  rho: 0.10050221568274241
+  poles: [{re: -1.3262153344184386, im: 5.336553905251922}, {re: -1.5249354840677207, im: 0.7995284638229389}]
+  k: [89.64478855067253, 100.08453743212415, 41.29189998381573, 5.702301636972319]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 89.64478855067253   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

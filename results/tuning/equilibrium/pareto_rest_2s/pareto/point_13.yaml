@@ -1,8 +1,8 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.11178823522365451 N·m, status ok
+# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.11178823522365451, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_13
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_13
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10046923194143648
-  poles: [{re: -0.3527558706779094, im: 6.038494287220286}, {re: -0.7287193471755479, im: 0.7250042407442563}]
-  k: [38.661028622248146, 54.07003645499096, 38.67275310830587, 2.1629504357069145]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 38.661028622248146   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.35273216790000406, im: 6.038500327199501}, {re: -0.7287197495166251, im: 0.724992160024947}]
+  k: [38.66046857513129, 54.07008580222548, 38.672723877447325, 2.1629038348332585]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 38.66046857513129   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,8 +1,8 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.1272055582195084 N·m, status ok
+# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.1272055582195084, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
-name: tune_paper_point_14
-description: "design tuned by gts tune from tune_paper"
+name: tune_paper_equilibrium_point_14
+description: "design tuned by gts tune from tune_paper_equilibrium"
 plant:   # nominal plant: the law's model and the simulated plant
   J_m: 0.01
   J_l: 0.5
@@ -22,4 +22,4 @@ controller:
   k: [29.706098001881866, 43.95876628316025, 38.39381977004349, 1.7861475210529243]   # coefficients of the pole polynomial (reference; agree with poles)
   k_g: 29.706098001881866   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
-metrics: {settling_band: 0.02}
+metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

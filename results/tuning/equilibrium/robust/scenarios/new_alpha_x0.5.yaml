@@ -39,4 +39,4 @@ controller:
   sample_time: 0
   iota_min: 1e-12
 simulation: {t_final: 10, method: dopri5, rtol: 1e-08, atol: 1e-10, h_init: 0, h_min: 1e-14, max_steps: 5000000, output_dt: 0.001, event_tol: 1e-13, event_probes: 4, rk4_dt: 1e-04}
-metrics: {settling_band: 0.02, tail_fraction: 0.3, limit_cycle_tol: 1e-06, impact_speed_tol: 1e-08}
+metrics: {settling_band: 0.02, tail_fraction: 0.3, limit_cycle_tol: 1e-06, impact_speed_tol: 1e-08, rest_tol: 1e-06, windows: [[4, 10]], error_times: [10]}
