@@ -67,7 +67,7 @@ json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
     a.push_back({{"metric", to_string(c.metric)},
                  {"kind", c.upper ? "max" : "min"},
                  {"limit", c.limit},
-                 {"value", json_number(e.metric(c.metric))},
+                 {"value", json_number(i < e.constraint_values.size() ? e.constraint_values[i] : e.metric(c.metric))},
                  {"margin", json_number(margin)},
                  {"met", margin >= -constraint_tolerance(p, c)},
                  {"starts", c.starts},

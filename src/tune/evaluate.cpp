@@ -206,6 +206,7 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
       g_rel = std::max(g_rel, (c.upper ? vi - li : li - vi) / std::max(std::abs(li), 1e-12));
     }
     ev.margins.push_back(failed ? -kInf : margin);
+    ev.constraint_values.push_back(v);
     const double tol = constraint_tolerance(p, c);
     if (!(margin >= -tol)) ev.feasible = false;
     auto push = [&](double g) {

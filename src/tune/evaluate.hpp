@@ -40,6 +40,8 @@ struct DesignEvaluation {
   std::vector<double> g;        // scaled constraint functions (≤ 0: met), one per constraint
                                 // (two for rest_decay_rate)
   std::vector<double> margins;  // per constraint: limit - value (upper) or value - limit, SI
+  std::vector<double> constraint_values;  // per constraint: its worst case over the scenarios
+                                          // it applies to (Constraint::starts)
   double violation = 0.0;       // Σ max(0, g) (infinite when the simulation failed)
   bool feasible = false;        // every constraint met within feasibility_tol of its limit
   double metric(TuneMetric m) const { return worst[size_t(m)]; }
