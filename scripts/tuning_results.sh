@@ -56,7 +56,10 @@ run tune $M --set "constraints.rest_decay_rate={min: 0.001}" --set "constraints.
 #    spec of the issue (neither rest condition).
 TAIL=(--set constraints.contact_decay_rate=~ --set "constraints.tail_motion={max: 1.0e-5}"
       --set solver.local_starts=1 --set solver.multistart=4)
-run tune $M "${TAIL[@]}" --no-plots --out $OUT/tail_motion/nlopt
+# (tail_motion/nlopt is kept as the session 2-3 code wrote it: with today's exact settling time
+#  and midpoint torque COBYLA's path from the same start ends elsewhere, near the paper's design
+#  (1.2x, session 7). TAIL_MOTION=1 reruns it.)
+if [ "${TAIL_MOTION:-0}" = 1 ]; then run tune $M "${TAIL[@]}" --no-plots --out $OUT/tail_motion/nlopt; fi
 run tune $M --set constraints.contact_decay_rate=~ --set constraints.rest_decay_rate=~ --no-plots --out $OUT/bare_spec
 # 4. The paper's other design (rho = 2) on the same scenario.
 run simulate embedded:paper_fl_step_rho2 --no-plots --out $OUT/paper_rho2

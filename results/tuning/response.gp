@@ -20,7 +20,7 @@ set key top right box opaque
 unset object 1
 plot "tuned.csv" using "t":"ref" with lines linewidth 1.2 linecolor rgb "#555555" dashtype 2 title "reference r", \
      "baseline.csv" using "t":"theta_l" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline (ϱ = 20, poles -3 -3 -3 -3)", \
-     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 24.29, poles -2.563±1.598i -2.083 -4.411)"
+     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 24.08, poles -2.617±1.542i -2.119 -4.184)"
 set title ""
 set xlabel "t [s]"
 set ylabel "|r − y| [rad] (log)"
@@ -47,8 +47,6 @@ set key top right box opaque
 unset object 1
 plot "baseline.csv" using "t":"tau" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline", \
      "tuned.csv" using "t":"tau" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned", \
-     0.15 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "torque limit ±0.15 N·m", \
-     -0.15 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "", \
      0.15 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "torque limit ±0.15 N·m", \
      -0.15 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title ""
 unset multiplot

@@ -255,10 +255,11 @@ void write_response(const std::string& dir, const TuneProblem& p, const Design& 
   tq.series.push_back({"t", "tau", "baseline", "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
   tq.series.push_back({"t", "tau", "tuned", "lines", 1.8, "#1f77b4", "", ""});
   for (const auto& c : p.constraints)
-    if (c.metric == TuneMetric::torque_peak && c.upper) {
-      tq.hlines.push_back({c.limit, "torque limit ±" + num(c.limit) + " N·m", "#d62728", "2"});
-      tq.hlines.push_back({-c.limit, "", "#d62728", "2"});
-      tq.yrange = std::make_pair(-1.2 * c.limit, 1.2 * c.limit);
+    if (c.metric == TuneMetric::torque_peak && c.upper && c.applies_to(s)) {  // this start's limit
+      const double L = c.limit_for(0);
+      tq.hlines.push_back({L, "torque limit ±" + num(L) + " N·m", "#d62728", "2"});
+      tq.hlines.push_back({-L, "", "#d62728", "2"});
+      tq.yrange = std::make_pair(-1.2 * L, 1.2 * L);
     }
   spec.panels = {y, e, tq};
   write_plot(dir, spec);

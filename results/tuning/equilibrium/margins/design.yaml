@@ -1,4 +1,4 @@
-# gts tune tune_paper_margins: status ok, objective 2.785864341126043e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper_margins: status ok, objective 2.774908900882167e-05 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_margins_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1099208741611242
-  poles: [{re: -0.9025887808567374, im: 4.421379264546105}, -0.28141660643434996, -9.425568004960276]
-  k: [54.01378145042629, 202.45411620823035, 40.5386032823464, 11.5121621731081]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.01378145042629   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.9010564938925839, im: 4.414257278916115}, -0.28138946122776964, -9.47682089645217]
+  k: [54.12707410130213, 202.873613279093, 40.549645278969415, 11.560323345465108]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 54.12707410130213   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

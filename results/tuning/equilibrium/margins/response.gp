@@ -20,7 +20,7 @@ set key top right box opaque
 unset object 1
 plot "tuned.csv" using "t":"ref" with lines linewidth 1.2 linecolor rgb "#555555" dashtype 2 title "reference r", \
      "baseline.csv" using "t":"theta_l" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline (ϱ = 20, poles -3 -3 -3 -3)", \
-     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1099, poles -0.9026±4.421i -0.2814 -9.426)"
+     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 0.1, poles -0.9011±4.414i -0.2814 -9.477)"
 set title ""
 set xlabel "t [s]"
 set ylabel "|r − y| [rad] (log)"

@@ -1,4 +1,4 @@
-# gts tune tune_paper_margins: status ok, objective 2.796583668152053e-05 (baseline 0.0007676463861376881)
+# gts tune tune_paper_margins: status ok, objective 2.796583634978589e-05 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_margins_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000005468796892
-  poles: [{re: -0.9031439289125015, im: 4.424483580256144}, -0.28199308158324055, -9.401973373570648]
-  k: [54.06440313821485, 202.26176583451232, 40.53504637639361, 11.490254312978891]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.06440313821485   # = k1, unit DC gain
+  rho: 0.10000005468800359
+  poles: [-0.2819930816761689, -9.40197334114752, {re: -0.9031439297636024, im: 4.42448358442567}]
+  k: [54.064403071485515, 202.26176553700702, 40.53504636464396, 11.490254282350895]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 54.064403071485515   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# gts tune tune_paper_equilibrium: status not_converged, objective 7.138105465820388e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_equilibrium: status ok, objective 6.156964611037097e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 3.8483395007766736
-  poles: [{re: -0.8187462691638673, im: 4.401104360070632}, -0.2733176210611221, -10.453197847187102]
-  k: [57.25533091459176, 219.63845452177895, 40.4616972510904, 12.364008006575958]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.25533091459176   # = k1, unit DC gain
+  rho: 2.4237839654691498
+  poles: [{re: -0.8231940995971813, im: 4.471620486465827}, -0.27351493407843375, -10.020130144653233]
+  k: [56.65767066197169, 217.31310140389, 40.36102932088359, 11.940033277926029]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.65767066197169   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper_equilibrium: rest_time_constant ≤ 8.353632083513727, status ok
+# Pareto point 8 of tune_paper_equilibrium: rest_time_constant ≤ 8.354651554523235, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_08
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -0.8236117579812723, im: 5.334298973113273}, -0.4512894177111355, -4.760461055446607]
-  k: [62.58793108134848, 155.37315873487623, 39.866345498905716, 6.858973989120287]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 62.58793108134848   # = k1, unit DC gain
+  poles: [{re: -0.8236339523157605, im: 5.33422662935129}, -0.4512654818475128, -4.760789686638875]
+  k: [62.58735234538102, 155.37835528096377, 39.86637786881993, 6.859323073117909]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 62.58735234538102   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper_equilibrium: rest_time_constant ≤ 24.076511471070148, status ok
+# Pareto point 10 of tune_paper_equilibrium: rest_time_constant ≤ 24.078470325075273, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10151305278689501
-  poles: [{re: -0.8371534433156195, im: 4.6436347194385466}, -0.31469180195728175, -8.926108605559179]
-  k: [62.539454905070315, 210.4418278720972, 40.5450782570697, 10.9151072941477]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 62.539454905070315   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.8508501006282336, im: 4.858036158344365}, -0.32651639458427395, -7.512166620463503]
+  k: [59.664146687625504, 194.8457487170906, 40.11639523424288, 9.540383216304244]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 59.664146687625504   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper_equilibrium: rest_time_constant ≤ 40.87452032779103, status ok
+# Pareto point 11 of tune_paper_equilibrium: rest_time_constant ≤ 40.87701450374354, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_11
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000007309
-  poles: [{re: -0.828894550616953, im: 4.735198647900479}, -0.300946729948941, -8.46714955821593]
-  k: [58.885891222461865, 206.84776232731022, 40.192987847743886, 10.425885389398776]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.885891222461865   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.8288931830995314, im: 4.735186906316671}, -0.30094456306458817, -8.467233934879633]
+  k: [58.88576490869784, 206.84867196174432, 40.19299373393143, 10.425964864143285]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.88576490869784   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper: torque_peak ≤ 0.1523975394617294, status not_converged (dominated)
+# Pareto point 5 of tune_paper: torque_peak ≤ 0.1488347550906494, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_05
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.0360788353497121
-  poles: [-0.7971691756915814, -2.653125950328836, {re: -1.996801913094792, im: 4.583694564956933}]
-  k: [52.86941266600835, 94.69509488726092, 40.891575788542745, 7.443898952210001]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 52.86941266600835   # = k1, unit DC gain
+  rho: 1.250953942781615
+  poles: [-1.3000938367071682, -1.3730154224845303, {re: -1.7602871414103816, im: 5.098286041258951}]
+  k: [51.929091732077424, 84.04816985913995, 40.28705998026698, 6.193683542012462]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 51.929091732077424   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

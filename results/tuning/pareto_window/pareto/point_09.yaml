@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper: torque_peak ≤ 0.17412474867245312, status not_converged
+# Pareto point 9 of tune_paper: torque_peak ≤ 0.17511019158388474, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.9536945017794757
-  poles: [{re: -1.2502367269380577, im: 0.6840120846318244}, {re: -1.7616569666042592, im: 5.17024668772233}]
-  k: [60.59359166464876, 81.75706582924988, 40.67580344485596, 6.023787387084633]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.59359166464876   # = k1, unit DC gain
+  rho: 1.5138896730494864
+  poles: [{re: -1.3382612652342505, im: 0.6441037843040075}, {re: -1.908161845178771, im: 4.986987053519706}]
+  k: [62.89019956772655, 84.72875508486446, 40.931410739152994, 6.492846220826043]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 62.89019956772655   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper_equilibrium: torque_peak ≤ 0.020280974346948907, status ok
+# Pareto point 0 of tune_paper_equilibrium: torque_peak ≤ 0.020280974055969146, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000003016
-  poles: [{re: -1.6053606325608205, im: 4.041309357614618}, -0.4986237308670667, -5.910324588825206]
-  k: [55.72642725566366, 130.6512229562503, 42.433738838736524, 9.619669584813913]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.72642725566366   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.6053606502916045, im: 4.041309148018639}, -0.4986237260344053, -5.910328449693335]
+  k: [55.72645829361959, 130.65129157280106, 42.43375170606522, 9.619673476310949]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.72645829361959   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

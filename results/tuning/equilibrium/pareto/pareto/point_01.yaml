@@ -1,4 +1,4 @@
-# Pareto point 1 of tune_paper_equilibrium: torque_peak ≤ 0.023397013131801345, status ok
+# Pareto point 1 of tune_paper_equilibrium: torque_peak ≤ 0.023397012820108594, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_01
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.11321367109565815
-  poles: [{re: -1.5573944842136072, im: 4.0720308849915225}, -0.49085459176154744, -5.564073148226106]
-  k: [51.91074696059981, 123.59244397808261, 40.59788609062518, 9.169716708414867]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 51.91074696059981   # = k1, unit DC gain
+  rho: 0.1113734104501852
+  poles: [{re: -1.559589340503655, im: 4.081393159945413}, -0.4915759364858179, -5.529914322816699]
+  k: [51.89397901557551, 123.42987570787174, 40.59056589369637, 9.140668940309826]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 51.89397901557551   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper_equilibrium: torque_peak ≤ 0.02699181085311313, status ok
+# Pareto point 2 of tune_paper_equilibrium: torque_peak ≤ 0.02699181052121152, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1069971302588776
-  poles: [{re: -1.4899695621305529, im: 4.030198360323223}, -0.4762245089580226, -6.011734509254269]
-  k: [52.8569664927976, 128.315369007926, 40.6591663492566, 9.467898142473397]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 52.8569664927976   # = k1, unit DC gain
+  rho: 0.10775058409518148
+  poles: [{re: -1.4909741361526347, im: 4.033263821856755}, -0.4764920014453162, -5.998458400072166]
+  k: [52.84907209520543, 128.24632002658666, 40.65640554307887, 9.456898673822751]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 52.84907209520543   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.031138925683636774, status ok
+# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.031138925332674306, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.4127375072767805, im: 3.9893445990419822}, -0.45996842306281494, -6.551018577732576]
-  k: [53.96961880656121, 134.08556361162354, 40.73332787713408, 9.836462015348951]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.96961880656121   # = k1, unit DC gain
+  rho: 0.10488972654283764
+  poles: [{re: -1.413730749924982, im: 3.9932040614045268}, -0.46023490918339904, -6.5347510527119415]
+  k: [53.96789116401402, 134.02386828013195, 40.729887365832106, 9.822447461745304]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.96789116401402   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper_equilibrium: torque_peak ≤ 0.035923217527260506, status ok
+# Pareto point 4 of tune_paper_equilibrium: torque_peak ≤ 0.035923217159214996, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.11433181102008312
-  poles: [{re: -1.3265967770257152, im: 3.95481815130104}, -0.4424598403461455, -7.186708577952757]
-  k: [55.330457773866144, 141.18763445162057, 40.821936018893844, 10.282361972350333]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.330457773866144   # = k1, unit DC gain
+  rho: 0.1182257755389912
+  poles: [{re: -1.325912946342439, im: 3.9524346096393055}, -0.44232951299490164, -7.197989125609319]
+  k: [55.33520079001101, 141.23019477736185, 40.82446230344001, 10.292144531289098]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.33520079001101   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

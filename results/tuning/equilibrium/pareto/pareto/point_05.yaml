@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper_equilibrium: torque_peak ≤ 0.0414425844559246, status ok
+# Pareto point 5 of tune_paper_equilibrium: torque_peak ≤ 0.04144258407383158, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_05
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10146551131977435
-  poles: [{re: -1.237012977807223, im: 3.932643080768914}, -0.4245278325826871, -7.891597601681253]
-  k: [56.939654269411754, 149.6283812123772, 40.92039570795402, 10.790151389878385]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.939654269411754   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.236655589376823, im: 3.9316847954039065}, -0.42445850846370803, -7.8972143250950015]
+  k: [56.94265021764839, 149.65474171723486, 40.92158863576654, 10.794984012312355]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.94265021764839   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

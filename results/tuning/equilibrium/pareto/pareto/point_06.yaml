@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper_equilibrium: torque_peak ≤ 0.04780996593868907, status ok
+# Pareto point 6 of tune_paper_equilibrium: torque_peak ≤ 0.047809965546920116, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_06
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.1514833360850951, im: 3.940496242014655}, -0.4073993792578463, -8.565385808300611]
-  k: [58.810578643046, 159.25843565383417, 41.006982611508384, 11.275751859728647]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.810578643046   # = k1, unit DC gain
+  poles: [{re: -1.1510344903430338, im: 3.9395653068737806}, -0.4073349098668064, -8.572277708937078]
+  k: [58.81936108410863, 159.30040705209777, 41.00853084133148, 11.281681599489952]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.81936108410863   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper_equilibrium: torque_peak ≤ 0.05515565385381832, status ok
+# Pareto point 7 of tune_paper_equilibrium: torque_peak ≤ 0.05515565345841996, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10008995219329124
-  poles: [{re: -1.0750053003720783, im: 3.975614769545477}, -0.3905173072993451, -9.156820201133648]
-  k: [60.65131858230108, 169.6220318227915, 41.063922812040396, 11.697348109177149]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.65131858230108   # = k1, unit DC gain
+  rho: 0.10355468605542381
+  poles: [{re: -1.07400715737625, im: 3.9744644915551275}, -0.39039470114241404, -9.170514810052332]
+  k: [60.682537109757924, 169.74622149511853, 41.066950249420074, 11.708923825947245]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.682537109757924   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper_equilibrium: torque_peak ≤ 0.06362995857272594, status ok
+# Pareto point 8 of tune_paper_equilibrium: torque_peak ≤ 0.06362995818183112, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_08
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10321972260273135
-  poles: [{re: -1.0849160366093693, im: 4.120527596356348}, -0.38236526864967324, -8.563409955515185]
-  k: [59.44842250731055, 169.5224114790546, 40.840971028222725, 11.115607297383598]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 59.44842250731055   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.0858617434132538, im: 4.122397192226584}, -0.3824523382138958, -8.548133856372715]
+  k: [59.412980447164045, 169.39772950636672, 40.837271906933516, 11.10230968141312]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 59.412980447164045   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper_equilibrium: torque_peak ≤ 0.07340628467024385, status ok
+# Pareto point 9 of tune_paper_equilibrium: torque_peak ≤ 0.07340628429457036, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1038819808427427
-  poles: [{re: -1.0623956031431356, im: 4.216368937571639}, -0.3675122002519169, -8.43220162671582]
-  k: [58.58990137732918, 172.95595614272113, 40.70294296547574, 10.924505033254007]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.58990137732918   # = k1, unit DC gain
+  rho: 0.10306398343757628
+  poles: [{re: -1.0624199362604658, im: 4.216342870144907}, -0.36751846568124513, -8.432069265102353]
+  k: [58.58945953953426, 172.95225247061782, 40.70293935052885, 10.92442760330453]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.58945953953426   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

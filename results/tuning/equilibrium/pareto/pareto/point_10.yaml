@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper_equilibrium: torque_peak ≤ 0.08468467919761574, status ok
+# Pareto point 10 of tune_paper_equilibrium: torque_peak ≤ 0.08468467885106848, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10088376635879655
-  poles: [{re: -1.0292871827711383, im: 4.308495019079968}, -0.3474871736148675, -8.402026541352775]
-  k: [57.28996081053323, 177.69807681105263, 40.55368253413858, 10.808088080509918]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.28996081053323   # = k1, unit DC gain
+  rho: 0.10362880999184529
+  poles: [{re: -1.029442301561523, im: 4.308931687216808}, -0.3475254713016396, -8.398756740775543]
+  k: [57.28589239401302, 177.6696001055629, 40.55301141304591, 10.805166815200227]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.28589239401302   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper_equilibrium: torque_peak ≤ 0.09769592512438037, status ok
+# Pareto point 11 of tune_paper_equilibrium: torque_peak ≤ 0.09769592482477768, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_11
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10559498322365751
-  poles: [{re: -0.9882588046735497, im: 4.402870382081606}, -0.32312439065314, -8.427785048772046]
-  k: [55.45005535438696, 183.56784279954798, 40.381472579691966, 10.727427048772284]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 55.45005535438696   # = k1, unit DC gain
+  rho: 0.10192003293564017
+  poles: [{re: -0.9886233943820816, im: 4.404993770579719}, -0.32311512039091816, -8.415130058442696]
+  k: [55.41801718761793, 183.47344562166884, 40.37806931598732, 10.715491967597776]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.41801718761793   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 12 of tune_paper_equilibrium: torque_peak ≤ 0.11270626371077115, status not_converged
+# Pareto point 12 of tune_paper_equilibrium: torque_peak ≤ 0.11270626348071919, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_12
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1067414910292186
-  poles: [{re: -0.9382647129130252, im: 4.480287468966897}, -0.2960732426844741, -8.612106687220454]
-  k: [53.4270670984782, 191.44071496138793, 40.2195925983292, 10.784709355730978]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.4270670984782   # = k1, unit DC gain
+  rho: 0.10000410434094371
+  poles: [{re: -0.9369182510746711, im: 4.466144438698804}, -0.2958746383343591, -8.692244458015146]
+  k: [53.5561427109101, 191.990106792889, 40.23834229025142, 10.861955598498847]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.5561427109101   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.13002284244168427, status ok
+# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.13002284230962755, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.8780518814409379, im: 4.486444590741204}, -0.2755638534251563, -9.266205712085043]
-  k: [53.364570828036115, 203.8990608833614, 40.20892896348955, 11.297873328392075]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.364570828036115   # = k1, unit DC gain
+  rho: 0.10017034824281655
+  poles: [{re: -0.8780517722042505, im: 4.486437301024315}, -0.27556383804956397, -9.266243438666997]
+  k: [53.36461760998472, 203.899240506624, 40.20893775565881, 11.297910821125061]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.36461760998472   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

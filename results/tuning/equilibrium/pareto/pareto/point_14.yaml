@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.14999999999999444, status ok
+# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.15000000000147637, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.8228037333745942, im: 4.55475125133283}, -0.27360724684885884, -9.579501600993744]
-  k: [56.14951806827881, 215.3940066521172, 40.25813549510757, 11.498716314591793]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.14951806827881   # = k1, unit DC gain
+  rho: 0.10000000000000028
+  poles: [{re: -0.8228037334105217, im: 4.5547512512551895}, -0.2736072468483295, -9.579501601525209]
+  k: [56.14951806958645, 215.39400665752436, 40.258135496181474, 11.498716315194583]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951806958645   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

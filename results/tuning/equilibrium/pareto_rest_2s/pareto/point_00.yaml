@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper_equilibrium: torque_peak ≤ 0.02084328925938582, status ok
+# Pareto point 0 of tune_paper_equilibrium: torque_peak ≤ 0.020843289787469292, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_00
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.6228629734280808, im: 4.007916929988791}, -0.5003933332033803, -6.494446650434976]
-  k: [60.76136326569432, 141.33098733546757, 44.65019378393923, 10.240565930494519]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 60.76136326569432   # = k1, unit DC gain
+  poles: [{re: -1.62286321201593, im: 4.0079172536124705}, -0.500393372864604, -6.49444441692709]
+  k: [60.761358132066626, 141.3309686382913, 44.65019250953055, 10.240564213823554]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 60.761358132066626   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 1 of tune_paper_equilibrium: torque_peak ≤ 0.02371790054710356, status ok
+# Pareto point 1 of tune_paper_equilibrium: torque_peak ≤ 0.023718188470607103, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_01
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.6583819845301777, im: 4.04333504301168}, -0.6312396200236474, -5.860727781213962]
-  k: [70.65642049415757, 136.2591625939165, 44.330636219075345, 9.808731370297965]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 70.65642049415757   # = k1, unit DC gain
+  poles: [{re: -1.6583858568613237, im: 4.043338184528579}, -0.6312532713682288, -5.860666068138229]
+  k: [70.6573460050194, 136.25865778208131, 44.3306063856576, 9.808691053229106]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 70.6573460050194   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

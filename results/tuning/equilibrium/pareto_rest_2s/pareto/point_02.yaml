@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper_equilibrium: torque_peak ≤ 0.026988965098633938, status ok
+# Pareto point 2 of tune_paper_equilibrium: torque_peak ≤ 0.026989619684002025, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.713972657687553, im: 4.099093885861947}, -0.8027428319948395, -5.073742484963155]
-  k: [80.40036324393675, 129.9651383450818, 43.957453680739945, 9.304430632333101]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 80.40036324393675   # = k1, unit DC gain
+  rho: 0.10000000000000082
+  poles: [{re: -1.7139835872976377, im: 4.099103980048382}, -0.8027817176234713, -5.073589415409934]
+  k: [80.4023218568069, 129.96393490288648, 43.95738535197098, 9.304338307628681]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 80.4023218568069   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

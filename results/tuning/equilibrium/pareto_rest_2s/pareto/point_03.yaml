@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.03071115993798337, status ok
+# Pareto point 3 of tune_paper_equilibrium: torque_peak ≤ 0.030712276849886425, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000001641551
-  poles: [{re: -1.783810310950381, im: 4.183106302273415}, -1.0662879578919924, -4.113296096996731]
-  k: [90.70318166442905, 122.76308482351571, 43.545106544133574, 8.747204676789485]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 90.70318166442905   # = k1, unit DC gain
+  rho: 0.10000000000011328
+  poles: [{re: -1.7838311982684067, im: 4.183133173399079}, -1.0663863964735156, -4.112996096233935]
+  k: [90.70625216296773, 122.76095322204962, 43.544988132593566, 8.747044889244265]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 90.70625216296773   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper_equilibrium: torque_peak ≤ 0.03494670289466321, status ok
+# Pareto point 4 of tune_paper_equilibrium: torque_peak ≤ 0.034948397211509184, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000005225736
-  poles: [{re: -1.8558906284380794, im: 4.33825728383859}, -1.6928223298465617, -2.6847702982745933]
-  k: [101.18996241472247, 114.33570049127928, 43.058311664230274, 8.089373884997315]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 101.18996241472247   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -1.8559100625614169, im: 4.338345699612027}, -1.6933715369354618, -2.6838941716799556]
+  k: [101.19357392028226, 114.33223828583488, 43.05809851837747, 8.08908583373825]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 101.19357392028226   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

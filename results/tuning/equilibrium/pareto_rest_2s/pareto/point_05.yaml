@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper_equilibrium: torque_peak ≤ 0.039766392597154886, status ok
+# Pareto point 5 of tune_paper_equilibrium: torque_peak ≤ 0.03976880234647727, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_05
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -1.770664592959454, im: 4.7163291280135065}, {re: -1.8500710456304554, im: 0.7250283810473471}]
-  k: [100.20723376095017, 107.88864320328621, 42.43086375154251, 7.241471277179819]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 100.20723376095017   # = k1, unit DC gain
+  poles: [{re: -1.7931945535349145, im: 4.661185168159678}, {re: -1.890238651962191, im: 0.705606110842772}]
+  k: [101.53673171868506, 108.89316524960586, 42.571338646048666, 7.366866410994211]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 101.53673171868506   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

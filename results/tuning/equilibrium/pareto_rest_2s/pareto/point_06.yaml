@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper_equilibrium: torque_peak ≤ 0.04525079189752544, status ok
+# Pareto point 6 of tune_paper_equilibrium: torque_peak ≤ 0.045254082197289956, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_06
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000000026
-  poles: [{re: -1.6287555403268108, im: 4.975109205017707}, {re: -1.701320886462569, im: 0.7858090610775788}]
-  k: [96.24449007845206, 104.68822964269285, 42.000688129981135, 6.66015285357876]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 96.24449007845206   # = k1, unit DC gain
+  rho: 0.10190582470836959
+  poles: [{re: -1.6283858142933705, im: 4.975815208893251}, {re: -1.7008173706569532, im: 0.7860611203728528}]
+  k: [96.22883916568773, 104.6735482361259, 41.99939668286165, 6.658406369900647]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 96.22883916568773   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

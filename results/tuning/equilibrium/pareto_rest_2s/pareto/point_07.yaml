@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper_equilibrium: torque_peak ≤ 0.051491574508562635, status ok
+# Pareto point 7 of tune_paper_equilibrium: torque_peak ≤ 0.05149594241427999, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -1.4790391964366718, im: 5.174668171513284}, {re: -1.5990748265987986, im: 0.8035038539691973}]
-  k: [92.76420227629248, 102.10731321899269, 41.62778376057319, 6.156228046070941]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 92.76420227629248   # = k1, unit DC gain
+  rho: 0.10360690740500282
+  poles: [{re: -1.4788351262804886, im: 5.175376006710536}, {re: -1.598199349230372, im: 0.8041013844002495}]
+  k: [92.73246674486465, 102.07134013128261, 41.62618368359287, 6.1540689510217215]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 92.73246674486465   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

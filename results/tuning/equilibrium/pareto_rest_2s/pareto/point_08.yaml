@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper_equilibrium: torque_peak ≤ 0.05859305736295521, status ok
+# Pareto point 8 of tune_paper_equilibrium: torque_peak ≤ 0.058598737536514345, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_08
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10050221568274241
-  poles: [{re: -1.3262153344184386, im: 5.336553905251922}, {re: -1.5249354840677207, im: 0.7995284638229389}]
-  k: [89.64478855067253, 100.08453743212415, 41.29189998381573, 5.702301636972319]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 89.64478855067253   # = k1, unit DC gain
+  rho: 0.10069384513111566
+  poles: [{re: -1.3259394298746232, im: 5.336704895863322}, {re: -1.5250349306771083, im: 0.7993358415178723}]
+  k: [89.64725578634491, 100.09158669778368, 41.291619630631764, 5.701948721103463]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 89.64725578634491   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

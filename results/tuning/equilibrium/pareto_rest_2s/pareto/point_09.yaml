@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper_equilibrium: torque_peak ≤ 0.06667394430845489, status ok
+# Pareto point 9 of tune_paper_equilibrium: torque_peak ≤ 0.06668121564313946, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10303222317747947
-  poles: [{re: -1.1760713086975798, im: 5.467570267394697}, {re: -1.4743976944761477, im: 0.7794603884546274}]
-  k: [86.99537125095445, 98.77312053356331, 40.9948627150196, 5.3009380063474545]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 86.99537125095445   # = k1, unit DC gain
+  rho: 0.10313096227348631
+  poles: [{re: -1.1758875005681317, im: 5.467848425280034}, {re: -1.474061636292045, im: 0.7796388971580781}]
+  k: [86.98034089101023, 98.75709322925928, 40.994094946110856, 5.299898273720354]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 86.98034089101023   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

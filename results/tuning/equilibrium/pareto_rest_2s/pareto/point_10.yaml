@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper_equilibrium: torque_peak ≤ 0.07586931028551355, status ok
+# Pareto point 10 of tune_paper_equilibrium: torque_peak ≤ 0.07587850364312392, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.12639265939387007
-  poles: [{re: -1.033668438480982, im: 5.5737386665543704}, {re: -1.442049186770937, im: 0.7478198944305582}]
-  k: [84.79601192183549, 98.13576232556784, 40.736176539737, 4.951435250503838]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 84.79601192183549   # = k1, unit DC gain
+  rho: 0.12402546284057511
+  poles: [{re: -1.0333279508693867, im: 5.573469572669349}, {re: -1.443273031182256, im: 0.7467429768340959}]
+  k: [84.84798515837524, 98.20590326155867, 40.737489302934485, 4.953201964103285]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 84.84798515837524   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper_equilibrium: torque_peak ≤ 0.08633285915364088, status ok
+# Pareto point 11 of tune_paper_equilibrium: torque_peak ≤ 0.08634436639446505, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_11
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10014222297845088
-  poles: [{re: -0.6144150175441103, im: 5.98154388882412}, {re: -0.6814453002055111, im: 0.8334038565270558}]
-  k: [41.90269410537127, 50.70130865924183, 38.99006369728374, 2.591720635499243]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 41.90269410537127   # = k1, unit DC gain
+  rho: 0.10002774615377075
+  poles: [{re: -0.6139933479743644, im: 5.981709381213718}, {re: -0.6811794966022275, im: 0.8333804738825228}]
+  k: [41.889883044475724, 50.682609233023186, 38.989322192258065, 2.590345689153184]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 41.889883044475724   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 12 of tune_paper_equilibrium: torque_peak ≤ 0.09823949290686429, status ok
+# Pareto point 12 of tune_paper_equilibrium: torque_peak ≤ 0.09825377742194352, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_12
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.47412919178129026, im: 6.01197612134245}, {re: -0.70625688046495, im: 0.7824731421958536}]
-  k: [40.40786732633496, 52.42480098632664, 38.819146389252204, 2.3607721444924805]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 40.40786732633496   # = k1, unit DC gain
+  rho: 0.10055037746646737
+  poles: [{re: -0.473900797786073, im: 6.012072140988316}, {re: -0.7060125476718129, im: 0.7823560071850973}]
+  k: [40.3896932873552, 52.40734508381258, 38.81844767239336, 2.3598266909157717]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 40.3896932873552   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

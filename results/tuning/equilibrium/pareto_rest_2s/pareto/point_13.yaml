@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.11178823522365451, status ok
+# Pareto point 13 of tune_paper_equilibrium: torque_peak ≤ 0.11180584421197003, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.35273216790000406, im: 6.038500327199501}, {re: -0.7287197495166251, im: 0.724992160024947}]
-  k: [38.66046857513129, 54.07008580222548, 38.672723877447325, 2.1629038348332585]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 38.66046857513129   # = k1, unit DC gain
+  rho: 0.10000000000000259
+  poles: [{re: -0.35273553890828, im: 6.038433613014953}, {re: -0.7292689294736994, im: 0.7250167638062185}]
+  k: [38.69022024179331, 54.109697973783405, 38.67354161388136, 2.164008936763959]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 38.69022024179331   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

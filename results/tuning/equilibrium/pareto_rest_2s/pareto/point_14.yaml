@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.1272055582195084, status ok
+# Pareto point 14 of tune_paper_equilibrium: torque_peak ≤ 0.12722713699106591, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000053428947
-  poles: [{re: -0.30361289173968875, im: 6.064661508955637}, {re: -0.5894608687867734, im: 0.6768928809014519}]
-  k: [29.706098001881866, 43.95876628316025, 38.39381977004349, 1.7861475210529243]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 29.706098001881866   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.3036139341556657, im: 6.064673686498363}, {re: -0.5893366151619469, im: 0.6768195281122118}]
+  k: [29.697155426336767, 43.9496305340875, 38.39357389740891, 1.7859010986352253]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 29.697155426336767   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}
