@@ -69,12 +69,14 @@ void pareto_counters(benchmark::State& st, const ParetoResult& r) {
   st.counters["evaluations"] = double(r.evaluations);
 }
 
-void BM_evaluation_dopri5_dense(benchmark::State& st) {
-  const TuneProblem& p = paper_dense();
+// One DOPRI5 evaluation of the paper's design on problem `p` (one start).
+void evaluation_bench(benchmark::State& st, const TuneProblem& p) {
   const Design d = p.design.decode_unit(paper_u());
   for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
   st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
+
+void BM_evaluation_dopri5_dense(benchmark::State& st) { evaluation_bench(st, paper_dense()); }
 
 // One evaluation of the paper's design on the new tune_paper (8 starts × 100 s); the counter
 // per_start is its CPU time divided by the number of starts.
@@ -132,12 +134,7 @@ void BM_paper_tune_nlopt_dense(benchmark::State& st) {
   }
 }
 
-void BM_evaluation_dopri5(benchmark::State& st) {
-  const TuneProblem& p = paper();
-  const Design d = p.design.decode_unit(paper_u());
-  for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
-}
+void BM_evaluation_dopri5(benchmark::State& st) { evaluation_bench(st, paper()); }
 
 void BM_evaluation_rk4_values(benchmark::State& st) {
   const TuneProblem& p = paper();

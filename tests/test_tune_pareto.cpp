@@ -21,6 +21,17 @@ using namespace gts;
 using namespace gts::tune;
 namespace fs = std::filesystem;
 
+namespace {
+// Point i of a front written by write_pareto_outputs into `dir`, re-simulated through the
+// simulate parser and simulator.
+Metrics rerun_point(const fs::path& dir, size_t i) {
+  std::ostringstream nm;
+  nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
+  const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
+  return compute_metrics(pf.sim, simulate(pf.sim), pf.metrics);
+}
+}  // namespace
+
 TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][pareto]") {
   // The levels come from the payoff table (no torque_min/torque_max override).
   const TuneProblem p = test::short_paper({"pareto.enabled=true", "pareto.levels=15"});
@@ -116,11 +127,8 @@ TEST_CASE("Pareto front over the rest time constant: accuracy at rest against th
   fs::remove_all(dir);
   write_pareto_outputs(dir.string(), p, r, "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {
-    std::ostringstream nm;
-    nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
-    const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
-    const Metrics m = compute_metrics(pf.sim, simulate(pf.sim), pf.metrics);
-    INFO(nm.str());
+    const Metrics m = rerun_point(dir, i);
+    INFO("point " << i);
     CHECK(m.steady_state_error_worst.value() ==
           Approx(r.points[i].result.best.metric(TuneMetric::steady_state_error_worst)).epsilon(1e-9));
   }
@@ -161,12 +169,9 @@ TEST_CASE("Pareto front of the window error: every point reruns to its window er
   fs::remove_all(dir);
   write_pareto_outputs(dir.string(), p, r, "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {
-    std::ostringstream nm;
-    nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";
-    const ProblemFile pf = load_problem((dir / "pareto" / nm.str()).string());
-    const Metrics m = compute_metrics(pf.sim, simulate(pf.sim), pf.metrics);
+    const Metrics m = rerun_point(dir, i);
     const ScenarioEvaluation& se = r.points[i].result.best.scenarios.front();
-    INFO(nm.str());
+    INFO("point " << i);
     REQUIRE(m.window_error.size() == 1);
     CHECK(m.window_error[0].value == Approx(se.window_error).epsilon(1e-9));
     CHECK(m.torque_peak == Approx(se.metrics.torque_peak).epsilon(1e-9));

@@ -6,8 +6,8 @@
 
 #include "analysis/contact_stability.hpp"
 #include "analysis/finite_time_metrics.hpp"
-#include "model/errors.hpp"
 #include "analysis/rest_analysis.hpp"
+#include "model/errors.hpp"
 
 namespace gts::tune {
 
