@@ -24,12 +24,16 @@ run tune embedded:tune_paper_equilibrium --out $TOP/equilibrium
 #    The minimax objective leaves the error at 4 s and at rest equal; with the error at 100 s
 #    added to it, the tune trades a little at 4 s for less at rest.
 run tune --set "objective={window_error: 1, error_at: 1}" --set error_time=100 --no-plots --out $TOP/window_plus_rest
-/usr/bin/python3 scripts/tuning_error_vs_time.py "$GTS" $TOP $TOP/report.json \
-  "paper=$TOP/report.json" "finite-time optimum=$TOP/report.json" "equilibrium optimum=$TOP/equilibrium/report.json" \
-  "window + error at 100 s=$TOP/window_plus_rest/report.json" \
-  "margins=$TOP/equilibrium/margins/report.json" > /dev/null
+# The headlines read the margins design of equilibrium/margins: written after its run (below),
+# or from the committed one when the equilibrium studies are skipped.
+headlines() {
+  /usr/bin/python3 scripts/tuning_error_vs_time.py "$GTS" $TOP $TOP/report.json \
+    "paper=$TOP/report.json" "finite-time optimum=$TOP/report.json" "equilibrium optimum=$TOP/equilibrium/report.json" \
+    "window + error at 100 s=$TOP/window_plus_rest/report.json" \
+    "margins=$TOP/equilibrium/margins/report.json" > /dev/null
+}
 run verify --design $TOP/design.yaml --scenarios 1 --out $TOP/verify
-if [ "${EQUILIBRIUM:-1}" = 0 ]; then exit 0; fi
+if [ "${EQUILIBRIUM:-1}" = 0 ]; then headlines; exit 0; fi
 OUT=$TOP/equilibrium
 E=embedded:tune_paper_equilibrium
 # 1. The equilibrium tune (NLopt; run in C above), the same problem with Ipopt; then
@@ -111,3 +115,5 @@ run verify --design $OUT/margins/design.yaml --scenarios 1 --out $OUT/margins/ve
 bash scripts/tuning_hunting_plot.sh "$GTS"
 /usr/bin/python3 scripts/tuning_summary.py $OUT > $OUT/summary.md
 echo "wrote $OUT/summary.md, $OUT/hunting.md, $OUT/hunting.png" >&2
+headlines
+echo "wrote $TOP/headlines.md, $TOP/error_vs_time.png" >&2
