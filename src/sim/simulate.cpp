@@ -24,6 +24,7 @@ namespace {
 struct Recorder {
   const ClosedLoop& loop;
   Trajectory& tr;
+  ClosedLoop::State mid{};  // the dense output at a step's midpoint (scratch, no allocation)
   void sample(double t, const ClosedLoop::State& x, int) {
     tr.t.push_back(t);
     tr.ref.push_back(loop.reference(t));
@@ -43,7 +44,6 @@ struct Recorder {
     d.eval(0.5 * s_end, mid);
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(d.t0 + 0.5 * s_end * d.h, mid)));
   }
-  ClosedLoop::State mid;
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
     tr.events.push_back({t, from, to, x[3] - p.N0 * x[1]});

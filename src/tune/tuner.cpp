@@ -14,26 +14,24 @@ TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
   Stopwatch clock;
   TuneProblem p = problem;
   resolve_baseline_limits(p);  // vs_baseline limits: the baseline's metrics per start
+  // The report holds designs as gts simulate of design.yaml sees them: on simulation.output_dt
+  // (the evaluations of the solvers may run on solver.eval_output_dt; the torque peak and iae
+  // use the grid).
+  TuneProblem fine = p;
+  fine.solver.eval_output_dt = 0.0;
   TuneResult res;
   BestTracker tracker;
-  res.baseline = evaluate_design(p, baseline_design(p));
+  res.baseline = evaluate_design(fine, baseline_design(p));
   res.solver = p.solver.solver == SolverKind::ipopt ? solve_ipopt(p, control, tracker, start)
                                                      : solve_nlopt(p, control, tracker, start);
   if (const DesignEvaluation* b = tracker.best()) {
-    res.best = *b;
+    // The solvers' evaluation, or the same design again on the output grid.
+    res.best = p.solver.eval_output_dt > 0 ? evaluate_design(fine, b->design) : *b;
   } else {
     // Nothing could be evaluated (e.g. interrupted at once): report the starting design.
     const std::vector<double> v =
         start ? *start : p.initial_values ? *p.initial_values : p.design.center_values();
-    res.best = evaluate_design(p, p.design.decode(v));
-  }
-  // Evaluations ran on solver.eval_output_dt; the report holds the design as gts simulate of
-  // design.yaml sees it, on simulation.output_dt (the torque peak and iae use that grid).
-  if (p.solver.eval_output_dt > 0) {
-    TuneProblem fine = p;
-    fine.solver.eval_output_dt = 0.0;
-    res.baseline = evaluate_design(fine, res.baseline.design);
-    res.best = evaluate_design(fine, res.best.design);
+    res.best = evaluate_design(fine, p.design.decode(v));
   }
   res.status = res.solver.status;
   res.message = res.solver.message;
