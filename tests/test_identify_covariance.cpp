@@ -72,16 +72,17 @@ TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference
     for (int q = 0; q < 4; ++q) params.push_back(blocks[b] + q);
   for (int i = 0; i < 3; ++i) params.push_back(blocks.back() + i);
   std::vector<double> r0;
-  ms.evaluate(&r0, nullptr);
+  double cost = 0;
+  REQUIRE(ms.evaluate(&cost, &r0, nullptr));
   const int m = int(r0.size()), p = int(params.size());
   Eigen::MatrixXd J(m, p);
   for (int j = 0; j < p; ++j) {
     const double x = *params[j], h = 1e-6 * std::max(std::abs(x), 1e-3);
     std::vector<double> rp, rm;
     *params[j] = x + h;
-    ms.evaluate(&rp, nullptr);
+    REQUIRE(ms.evaluate(&cost, &rp, nullptr));
     *params[j] = x - h;
-    ms.evaluate(&rm, nullptr);
+    REQUIRE(ms.evaluate(&cost, &rm, nullptr));
     *params[j] = x;
     for (int i = 0; i < m; ++i) J(i, j) = (rp[i] - rm[i]) / (2 * h);
   }

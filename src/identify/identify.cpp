@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <optional>
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -195,6 +196,13 @@ class Fit {
                        std::vector<double>& out);
   LogFit log_fit(int li);
   LogFit validation_fit(const ExperimentLog& log);
+  // After a solve: the reason to stop early, when the user interrupted or the cost is no
+  // longer finite at the current estimates (Ceres then reports cost −1 and stops; nothing
+  // after it, least of all the covariance, can be computed). `what` names the stage.
+  std::optional<std::pair<Status, std::string>> stop_reason(const std::string& what);
+  // The result of a fit stopped early: the estimates reached, no standard errors; the log
+  // fits only when the model still evaluates (interrupted).
+  void finish_stopped(IdentifyResult& r, Status st, const std::string& msg);
 
   const std::vector<ExperimentLog>& logs_;
   const IdentifyOptions& o_;
@@ -243,7 +251,12 @@ void Fit::start_values(IdentifyResult& r) {
     double lo = f.lower, hi = f.upper;
     if (!std::isfinite(lo)) lo = positive_param(f.index) ? 1e-6 * std::abs(v) : 0.0;
     if (!std::isfinite(hi)) {
-      hi = HUGE_VAL;
+      // A positive parameter 1000× its nominal value (the plant: block) is a fit running away:
+      // an outlier in a log drives the stiffnesses up, and the RK4 sub-steps with them (hours
+      // instead of seconds). Not 1000× the start: an equation-error start is corrupted by the
+      // same outlier. The estimate then ends on this bound, which the report flags.
+      const double nominal = std::abs(plant_param(o_.plant, f.index));
+      hi = positive_param(f.index) && nominal > 0 ? 1e3 * std::max(nominal, std::abs(lo)) : HUGE_VAL;
       // A break point beyond every measured θ would switch its flank off: bound α_r by the
       // largest measured θ = θ_m − N0 θ_l and α_l by the largest −θ (when positive).
       if (f.index == 7 || f.index == 8) {
@@ -415,6 +428,9 @@ class ProgressCallback : public ceres::IterationCallback {
          << (s.step_is_successful ? "" : " (rejected)");
       o_.progress(os.str());
     }
+    // Ctrl-C: stop at this iterate (kept: TERMINATE_SUCCESSFULLY leaves the parameter blocks
+    // at the current estimates); Fit::stop_reason then reports status interrupted.
+    if (o_.interrupt && o_.interrupt->load()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
   }
 
@@ -689,6 +705,42 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   return f;
 }
 
+std::optional<std::pair<Status, std::string>> Fit::stop_reason(const std::string& what) {
+  if (o_.interrupt && o_.interrupt->load())
+    return std::make_pair(Status::interrupted,
+                          "interrupted in " + what +
+                              "; the estimates reached so far are kept (no standard errors)");
+  double cost = 0;
+  if (ms_->evaluate(&cost, nullptr, nullptr)) return std::nullopt;
+  std::ostringstream os;
+  os.precision(6);
+  os << what << ": the fit's cost is not finite at the estimates";
+  for (size_t i = 0; i < free_names_.size(); ++i)
+    os << (i ? ", " : " (") << free_names_[i] << " " << ms_->theta()[i];
+  os << "): the model's response overflows on these logs; check them for outliers, and the "
+        "initial values";
+  return std::make_pair(Status::failed, os.str());
+}
+
+void Fit::finish_stopped(IdentifyResult& r, Status st, const std::string& msg) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int P = int(free_idx_.size());
+  r.status = st;
+  r.message = msg;
+  r.plant = current_plant();
+  r.sigma2 = nan;
+  r.covariance = r.covariance_model = r.covariance_robust = r.correlation =
+      Eigen::MatrixXd::Constant(P, P, nan);
+  r.covariance_method = "none";
+  for (int i = 0; i < P; ++i) {
+    ParameterEstimate& e = r.estimates[i];
+    e.value = ms_->theta()[i];
+    e.std = e.std_model = e.std_robust = e.ci_low = e.ci_high = nan;
+  }
+  if (st == Status::interrupted)
+    for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
+}
+
 IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   const auto t0 = Clock::now();
   IdentifyResult r;
@@ -727,12 +779,22 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
              : std::max(1.0 / (std::max(p0.k_l, p0.k_r) * gap), 10.0 * std::log(2.0) / tau_rms);
 
   bool converged = false;
+  auto stopped = [&](const std::string& what) {
+    const auto why = stop_reason(what);
+    if (why) {
+      finish_stopped(r, why->first, why->second);
+      r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    }
+    return bool(why);
+  };
   // The segment states first, the parameters held at their initial guesses: the states then
   // start from a trajectory that fits the data, not from finite differences.
   ceres::Solver::Summary last = solve(0, true);
   r.iterations += std::max(0, int(last.iterations.size()) - 1);
+  if (stopped("the initial fit of the segment states")) return r;
   for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
     last = solve(stage);
+    if (stopped("stage " + std::to_string(stage) + " (rho " + std::to_string(rho_) + ")")) return r;
     RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
     // Re-estimate the encoder noise only once the smooth model is close to the hard one:
@@ -764,6 +826,7 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   if (hard_events()) {  // the final solve on the hard model (2), event-located RK4
     if (o_.reweight) reweight();
     last = solve(int(r.stages.size()), false, true);
+    if (stopped("the hard-model stage")) return r;
     const RhoStage rs = stage_summary(last, true);
     r.iterations += std::max(0, rs.iterations);
     r.stages.push_back(rs);
@@ -775,6 +838,7 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     }
   } else if (o_.reweight || o_.loss != LossType::none) {
     last = solve(int(r.stages.size()));
+    if (stopped("the final stage")) return r;
     const RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
     r.stages.push_back(rs);
@@ -796,6 +860,11 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   uo.cluster_segments = o_.cluster_segments;
   uo.threads = o_.threads;
   const UncertaintyResult u = parameter_uncertainty(*ms_, free_names_, uo);
+  if (!u.evaluated) {
+    finish_stopped(r, Status::failed, "covariance: " + u.note);
+    r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+    return r;
+  }
   r.sigma2 = u.sigma2;
   r.num_residuals = u.m;
   r.num_parameters = u.p;

@@ -1,6 +1,7 @@
 #pragma once
 // What to identify and how: the free parameters with initial guesses and bounds, and the
 // options of the multiple-shooting output-error fit (documented defaults).
+#include <atomic>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -112,6 +113,9 @@ struct IdentifyOptions {
 
   // Progress lines ("stage 2 rho=... iter 3 cost=...") for the CLI's stderr; may be empty.
   std::function<void(const std::string&)> progress;
+  // Set (by a signal handler) to stop at the next Levenberg–Marquardt iteration: the result
+  // then has status interrupted and the estimates reached so far. May be null.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 }  // namespace gts

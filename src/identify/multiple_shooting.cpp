@@ -80,14 +80,14 @@ std::vector<double*> MultipleShooting::parameter_blocks() {
   return b;
 }
 
-double MultipleShooting::evaluate(std::vector<double>* residuals, ceres::CRSMatrix* jacobian) {
+bool MultipleShooting::evaluate(double* cost, std::vector<double>* residuals,
+                                ceres::CRSMatrix* jacobian) {
   ceres::Problem::EvaluateOptions eo;
   eo.parameter_blocks = parameter_blocks();
   eo.apply_loss_function = true;
   eo.num_threads = 1;
-  double cost = 0.0;
-  problem_->Evaluate(eo, &cost, residuals, nullptr, jacobian);
-  return cost;
+  *cost = 0.0;
+  return problem_->Evaluate(eo, cost, residuals, nullptr, jacobian) && std::isfinite(*cost);
 }
 
 ceres::Solver::Summary MultipleShooting::solve(const ceres::Solver::Options& options) {

@@ -42,8 +42,9 @@ class MultipleShooting {
   std::vector<double*> parameter_blocks();
 
   // Total cost ½‖r‖², and optionally the residuals and the Jacobian (columns in the order
-  // of parameter_blocks()).
-  double evaluate(std::vector<double>* residuals, ceres::CRSMatrix* jacobian);
+  // of parameter_blocks()). False when a segment could not be evaluated (its state or
+  // residuals turned non-finite): *cost, residuals and jacobian are then meaningless.
+  bool evaluate(double* cost, std::vector<double>* residuals, ceres::CRSMatrix* jacobian);
 
   ceres::Solver::Summary solve(const ceres::Solver::Options& options);
 

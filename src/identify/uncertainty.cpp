@@ -49,9 +49,20 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
   const int nx = 4 * ms.num_segments();
   std::vector<double> res;
   ceres::CRSMatrix Jc;
-  const double cost = ms.evaluate(&res, &Jc);
+  double cost = 0;
+  const bool evaluated = ms.evaluate(&cost, &res, &Jc);
   u.m = long(res.size());
   u.p = long(nx + P);
+  if (!evaluated || Jc.num_cols != nx + P ||
+      !std::all_of(Jc.values.begin(), Jc.values.end(), [](double v) { return std::isfinite(v); })) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    u.evaluated = false;
+    u.identifiable = false;
+    u.note = "the residuals or their Jacobian are not finite at the estimate";
+    u.information = u.covariance_model = u.covariance_robust = Eigen::MatrixXd::Constant(P, P, nan);
+    u.sigma2 = nan;
+    return u;
+  }
   u.sigma2 = 2.0 * cost / double(std::max<long>(1, u.m - u.p));
 
   // Schur complement of H = JᵀJ onto the free parameters.

@@ -41,6 +41,9 @@ struct UncertaintyOptions {
 };
 
 struct UncertaintyResult {
+  // False when the residuals or their Jacobian could not be evaluated (non-finite) at the
+  // estimate: nothing else is then computed (covariances NaN).
+  bool evaluated = true;
   bool identifiable = true;
   std::vector<int> not_identifiable;  // positions in the free vector
   std::string note;                   // the null directions, as text

@@ -218,13 +218,55 @@ const std::vector<std::string>& log_optional_columns() {
   return v;
 }
 
-SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows) {
+namespace {
+
+// Every value of `tab` within `lim`, and every angle step within max_speed · Δt.
+void check_plausible(const CsvTable& tab, const LogPlausibility& lim) {
+  auto fail = [&](size_t i, const std::string& col, const std::string& why) {
+    const auto j = size_t(std::find(tab.header.begin(), tab.header.end(), col) - tab.header.begin());
+    throw InputError(tab.source + ":" + std::to_string(tab.lines[i]) + ": row " +
+                     std::to_string(i + 1) + ", column '" + col + "' (" + std::to_string(j + 1) +
+                     "): " + why + " (not physically plausible; a corrupt cell?)");
+  };
+  auto bound = [&](const std::string& col, double max, const char* unit) {
+    if (!tab.has(col)) return;
+    const auto& v = tab.column(col);
+    for (size_t i = 0; i < v.size(); ++i)
+      if (!(std::abs(v[i]) <= max))
+        fail(i, col, format_shortest(v[i]) + " " + unit + " exceeds |" + col + "| <= " +
+                         format_shortest(max) + " " + unit);
+  };
+  bound("t", lim.max_abs_time, "s");
+  bound("tau", lim.max_abs_torque, "N·m");
+  bound("theta_m", lim.max_abs_angle, "rad");
+  bound("theta_l", lim.max_abs_angle, "rad");
+  bound("omega_m", lim.max_speed, "rad/s");
+  bound("omega_l", lim.max_speed, "rad/s");
+  const auto& t = tab.column("t");
+  for (const char* col : {"theta_m", "theta_l"}) {
+    const auto& th = tab.column(col);
+    for (size_t i = 1; i < th.size(); ++i) {
+      const double speed = std::abs(th[i] - th[i - 1]) / (t[i] - t[i - 1]);
+      if (!(speed <= lim.max_speed))
+        fail(i, col, format_shortest(th[i]) + " rad after " + format_shortest(th[i - 1]) +
+                         " rad in " + format_shortest(t[i] - t[i - 1]) + " s is a speed of " +
+                         format_shortest(speed) + " rad/s, beyond " + format_shortest(lim.max_speed) +
+                         " rad/s");
+    }
+  }
+}
+
+}  // namespace
+
+SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows,
+                    const LogPlausibility& limits) {
   CsvReadOptions opt;
   opt.required = log_required_columns();
   opt.optional = log_optional_columns();
   opt.min_rows = std::max<size_t>(min_rows, 1);
   opt.increasing = "t";
   const CsvTable tab = parse_csv(text, source, opt);
+  check_plausible(tab, limits);
   SensorLog log;
   log.source = source;
   log.t = tab.column("t");

@@ -76,11 +76,23 @@ struct SensorLog {
   bool has_omega_l() const { return !omega_l.empty(); }
 };
 
+// Physical plausibility of a log (checked by parse_log, every value and every step between
+// rows): bounds no real geared axis reaches, so that one corrupt cell (1e308, 1e20) is named
+// as bad input instead of driving a fit into overflow or into hours of RK4 sub-steps.
+struct LogPlausibility {
+  double max_abs_time = 1e9;    // |t| [s] (31 years)
+  double max_abs_torque = 1e7;  // |tau| [N·m] (ten times the largest industrial gearboxes)
+  double max_abs_angle = 1e9;   // |theta_m|, |theta_l| [rad] (1.6e8 revolutions)
+  double max_speed = 1e5;       // |omega|, and |Δθ/Δt| between rows [rad/s] (≈ 10^6 rpm)
+};
+
 // Column names of logs (DESIGN.md).
 const std::vector<std::string>& log_required_columns();  // t, tau, theta_m, theta_l
 const std::vector<std::string>& log_optional_columns();  // omega_m, omega_l
 
-SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows = 2);
+// Throws InputError naming file, line, row and column of a value beyond `limits`.
+SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows = 2,
+                    const LogPlausibility& limits = {});
 SensorLog read_log(const std::string& path, size_t min_rows = 2);
 
 }  // namespace gts

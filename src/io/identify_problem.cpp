@@ -1,5 +1,6 @@
 #include "io/identify_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -46,7 +47,8 @@ const std::vector<IdKey>& id_keys() {
       {"free.<name>.lower", "physical", "SI",
        "lower bound (0 for c, alpha; 1e-6·initial for J, N0, k)"},
       {"free.<name>.upper", "none", "SI",
-       "upper bound (alpha_r: max measured theta, alpha_l: max −theta)"},
+       "upper bound (J_m, J_l, N0, k_l, k_r: 1000 × the plant: value; alpha_r: max measured theta, "
+       "alpha_l: max −theta)"},
       {"model", "smooth", "",
        "final model: smooth (continuation in rho ends on T_s (3), hard (2) checked) or "
        "hard_events (continuation until rho.events_switch, then the hard deadzone (2) "
@@ -105,7 +107,7 @@ const std::vector<IdKey>& id_keys() {
 void check_unique_keys(const YNode& n) {
   std::set<std::string> seen;
   for (const auto& kv : n.node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = n.key_name(kv.first);
     if (!seen.insert(k).second) n.child(k).fail("key '" + k + "' appears twice");
   }
 }
@@ -162,6 +164,8 @@ std::vector<std::string> parse_free_list(const std::string& csv) {
       for (const auto& n : plant_param_names()) all += (all.empty() ? "" : ", ") + n;
       throw InputError("--free: '" + item + "' is not a plant parameter (one of " + all + ")");
     }
+    if (std::find(out.begin(), out.end(), item) != out.end())
+      throw InputError("--free " + csv + ": '" + item + "' appears twice");
     out.push_back(item);
   }
   if (out.empty())
@@ -173,8 +177,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
                                        const std::string& base_dir) {
   IdentifyProblem pb;
   check(root, {"name", "description", "plant", "identify"});
-  pb.name = file_stem;
-  root.get("name", pb.name);
+  pb.name = problem_name(root, file_stem);
   root.get("description", pb.description);
   pb.base_dir = base_dir;
   if (!root.has("plant")) root.fail("missing block 'plant' (the nine plant parameters)");
@@ -248,7 +251,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   } else if (free.is_map()) {
     check_unique_keys(free);
     for (const auto& kv : free.node) {
-      const std::string name = kv.first.as<std::string>();
+      const std::string name = free.key_name(kv.first);
       add_free(free.child(name), name, free.child(name));
     }
   } else {

@@ -24,7 +24,7 @@ void check_block(const YNode& n, const std::string& section, const std::string& 
   n.check_keys(keys_under(section, variant));
   std::set<std::string> seen;
   for (const auto& kv : n.node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = n.key_name(kv.first);
     if (!seen.insert(k).second) {
       YNode dup{kv.first, n.file, n.path.empty() ? k : n.path + "." + k};
       dup.fail("key '" + k + "' appears twice");
@@ -131,14 +131,6 @@ YAML::Node without_marks(const YAML::Node& n) {
 std::string override_path(const std::string& a) {
   const auto eq = a.find('=');
   return eq == std::string::npos ? a : a.substr(0, eq);
-}
-
-bool safe_name(const std::string& s) {
-  if (s.empty() || s == "." || s == "..") return false;
-  for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
-      return false;
-  return true;
 }
 
 }  // namespace
@@ -434,13 +426,7 @@ ProblemFile parse_problem(const YNode& root, const std::string& file_stem, const
   check_block(root, "");
   ProblemFile pf;
   pf.base_dir = base_dir;
-  pf.name = file_stem;
-  if (root.has("name")) pf.name = root.child("name").as_string();
-  if (!safe_name(pf.name)) {
-    const YNode n = root.has("name") ? root.child("name") : root;
-    n.fail("problem name '" + pf.name +
-           "' is not usable as a folder name (letters, digits, '_', '-', '.' only)");
-  }
+  pf.name = problem_name(root, file_stem);
   if (root.has("description")) pf.description = root.child("description").as_string();
 
   SimulationProblem& pb = pf.sim;
@@ -501,6 +487,7 @@ YNode load_yaml_with_overrides(const std::string& text, const std::string& file,
     }
     cur[keys.back()] = without_marks(cur[keys.back()]);
   }
+  if (!overrides.empty()) check_yaml_tree(root);  // a --set value may hold a list as key
   return root;
 }
 

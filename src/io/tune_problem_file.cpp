@@ -125,7 +125,7 @@ void check(const YNode& n, const std::string& section) {
   n.check_keys(keys_of(section));
   std::set<std::string> seen;
   for (const auto& kv : n.node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = n.key_name(kv.first);
     if (!seen.insert(k).second) {
       YNode dup{kv.first, n.file, n.path.empty() ? k : n.path + "." + k};
       dup.fail("key '" + k + "' appears twice");
@@ -184,7 +184,7 @@ PlantParams scaled_plant(const PlantParams& nominal, const YNode& n) {
   if (!n.is_map()) n.fail("expected a mapping of factors, e.g. {alpha_l: 2}");
   PlantParams p = nominal;
   for (const auto& kv : n.node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = n.key_name(kv.first);
     const int i = plant_param_index(k);
     if (i < 0) n.child(k).fail("unknown plant parameter '" + k + "'");
     plant_param(p, i) *= read_positive(n.child(k), "a scale factor");
@@ -325,8 +325,7 @@ std::vector<std::pair<std::string, PlantState<double>>> read_initial_states(cons
 TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) {
   check(root, "");
   TuneProblem p;
-  p.name = file_stem;
-  root.get("name", p.name);
+  p.name = problem_name(root, file_stem);
   root.get("description", p.description);
   if (!root.has("plant")) root.fail("missing required block 'plant'");
   p.plant = parse_plant(root.child("plant"));
@@ -398,7 +397,7 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
   const YNode ob = root.child("objective");
   if (!ob.is_map()) ob.fail("expected a mapping metric: weight");
   for (const auto& kv : ob.node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = ob.key_name(kv.first);
     const auto m = tune_metric_from_string(k);
     if (!m) ob.child(k).fail("unknown metric '" + k + "'");
     p.objective.push_back({*m, read_positive(ob.child(k), "a weight")});
@@ -409,7 +408,7 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     const YNode cs = root.child("constraints");
     if (!cs.is_map()) cs.fail("expected a mapping metric: {max: L} or {min: L}");
     for (const auto& kv : cs.node) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = cs.key_name(kv.first);
       const YNode ck = cs.child(k);
       if (!ck.defined()) continue;  // removed with --set constraints.<metric>=~
       const auto m = tune_metric_from_string(k);

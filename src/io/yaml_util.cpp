@@ -1,5 +1,6 @@
 #include "io/yaml_util.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -50,10 +51,16 @@ void YNode::fail(const std::string& msg) const {
   throw InputError(os.str());
 }
 
+std::string YNode::key_name(const YAML::Node& key) const {
+  if (!key.IsScalar())
+    YNode{key, file, path}.fail("a key must be a plain name, not a list or mapping");
+  return key.Scalar();
+}
+
 void YNode::check_keys(const std::vector<std::string>& allowed) const {
   if (!node.IsMap()) fail("expected a mapping of keys, got " + scalar_text(node));
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = key_name(kv.first);
     bool ok = false;
     for (const auto& a : allowed) ok = ok || a == k;
     if (!ok) {
@@ -138,16 +145,61 @@ double YNode::require_double(const std::string& key) const {
   return child(key).as_double();
 }
 
+namespace {
+
+// Every mapping key of the tree is a plain scalar (a problem file names its keys; `? [a, b]`
+// would reach yaml-cpp's string conversion as an internal error), and the nesting is
+// shallow enough for the recursive walks of the parsers.
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path,
+                int depth) {
+  constexpr int kMaxDepth = 64;
+  const YNode here{n, file, path};
+  if (depth > kMaxDepth) here.fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        YNode{kv.first, file, path}.fail(
+            std::string("a key must be a plain name, got a ") +
+            (kv.first.IsSequence() ? "list" : kv.first.IsMap() ? "mapping" : "null") + " as key");
+      check_tree(kv.second, file, join_path(path, kv.first.Scalar()), depth + 1);
+    }
+  } else if (n.IsSequence()) {
+    for (size_t i = 0; i < n.size(); ++i)
+      check_tree(n[i], file, path + "[" + std::to_string(i) + "]", depth + 1);
+  }
+}
+
+}  // namespace
+
+std::string problem_name(const YNode& root, const std::string& file_stem) {
+  const std::string name = root.has("name") ? root.child("name").as_string() : file_stem;
+  bool ok = !name.empty() && name != "." && name != "..";
+  for (char c : name)
+    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.');
+  if (!ok)
+    (root.has("name") ? root.child("name") : root)
+        .fail("problem name '" + name +
+              "' is not usable as a folder name (letters, digits, '_', '-', '.' only)");
+  return name;
+}
+
+void check_yaml_tree(const YNode& root) { check_tree(root.node, root.file, root.path, 0); }
+
 YNode load_yaml_text(const std::string& text, const std::string& file) {
+  YAML::Node n;
   try {
-    YAML::Node n = YAML::Load(text);
-    return YNode{n, file, ""};
+    n = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     std::ostringstream os;
     os << file << ":" << e.mark.line + 1 << ":" << e.mark.column + 1
        << ": YAML syntax error: " << e.msg;
     throw InputError(os.str());
+  } catch (const YAML::Exception& e) {
+    throw InputError(file + ": cannot read the YAML: " + e.msg);
   }
+  YNode root{n, file, ""};
+  check_yaml_tree(root);
+  return root;
 }
 
 YNode load_yaml_file(const std::string& path) {

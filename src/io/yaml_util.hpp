@@ -32,6 +32,9 @@ struct YNode {
   void check_keys(std::initializer_list<const char*> allowed) const;
   void check_keys(const std::vector<std::string>& allowed) const;
 
+  // The text of a mapping key of this node; fails (InputError) when it is not a scalar.
+  std::string key_name(const YAML::Node& key) const;
+
   double as_double() const;          // finite number required
   long as_long() const;
   bool as_bool() const;
@@ -46,6 +49,15 @@ struct YNode {
   void get(const std::string& key, std::string& out) const;
   double require_double(const std::string& key) const;
 };
+
+// Rejects (InputError naming file, line and key path) a tree with a non-scalar mapping key
+// or nested deeper than 64 levels. load_yaml_text calls it; so must code that adds to a tree.
+void check_yaml_tree(const YNode& root);
+
+// The problem's name: its `name:` key, else `file_stem`. It names the default output folder
+// (results/<command>/<name>), so it must be a plain folder name — letters, digits, '_', '-',
+// '.', not "." or ".." — or InputError (no `name: ../../x` writing outside results/).
+std::string problem_name(const YNode& root, const std::string& file_stem);
 
 // Parses YAML text; syntax errors become InputError naming file, line and column.
 YNode load_yaml_text(const std::string& text, const std::string& file);

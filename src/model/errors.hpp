@@ -23,6 +23,8 @@ enum class Status {
   infeasible,
   not_identifiable,
   interrupted,
+  diverged,              // the state left the physical range (|theta| > 1e9 rad, |omega| > 1e5 rad/s)
+  failed,                // the algorithm could not proceed (e.g. a fit's cost turned non-finite)
 };
 
 const char* to_string(Status s);

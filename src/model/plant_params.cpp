@@ -64,6 +64,8 @@ const char* to_string(Status s) {
     case Status::infeasible: return "infeasible";
     case Status::not_identifiable: return "not_identifiable";
     case Status::interrupted: return "interrupted";
+    case Status::diverged: return "diverged";
+    case Status::failed: return "failed";
   }
   return "unknown";
 }

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
+#include <string>
 
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
@@ -49,6 +51,24 @@ struct Recorder {
     tr.events.push_back({t, from, to, x[3] - p.N0 * x[1]});
   }
 };
+
+// Why the state left the range no geared axis reaches (|θ| > 1e9 rad, |ω| > 1e5 rad/s, the
+// bounds of a plausible log, io/csv.hpp), or nothing: an unstable integration, or a loop
+// whose law overflows, grows without bound while every number stays finite.
+std::optional<std::string> divergence(const LoopState<double>& X) {
+  constexpr double kMaxAngle = 1e9, kMaxSpeed = 1e5;
+  const char* names[4] = {"theta_l", "omega_l", "theta_m", "omega_m"};
+  for (int i = 0; i < 4; ++i) {
+    const double lim = i % 2 ? kMaxSpeed : kMaxAngle;
+    if (std::abs(X[i]) > lim) {
+      std::ostringstream os;
+      os << "state diverged: |" << names[i] << "| = " << std::abs(X[i]) << " > " << lim
+         << (i % 2 ? " rad/s" : " rad");
+      return os.str();
+    }
+  }
+  return std::nullopt;
+}
 
 SimulationResult simulate_rk4(const SimulationProblem& pb) {
   SimulationResult res;
@@ -117,6 +137,14 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
       res.stats.message = "state became non-finite";
       break;
     }
+    if (const auto why = divergence(X)) {
+      res.stats.status = Status::diverged;
+      std::ostringstream os;
+      os << *why << " at t = " << t << " s: fixed-step RK4 is unstable at rk4_dt = " << h
+         << " s for this loop; lower simulation.rk4_dt";
+      res.stats.message = os.str();
+      break;
+    }
     // A new sample is held from t on (right-continuous τ); every held value counts in the
     // torque peak, as in the adaptive path (every sample instant is a step end there).
     if (hold_every && i % hold_every == 0 && i < n) {
@@ -147,13 +175,38 @@ SimulationResult simulate(const SimulationProblem& pb) {
     res.traj.has_observer = pb.controller.has_observer();
     Recorder rec{loop, res.traj};
     res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
+    if (res.stats.status == Status::ok)
+      for (size_t i = 0; i < res.traj.x.size(); ++i)
+        if (const auto why = divergence(res.traj.x[i])) {
+          res.stats.status = Status::diverged;
+          std::ostringstream os;
+          os << *why << " at t = " << res.traj.t[i] << " s";
+          res.stats.message = os.str();
+          break;
+        }
   }
   if (res.stats.status == Status::controller_singular && res.stats.message.empty()) {
+    // Two causes share the status: ι below iota_min (ϱ too large for the gap), or a torque
+    // that overflowed although ι is fine (gains out of range, e.g. poles near 0). A
+    // recorded non-finite τ tells them apart; such rows are dropped (a trajectory holds
+    // only numbers).
+    Trajectory& tr = res.traj;
+    size_t keep = 0;
+    while (keep < tr.t.size() && std::isfinite(tr.tau[keep])) ++keep;
     std::ostringstream os;
-    os << "feedback-linearising law singular at t = " << res.stats.t_end
-       << " s: iota below " << pb.controller.iota_min
-       << "·min(k_l,k_r) (soft degree rho = " << pb.controller.rho
-       << " too large for this gap; lower rho)";
+    if (keep < tr.t.size()) {
+      os << "feedback-linearising law: the torque is not finite (" << tr.tau[keep] << ") at t = "
+         << tr.t[keep] << " s although iota is fine: the gains are out of range (check "
+         << "controller.poles / k, k_g)";
+      tr.t.resize(keep);
+      tr.ref.resize(keep);
+      tr.tau.resize(keep);
+      tr.x.resize(keep);
+    } else {
+      os << "feedback-linearising law singular at t = " << res.stats.t_end << " s: iota below "
+         << pb.controller.iota_min << "·min(k_l,k_r) (soft degree rho = " << pb.controller.rho
+         << " too large for this gap; lower rho)";
+    }
     res.stats.message = os.str();
   }
   res.traj.has_observer = pb.controller.has_observer();

@@ -1,0 +1,2 @@
+name: x
+identify: {logs: [a.csv], free: [k_l]}

@@ -1,0 +1,4 @@
+plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l: 0.002, alpha_r: 0.001}
+reference: {type: ramp, slope: 0.1, offset: 0, time: 2}
+controller: {type: open_loop}
+plant_model: {deadzone: smooth, rho: 5}

@@ -1,0 +1,8 @@
+plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l: 0.002, alpha_r: 0.001}
+design:
+  poles:
+    - {type: real, multiplicity: 2, rate: 3}
+    - {type: complex, omega_n: 3, zeta: 0.7}
+  log10_rho: 1.3
+  initial: [3, 3, 0.7, 1.3]
+objective: {final_error: 1, torque_peak: 0.1}

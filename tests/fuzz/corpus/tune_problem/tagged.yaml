@@ -1,0 +1,1 @@
+plant: !!map {J_m: !!str 0.01}
