@@ -12,10 +12,12 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/identify_report.hpp"
 #include "identify/identify.hpp"
 #include "io/experiment_log.hpp"
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 #include "io/identify_problem.hpp"
 #include "io/problem.hpp"
 #include "io/report.hpp"
@@ -150,23 +152,23 @@ int run_identify(const IdentifyArgs& a) {
   for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
   const std::string out =
       a.out.empty() ? (fs::path("results") / "identify" / pb.name).string() : a.out;
-  {
-    std::error_code ec;
-    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
-      throw InputError("--out " + out + ": exists and is not a folder");
-  }
+  OutputFolder folder(out, "identify");  // checked (and recovered) before computing
 
-  // 2. Identify (and the Monte Carlo of a synthetic study).
+  // 2. Identify (and the Monte Carlo of a synthetic study). Ctrl-C: the estimates so far and
+  // the finished Monte Carlo seeds are written, status interrupted.
   std::cerr << "gts identify: " << pb.name << ": " << logs.size() << " log(s), "
             << pb.options.free.size() << " free parameter(s), input " << to_string(pb.options.hold)
-            << " ..." << std::endl;
+            << " (Ctrl-C stops and keeps the estimates so far) ..." << std::endl;
+  InterruptScope interrupt;
   IdentifyOptions opt = pb.options;
   opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
-  const IdentifyResult r = identify(logs, opt, held);
+  opt.interrupt = InterruptScope::flag();
+  IdentifyResult r = identify(logs, opt, held);
   std::vector<MonteCarloRun> mc;
   if (pb.synthetic && pb.synthetic->monte_carlo > 0) {
     IdentifyOptions quiet = pb.options;
-    for (int s = 1; s <= pb.synthetic->monte_carlo; ++s) {
+    quiet.interrupt = InterruptScope::flag();
+    for (int s = 1; s <= pb.synthetic->monte_carlo && !InterruptScope::raised(); ++s) {
       SensorOptions sensor = train->pf.sensor;
       sensor.seed = std::uint64_t(s);
       MonteCarloRun run;
@@ -179,40 +181,47 @@ int run_identify(const IdentifyArgs& a) {
          << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
       for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
       std::cerr << os.str() << std::endl;
+      if (run.result.status == Status::interrupted) break;  // a seed cut short is not kept
       mc.push_back(std::move(run));
+    }
+    if (InterruptScope::raised() && r.status == Status::ok) {
+      r.status = Status::interrupted;
+      r.message = "interrupted in the Monte Carlo study: " + std::to_string(mc.size()) + " of " +
+                  std::to_string(pb.synthetic->monte_carlo) + " seeds finished (kept)";
     }
   }
 
-  // 3. Write.
-  make_dirs(out);
+  // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
+  const std::string stage = folder.staging();
   std::vector<std::string> written = {"identified.yaml", "report.json", "problem.yaml"};
   if (pb.synthetic) {
-    make_dirs((fs::path(out) / "logs").string());
-    write_sensor_log((fs::path(out) / "logs" / "train.csv").string(),
+    make_dirs((fs::path(stage) / "logs").string());
+    write_sensor_log((fs::path(stage) / "logs" / "train.csv").string(),
                      sample_sensor(train->res.traj, train->pf.sensor),
                      sensor_log_metadata(train->pf));
     written.push_back("logs/train.csv");
     if (heldout) {
-      write_sensor_log((fs::path(out) / "logs" / "validate.csv").string(),
+      write_sensor_log((fs::path(stage) / "logs" / "validate.csv").string(),
                        sample_sensor(heldout->res.traj, heldout->pf.sensor),
                        sensor_log_metadata(heldout->pf));
       written.push_back("logs/validate.csv");
     }
   }
   const std::vector<std::string> fit_files =
-      write_fit_outputs(out, logs, held, r, a.no_plots, written);
+      write_fit_outputs(stage, logs, held, r, a.no_plots, written);
   const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
   nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
-  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(out, *truth, mc, a.no_plots, written);
-  write_file_atomic((fs::path(out) / "identified.yaml").string(), identified_yaml(pb, r));
-  write_json((fs::path(out) / "report.json").string(), report);
+  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(stage, *truth, mc, a.no_plots, written);
+  write_file_atomic((fs::path(stage) / "identified.yaml").string(), identified_yaml(pb, r));
+  write_json((fs::path(stage) / "report.json").string(), report);
   {
     YAML::Emitter em;
     em << tree.node;
-    write_file_atomic((fs::path(out) / "problem.yaml").string(),
+    write_file_atomic((fs::path(stage) / "problem.yaml").string(),
                       "# gts identify: the problem as run (after --set), from " + source + "\n" +
                           std::string(em.c_str()) + "\n");
   }
+  folder.commit();
 
   std::ostringstream done;
   done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", " << r.iterations

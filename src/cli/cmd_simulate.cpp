@@ -3,8 +3,10 @@
 // Everything is parsed and checked before anything is written (bad input: exit 2, no
 // folder created); files are written atomically. A run whose integrator status is not ok
 // still writes its valid partial trajectory and metrics.json with that status (exit 3).
-#include <chrono>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -13,7 +15,9 @@
 #include "analysis/metrics.hpp"
 #include "analysis/rest_stability.hpp"
 #include "cli/command.hpp"
+#include "cli/interrupt.hpp"
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 #include "io/plot.hpp"
 #include "io/problem.hpp"
 #include "io/report.hpp"
@@ -132,11 +136,7 @@ int run_simulate(const SimulateArgs& a) {
   // 1. Parse and check everything; nothing is written before this block completes.
   ProblemFile pf = load_problem(a.problem, a.sets);
   const std::string out = a.out.empty() ? (fs::path("results") / "simulate" / pf.name).string() : a.out;
-  {
-    std::error_code ec;
-    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
-      throw InputError("--out " + out + ": exists and is not a folder");
-  }
+  bool log_in_out = false;
   if (!a.log.empty()) {
     check_sensor_grid(pf.sensor, pf.sim.integrator.output_dt, pf.source);
     const fs::path lp(a.log);
@@ -148,19 +148,26 @@ int run_simulate(const SimulateArgs& a) {
     if (!parent.empty() && !in_out && !fs::is_directory(parent, ec))
       throw InputError("--log " + a.log + ": folder " + parent.string() +
                        " does not exist (only the --out folder is created)");
+    if (!in_out && !parent.empty() && ::access(parent.c_str(), W_OK | X_OK) != 0)
+      throw InputError("--log " + a.log + ": folder " + parent.string() + " is not writable");
+    log_in_out = in_out;
+    if (!in_out) recover_output_folder(parent.empty() ? "." : parent.string());
   }
+  OutputFolder folder(out, "simulate");  // checked (and recovered) before computing
 
-  // 2. Simulate.
+  // 2. Simulate (Ctrl-C: stops with the trajectory so far, status interrupted).
   std::cerr << "gts simulate: " << pf.name << ": " << describe(pf) << " ..." << std::endl;
+  InterruptScope interrupt;
+  pf.sim.integrator.interrupt = InterruptScope::flag();
   const auto t0 = std::chrono::steady_clock::now();
   const SimulationResult res = simulate(pf.sim);
   const Metrics m = compute_metrics(pf.sim, res, pf.metrics);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // 3. Write.
-  make_dirs(out);
-  const std::string traj = (fs::path(out) / "trajectory.csv").string();
+  // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
+  const std::string stage = folder.staging();
+  const std::string traj = (fs::path(stage) / "trajectory.csv").string();
   write_trajectory_csv(traj, res.traj, pf.sim.plant);
   nlohmann::json report = metrics_json(m, res.stats, pf.name);
   report["description"] = pf.description;
@@ -186,22 +193,25 @@ int run_simulate(const SimulateArgs& a) {
     report["contact_decay_rate"] = nullptr;
   }
   report["wall_time"] = wall;
-  write_json((fs::path(out) / "metrics.json").string(), report);
+  write_json((fs::path(stage) / "metrics.json").string(), report);
   std::vector<std::string> written{"trajectory.csv", "metrics.json"};
   if (!a.log.empty()) {
     const SensorLog log = sample_sensor(res.traj, pf.sensor);
-    write_sensor_log(a.log, log, sensor_log_metadata(pf));
+    const std::string path =
+        log_in_out ? (fs::path(stage) / fs::path(a.log).filename()).string() : a.log;
+    write_sensor_log(path, log, sensor_log_metadata(pf));
     std::cerr << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
               << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")" << std::endl;
   }
-  for (const auto& spec : simulate_plots(pf)) {
-    if (a.no_plots) {  // drop figures of an earlier run: they would not match these files
-      for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
-      continue;
+  if (!a.no_plots)
+    for (const auto& spec : simulate_plots(pf)) {
+      const PlotOutcome o = write_plot(stage, spec);
+      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
     }
-    const PlotOutcome o = write_plot(out, spec);
-    written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
-  }
+  folder.commit();
+  if (a.no_plots)  // figures of an earlier run (written before folders had a .gts-run record)
+    for (const auto& spec : simulate_plots(pf))
+      for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
 
   std::ostringstream done;
   done << "gts simulate: " << pf.name << ": status " << to_string(res.stats.status) << ", t_end "

@@ -6,9 +6,7 @@
 // before anything is written (bad input: exit 2, nothing written). A run that ends
 // infeasible, not converged or interrupted (Ctrl-C keeps the best design so far) still
 // writes its results with that status and exits 3.
-#include <atomic>
 #include <cctype>
-#include <csignal>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -16,8 +14,10 @@
 #include <sstream>
 
 #include "cli/command.hpp"
+#include "cli/interrupt.hpp"
 #include "io/design_file.hpp"
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 #include "io/tune_problem_file.hpp"
 #include "io/tune_report.hpp"
 #include "model/errors.hpp"
@@ -38,19 +38,6 @@ struct TuneArgs {
   std::vector<std::string> sets;
   std::string out;
   bool no_plots = false;
-};
-
-std::atomic<bool> g_interrupt{false};
-extern "C" void on_sigint(int) { g_interrupt.store(true); }
-
-// SIGINT sets the interrupt flag for the duration of the run (a second Ctrl-C kills).
-class SigintScope {
- public:
-  SigintScope() { prev_ = std::signal(SIGINT, on_sigint); }
-  ~SigintScope() { std::signal(SIGINT, prev_ == SIG_ERR ? SIG_DFL : prev_); }
-
- private:
-  void (*prev_)(int) = SIG_DFL;
 };
 
 // One line when a stage starts and at most one every 2 s within it: a human reads these.
@@ -122,11 +109,7 @@ int run_tune_cmd(const TuneArgs& a) {
   const std::string out =
       a.out.empty() ? (fs::path("results") / "tuning" / (p.name + (p.pareto.enabled ? "_pareto" : ""))).string()
                     : a.out;
-  {
-    std::error_code ec;
-    if (fs::exists(out, ec) && !fs::is_directory(out, ec))
-      throw InputError("--out " + out + ": exists and is not a folder");
-  }
+  OutputFolder folder(out, "tune");  // checked (and recovered) before computing
 
   // 2. Tune.
   std::cerr << "gts tune: " << p.name << ": " << p.design.num_free() << " design variables, "
@@ -136,12 +119,12 @@ int run_tune_cmd(const TuneArgs& a) {
             << " (Ctrl-C stops and keeps the best design)" << std::endl;
   tune::SolverControl control;
   control.progress = print_progress;
-  g_interrupt.store(false);
-  control.interrupt = &g_interrupt;
-  SigintScope sigint;
+  InterruptScope interrupt;
+  control.interrupt = InterruptScope::flag();
   if (p.pareto.enabled) {
     const tune::ParetoResult r = tune::run_pareto(p, control);
-    write_pareto_outputs(out, p, r, f.source, !a.no_plots);
+    write_pareto_outputs(folder.staging(), p, r, f.source, !a.no_plots);
+    folder.commit();
     int kept = 0;
     for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
     std::cerr << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept << " of "
@@ -151,8 +134,9 @@ int run_tune_cmd(const TuneArgs& a) {
     return r.status == Status::ok ? 0 : 3;
   }
   const tune::TuneResult r = tune::run_tune(p, control);
-  write_tune_outputs(out, p, r, f.source, !a.no_plots);
-  const std::vector<std::string> scenario_files = write_scenario_problems(out, p, r);
+  write_tune_outputs(folder.staging(), p, r, f.source, !a.no_plots);
+  const std::vector<std::string> scenario_files = write_scenario_problems(folder.staging(), p, r);
+  folder.commit();
   std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
             << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
             << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations << " evaluations, "

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 
 namespace gts {
 
@@ -58,6 +59,12 @@ nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s, const st
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
+  if (j.is_object() && !j.contains("run_id")) {
+    nlohmann::json k = j;
+    k["run_id"] = run_id();  // every report names its run (io/output_folder.hpp)
+    write_file_atomic(path, k.dump(2) + "\n");
+    return;
+  }
   write_file_atomic(path, j.dump(2) + "\n");
 }
 

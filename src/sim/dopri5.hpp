@@ -162,6 +162,11 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
       st.status = sys.failure();
       break;
     }
+    if (o.interrupt && o.interrupt->load(std::memory_order_relaxed)) {
+      st.status = Status::interrupted;
+      st.message = "interrupted at t = " + std::to_string(t) + " s";
+      break;
+    }
     if (++attempts > o.max_steps) {
       st.status = Status::max_steps_exceeded;
       std::ostringstream os;

@@ -1,5 +1,6 @@
 #pragma once
 // Options and summary of the adaptive integrator (documented defaults).
+#include <atomic>
 #include <limits>
 #include <string>
 
@@ -17,6 +18,9 @@ struct IntegratorOptions {
   double event_tol = 1e-13;  // event times located to this width                  [s]
   int event_probes = 4;      // interior dense-output probes per step (double crossings)
   double output_dt = 1e-3;   // trajectory sampling interval (dense output)        [s]
+  // Polled every step: once set (Ctrl-C), the run stops with status interrupted and the
+  // trajectory so far. May be null.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct IntegratorStats {

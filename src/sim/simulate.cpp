@@ -137,6 +137,11 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
       res.stats.message = "state became non-finite";
       break;
     }
+    if (pb.integrator.interrupt && pb.integrator.interrupt->load(std::memory_order_relaxed)) {
+      res.stats.status = Status::interrupted;
+      res.stats.message = "interrupted at t = " + std::to_string(t) + " s";
+      break;
+    }
     if (const auto why = divergence(X)) {
       res.stats.status = Status::diverged;
       std::ostringstream os;
