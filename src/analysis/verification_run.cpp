@@ -103,11 +103,20 @@ VerificationReport run_verification(const VerifyInputs& in, const VerifyOptions&
   const auto chosen = scenario_subset(all, o.max_scenarios, o.subset_seed);
   log("scenario set: " + std::to_string(chosen.size()) + " of " + std::to_string(all.size()) +
       " scenarios, " + std::to_string(o.workers) + " workers");
+  auto interrupted = [&] { return o.interrupt && o.interrupt->load(); };
   rep.scenarios = run_set(chosen, o, "scenario set");
+  if (interrupted()) {
+    rep.interrupted = true;
+    return rep;
+  }
   if (rep.design_bound.applicable) {
     const auto ds = design_scenarios(in, o.design_random_states, o.set.seed + 17);
     log("design: " + std::to_string(ds.size()) + " scenarios");
     rep.design_set = run_set(ds, o, "design scenarios");
+  }
+  if (interrupted()) {
+    rep.interrupted = true;
+    return rep;
   }
   ClaimContext ctx{in, rep.scenarios, rep.design_set, grid};
   log("claims 1-3: softening error, iota range, Theorem 3");

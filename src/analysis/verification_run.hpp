@@ -1,6 +1,7 @@
 #pragma once
 // `gts verify` as a library call: the claim table (claims.hpp) over the problem's plant and
 // design, the generic scenario set and the design's own scenarios.
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -16,9 +17,11 @@ struct VerifyOptions {
   int design_random_states = 10;  // random initial states of the design's own set  [-]
   int workers = 2;                // threads for the scenario sets                  [-]
   std::function<void(const std::string&)> log;  // progress lines (stderr in the CLI)
+  const std::atomic<bool>* interrupt = nullptr;  // Ctrl-C: stop (report.interrupted)
 };
 
 struct VerificationReport {
+  bool interrupted = false;  // stopped by VerifyOptions::interrupt: rows incomplete, not reported
   std::vector<ClaimRow> rows;
   std::vector<DataTable> tables;
   ScenarioSetResult scenarios;   // generic set

@@ -143,6 +143,7 @@ ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound
   pb.integrator.atol = o.atol;
   pb.integrator.output_dt = o.output_dt;
   pb.integrator.max_steps = o.max_steps;
+  pb.integrator.interrupt = o.interrupt;
   const SimulationResult res = simulate(pb);
   out.status = res.stats.status;
   out.message = res.stats.message;
@@ -222,6 +223,11 @@ ScenarioSetResult run_scenario_set(const std::vector<VerificationScenario>& scen
   std::mutex mu;
   auto work = [&]() {
     for (size_t i = next++; i < n; i = next++) {
+      if (o.interrupt && o.interrupt->load()) {
+        R.outcomes[i].id = scenarios[i].id;
+        R.outcomes[i].status = Status::interrupted;
+        continue;
+      }
       R.outcomes[i] = run_scenario(scenarios[i], R.bounds[i], o);
       const int d = ++done;
       if (progress) {

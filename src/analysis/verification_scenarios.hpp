@@ -9,6 +9,7 @@
 // a-posteriori deviation bound Σ‖H_i‖₁ max_t|σ_i(t)| on the samples. A scenario whose law
 // becomes singular or whose integration fails is reported with that status (its samples up
 // to the failure are still checked against the bound).
+#include <atomic>
 #include <complex>
 #include <cstdint>
 #include <functional>
@@ -64,6 +65,8 @@ struct ScenarioSimOptions {
   long max_steps = 400'000;          // step budget (→ max_steps_exceeded)
   double violation_rel = 1e-6;       // simulated > bound (1 + rel) + abs is a violation
   double violation_abs = 1e-8;       //                                               [rad]
+  // Set (Ctrl-C): running scenarios stop, no new one starts (status interrupted). May be null.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct ScenarioOutcome {

@@ -113,6 +113,19 @@ ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std
   return e;
 }
 
+// Log `k` of the problem's list `key`; a bad log's message also names the problem file and
+// key (a shorthand's --log names itself).
+ExperimentLog read_named_log(const IdentifyProblem& pb, const std::string& key, size_t k,
+                             bool with_omega_m, bool with_omega_l) {
+  const std::string& f = key == "identify.logs" ? pb.logs[k] : pb.validate[k];
+  try {
+    return read_experiment_log(f, with_omega_m, with_omega_l);
+  } catch (const InputError& e) {
+    if (pb.source.empty() || pb.source[0] == '(') throw;
+    throw InputError(pb.source + ": " + key + "[" + std::to_string(k) + "]: " + e.what());
+  }
+}
+
 int run_identify(const IdentifyArgs& a) {
   // 1. Parse and read everything; nothing is written before this block completes.
   YNode tree;
@@ -146,10 +159,11 @@ int run_identify(const IdentifyArgs& a) {
       held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false, false));
     }
   } else {
-    for (const auto& f : pb.logs)
-      logs.push_back(read_experiment_log(f, pb.use_omega_m, pb.use_omega_l));
+    for (size_t k = 0; k < pb.logs.size(); ++k)
+      logs.push_back(read_named_log(pb, "identify.logs", k, pb.use_omega_m, pb.use_omega_l));
   }
-  for (const auto& f : pb.validate) held.push_back(read_experiment_log(f, false));
+  for (size_t k = 0; k < pb.validate.size(); ++k)
+    held.push_back(read_named_log(pb, "identify.validate", k, false, false));
   const std::string out =
       a.out.empty() ? (fs::path("results") / "identify" / pb.name).string() : a.out;
   OutputFolder folder(out, "identify");  // checked (and recovered) before computing

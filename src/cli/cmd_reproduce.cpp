@@ -11,9 +11,11 @@
 #include "analysis/edge_response.hpp"
 #include "analysis/metrics.hpp"
 #include "cli/command.hpp"
+#include "cli/interrupt.hpp"
 #include "io/csv.hpp"
 #include "io/embedded_problems.hpp"
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 #include "io/plot.hpp"
 #include "io/problem.hpp"
 #include "io/report.hpp"
@@ -106,9 +108,11 @@ class Reproduction {
   void run_all() {
     for (const auto& ep : embedded_problems()) {
       if (ep.name.rfind("paper_", 0) != 0) continue;
+      if (InterruptScope::raised()) return;
       std::cerr << "reproduce: simulating " << ep.name << "\n";
       Run r;
       r.pf = load_problem("embedded:" + ep.name);
+      r.pf.sim.integrator.interrupt = InterruptScope::flag();
       r.res = simulate(r.pf.sim);
       r.m = compute_metrics(r.pf.sim, r.res, r.pf.metrics);
       if (r.m.status != Status::ok) all_ok_ = false;
@@ -122,7 +126,8 @@ class Reproduction {
   }
   bool all_ok() const { return all_ok_; }
 
-  void write() {
+  void write(const std::string& dir) {
+    out_ = dir;
     make_dirs(out_);
     fig1();
     step_figures();
@@ -605,9 +610,17 @@ const RegisterCommand kReproduce{Command{
       auto out = std::make_shared<std::string>("results/paper");
       sub.add_option("--out", *out, "output folder (default results/paper)");
       return [out]() {
+        OutputFolder folder(*out, "reproduce");  // checked (and recovered) before computing
+        InterruptScope interrupt;  // Ctrl-C: stop; the verdicts need every run, so no writing
         Reproduction rep(*out);
         rep.run_all();
-        rep.write();
+        if (InterruptScope::raised()) {
+          std::cerr << "reproduce: status interrupted: nothing written; " << *out
+                    << " is unchanged\n";
+          return 3;
+        }
+        rep.write(folder.staging());
+        folder.commit();
         std::cerr << "reproduce: wrote " << *out << "/README.md\n";
         return rep.all_ok() ? 0 : 3;
       };

@@ -15,8 +15,10 @@
 
 #include "analysis/verification_run.hpp"
 #include "cli/command.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/verify_report.hpp"
 #include "io/design_file.hpp"
+#include "io/output_folder.hpp"
 #include "io/problem.hpp"
 #include "model/errors.hpp"
 
@@ -65,21 +67,24 @@ int run_verify(const VerifyArgs& a) {
     throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
   if (a.workers < 1 || a.workers > 64)
     throw InputError("--workers " + std::to_string(a.workers) + ": must be in [1, 64]");
-  {
-    std::error_code ec;
-    if (fs::exists(a.out, ec) && !fs::is_directory(a.out, ec))
-      throw InputError("--out " + a.out + ": exists and is not a folder");
-  }
+  OutputFolder folder(a.out, "verify");  // checked (and recovered) before computing
 
-  // 2. Verify.
+  // 2. Verify (Ctrl-C: stops; a verification needs every scenario, so nothing is written).
+  InterruptScope interrupt;
   VerifyOptions o;
   o.max_scenarios = a.scenarios;
   o.workers = a.workers;
+  o.interrupt = o.sim.interrupt = InterruptScope::flag();
   o.log = [](const std::string& s) { std::cerr << "gts verify: " << s << std::endl; };
   std::cerr << "gts verify: problem " << pf.name
             << (design_source.empty() ? "" : ", design " + design_source) << ", rho "
             << in.design.rho << std::endl;
   const VerificationReport rep = run_verification(in, o);
+  if (rep.interrupted || InterruptScope::raised()) {
+    std::cerr << "gts verify: status interrupted: nothing written (the claims need every "
+                 "scenario); " << a.out << " is unchanged" << std::endl;
+    return 3;
+  }
 
   // 3. Write.
   VerifyReportInfo info;
@@ -95,7 +100,8 @@ int run_verify(const VerifyArgs& a) {
   if (a.scenarios > 0) cmd << " --scenarios " << a.scenarios;
   cmd << " --out " << a.out;
   info.command = cmd.str();
-  const auto files = write_verification_report(a.out, rep, in, info);
+  const auto files = write_verification_report(folder.staging(), rep, in, info);
+  folder.commit();
   std::cerr << "gts verify: " << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
             << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; "
             << rep.seconds << " s; wrote " << a.out << " (" << files.size() << " files)"

@@ -20,6 +20,9 @@ struct Command {
 
 std::vector<Command>& registry();
 
+// Levenshtein distance (for "did you mean" on a mistyped command).
+size_t edit_distance(const std::string& a, const std::string& b);
+
 struct RegisterCommand {
   explicit RegisterCommand(Command c) { registry().push_back(std::move(c)); }
 };

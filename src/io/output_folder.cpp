@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "io/files.hpp"
 #include "model/errors.hpp"
@@ -83,11 +85,23 @@ void rename_or_throw(const fs::path& from, const fs::path& to) {
                      std::strerror(errno) + ")");
 }
 
+// Fault injection for the kill -9 test (tests/test_output_folder_kill.cpp): with
+// GTS_FAULT_DELAY_MS=N set, each rename of a commit waits N ms, so that random kills land
+// inside commits. Unset (always, outside that test) it costs one getenv per commit.
+void fault_delay() {
+  static const long ms = [] {
+    const char* v = std::getenv("GTS_FAULT_DELAY_MS");
+    return v ? std::strtol(v, nullptr, 10) : 0L;
+  }();
+  if (ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+}
+
 // Steps 2–4 of the commit (output_folder.hpp), idempotent: a file already moved is skipped.
 void roll_forward(const fs::path& dir, const FileList& journal) {
   const fs::path staging = dir / (kStagingPrefix + journal.run_id);
   std::error_code ec;
   for (const auto& f : journal.files) {
+    fault_delay();
     const fs::path from = staging / f, to = dir / f;
     if (!fs::exists(from, ec)) continue;  // moved before the kill
     fs::create_directories(to.parent_path(), ec);
