@@ -220,6 +220,17 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     out.points.push_back(std::move(q));
   }
   if (control.interrupted()) out.status = Status::interrupted;
+  // Interrupted before the sweeps laid out a level: the payoff runs' designs (the front's two
+  // ends, as far as they got) are the points found; they are kept, not lost.
+  if (out.points.empty() && out.status == Status::interrupted)
+    for (const TuneResult* r : {&out.min_torque, &out.min_objective})
+      if (r->solver.evaluations > 0 && std::isfinite(r->best.objective)) {
+        ParetoPoint q;
+        q.torque_limit = r->best.metric(base.pareto.metric);
+        q.result = *r;
+        q.result.message = "payoff end reached before the interrupt (no sweep level yet)";
+        out.points.push_back(std::move(q));
+      }
   mark_dominated(out.points, base.pareto.metric);
   if (out.status != Status::interrupted) {
     bool any = false;

@@ -49,6 +49,21 @@ struct CliRun {
   std::string out, err;
 };
 
+// `PREFIX gts ARGS` run inside `s.dir`: PREFIX may be shell commands ending in `&&`, a
+// wrapper (`timeout 60`) or both.
+inline CliRun run_cli_env(const std::string& prefix, const std::string& args, const ScratchDir& s) {
+  CliRun r;
+  const auto o = s.dir / "stdout.txt", e = s.dir / "stderr.txt";
+  const std::string cmd = "cd " + shell_quote(s.dir.string()) + " && " + prefix + " " +
+                          shell_quote(GTS_CLI) + " " + args + " >" + shell_quote(o.string()) +
+                          " 2>" + shell_quote(e.string());
+  const int st = std::system(cmd.c_str());
+  r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  return r;
+}
+
 // `gts ARGS` run inside `s.dir`.
 inline CliRun run_cli(const std::string& args, const ScratchDir& s) {
   CliRun r;
