@@ -105,11 +105,13 @@ void roll_forward(const fs::path& dir, const FileList& journal) {
     const fs::path from = staging / f, to = dir / f;
     if (!fs::exists(from, ec)) continue;  // moved before the kill
     fs::create_directories(to.parent_path(), ec);
-    if (fs::is_directory(to, ec)) fs::remove_all(to, ec);  // a folder where a file goes
+    if (fs::is_directory(to, ec))  // never delete a folder that is in the way
+      throw InputError(to.string() + ": is a folder; gts writes a file of that name here");
     rename_or_throw(from, to);
   }
   FileList previous;
-  if (read_list(dir / kManifest, previous) && previous.run_id != journal.run_id)
+  // (After a kill past step 4's manifest write the manifest is this journal's: nothing goes.)
+  if (read_list(dir / kManifest, previous))
     for (const auto& f : previous.files)
       if (std::find(journal.files.begin(), journal.files.end(), f) == journal.files.end()) {
         fs::remove(dir / f, ec);
@@ -147,10 +149,12 @@ void recover_output_folder(const std::string& dir_name) {
   if (read_list(dir / kJournal, journal) && !process_alive(pid_of_run(journal.run_id)))
     roll_forward(dir, journal);
   // Staging folders of dead runs (killed while computing or writing) and temporary files of
-  // dead processes (write_file_atomic: NAME.tmp.<pid>) anywhere below.
+  // dead processes (write_file_atomic: NAME.tmp.<pid>) in DIR and its subfolders gts writes
+  // (scenarios/, pareto/, logs/): two levels, not a whole tree someone pointed --out at.
   std::vector<fs::path> doomed;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::end(it);
        it.increment(ec)) {
+    if (it.depth() >= 1) it.disable_recursion_pending();
     const std::string name = it->path().filename().string();
     if (it->is_directory(ec) && name.rfind(kStagingPrefix, 0) == 0) {
       if (!process_alive(pid_of_run(name.substr(std::strlen(kStagingPrefix)))))
