@@ -90,7 +90,8 @@ TEST_CASE("gts simulate: fixed-step RK4 that diverges and FL gains that overflow
   CHECK(slurp(s.dir / "g" / "trajectory.csv").find("inf") == std::string::npos);
 }
 
-TEST_CASE("SIGINT and SIGTERM: simulate, identify and tune --pareto keep what is done, exit 3",
+TEST_CASE("SIGINT and SIGTERM: simulate, identify, tune --pareto keep what is done; verify and "
+          "reproduce write nothing; exit 3",
           "[cli][reliability][interrupt]") {
   ScratchDir s("signals");
   // simulate: the paper's square wave over 2e6 s (about a minute of integration), SIGINT
@@ -113,6 +114,14 @@ TEST_CASE("SIGINT and SIGTERM: simulate, identify and tune --pareto keep what is
   CHECK(fs::exists(s.dir / "id" / "identified.yaml"));
   if (rep.contains("monte_carlo"))
     CHECK(rep["monte_carlo"]["runs"].get<int>() < 30);  // the finished seeds only
+  // verify and reproduce: their verdicts need every run, so nothing is written.
+  const CliRun ve = run_cli_env("timeout --preserve-status -s INT 4", "verify --out ve", s);
+  CHECK(ve.rc == 3);
+  CHECK(ve.err.find("interrupted") != std::string::npos);
+  CHECK((!fs::exists(s.dir / "ve") || fs::is_empty(s.dir / "ve")));
+  const CliRun rp = run_cli_env("timeout --preserve-status -s INT 3", "reproduce --out rp", s);
+  CHECK(rp.rc == 3);
+  CHECK_FALSE(fs::exists(s.dir / "rp" / "README.md"));
   // tune --pareto interrupted in its payoff runs: the ends reached are kept as points.
   const CliRun pa =
       run_cli_env("timeout --preserve-status -s INT 4", "tune --pareto --no-plots --out pa", s);

@@ -129,14 +129,14 @@ class Reproduction {
   void write(const std::string& dir) {
     out_ = dir;
     make_dirs(out_);
-    fig1();
-    step_figures();
-    square_figures();
-    rho_sweep();
-    observer_sweep();
-    printed_law_note();
-    write_runs_json();
-    write_readme();
+    // Ctrl-C between the parts: stop (the caller drops the staging folder).
+    for (void (Reproduction::*part)() :
+         {&Reproduction::fig1, &Reproduction::step_figures, &Reproduction::square_figures,
+          &Reproduction::rho_sweep, &Reproduction::observer_sweep, &Reproduction::printed_law_note,
+          &Reproduction::write_runs_json, &Reproduction::write_readme}) {
+      if (InterruptScope::raised()) return;
+      (this->*part)();
+    }
   }
 
  private:
@@ -619,7 +619,12 @@ const RegisterCommand kReproduce{Command{
                     << " is unchanged\n";
           return 3;
         }
-        rep.write(folder.staging());
+        rep.write(folder.staging());  // its sweeps poll the flag too (the runs' integrator)
+        if (InterruptScope::raised()) {  // during the sweeps: the staging folder is dropped
+          std::cerr << "reproduce: status interrupted: nothing written; " << *out
+                    << " is unchanged\n";
+          return 3;
+        }
         folder.commit();
         std::cerr << "reproduce: wrote " << *out << "/README.md\n";
         return rep.all_ok() ? 0 : 3;

@@ -1,13 +1,14 @@
 #include "io/plot.hpp"
 
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "io/csv.hpp"
 #include "io/files.hpp"
@@ -119,8 +120,24 @@ std::string gnuplot_script(const PlotSpec& spec) {
   return os.str();
 }
 
+// `/bin/sh -c cmd` and its exit status. Not std::system: that ignores SIGINT in the caller
+// while the child runs, so a Ctrl-C during plotting would be lost instead of stopping the
+// command (cli/interrupt.hpp). The child gets default signal dispositions (exec).
+static int run_shell(const std::string& cmd) {
+  const pid_t pid = ::fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int st = 0;
+  while (::waitpid(pid, &st, 0) < 0)
+    if (errno != EINTR) return -1;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
 bool gnuplot_available() {
-  static const bool yes = std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+  static const bool yes = run_shell("command -v gnuplot >/dev/null 2>&1") == 0;
   return yes;
 }
 
@@ -139,7 +156,7 @@ PlotOutcome write_plot(const std::string& dir, const PlotSpec& spec) {
   if (fd >= 0) ::close(fd);
   const std::string cmd = "cd " + shq(dir) + " && gnuplot " + shq(spec.name + ".gp") + " >" +
                           shq(fd >= 0 ? log_name : "/dev/null") + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const int rc = run_shell(cmd);
   std::string log;
   if (fd >= 0) {
     std::ifstream in(log_name);
