@@ -23,6 +23,24 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
 add_compile_options(-Wall -Wextra)
 
+# --- sanitizer and fuzzing builds (issue 11; tests/fuzz/README.md) ------------------------
+# GTS_SANITIZE (make sanitize): ASan + UBSan on every target, any UB report fatal.
+option(GTS_SANITIZE "Build every target with AddressSanitizer and UBSan" OFF)
+if(GTS_SANITIZE)
+  set(GTS_SANITIZE_FLAGS
+      -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${GTS_SANITIZE_FLAGS})
+  add_link_options(${GTS_SANITIZE_FLAGS})
+endif()
+# GTS_FUZZ (make fuzz, Clang): every target gets libFuzzer's coverage instrumentation with
+# ASan + UBSan, and tests/fuzz links its harnesses as libFuzzer binaries.
+option(GTS_FUZZ "Build the parser fuzz harnesses as libFuzzer binaries (Clang only)" OFF)
+if(GTS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # --- core library: model, control, sim, analysis (no solver libraries) -------------
 file(GLOB GTS_CORE_SOURCES CONFIGURE_DEPENDS
   src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/analysis/*.cpp)
@@ -90,6 +108,8 @@ if(BUILD_TESTING)
   add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
+  # Parser fuzz harnesses (tests/fuzz): ctests fuzz_replay_* replay their seed corpora.
+  add_subdirectory(tests/fuzz)
 endif()
 
 if(BUILD_BENCHMARKS)
