@@ -2,13 +2,14 @@
 #   make        install Debian packages, build, run the main job on the embedded default
 #               problems (writes results/)
 #   make test   install, build, run the test suite (ctest)
+#   make studies    the studies behind results/ that the main job does not run (studies/README.md)
 #   make sanitize   everything under ASan + UBSan in build-sanitize, then ctest (issue 11)
 #   make fuzz       libFuzzer harnesses of the parsers (Clang) in build-fuzz, FUZZ_SECONDS each
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 GTS   := $(BUILD)/gts
 
-.PHONY: all deps configure build results test bench clean fuzz sanitize
+.PHONY: all deps configure build results studies test bench clean fuzz sanitize
 
 all: results
 
@@ -26,6 +27,10 @@ build: deps configure
 # The main job: every command on its embedded default problem.
 results: build
 	bash scripts/main-job.sh $(GTS)
+
+# Every study behind results/ the main job does not run (~45 min; STIFF_MONTE_CARLO=1: +3 h).
+studies: build
+	bash studies/run_all.sh $(GTS)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -8,7 +8,7 @@ run() { echo "== gts $*" >&2; "$GTS" "$@"; }
 run reproduce --out results/paper
 if have verify; then run verify --out results/verification; fi
 # tuning: the shipped problem, its fronts and headlines (~7 min); the earlier equilibrium-set
-# studies (results/tuning/equilibrium/, ~8 min more): bash scripts/tuning_results.sh.
-if have tune; then EQUILIBRIUM=0 bash scripts/tuning_results.sh "$GTS"; fi
+# studies (results/tuning/equilibrium/, ~18 min more) and the rest: make studies.
+if have tune; then bash scripts/tuning_results.sh "$GTS"; fi
 if have identify; then run identify --out results/identification; fi
 echo "main job done: see results/" >&2
