@@ -3,13 +3,14 @@
 #               problems (writes results/)
 #   make test   install, build, run the test suite (ctest)
 #   make studies    the studies behind results/ that the main job does not run (studies/README.md)
+#   make format-check   clang-format over every C++ file (CI); make format applies it
 #   make sanitize   everything under ASan + UBSan in build-sanitize, then ctest (issue 11)
 #   make fuzz       libFuzzer harnesses of the parsers (Clang) in build-fuzz, FUZZ_SECONDS each
 BUILD ?= build
 JOBS  ?= $(shell nproc 2>/dev/null || echo 2)
 GTS   := $(BUILD)/gts
 
-.PHONY: all deps configure build results studies test bench clean fuzz sanitize
+.PHONY: all deps configure build results studies test bench clean fuzz sanitize format format-check
 
 all: results
 
@@ -47,11 +48,14 @@ FUZZ_HARNESSES ?= problem tune_problem identify_problem log
 FUZZ_FLAGS     ?= -timeout=10 -report_slow_units=1
 FUZZ_CMAKE     ?=
 
-# The whole build and test suite under ASan + UBSan (any report fails its test). Leaks of
+# The whole build and test suite under ASan + UBSan (any report fails its test), built with
+# Clang: GCC 12 with -fsanitize=undefined takes > 25 min to compile one Jet-heavy file
+# (tune/smooth_nlp.cpp), Clang 14 under 2 min. -O1 -g1: line tables for the reports. Leaks of
 # third-party libraries only: tests/sanitize/lsan.supp.
 sanitize: deps
-	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGTS_SANITIZE=ON \
-	  -DBUILD_BENCHMARKS=OFF
+	bash scripts/install-deps.sh --sanitize
+	CC=clang CXX=clang++ cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DGTS_SANITIZE=ON "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DBUILD_BENCHMARKS=OFF
 	cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 	export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -62,6 +66,7 @@ sanitize: deps
 # $(FUZZ_BUILD)/corpus/<name>, never into tests/fuzz/corpus); crashes, slow inputs (> 1 s)
 # and timeouts land in $(FUZZ_BUILD)/artifacts/<name>/. Fails when any harness failed.
 fuzz: deps
+	bash scripts/install-deps.sh --sanitize
 	CC=clang CXX=clang++ cmake -S . -B $(FUZZ_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DGTS_FUZZ=ON -DBUILD_BENCHMARKS=OFF $(FUZZ_CMAKE)
 	cmake --build $(FUZZ_BUILD) --target fuzz_harnesses -j $(JOBS)
@@ -73,6 +78,14 @@ fuzz: deps
 	    tests/fuzz/corpus/$$h < /dev/null || failed="$$failed $$h"; \
 	done; \
 	if [ -n "$$failed" ]; then echo "fuzz: failed:$$failed (see $(FUZZ_BUILD)/artifacts)"; exit 1; fi
+
+# clang-format (the repository's .clang-format: Google, 100 columns) over every C++ file git
+# tracks; format-check fails on the first file that would change (CI runs it).
+FORMAT_FILES = $(shell git ls-files '*.cpp' '*.hpp')
+format:
+	clang-format -i $(FORMAT_FILES)
+format-check:
+	@clang-format --dry-run -Werror $(FORMAT_FILES) && echo "format-check: $(words $(FORMAT_FILES)) files clean"
 
 clean:
 	rm -rf $(BUILD)

@@ -3,13 +3,14 @@
 // of solver.eval_output_dt that the finite-time metrics allow; and per start of the new
 // tune_paper's eight), the RK4 values and the RK4 forward-sensitivity Jacobian Ipopt uses,
 // side by side with the Jacobian by central differences — and the wall time of the full
-// paper tune (NLopt and Ipopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10 s,
-// the front ≤ 60 s on the 2-core machine.
+// paper tune (NLopt and Ipopt) and of a 15-point Pareto front. Goals (issue 4): the paper tune ≤ 10
+// s, the front ≤ 60 s on the 2-core machine.
 //
 //   build/bench_tune --benchmark_filter=evaluation     # evaluations per second
 //   build/bench_tune --benchmark_filter=paper_tune     # the full tune, NLopt and Ipopt
 //   build/bench_tune --benchmark_filter=pareto         # the 15-point front
-//   build/bench_tune --benchmark_filter=window         # the new tune_paper (8 starts, 100 s) and its front
+//   build/bench_tune --benchmark_filter=window         # the new tune_paper (8 starts, 100 s) and
+//   its front
 // Goals (issue 14): one design evaluation from one start ≤ 0.45 ms CPU (old path 1.04 ms);
 // the single-start tune at that cost ≤ 3 s.
 #include <benchmark/benchmark.h>
@@ -73,7 +74,8 @@ void pareto_counters(benchmark::State& st, const ParetoResult& r) {
 void evaluation_bench(benchmark::State& st, const TuneProblem& p) {
   const Design d = p.design.decode_unit(paper_u());
   for (auto _ : st) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["evaluations_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_evaluation_dopri5_dense(benchmark::State& st) { evaluation_bench(st, paper_dense()); }
@@ -108,9 +110,11 @@ void BM_evaluation_window_starts_one_by_one(benchmark::State& st) {
   }();
   const Design d = baseline_design(window_problem());
   for (auto _ : st)
-    for (const TuneProblem& one : single) benchmark::DoNotOptimize(evaluate_design(one, d).objective);
-  st.counters["per_start_ms"] = benchmark::Counter(double(st.iterations()) * double(single.size()),
-                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+    for (const TuneProblem& one : single)
+      benchmark::DoNotOptimize(evaluate_design(one, d).objective);
+  st.counters["per_start_ms"] =
+      benchmark::Counter(double(st.iterations()) * double(single.size()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_window_tune(benchmark::State& st) {
@@ -144,7 +148,8 @@ void BM_evaluation_rk4_values(benchmark::State& st) {
   std::vector<double> g(size_t(nlp.m()));
   double f = 0;
   for (auto _ : st) benchmark::DoNotOptimize(nlp.eval(x.data(), f, g.data()));
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["evaluations_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_evaluation_rk4_jacobian_jets(benchmark::State& st) {
@@ -155,8 +160,10 @@ void BM_evaluation_rk4_jacobian_jets(benchmark::State& st) {
   const size_t n = size_t(nlp.n()), m = size_t(nlp.m());
   std::vector<double> g(m), grad(n), jac(m * n);
   double f = 0;
-  for (auto _ : st) benchmark::DoNotOptimize(nlp.eval_derivatives(x.data(), f, grad.data(), g.data(), jac.data()));
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  for (auto _ : st)
+    benchmark::DoNotOptimize(nlp.eval_derivatives(x.data(), f, grad.data(), g.data(), jac.data()));
+  st.counters["evaluations_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 // The peer: the same Jacobian by central differences (2 n value evaluations).
@@ -179,7 +186,8 @@ void BM_evaluation_rk4_jacobian_central_differences(benchmark::State& st) {
     }
     benchmark::DoNotOptimize(jac.data());
   }
-  st.counters["evaluations_per_s"] = benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["evaluations_per_s"] =
+      benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
 void BM_paper_tune_nlopt(benchmark::State& st) {
@@ -212,14 +220,34 @@ void BM_pareto_15_points(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(BM_evaluation_dopri5)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_evaluation_dopri5_dense)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_evaluation_window_8_starts)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_evaluation_window_starts_one_by_one)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_evaluation_rk4_values)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_evaluation_rk4_jacobian_jets)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_dopri5)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_dopri5_dense)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_window_8_starts)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_window_starts_one_by_one)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_rk4_values)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_evaluation_rk4_jacobian_jets)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_evaluation_rk4_jacobian_central_differences)
-    ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 BENCHMARK(BM_paper_tune_nlopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_paper_tune_nlopt_dense)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);
 BENCHMARK(BM_paper_tune_ipopt)->Unit(benchmark::kSecond)->Iterations(1)->Repetitions(3);

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian packages gts needs (build, tests, benches, plots). Idempotent:
+# Installs the Debian packages gts needs (build, tests, benches, plots, format-check). Idempotent:
 # apt-get runs only when a package is missing. Needs root (or sudo).
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libnlopt-dev libceres-dev
       catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
-      gnuplot-nox python3 python3-numpy python3-scipy)
+      gnuplot-nox python3 python3-numpy python3-scipy clang-format git)
+# --sanitize (make sanitize, make fuzz): Clang and its sanitizer/libFuzzer runtimes.
+if [ "${1:-}" = --sanitize ]; then PKGS=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -67,9 +67,10 @@ std::set<std::string> entries(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("bad-input catalogue: exit 2, the message names file and key or row and column, "
-          "nothing written",
-          "[cli][bad_input]") {
+TEST_CASE(
+    "bad-input catalogue: exit 2, the message names file and key or row and column, "
+    "nothing written",
+    "[cli][bad_input]") {
   const fs::path src(GTS_SOURCE_DIR);
   const YAML::Node cat = YAML::LoadFile((src / "tests/bad_inputs/catalogue.yaml").string());
   REQUIRE(cat.IsSequence());

@@ -62,14 +62,14 @@ Run run_gts(const std::string& args, const Scratch& s, const std::string& env = 
   Run r;
   const fs::path o = s.dir / "stdout.txt", e = s.dir / "stderr.txt";
   const std::string cmd = "cd " + shq(s.dir.string()) + " && " + env + (env.empty() ? "" : " ") +
-                          shq(GTS_CLI) + " " + args + " >" + shq(o.string()) + " 2>" + shq(e.string());
+                          shq(GTS_CLI) + " " + args + " >" + shq(o.string()) + " 2>" +
+                          shq(e.string());
   const int st = std::system(cmd.c_str());
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   r.out = slurp(o);
   r.err = slurp(e);
   return r;
 }
-
 
 std::string replace(std::string s, const std::string& from, const std::string& to) {
   const auto p = s.find(from);
@@ -99,29 +99,36 @@ CsvTable read_all(const fs::path& p) {
 TEST_CASE("gts simulate: bad problem files exit 2, name the key, write nothing", "[cli]") {
   Scratch s("bad");
   // The paper's problem, shortened to 1 s; each case breaks one thing in its text.
-  const std::string good = replace(embedded_problem("paper_fl_step_rho20"), "t_final: 10,", "t_final: 1,");
+  const std::string good =
+      replace(embedded_problem("paper_fl_step_rho20"), "t_final: 10,", "t_final: 1,");
   struct Case {
     const char* what;
     std::string text;
     const char* expect;  // substring of stderr
   };
   const Case cases[] = {
-      {"yaml syntax", replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, -3"), "YAML syntax error"},
+      {"yaml syntax", replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, -3"),
+       "YAML syntax error"},
       {"unknown key", replace(good, "rho: 20", "rhoo: 20"), "controller.rhoo: unknown key"},
       {"unknown block", replace(good, "simulation:", "simulaton:"), "simulaton: unknown key"},
       {"wrong type", replace(good, "rho: 20 ", "rho: [20] "), "controller.rho: expected a number"},
       {"wrong type plant", replace(good, "J_l: 0.5", "J_l: heavy"), "plant.J_l: expected a number"},
       {"J_m <= 0", replace(good, "J_m: 0.01", "J_m: -0.01"), "plant.J_m: got -0.01"},
       {"J_l <= 0", replace(good, "J_l: 0.5", "J_l: 0"), "plant.J_l: got 0"},
-      {"alpha_l < 0", replace(good, "alpha_l: 0.002", "alpha_l: -0.002"), "plant.alpha_l: got -0.002"},
-      {"alpha_r < 0", replace(good, "alpha_r: 0.001", "alpha_r: -1e-3"), "plant.alpha_r: got -0.001"},
+      {"alpha_l < 0", replace(good, "alpha_l: 0.002", "alpha_l: -0.002"),
+       "plant.alpha_l: got -0.002"},
+      {"alpha_r < 0", replace(good, "alpha_r: 0.001", "alpha_r: -1e-3"),
+       "plant.alpha_r: got -0.001"},
       {"rho <= 0", replace(good, "rho: 20", "rho: 0"), "controller.rho: got 0"},
-      {"empty poles", replace(good, "poles: [-3, -3, -3, -3]", "poles: []"), "controller.poles: need exactly 4"},
+      {"empty poles", replace(good, "poles: [-3, -3, -3, -3]", "poles: []"),
+       "controller.poles: need exactly 4"},
       {"unstable pole", replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, 2]"),
        "controller.poles: pole 2+0i is not in the open left half-plane"},
-      {"unpaired complex", replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, \"-1+2i\"]"),
+      {"unpaired complex",
+       replace(good, "poles: [-3, -3, -3, -3]", "poles: [-3, -3, -3, \"-1+2i\"]"),
        "controller.poles: complex pole without its conjugate"},
-      {"non-finite", replace(good, "t_final: 1", "t_final: .nan"), "simulation.t_final: expected a finite number"},
+      {"non-finite", replace(good, "t_final: 1", "t_final: .nan"),
+       "simulation.t_final: expected a finite number"},
   };
   int i = 0;
   for (const auto& c : cases) {
@@ -156,7 +163,8 @@ TEST_CASE("gts simulate: bad problem files exit 2, name the key, write nothing",
 TEST_CASE("gts simulate: --set overrides and rejects mistyped keys", "[cli]") {
   Scratch s("set");
   // paper_fl_step_rho20 with rho = 2 is paper_fl_step_rho2 (all other keys equal).
-  const Run r = run_gts("simulate embedded:paper_fl_step_rho20 --set controller.rho=2 --out o --no-plots", s);
+  const Run r =
+      run_gts("simulate embedded:paper_fl_step_rho20 --set controller.rho=2 --out o --no-plots", s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   const ProblemFile pf = load_problem("embedded:paper_fl_step_rho2");
@@ -166,14 +174,17 @@ TEST_CASE("gts simulate: --set overrides and rejects mistyped keys", "[cli]") {
   CHECK(t.column("theta_l").back() == lib.traj.x.back()[0]);
   CHECK(t.column("tau").back() == lib.traj.tau.back());
   // Two --set options, one of them a list.
-  const Run r2 = run_gts("simulate embedded:paper_fl_step_rho20 --set simulation.t_final=2 "
-                     "--set 'controller.poles=[-2,-2,-3,-3]' --out o2 --no-plots", s);
+  const Run r2 = run_gts(
+      "simulate embedded:paper_fl_step_rho20 --set simulation.t_final=2 "
+      "--set 'controller.poles=[-2,-2,-3,-3]' --out o2 --no-plots",
+      s);
   INFO(r2.err);
   REQUIRE(r2.rc == 0);
   const CsvTable t2 = read_all(s.dir / "o2" / "trajectory.csv");
   CHECK(t2.column("t").back() == 2.0);
   // A mistyped key is an unknown-key error naming the --set.
-  const Run bad = run_gts("simulate embedded:paper_fl_step_rho20 --set controller.rhoo=2 --out o3", s);
+  const Run bad =
+      run_gts("simulate embedded:paper_fl_step_rho20 --set controller.rhoo=2 --out o3", s);
   CHECK(bad.rc == 2);
   CHECK(bad.err.find("controller.rhoo: unknown key 'rhoo'") != std::string::npos);
   CHECK(bad.err.find("--set controller.rhoo=2") != std::string::npos);
@@ -189,15 +200,17 @@ TEST_CASE("gts simulate paper_fl_step_rho20: files agree with the library", "[cl
   const Run r = run_gts("simulate embedded:paper_fl_step_rho20 --out out --log out/log.csv", s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
-  CHECK(r.err.find("gts simulate: paper_fl_step_rho20") != std::string::npos);  // progress on stderr
-  CHECK(r.out.empty());                                                        // results in files
+  CHECK(r.err.find("gts simulate: paper_fl_step_rho20") !=
+        std::string::npos);  // progress on stderr
+  CHECK(r.out.empty());      // results in files
   const ProblemFile pf = load_problem("embedded:paper_fl_step_rho20");
   const SimulationResult lib = simulate(pf.sim);
   const Metrics m = compute_metrics(pf.sim, lib, pf.metrics);
 
   const CsvTable t = read_all(s.dir / "out" / "trajectory.csv");
   CHECK(t.header == trajectory_column_names(false));
-  CHECK(t.header == std::vector<std::string>{"t", "ref", "theta_l", "omega_l", "theta_m", "omega_m", "theta", "tau"});
+  CHECK(t.header == std::vector<std::string>{"t", "ref", "theta_l", "omega_l", "theta_m", "omega_m",
+                                             "theta", "tau"});
   REQUIRE(t.rows() == lib.traj.t.size());
   const size_t last = t.rows() - 1;
   const auto& x = lib.traj.x.back();
@@ -225,9 +238,10 @@ TEST_CASE("gts simulate paper_fl_step_rho20: files agree with the library", "[cl
   CHECK(j["limit_cycle"]["period"].is_null());
   CHECK(j["integrator"]["steps_accepted"].get<long>() == lib.stats.steps_accepted);
   CHECK(j["integrator"]["t_end"].get<double>() == 10.0);
-  for (const char* k : {"status", "message", "final_error", "steady_state_error_worst", "theta_worst",
-                        "torque_peak", "overshoot", "rise_time", "settling_time", "peak_deviation",
-                        "iae", "contact_switches", "impact_speed_max", "limit_cycle", "integrator"})
+  for (const char* k :
+       {"status", "message", "final_error", "steady_state_error_worst", "theta_worst",
+        "torque_peak", "overshoot", "rise_time", "settling_time", "peak_deviation", "iae",
+        "contact_switches", "impact_speed_max", "limit_cycle", "integrator"})
     CHECK(j.contains(k));
   for (const char* k : {"detected", "period", "amplitude_y", "amplitude_theta", "cycles"})
     CHECK(j["limit_cycle"].contains(k));
@@ -252,7 +266,9 @@ TEST_CASE("gts simulate paper_fl_step_rho20: files agree with the library", "[cl
 
 TEST_CASE("gts simulate: observer columns, exit 3 with partial results, no gnuplot", "[cli]") {
   Scratch s("misc");
-  const Run obs = run_gts("simulate embedded:paper_pd_observer_square --set simulation.t_final=2 --out obs --no-plots", s);
+  const Run obs = run_gts(
+      "simulate embedded:paper_pd_observer_square --set simulation.t_final=2 --out obs --no-plots",
+      s);
   REQUIRE(obs.rc == 0);
   const CsvTable t = read_all(s.dir / "obs" / "trajectory.csv");
   CHECK(t.header.size() == 10);
@@ -261,7 +277,9 @@ TEST_CASE("gts simulate: observer columns, exit 3 with partial results, no gnupl
   CHECK_FALSE(fs::exists(s.dir / "obs" / "output.gp"));  // --no-plots
 
   // A step budget too small to reach t_final: status max_steps_exceeded, exit 3, partial files.
-  const Run r3 = run_gts("simulate embedded:paper_fl_step_rho20 --set simulation.max_steps=50 --out part --no-plots", s);
+  const Run r3 = run_gts(
+      "simulate embedded:paper_fl_step_rho20 --set simulation.max_steps=50 --out part --no-plots",
+      s);
   INFO(r3.err);
   CHECK(r3.rc == 3);
   const nlohmann::json j = nlohmann::json::parse(slurp(s.dir / "part" / "metrics.json"));
@@ -275,8 +293,9 @@ TEST_CASE("gts simulate: observer columns, exit 3 with partial results, no gnupl
   CHECK(r3.err.find("max_steps_exceeded") != std::string::npos);
 
   // Without gnuplot on the PATH: a warning, the scripts and data kept, exit 0.
-  const Run ng = run_gts("simulate embedded:paper_fl_step_rho20 --set simulation.t_final=1 --out nogp", s,
-                     "/usr/bin/env PATH=/nonexistent");
+  const Run ng =
+      run_gts("simulate embedded:paper_fl_step_rho20 --set simulation.t_final=1 --out nogp", s,
+              "/usr/bin/env PATH=/nonexistent");
   INFO(ng.err);
   CHECK(ng.rc == 0);
   CHECK(ng.err.find("gnuplot not found") != std::string::npos);
@@ -300,5 +319,6 @@ TEST_CASE("gts --help and gts simulate --help document every problem key", "[cli
     CHECK(top.out.find("  " + key + " ") != std::string::npos);
     CHECK(squash(sim.out).find(squash(k.meaning)) != std::string::npos);  // wrapped text
   }
-  for (const char* opt : {"--set", "--out", "--log", "--no-plots"}) CHECK(sim.out.find(opt) != std::string::npos);
+  for (const char* opt : {"--set", "--out", "--log", "--no-plots"})
+    CHECK(sim.out.find(opt) != std::string::npos);
 }

@@ -10,23 +10,22 @@ namespace gts {
 inline double value_of(long double x) { return double(x); }
 }  // namespace gts
 
-#include <catch2/catch.hpp>
-
 #include <ceres/jet.h>
 
 #include <Eigen/Eigenvalues>
-#include <array>
 #include <algorithm>
+#include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <complex>
 #include <vector>
 
+#include "analysis/contact_stability.hpp"
+#include "analysis/rest_analysis.hpp"
 #include "control/closed_loop_rhs.hpp"
 #include "control/pole_placement.hpp"
 #include "sim/simulate.hpp"
 #include "support/fl_designs.hpp"
-#include "analysis/contact_stability.hpp"
-#include "analysis/rest_analysis.hpp"
 
 using namespace gts;
 
@@ -45,8 +44,8 @@ ControllerSpec stiff_rho_design() { return fl_design(500, {-2, -2.5, -3, -4}); }
 
 // Largest real part of the eigenvalues of the closed loop's Jacobian (plant states) at the
 // rest point of θ0, with D = N (θ - θ0) in place of the deadzone, by central differences.
-double jacobian_max_real(const PlantParams& p, const ControllerSpec& spec, const RestPoint<double>& rp,
-                         double theta0, double r, double N) {
+double jacobian_max_real(const PlantParams& p, const ControllerSpec& spec,
+                         const RestPoint<double>& rp, double theta0, double r, double N) {
   const ControllerParamsT<double> c = controller_params<double>(spec);
   auto f = [&](const Eigen::Vector4d& x) {
     LoopState<double> X;
@@ -54,7 +53,9 @@ double jacobian_max_real(const PlantParams& p, const ControllerSpec& spec, const
     bool s = false;
     const double tau = controller_torque(X, r, p, spec, c, &s);
     const double th = x[2] - p.N0 * x[0];
-    return closed_loop_rhs_given<double, double>(X, tau, N * (th - theta0), p, spec).head<4>().eval();
+    return closed_loop_rhs_given<double, double>(X, tau, N * (th - theta0), p, spec)
+        .head<4>()
+        .eval();
   };
   const double y = r - rp.error;
   const Eigen::Vector4d x0(y, 0.0, theta0 + p.N0 * y, 0.0);
@@ -72,7 +73,8 @@ double jacobian_max_real(const PlantParams& p, const ControllerSpec& spec, const
   return m;
 }
 
-RestPoint<double> rest_of(const PlantParams& p, const ControllerSpec& spec, double theta0, double r) {
+RestPoint<double> rest_of(const PlantParams& p, const ControllerSpec& spec, double theta0,
+                          double r) {
   return rest_point<double>(theta0, r, p, p, spec, controller_params<double>(spec),
                             rest_theta_step(p, p, 1e4));
 }
@@ -102,11 +104,13 @@ double late_load_motion(const PlantParams& p, const ControllerSpec& spec, PlantS
 
 }  // namespace
 
-TEST_CASE("contact polynomial: its roots are the eigenvalues of the closed loop with a contact spring",
-          "[tune][contact]") {
+TEST_CASE(
+    "contact polynomial: its roots are the eigenvalues of the closed loop with a contact spring",
+    "[tune][contact]") {
   const PlantParams p = paper_plant();
   const double r = 2.0;
-  for (const ControllerSpec& spec : {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
+  for (const ControllerSpec& spec :
+       {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
     for (double theta0 : {-p.alpha_l, 0.5 * (p.alpha_r - p.alpha_l), p.alpha_r}) {
       const RestPoint<double> rp = rest_of(p, spec, theta0, r);
       REQUIRE_FALSE(rp.singular);
@@ -125,7 +129,8 @@ TEST_CASE("contact_decay_rate: the bisection on the Liénard–Chipart rows equa
           "[tune][contact]") {
   const PlantParams p = paper_plant();
   const double N_lo = 0.003, N_hi = 0.3;
-  for (const ControllerSpec& spec : {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
+  for (const ControllerSpec& spec :
+       {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
     const ContactPolynomial<double> P = contact_polynomial(rest_of(p, spec, -p.alpha_l, 2.0), p);
     double grid = 1e300;
     for (int i = 0; i <= 20000; ++i)
@@ -146,17 +151,21 @@ TEST_CASE("contact_decay_rate: the bisection on the Liénard–Chipart rows equa
   }
 }
 
-TEST_CASE("contact_decay_rate predicts hunting: negative hunts from some x0, positive comes to rest",
-          "[tune][contact]") {
+TEST_CASE(
+    "contact_decay_rate predicts hunting: negative hunts from some x0, positive comes to rest",
+    "[tune][contact]") {
   const PlantParams p = paper_plant();
   const double kmax = std::max(p.k_l, p.k_r), N_lo = 0.01 * kmax, N_hi = kmax;
   auto rate = [&](const ControllerSpec& spec) {
     double m = 1e300;
     for (int j = 0; j < 9; ++j)
-      m = std::min(m, contact_decay_rate(contact_polynomial(rest_of(p, spec, gap_point(p, j, 9), 2.0), p), N_lo, N_hi));
+      m = std::min(
+          m, contact_decay_rate(contact_polynomial(rest_of(p, spec, gap_point(p, j, 9), 2.0), p),
+                                N_lo, N_hi));
     return m;
   };
-  const PlantState<double> x_paper{2.0, 0.5, 10.0, 1.0}, x_other{1.9, 0.0, 9.5, 0.0}, x_zero{0, 0, 0, 0};
+  const PlantState<double> x_paper{2.0, 0.5, 10.0, 1.0}, x_other{1.9, 0.0, 9.5, 0.0},
+      x_zero{0, 0, 0, 0};
   // The design tuned with tail_motion only: unstable against soft contacts.
   const ControllerSpec tail = tail_design();
   CHECK(rate(tail) < 0.0);
@@ -165,7 +174,8 @@ TEST_CASE("contact_decay_rate predicts hunting: negative hunts from some x0, pos
   // Stable against every contact stiffness: at rest from each initial state.
   for (const ControllerSpec& spec : {paper_design(), contact_stable_design()}) {
     CHECK(rate(spec) > 0.0);
-    for (const auto& x0 : {x_paper, x_other, x_zero}) CHECK(late_load_motion(p, spec, x0, 150.0) < 1e-9);
+    for (const auto& x0 : {x_paper, x_other, x_zero})
+      CHECK(late_load_motion(p, spec, x0, 150.0) < 1e-9);
   }
 }
 
@@ -174,7 +184,8 @@ TEST_CASE("contact_decay_rate: the implicit (Jet) derivative agrees with central
   using J = ceres::Jet<double, 5>;
   const PlantParams p = paper_plant();
   const double N_lo = 0.003, N_hi = 0.3, r = 2.0;
-  for (const ControllerSpec& spec : {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
+  for (const ControllerSpec& spec :
+       {paper_design(), tail_design(), contact_stable_design(), stiff_rho_design()}) {
     const double theta0 = p.alpha_r;
     const double step = rest_theta_step(p, p, 1e4);
     // Design variables: k1..k4 and ϱ.
@@ -195,13 +206,15 @@ TEST_CASE("contact_decay_rate: the implicit (Jet) derivative agrees with central
       }
       return contact_decay_rate(P, N_lo, N_hi);
     };
-    std::array<double, 5> x0{spec.gains.k[0], spec.gains.k[1], spec.gains.k[2], spec.gains.k[3], spec.rho};
+    std::array<double, 5> x0{spec.gains.k[0], spec.gains.k[1], spec.gains.k[2], spec.gains.k[3],
+                             spec.rho};
     ControllerParamsT<J> cj;
     for (int i = 0; i < 4; ++i) cj.k[i] = J(x0[size_t(i)], i);
     cj.k_g = cj.k[0];
     cj.rho = J(x0[4], 4);
     cj.kp = cj.kd = cj.ks = J(0.0);
-    const J rj = contact_decay_rate_t(contact_polynomial(rest_point<J>(theta0, r, p, p, spec, cj, step), p), N_lo, N_hi);
+    const J rj = contact_decay_rate_t(
+        contact_polynomial(rest_point<J>(theta0, r, p, p, spec, cj, step), p), N_lo, N_hi);
     CHECK(rj.a == Approx(rate_d(x0)).epsilon(1e-7));  // double against long double rest point
     for (int i = 0; i < 5; ++i) {
       const double h = 1e-4 * std::abs(x0[size_t(i)]);

@@ -22,7 +22,8 @@ struct ImpactCycles {
 ImpactCycles impact_cycles(const Trajectory& tr, double N0, double t0) {
   std::vector<double> t_imp;
   for (const ContactEvent& e : tr.events)
-    if (e.t >= t0 && e.from == int(Contact::gap) && e.to == int(Contact::left)) t_imp.push_back(e.t);
+    if (e.t >= t0 && e.from == int(Contact::gap) && e.to == int(Contact::left))
+      t_imp.push_back(e.t);
   ImpactCycles c;
   for (size_t k = 1; k < t_imp.size(); ++k) {
     double ylo = INFINITY, yhi = -INFINITY, tlo = INFINITY, thi = -INFINITY;
@@ -69,10 +70,12 @@ TEST_CASE("PD on the paper plant ends in a limit cycle (period and amplitude by 
   const ImpactCycles ic = impact_cycles(rf.traj, pb.plant.N0, 42.0);
   REQUIRE(ic.period.size() >= 3);
   const double T_imp = mean(ic.period), Ay = mean(ic.amp_y), Ath = mean(ic.amp_theta);
-  INFO("metrics: detected " << lc.detected << ", period " << lc.period << " s, amplitude_y " << lc.amplitude_y
-                            << " rad, amplitude_theta " << lc.amplitude_theta << " rad, " << lc.cycles << " cycles");
-  INFO("impacts: " << ic.period.size() << " cycles, period " << T_imp << " s (spread " << rel_spread(ic.period)
-                   << "), amplitude_y " << Ay << " (spread " << rel_spread(ic.amp_y) << "), amplitude_theta " << Ath);
+  INFO("metrics: detected " << lc.detected << ", period " << lc.period << " s, amplitude_y "
+                            << lc.amplitude_y << " rad, amplitude_theta " << lc.amplitude_theta
+                            << " rad, " << lc.cycles << " cycles");
+  INFO("impacts: " << ic.period.size() << " cycles, period " << T_imp << " s (spread "
+                   << rel_spread(ic.period) << "), amplitude_y " << Ay << " (spread "
+                   << rel_spread(ic.amp_y) << "), amplitude_theta " << Ath);
   CHECK(lc.detected);
   CHECK(lc.cycles >= 3);
   // A periodic orbit: impact spacing and per-cycle amplitudes repeat.
@@ -96,7 +99,8 @@ TEST_CASE("PD on the paper plant ends in a limit cycle (period and amplitude by 
   CHECK(mean(il.amp_y) == Approx(Ay).epsilon(0.01));
 }
 
-TEST_CASE("FL (rho 20, poles -3) on the paper plant has no limit cycle", "[controllers][fl][limit_cycle]") {
+TEST_CASE("FL (rho 20, poles -3) on the paper plant has no limit cycle",
+          "[controllers][fl][limit_cycle]") {
   const SimulationProblem pb = test::paper_problem(ControllerType::fl, 20.0, 60.0);
   const SimulationResult res = simulate(pb);
   REQUIRE(res.stats.status == Status::ok);
@@ -105,8 +109,9 @@ TEST_CASE("FL (rho 20, poles -3) on the paper plant has no limit cycle", "[contr
   for (const ContactEvent& e : res.traj.events)
     if (e.t > 30.0) ++tail_impacts;
   INFO("FL: detected " << m.limit_cycle.detected << ", amplitude_y " << m.limit_cycle.amplitude_y
-                       << ", amplitude_theta " << m.limit_cycle.amplitude_theta << ", contact switches "
-                       << m.contact_switches << ", final error " << m.final_error);
+                       << ", amplitude_theta " << m.limit_cycle.amplitude_theta
+                       << ", contact switches " << m.contact_switches << ", final error "
+                       << m.final_error);
   CHECK_FALSE(m.limit_cycle.detected);
   CHECK(m.limit_cycle.amplitude_y <= 1e-6);  // PD's is ~4e-4 rad
   CHECK(tail_impacts == 0);
@@ -137,8 +142,9 @@ TEST_CASE("Brandenburg observer recovers the transmission torque in permanent co
   }
   const size_t n = res.traj.t.size() - 1;
   const double T_hat = res.traj.x[n][5], T_true = 0.3 * res.traj.theta(n, pb.plant.N0);
-  INFO("T_hat(100 s) = " << T_hat << ", T(100 s) = " << T_true << ", steady-state c_l·0.1/N0 = " << T_ss
-                         << ", max|T_hat - T| on [0,10] s = " << early << ", on [90,100] s = " << late);
+  INFO("T_hat(100 s) = " << T_hat << ", T(100 s) = " << T_true << ", steady-state c_l·0.1/N0 = "
+                         << T_ss << ", max|T_hat - T| on [0,10] s = " << early
+                         << ", on [90,100] s = " << late);
   CHECK(T_true == Approx(T_ss).epsilon(1e-6));
   CHECK(T_hat == Approx(T_true).epsilon(1e-6));
   CHECK(late < 1e-6 * early);

@@ -61,7 +61,8 @@ double central_difference(F&& f, double x, double h) {
 
 }  // namespace
 
-TEST_CASE("iota and lambda equal the derivatives of T_s (finite differences)", "[deadzone][derivatives]") {
+TEST_CASE("iota and lambda equal the derivatives of T_s (finite differences)",
+          "[deadzone][derivatives]") {
   for (const PlantParams& p : {test::paper_plant(), test::generic_plant()}) {
     const double kM = std::max(p.k_l, p.k_r);
     for (double rho : logspace(1e-3, 1e8, 23)) {
@@ -109,8 +110,7 @@ TEST_CASE("smooth_deadzone (the law's shared-exponential form) equals dead_smoot
       for (double th : probe_thetas(p, rho)) {
         INFO("rho = " << rho << ", theta = " << th);
         const SmoothDeadzone<double> s = smooth_deadzone(th, p, rho);
-        CHECK(std::abs(s.Ts - dead_smooth(th, p, rho)) <=
-              8 * kEps * (std::abs(s.Ts) + 1 / rho));
+        CHECK(std::abs(s.Ts - dead_smooth(th, p, rho)) <= 8 * kEps * (std::abs(s.Ts) + 1 / rho));
         CHECK(std::abs(s.iota - iota(th, p, rho)) <= 4 * kEps * kM);
         CHECK(std::abs(s.lambda - lambda(th, p, rho)) <= 1e-14 * rho * kM * kM);
         // Jet derivatives through the combined form: dT_s/dθ = ι and dι/dθ = λ.
@@ -133,8 +133,8 @@ TEST_CASE("T_s, iota, lambda and eta stay finite for rho up to 1e8 and |theta| u
   long n = 0;
   for (double rho : logspace(1e-3, 1e8, 34)) {
     for (double th : thetas) {
-      const double Ts = dead_smooth(th, p, rho), io = iota(th, p, rho),
-                   la = lambda(th, p, rho), eta = softening_error(th, p, rho);
+      const double Ts = dead_smooth(th, p, rho), io = iota(th, p, rho), la = lambda(th, p, rho),
+                   eta = softening_error(th, p, rho);
       const Jet1 J = dead_smooth(Jet1(th, 0), p, rho), I = iota(Jet1(th, 0), p, rho);
       INFO("rho = " << rho << ", theta = " << th);
       REQUIRE(std::isfinite(Ts));
@@ -170,7 +170,8 @@ TEST_CASE("iota is NOT bounded below by min(k_l,k_r) inside the gap (the note un
   CHECK(iota(centre, p, 1e6) < 1e-100);
 }
 
-TEST_CASE("Theorem 1: max |eta| < ln2/rho and = ln2/rho·(1 + o(1)) as rho -> inf", "[deadzone][theorem1]") {
+TEST_CASE("Theorem 1: max |eta| < ln2/rho and = ln2/rho·(1 + o(1)) as rho -> inf",
+          "[deadzone][theorem1]") {
   // η = Dead - T_s = (1/ρ)[log1p(e^{-|B|}) - log1p(e^{-|A|})], A = ρk_r(θ-α_r),
   // B = -ρk_l(θ+α_l): each term lies in (0, ln2], so |η| < ln2/ρ everywhere. At the break
   // points η(α_r) = (1/ρ) ln[(1+e^{-ρ k_l g})/2] and η(-α_l) = (1/ρ) ln[2/(1+e^{-ρ k_r g})],
@@ -266,8 +267,10 @@ TEST_CASE("Theorem 3: (3) and (9) coincide to rounding for k = 2 and differ for 
         const double d = dead_smooth(th, p, rho) - dead_cosh(th, k, al, ar, rho);
         gap_max = std::max(gap_max, std::abs(d));
         INFO("k = " << k << ", theta = " << th << ", T_s - T'_s = " << d);
-        if (k > 2) CHECK(d < 0);
-        else CHECK(d > 0);
+        if (k > 2)
+          CHECK(d < 0);
+        else
+          CHECK(d > 0);
         // Both lie on or above Dead there (equal to rounding far beyond α_r).
         const double eh = dead_hard(th, p);
         CHECK(dead_smooth(th, p, rho) >= eh);
@@ -316,7 +319,8 @@ TEST_CASE("Symmetric cosh model (10) is (9) with alpha_l = alpha_r and tends to 
       CHECK(dead_cosh_symmetric(th, k, a, rho) == dead_cosh(th, k, a, a, rho));
       worst = std::max(worst, std::abs(dead_hard(th, p) - dead_cosh_symmetric(th, k, a, rho)));
     }
-    INFO("rho = " << rho << ": max|Dead - T'_s| = " << worst << ", k ln2/rho = " << k * std::log(2.0) / rho);
+    INFO("rho = " << rho << ": max|Dead - T'_s| = " << worst
+                  << ", k ln2/rho = " << k * std::log(2.0) / rho);
     CHECK(worst < k * std::log(2.0) / rho);
   }
 }

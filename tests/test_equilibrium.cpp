@@ -64,8 +64,9 @@ TEST_CASE("FL on the paper plant comes to rest in the gap at the predicted stead
     const double e_sim = res.traj.ref[n] - res.traj.x[n][0];
     const double e_eq = equilibrium_error(th, 2.0, pb.plant, pb.controller);
     INFO("rho = " << rho << ": theta(30 s) = " << th << ", error(30 s) = " << e_sim
-                  << ", equilibrium_error(theta) = " << e_eq << ", |diff| = " << std::abs(e_sim - e_eq)
-                  << ", speeds " << res.traj.x[n][1] << ", " << res.traj.x[n][3]);
+                  << ", equilibrium_error(theta) = " << e_eq
+                  << ", |diff| = " << std::abs(e_sim - e_eq) << ", speeds " << res.traj.x[n][1]
+                  << ", " << res.traj.x[n][3]);
     CHECK(th >= -pb.plant.alpha_l - 1e-12);
     CHECK(th <= pb.plant.alpha_r + 1e-12);
     CHECK(std::abs(e_sim - e_eq) <= 1e-6);
@@ -101,10 +102,10 @@ TEST_CASE("Worst steady-state error: bounds every grid point and has the right l
   CHECK(worst[0] == Approx(std::abs(e0)).epsilon(1e-3));
   // ρ → ∞ limit: ρ·worst → (N0 ln2/(J_l k1))·|bracket(k_l/2)|.
   const double L = p.N0 * std::log(2.0) / (p.J_l * k[0]) * std::abs(bracket(p, k, 0.5 * p.k_l));
-  INFO("worst steady-state error vs rho: 1e-3: " << worst[0] << ", 2: " << worst[1] << ", 20: " << worst[2]
-                                                 << ", 200: " << worst[3] << ", 2000: " << worst[4] << ", 2e4: "
-                                                 << worst[5] << ", 5e4: " << worst[6] << "; rho→0 limit " << std::abs(e0)
-                                                 << ", rho·worst limit " << L);
+  INFO("worst steady-state error vs rho: 1e-3: "
+       << worst[0] << ", 2: " << worst[1] << ", 20: " << worst[2] << ", 200: " << worst[3]
+       << ", 2000: " << worst[4] << ", 2e4: " << worst[5] << ", 5e4: " << worst[6]
+       << "; rho→0 limit " << std::abs(e0) << ", rho·worst limit " << L);
   CHECK(2e4 * worst[5] == Approx(L).epsilon(1e-3));
   CHECK(5e4 * worst[6] == Approx(L).epsilon(1e-3));
   // Larger ρ gives a smaller worst error once ρ k (α_l+α_r) ≳ 1 (ρ ≥ 2000 here: 1.2, 12, 30)...

@@ -15,7 +15,8 @@ using namespace gts;
 
 namespace {
 
-// One segment holding y(t) = a + b (t - t0) + c (t - t0)² + d (t - t0)³ + e (t - t0)⁴ on [t0, t0 + h].
+// One segment holding y(t) = a + b (t - t0) + c (t - t0)² + d (t - t0)³ + e (t - t0)⁴ on [t0, t0 +
+// h].
 LoadSegment poly_segment(double t0, double h, double a, double b, double c, double d, double e) {
   LoadSegment g;
   g.t0 = t0;
@@ -35,7 +36,8 @@ SimulationProblem move_problem(double t_final, double output_dt) {
 
 }  // namespace
 
-TEST_CASE("load_range: the extremes of a quartic inside a step, from the roots of y'", "[metrics][finite_time]") {
+TEST_CASE("load_range: the extremes of a quartic inside a step, from the roots of y'",
+          "[metrics][finite_time]") {
   // y = (t - 0.3)² (t - 0.8)² on [0, 1]: minima 0 at 0.3 and 0.8, a local maximum at 0.55
   // of 0.25⁴ = 0.00390625, y(0) = 0.0576, y(1) = 0.0196.
   // Expanded: t⁴ - 2.2 t³ + 1.69 t² - 0.528 t + 0.0576.
@@ -45,26 +47,30 @@ TEST_CASE("load_range: the extremes of a quartic inside a step, from the roots o
   CHECK(all.hi == Approx(0.0576).epsilon(1e-12));
   const LoadRange mid = load_range(segs, 0.4, 0.7);  // holds the interior maximum only
   CHECK(mid.hi == Approx(std::pow(0.25, 4)).epsilon(1e-10));
-  CHECK(mid.lo == Approx(std::pow(0.1, 2) * std::pow(0.4, 2)).epsilon(1e-10));  // at t = 0.4 and 0.7
+  CHECK(mid.lo ==
+        Approx(std::pow(0.1, 2) * std::pow(0.4, 2)).epsilon(1e-10));  // at t = 0.4 and 0.7
   CHECK(load_range(segs, 2.0, 3.0).empty);
-  // |r - y| with r = 0.01: largest at t = 0 (0.0476) over [0, 1], at t = 0.3 (0.01) over [0.29, 0.31].
+  // |r - y| with r = 0.01: largest at t = 0 (0.0476) over [0, 1], at t = 0.3 (0.01) over [0.29,
+  // 0.31].
   CHECK(*window_error(segs, 0.01, 0.0, 1.0) == Approx(0.0476).epsilon(1e-12));
   CHECK(*window_error(segs, 0.01, 0.29, 0.31) == Approx(0.01).epsilon(1e-9));
 }
 
-TEST_CASE("last_time_outside: the last crossing into the band, exact on the polynomial", "[metrics][finite_time]") {
+TEST_CASE("last_time_outside: the last crossing into the band, exact on the polynomial",
+          "[metrics][finite_time]") {
   // y = 1 - (1 - t)² on [0, 1], then constant 1 on [1, 2] (two segments).
   std::vector<LoadSegment> segs{poly_segment(0.0, 1.0, 0.0, 2.0, -1.0, 0.0, 0.0),
                                 poly_segment(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0)};
   // |y - 1| = (1 - t)² ≤ 0.01 from t = 0.9 on.
   CHECK(*last_time_outside(segs, 1.0, 0.01) == Approx(0.9).epsilon(1e-12));
-  CHECK(*last_time_outside(segs, 1.0, 2.0) == 0.0);      // never outside
-  CHECK_FALSE(last_time_outside(segs, 0.0, 0.5));         // still outside at the end
+  CHECK(*last_time_outside(segs, 1.0, 2.0) == 0.0);  // never outside
+  CHECK_FALSE(last_time_outside(segs, 0.0, 0.5));    // still outside at the end
   CHECK(*load_at(segs, 0.5) == Approx(0.75).epsilon(1e-15));
-  CHECK(*load_at(segs, 5.0) == Approx(1.0));              // clipped to the run
+  CHECK(*load_at(segs, 5.0) == Approx(1.0));  // clipped to the run
 }
 
-TEST_CASE("window_error on real runs bounds the 10 us grid from above and agrees with it", "[metrics][finite_time]") {
+TEST_CASE("window_error on real runs bounds the 10 us grid from above and agrees with it",
+          "[metrics][finite_time]") {
   for (IntegrationMethod method : {IntegrationMethod::dopri5, IntegrationMethod::rk4}) {
     INFO((method == IntegrationMethod::dopri5 ? "dopri5" : "rk4"));
     SimulationProblem pb = move_problem(12.0, 1e-5);
@@ -86,11 +92,14 @@ TEST_CASE("window_error on real runs bounds the 10 us grid from above and agrees
       CHECK(exact == Approx(grid).epsilon(method == IntegrationMethod::dopri5 ? 1e-6 : 1e-4));
     }
     // y at the grid's times equals the recorded samples (the same dense output).
-    for (size_t i = 0; i < tr.t.size(); i += 99991) CHECK(*load_at(tr.y_segments, tr.t[i]) == Approx(tr.x[i][0]).epsilon(1e-9));
+    for (size_t i = 0; i < tr.t.size(); i += 99991)
+      CHECK(*load_at(tr.y_segments, tr.t[i]) == Approx(tr.x[i][0]).epsilon(1e-9));
   }
 }
 
-TEST_CASE("metrics.json's finite-time metrics: settling on the dense output agrees with a fine grid", "[metrics][finite_time]") {
+TEST_CASE(
+    "metrics.json's finite-time metrics: settling on the dense output agrees with a fine grid",
+    "[metrics][finite_time]") {
   // The same run recorded at 1 ms and at 10 µs: the exact settling time, window error and
   // time to rest do not depend on the grid; the 10 µs grid's interpolated crossing agrees.
   SimulationProblem fine = move_problem(60.0, 1e-5), coarse = move_problem(60.0, 0.5);
@@ -121,10 +130,13 @@ TEST_CASE("metrics.json's finite-time metrics: settling on the dense output agre
   double after = 0.0, before = 0.0;
   for (size_t i = 0; i < tr.t.size(); ++i) {
     const double d = std::abs(tr.x[i][0] - y_end);
-    if (tr.t[i] > *mc.time_to_rest + 1e-9) after = std::max(after, d);
-    else if (tr.t[i] > *mc.time_to_rest - 1e-3) before = std::max(before, d);
+    if (tr.t[i] > *mc.time_to_rest + 1e-9)
+      after = std::max(after, d);
+    else if (tr.t[i] > *mc.time_to_rest - 1e-3)
+      before = std::max(before, d);
   }
   CHECK(after <= mo.rest_tol);
   CHECK(before >= mo.rest_tol * (1 - 1e-3));
-  CHECK(*mc.time_to_rest > 10.0);  // the paper design from the move takes ~24 s to come within 1 µrad
+  CHECK(*mc.time_to_rest >
+        10.0);  // the paper design from the move takes ~24 s to come within 1 µrad
 }

@@ -94,8 +94,7 @@ PlantState<double> random_state(std::mt19937& g, const PlantParams& p, double th
 
 }  // namespace
 
-TEST_CASE("Derived law: z-dynamics are exactly the chain of integrators, pointwise",
-          "[fl_law]") {
+TEST_CASE("Derived law: z-dynamics are exactly the chain of integrators, pointwise", "[fl_law]") {
   // For random states and torques, ż from the chain rule must equal (z2, z3, z4, ·) and,
   // under the derived law, ż4 = u = -kᵀz + k_g r.
   std::mt19937 gen(7);
@@ -135,8 +134,10 @@ TEST_CASE("Derived law on the smooth plant follows z' = A_c z + b k_g r to 1e-8 
   const Case cases[] = {
       {"paper plant, rho 20", test::paper_plant(), 20.0, PlantState<double>(2.0, 0.5, 10.0, 1.0)},
       {"paper plant, rho 2", test::paper_plant(), 2.0, PlantState<double>(2.0, 0.5, 10.0, 1.0)},
-      {"generic plant, rho 20", test::generic_plant(), 20.0, PlantState<double>(0.3, -0.2, 1.2, 0.4)},
-      {"generic plant, rho 150", test::generic_plant(), 150.0, PlantState<double>(0.3, -0.2, 1.2, 0.4)},
+      {"generic plant, rho 20", test::generic_plant(), 20.0,
+       PlantState<double>(0.3, -0.2, 1.2, 0.4)},
+      {"generic plant, rho 150", test::generic_plant(), 150.0,
+       PlantState<double>(0.3, -0.2, 1.2, 0.4)},
   };
   for (const Case& c : cases) {
     const Residual res = linearisation_residual(c.p, c.rho, ControllerType::fl, c.x0, 2.0, 10.0);
@@ -154,7 +155,8 @@ TEST_CASE("Printed law (17) does not linearise when J_l != 1", "[fl_law][printed
   };
   const Case cases[] = {
       {"paper plant (J_l = 0.5)", test::paper_plant(), PlantState<double>(2.0, 0.5, 10.0, 1.0)},
-      {"generic plant (J_l = 0.73)", test::generic_plant(), PlantState<double>(0.3, -0.2, 1.2, 0.4)},
+      {"generic plant (J_l = 0.73)", test::generic_plant(),
+       PlantState<double>(0.3, -0.2, 1.2, 0.4)},
   };
   for (const Case& c : cases) {
     const Residual derived = linearisation_residual(c.p, 20.0, ControllerType::fl, c.x0, 2.0, 10.0);
@@ -197,7 +199,8 @@ TEST_CASE("Printed law equals the derived law when J_l = 1", "[fl_law][printed]"
     }
   }
   const PlantState<double> x0(0.3, -0.2, 1.2, 0.4);
-  const Residual printed = linearisation_residual(p, 20.0, ControllerType::fl_printed, x0, 2.0, 10.0);
+  const Residual printed =
+      linearisation_residual(p, 20.0, ControllerType::fl_printed, x0, 2.0, 10.0);
   INFO("J_l = 1: printed-law residual = " << printed.z_rel);
   CHECK(printed.z_rel <= 1e-8);
 }

@@ -2,13 +2,12 @@
 // (analysis/claims_at_rest.cpp): a design unstable against soft contacts hunts, a limit cycle
 // whose amplitude a second integrator reproduces; designs stable against every contact come
 // to rest from every start; the claim row carries the rest analysis' rates and the runs.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "analysis/claims.hpp"
 #include "analysis/hunting_check.hpp"
@@ -30,7 +29,8 @@ SimulationProblem step_problem(const ControllerSpec& spec) {
 }
 
 const ClaimRow& row(const std::vector<ClaimRow>& rows, const std::string& id) {
-  const auto it = std::find_if(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.id == id; });
+  const auto it =
+      std::find_if(rows.begin(), rows.end(), [&](const ClaimRow& r) { return r.id == id; });
   REQUIRE(it != rows.end());
   return *it;
 }
@@ -44,20 +44,22 @@ double number(const ClaimRow& r, const std::string& key) {
 
 }  // namespace
 
-TEST_CASE("hunting_check: the hunting design's limit cycle, reproduced by RK4; stable designs at rest",
-          "[verify][hunting]") {
+TEST_CASE(
+    "hunting_check: the hunting design's limit cycle, reproduced by RK4; stable designs at rest",
+    "[verify][hunting]") {
   const SimulationProblem tail = step_problem(test::tail_design());
   const std::vector<HuntingStart> starts = hunting_starts(tail, 4, 1);
   REQUIRE(starts.size() == 11);
   // The first six are those of results/tuning/hunting.md (r = 2, Table I).
-  const double expected[6][4] = {{2, 0.5, 10, 1},  {0, 0, 0, 0},      {1.9, 0, 9.5, 0},
+  const double expected[6][4] = {{2, 0.5, 10, 1},       {0, 0, 0, 0},       {1.9, 0, 9.5, 0},
                                  {2.1, -0.5, 10.5, -1}, {1.99, 0, 9.95, 0}, {2, 0, 10.004, 0}};
   for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 4; ++j) CHECK(starts[size_t(i)].x0[j] == Approx(expected[i][j]).margin(1e-12));
+    for (int j = 0; j < 4; ++j)
+      CHECK(starts[size_t(i)].x0[j] == Approx(expected[i][j]).margin(1e-12));
 
   const HuntingCheck hc = hunting_check(tail, starts);
-  CHECK(hc.runs.front().at_rest);     // at rest from the paper's x0, which it was tuned on ...
-  CHECK(hc.limit_cycles() >= 3);      // ... a limit cycle from others
+  CHECK(hc.runs.front().at_rest);  // at rest from the paper's x0, which it was tuned on ...
+  CHECK(hc.limit_cycles() >= 3);   // ... a limit cycle from others
   CHECK(hc.not_at_rest() == hc.limit_cycles());
   // The limit cycle is an attractor: every hunting run has the same load amplitude, and the
   // fixed-step RK4 (1 ms, no event location) reproduces it to 2 %.
@@ -77,18 +79,22 @@ TEST_CASE("hunting_check: the hunting design's limit cycle, reproduced by RK4; s
   CHECK(hc4.runs.front().limit_cycle);
   CHECK(hc4.runs.front().tail_motion == Approx(cyc->tail_motion).epsilon(0.02));
 
-  for (const ControllerSpec& spec : {test::fl_design(20, {-3, -3, -3, -3}), test::contact_stable_design()}) {
+  for (const ControllerSpec& spec :
+       {test::fl_design(20, {-3, -3, -3, -3}), test::contact_stable_design()}) {
     const SimulationProblem pb = step_problem(spec);
     const HuntingCheck h = hunting_check(pb, hunting_starts(pb, 4, 1));
     CHECK(h.not_at_rest() == 0);
   }
 }
 
-TEST_CASE("claim 8.6: holds for the paper's design, fails for the hunting one, with the rest analysis' rates",
-          "[verify][hunting]") {
+TEST_CASE(
+    "claim 8.6: holds for the paper's design, fails for the hunting one, with the rest analysis' "
+    "rates",
+    "[verify][hunting]") {
   const ScenarioSetResult none;
   for (const bool hunting : {false, true}) {
-    const ControllerSpec spec = hunting ? test::tail_design() : test::fl_design(20, {-3, -3, -3, -3});
+    const ControllerSpec spec =
+        hunting ? test::tail_design() : test::fl_design(20, {-3, -3, -3, -3});
     VerifyInputs in;
     in.design = spec;
     in.reference.type = Reference::Type::step;
@@ -121,14 +127,17 @@ TEST_CASE("claim 8.6: holds for the paper's design, fails for the hunting one, w
   }
 }
 
-TEST_CASE("contact_rate_profile: never below contact_decay_rate in its range; finds the zero-margin design's soft-contact instability",
-          "[verify][hunting]") {
+TEST_CASE(
+    "contact_rate_profile: never below contact_decay_rate in its range; finds the zero-margin "
+    "design's soft-contact instability",
+    "[verify][hunting]") {
   // The zero-margin Ipopt design of results/tuning (contact_0): contact_decay_rate ≈ 0 on
   // [1 %, 100 %] of max k, but unstable for softer contacts, which the rate does not see.
   const ControllerSpec zero_margin =
       test::fl_design(0.10000007469714006, {{-0.9129470377921711, 4.472508809552419},
                                             {-0.9129470377921711, -4.472508809552419},
-                                            -0.2838433591308194, -8.932463271746041});
+                                            -0.2838433591308194,
+                                            -8.932463271746041});
   std::vector<double> f;
   for (int i = 0; i <= 60; ++i) f.push_back(std::pow(10.0, -5.0 + 5.0 * i / 60.0));
   for (const ControllerSpec& spec : {test::fl_design(20, {-3, -3, -3, -3}), test::tail_design(),

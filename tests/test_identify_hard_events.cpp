@@ -5,26 +5,26 @@
 //  * the Jet Jacobian of a segment's residuals equals central differences;
 //  * on the paper plant's acceptance log it lands where the smooth continuation lands
 //    (two models of the same data) and meets the acceptance.
-#include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 
 #include "identify/open_loop.hpp"
-#include "support/stiff_gear.hpp"
 #include "identify/segment_cost.hpp"
 #include "io/identify_problem.hpp"
 #include "io/yaml_util.hpp"
 #include "model/errors.hpp"
 #include "support/identify_cases.hpp"
+#include "support/stiff_gear.hpp"
 
 using namespace gts;
-using gts::test::max_theta_error;
-using gts::test::stiff_gear;
 using gts::test::acceptance_sensors;
 using gts::test::experiment;
 using gts::test::free_options;
+using gts::test::max_theta_error;
 using gts::test::paper_pd_sine;
+using gts::test::stiff_gear;
 
 namespace {
 
@@ -42,7 +42,6 @@ ExperimentLog stiff_log() {
   return log;
 }
 
-
 int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams& p) {
   int n = 0;
   for (size_t k = 1; k < x.size(); ++k)
@@ -53,7 +52,9 @@ int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams&
 // The acceptance log (20 s PD sine, the issue's sensors, seed 1) and the four backlash
 // parameters free from factor-2 guesses, as the hard_events tests fit them.
 const std::vector<std::string> kBacklashParams = {"k_l", "k_r", "alpha_l", "alpha_r"};
-ExperimentLog acceptance_log() { return experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1"); }
+ExperimentLog acceptance_log() {
+  return experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
+}
 IdentifyOptions backlash_options_from_factor2(const PlantParams& truth) {
   return free_options(truth, kBacklashParams, {2.0, 0.5, 0.5, 2.0});
 }
@@ -75,13 +76,13 @@ TEST_CASE("identify: hard_events segment on the stiff gear keeps order 4", "[ide
   // the finest pair.
   double e[5], q[5];
   for (int i = 0; i < 5; ++i) {
-    e[i] = max_theta_error(simulate_log(p, log, x0, InputHold::linear, n << i, hard, true), ref,
-                           p.N0);
+    e[i] =
+        max_theta_error(simulate_log(p, log, x0, InputHold::linear, n << i, hard, true), ref, p.N0);
     q[i] = max_theta_error(simulate_log(p, log, x0, InputHold::linear, n << i, hard), ref, p.N0);
   }
   INFO("events: " << e[0] << ", " << e[1] << ", " << e[2] << ", " << e[3] << ", " << e[4]
-                  << " | plain RK4 on (2): " << q[0] << ", " << q[1] << ", " << q[2] << ", "
-                  << q[3] << ", " << q[4]);
+                  << " | plain RK4 on (2): " << q[0] << ", " << q[1] << ", " << q[2] << ", " << q[3]
+                  << ", " << q[4]);
   CHECK(e[3] / e[4] > 13.0);  // order 4 (16)
   CHECK(e[3] / e[4] < 19.0);
   CHECK(e[0] / e[4] > 5000.0);  // 16^4 = 65536 asymptotically; 8^4 = 4096 would be order 3
@@ -122,8 +123,10 @@ TEST_CASE("identify: hard_events segment Jacobian equals central differences", "
     double xp[4], xm[4], tp[4], tm[4];
     for (int i = 0; i < 4; ++i) xp[i] = xm[i] = x0[i], tp[i] = tm[i] = th[i];
     const double del = d < 4 ? (d % 2 ? 1e-6 : 1e-8) : 1e-6 * th[d - 4];  // speeds: 1e-6 rad/s
-    if (d < 4) xp[d] += del, xm[d] -= del;
-    else tp[d - 4] += del, tm[d - 4] -= del;
+    if (d < 4)
+      xp[d] += del, xm[d] -= del;
+    else
+      tp[d - 4] += del, tm[d - 4] -= del;
     std::vector<double> rp(m), rm(m);
     REQUIRE(segment_residuals<double>(c, s, xp, nullptr, tp, rp.data()));
     REQUIRE(segment_residuals<double>(c, s, xm, nullptr, tm, rm.data()));

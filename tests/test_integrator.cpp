@@ -100,7 +100,8 @@ IntegratorOptions fixed_step(double h) {
 }
 
 // Open-loop GTS plant (τ = 0) on the hard deadzone (2): load at rest, motor coasting.
-SimulationProblem coasting_problem(double theta_l0, double theta0, double omega_m0, double t_final) {
+SimulationProblem coasting_problem(double theta_l0, double theta0, double omega_m0,
+                                   double t_final) {
   SimulationProblem pb;
   pb.plant = test::paper_plant();
   pb.plant_model = PlantModel{DeadzoneKind::hard, 20.0};
@@ -201,8 +202,8 @@ TEST_CASE("Adaptive DOPRI5 meets its tolerance on a closed-form problem, dense o
     double e = 0;
     for (size_t i = 0; i < obs.t.size(); ++i)
       e = std::max(e, (obs.x[i] - sys.exact(obs.t[i], x0)).cwiseAbs().maxCoeff());
-    INFO("tol = " << tol << ": max error over the dense samples = " << e << " (" << st.steps_accepted
-                  << " steps)");
+    INFO("tol = " << tol << ": max error over the dense samples = " << e << " ("
+                  << st.steps_accepted << " steps)");
     // Global error of a tolerance-proportional method over ~10 oscillation periods: a
     // small multiple of the tolerance times the solution's scale (≈ 4 here).
     CHECK(e <= 100 * tol);
@@ -212,7 +213,8 @@ TEST_CASE("Adaptive DOPRI5 meets its tolerance on a closed-form problem, dense o
   CHECK(errs.front() / errs.back() > 1e4);  // 6 decades of tolerance → > 4 decades of error
 }
 
-TEST_CASE("Step-size underflow on a finite-time blow-up is a status, not a crash", "[integrator][status]") {
+TEST_CASE("Step-size underflow on a finite-time blow-up is a status, not a crash",
+          "[integrator][status]") {
   BlowUp sys;
   Samples<BlowUp::State> obs;
   IntegratorOptions o;
@@ -288,7 +290,8 @@ TEST_CASE("Coasting motor: free mass-damper in the gap and contact time to 1e-10
       (side * g(m) > 0 ? a : b) = m;
     }
     const ContactEvent& e2 = res.traj.events[1];
-    INFO("separation: exact " << b << " s, located at " << e2.t << " s, |error| = " << std::abs(e2.t - b));
+    INFO("separation: exact " << b << " s, located at " << e2.t
+                              << " s, |error| = " << std::abs(e2.t - b));
     CHECK(e2.from == c.contact);
     CHECK(e2.to == int(Contact::gap));
     CHECK(std::abs(e2.t - b) <= 1e-10);
@@ -356,7 +359,8 @@ TEST_CASE("Step budget exhaustion gives Status::max_steps_exceeded", "[integrato
   CHECK(test::all_finite(res.traj));
 }
 
-TEST_CASE("rho = 1e8 on the paper FL case is controller_singular, never NaN", "[integrator][status]") {
+TEST_CASE("rho = 1e8 on the paper FL case is controller_singular, never NaN",
+          "[integrator][status]") {
   for (auto method : {IntegrationMethod::dopri5, IntegrationMethod::rk4}) {
     SimulationProblem pb = test::paper_problem(ControllerType::fl, 1e8, 10.0);
     pb.method = method;
@@ -369,8 +373,10 @@ TEST_CASE("rho = 1e8 on the paper FL case is controller_singular, never NaN", "[
   }
 }
 
-TEST_CASE("A law that becomes singular mid-run stops both integrators at the same time, "
-          "with only valid samples recorded", "[integrator][status]") {
+TEST_CASE(
+    "A law that becomes singular mid-run stops both integrators at the same time, "
+    "with only valid samples recorded",
+    "[integrator][status]") {
   // iota_min raised to 1.2·min(k_l,k_r) = 0.24: at θ(0) = 0, ι ≈ 0.249 (ρ = 20), and the
   // law turns "singular" once θ drifts left of the gap where ι → k_l = 0.2.
   // The time the trajectory reaches ι = 0.24, from a run with the default threshold
@@ -393,8 +399,8 @@ TEST_CASE("A law that becomes singular mid-run stops both integrators at the sam
   const SimulationResult &dp = both.dopri5, &rk = both.rk4;
   REQUIRE(dp.stats.status == Status::controller_singular);
   REQUIRE(rk.stats.status == Status::controller_singular);
-  INFO("singular at t = " << dp.stats.t_end << " (dopri5), " << rk.stats.t_end << " (rk4); last rk4 sample at "
-                          << rk.traj.t.back());
+  INFO("singular at t = " << dp.stats.t_end << " (dopri5), " << rk.stats.t_end
+                          << " (rk4); last rk4 sample at " << rk.traj.t.back());
   INFO("trajectory reaches iota = 0.24 in (" << t_a << ", " << t_b << "]");
   // DOPRI5 (stage failures reject and halve the step) stops where the trajectory does;
   // RK4 stops at the last step before it.

@@ -63,11 +63,14 @@ TEST_CASE("gts simulate law_plant: bad input exits 2 naming the key, writes noth
   }
 }
 
-TEST_CASE("gts simulate law_plant: equal to plant changes nothing; a mismatch equals the "
-          "library run with SimulationProblem::law_plant", "[cli][law_plant]") {
+TEST_CASE(
+    "gts simulate law_plant: equal to plant changes nothing; a mismatch equals the "
+    "library run with SimulationProblem::law_plant",
+    "[cli][law_plant]") {
   test::ScratchDir s("law_plant");
   s.write("plain.yaml", kPlantBlock + kLoop);
-  s.write("same.yaml", kPlantBlock + test::plant_block_yaml(test::paper_plant(), "law_plant") + kLoop);
+  s.write("same.yaml",
+          kPlantBlock + test::plant_block_yaml(test::paper_plant(), "law_plant") + kLoop);
   for (const char* f : {"plain", "same"}) {
     const test::CliRun r =
         test::run_cli(std::string("simulate ") + f + ".yaml --no-plots --out " + f, s);
@@ -81,7 +84,9 @@ TEST_CASE("gts simulate law_plant: equal to plant changes nothing; a mismatch eq
 
   // The law believes k_l = 0.25 and alpha_l = 0.003 (a partial block: the rest is `plant`).
   const test::CliRun r = test::run_cli(
-      "simulate plain.yaml --no-plots --out mis --set law_plant.k_l=0.25 --set law_plant.alpha_l=0.003", s);
+      "simulate plain.yaml --no-plots --out mis --set law_plant.k_l=0.25 --set "
+      "law_plant.alpha_l=0.003",
+      s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   ProblemFile pf = load_problem_text(kPlantBlock + kLoop, "plain.yaml");
@@ -103,32 +108,37 @@ TEST_CASE("gts simulate law_plant: equal to plant changes nothing; a mismatch eq
     d_plain = std::max(d_plain, std::abs(mis.column("theta_l")[k] - ref.column("theta_l")[k]));
   }
   INFO("CLI vs library with law_plant: " << d_lib << "; vs the matched law: " << d_plain << " rad");
-  CHECK(d_lib == 0.0);       // the same computation, written with %.17g
-  CHECK(d_plain > 1e-4);     // the mismatch is visible
+  CHECK(d_lib == 0.0);    // the same computation, written with %.17g
+  CHECK(d_plain > 1e-4);  // the mismatch is visible
   // The metrics use the law's model too (the equilibrium set of the mismatched law).
   const Metrics m = compute_metrics(pf.sim, lib, pf.metrics);
   const json mj = read_json(s.dir / "mis" / "metrics.json");
-  CHECK(mj["steady_state_error_worst"].get<double>() == Approx(m.steady_state_error_worst.value()).epsilon(1e-15));
+  CHECK(mj["steady_state_error_worst"].get<double>() ==
+        Approx(m.steady_state_error_worst.value()).epsilon(1e-15));
   CHECK(mj["final_error"].get<double>() == Approx(m.final_error).epsilon(1e-15));
   CHECK(mj["law_plant"]["alpha_l"].get<double>() == 0.003);
   const json pj = read_json(s.dir / "plain" / "metrics.json");
   CHECK_FALSE(pj.contains("law_plant"));
-  CHECK(std::abs(mj["steady_state_error_worst"].get<double>() - pj["steady_state_error_worst"].get<double>()) >
-        1e-6);
+  CHECK(std::abs(mj["steady_state_error_worst"].get<double>() -
+                 pj["steady_state_error_worst"].get<double>()) > 1e-6);
 }
 
-TEST_CASE("gts tune, robust problem: gts simulate of every scenarios/<name>.yaml reproduces "
-          "report.json's per-scenario metrics", "[cli][law_plant][tune]") {
+TEST_CASE(
+    "gts tune, robust problem: gts simulate of every scenarios/<name>.yaml reproduces "
+    "report.json's per-scenario metrics",
+    "[cli][law_plant][tune]") {
   test::ScratchDir s("robust_scenarios");
   // tune_robust with three of its scenarios (nominal, a worn plant, another initial state)
   // and small budgets: a few seconds.
   const std::string sets =
       " --set 'scenarios=[{name: nominal}, {name: worn_alpha_x2, plant_scale: {alpha_l: 2.0, "
-      "alpha_r: 2.0}}, {name: soft_k_x0.8, plant_scale: {k_l: 0.8, k_r: 0.8}}, {name: step_from_rest, "
+      "alpha_r: 2.0}}, {name: soft_k_x0.8, plant_scale: {k_l: 0.8, k_r: 0.8}}, {name: "
+      "step_from_rest, "
       "initial_state: {theta_l: 1.8, omega_l: 0.0, theta_m: 9.0, omega_m: 0.0}}]'"
       " --set solver.global_max_evals=40 --set solver.local_max_evals=40"
       " --set 'design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]'";
-  const test::CliRun t = test::run_cli("tune embedded:tune_robust --no-plots --out tuned" + sets, s);
+  const test::CliRun t =
+      test::run_cli("tune embedded:tune_robust --no-plots --out tuned" + sets, s);
   INFO(t.err);
   REQUIRE((t.rc == 0 || t.rc == 3));  // a small budget may end not_converged / infeasible
   const json rep = read_json(s.dir / "tuned" / "report.json");
@@ -161,8 +171,11 @@ TEST_CASE("gts tune, robust problem: gts simulate of every scenarios/<name>.yaml
       INFO(k << ": simulate " << m[k] << ", report " << want[k]);
       CHECK(m[k].get<double>() == Approx(want[k].get<double>()).epsilon(1e-9).margin(1e-300));
     }
-    if (want["settling_time"].is_null()) CHECK(m["settling_time"].is_null());
-    else CHECK(m["settling_time"].get<double>() == Approx(want["settling_time"].get<double>()).epsilon(1e-9));
+    if (want["settling_time"].is_null())
+      CHECK(m["settling_time"].is_null());
+    else
+      CHECK(m["settling_time"].get<double>() ==
+            Approx(want["settling_time"].get<double>()).epsilon(1e-9));
     ++checked;
   }
   CHECK(checked == 4);

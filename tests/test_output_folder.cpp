@@ -1,13 +1,12 @@
 // io/output_folder.hpp: a folder holds one run's files; files of the previous run that a run
 // did not write go, files gts did not write stay; an interrupted commit (journal left by a
 // kill) is completed by the next OutputFolder; dead runs' staging and *.tmp.<pid> go.
-#include "io/output_folder.hpp"
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "io/files.hpp"
+#include "io/output_folder.hpp"
 #include "model/errors.hpp"
 #include "support/cli_run.hpp"
 
@@ -74,7 +73,8 @@ TEST_CASE("OutputFolder: a commit cut by a kill is completed, dead runs' leftove
   const fs::path dir = s.dir / "out";
   fs::create_directories(dir);
   // The previous run: x.txt and old.txt.
-  std::ofstream(dir / ".gts-run") << "20260101T000000Z-" << kDeadPid - 1 << "-0\nsim\nx.txt\nold.txt\n";
+  std::ofstream(dir / ".gts-run") << "20260101T000000Z-" << kDeadPid - 1
+                                  << "-0\nsim\nx.txt\nold.txt\n";
   std::ofstream(dir / "x.txt") << "old";
   std::ofstream(dir / "old.txt") << "old";
   // A run killed mid-commit: journal written, y.txt moved, x.txt still staged.

@@ -95,9 +95,10 @@ void check_one_run(const fs::path& dir, const FolderState& s) {
 
 }  // namespace
 
-TEST_CASE("kill -9 during simulate, tune and identify: no mixed folder, no orphan after the "
-          "next run",
-          "[cli][fault]") {
+TEST_CASE(
+    "kill -9 during simulate, tune and identify: no mixed folder, no orphan after the "
+    "next run",
+    "[cli][fault]") {
   ScratchDir s("kill");
   REQUIRE(run_cli("simulate embedded:paper_fl_step_rho20 --set simulation.t_final=2 --log log.csv "
                   "--out base --no-plots",
@@ -117,7 +118,8 @@ TEST_CASE("kill -9 during simulate, tune and identify: no mixed folder, no orpha
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = wait_exit(spawn_gts(s.dir, c));
     REQUIRE((rc == 0 || rc == 3));  // 3: the tiny tune budget ends not converged
-    duration.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    duration.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::mt19937 rng(11);
   int kills = 0, mid_commit = 0;
@@ -130,8 +132,10 @@ TEST_CASE("kill -9 during simulate, tune and identify: no mixed folder, no orpha
     if (::kill(pid, SIGKILL) == 0) ++kills;
     wait_exit(pid);
     const FolderState after_kill = inspect(dir);
-    if (after_kill.journal) ++mid_commit;
-    else check_one_run(dir, after_kill);
+    if (after_kill.journal)
+      ++mid_commit;
+    else
+      check_one_run(dir, after_kill);
     // The next run recovers the folder and commits cleanly.
     const int rc = wait_exit(spawn_gts(s.dir, commands[k]));
     REQUIRE((rc == 0 || rc == 3));

@@ -65,7 +65,7 @@ TEST_CASE("Complex pairs and distinct real poles are placed exactly", "[pole_pla
   const std::vector<std::vector<cd>> cases = {
       {cd(-1, 2), cd(-1, -2), cd(-3, 0.5), cd(-3, -0.5)},
       {cd(-3, -0.5), cd(-1, 2), cd(-3, 0.5), cd(-1, -2)},  // any order
-      {cd(-0.7, 5), cd(-2), cd(-0.7, -5), cd(-9)},           // one pair and two reals
+      {cd(-0.7, 5), cd(-2), cd(-0.7, -5), cd(-9)},         // one pair and two reals
       {cd(-1), cd(-2), cd(-3), cd(-4)},
       {cd(-0.5), cd(-2), cd(-10), cd(-40)},
   };
@@ -105,15 +105,15 @@ TEST_CASE("Complex pairs and distinct real poles are placed exactly", "[pole_pla
 TEST_CASE("Invalid pole lists throw InputError naming the key", "[pole_placement][errors]") {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const std::vector<std::vector<cd>> bad = {
-      {},                                             // empty
-      {cd(-3), cd(-3), cd(-3)},                       // too few
-      {cd(-3), cd(-3), cd(-3), cd(-3), cd(-3)},       // too many
-      {cd(-3), cd(-3), cd(-3), cd(0)},                // on the imaginary axis
-      {cd(-3), cd(-3), cd(-3), cd(1)},                // unstable
-      {cd(1, 2), cd(1, -2), cd(-3), cd(-3)},          // unstable pair
-      {cd(-1, 2), cd(-1, 2), cd(-3), cd(-3)},         // complex without its conjugate
-      {cd(-1, 2), cd(-1, -2.5), cd(-3), cd(-3)},      // near-miss conjugate
-      {cd(-3), cd(-3), cd(-3), cd(nan)},              // not finite
+      {},                                         // empty
+      {cd(-3), cd(-3), cd(-3)},                   // too few
+      {cd(-3), cd(-3), cd(-3), cd(-3), cd(-3)},   // too many
+      {cd(-3), cd(-3), cd(-3), cd(0)},            // on the imaginary axis
+      {cd(-3), cd(-3), cd(-3), cd(1)},            // unstable
+      {cd(1, 2), cd(1, -2), cd(-3), cd(-3)},      // unstable pair
+      {cd(-1, 2), cd(-1, 2), cd(-3), cd(-3)},     // complex without its conjugate
+      {cd(-1, 2), cd(-1, -2.5), cd(-3), cd(-3)},  // near-miss conjugate
+      {cd(-3), cd(-3), cd(-3), cd(nan)},          // not finite
       {cd(-3), cd(-3), cd(-3), cd(-INFINITY)},
   };
   for (const auto& poles : bad) {

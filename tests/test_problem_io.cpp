@@ -1,5 +1,6 @@
 // Problem files, CSV reading/writing: fields against the YAML text read independently,
 // and every kind of bad input raising an InputError that names the place.
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
 #include <catch2/catch.hpp>
@@ -8,7 +9,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <unistd.h>
 #include <random>
 #include <string>
 
@@ -83,9 +83,12 @@ TEST_CASE("embedded paper problems parse to the values of their YAML text", "[io
     CHECK(pf.sim.integrator.rtol == raw["simulation"]["rtol"].as<double>());
     CHECK(pf.sim.integrator.atol == raw["simulation"]["atol"].as<double>());
     CHECK(pf.sim.integrator.output_dt == raw["simulation"]["output_dt"].as<double>());
-    CHECK(std::string(to_string(pf.sim.controller.type)) == raw["controller"]["type"].as<std::string>());
-    CHECK(std::string(to_string(pf.sim.reference.type)) == raw["reference"]["type"].as<std::string>());
-    if (raw["controller"]["rho"]) CHECK(pf.sim.controller.rho == raw["controller"]["rho"].as<double>());
+    CHECK(std::string(to_string(pf.sim.controller.type)) ==
+          raw["controller"]["type"].as<std::string>());
+    CHECK(std::string(to_string(pf.sim.reference.type)) ==
+          raw["reference"]["type"].as<std::string>());
+    if (raw["controller"]["rho"])
+      CHECK(pf.sim.controller.rho == raw["controller"]["rho"].as<double>());
     for (const char* g : {"kp", "kd", "ko", "ks"}) {
       if (!raw["controller"][g]) continue;
       const double v = raw["controller"][g].as<double>();
@@ -118,19 +121,30 @@ TEST_CASE("the key table's defaults are the defaults the parser applies", "[io]"
   CHECK(pf.name == "minimal");
   const SimulationProblem& pb = pf.sim;
   const std::map<std::string, double> applied = {
-      {"initial_state.theta_l", pb.x0[0]},     {"initial_state.omega_l", pb.x0[1]},
-      {"initial_state.theta_m", pb.x0[2]},     {"initial_state.omega_m", pb.x0[3]},
-      {"reference.value", pb.reference.value}, {"reference.initial", pb.reference.initial},
-      {"reference.time", pb.reference.time},   {"reference.amplitude", pb.reference.amplitude},
-      {"reference.offset", pb.reference.offset}, {"reference.period", pb.reference.period},
-      {"reference.frequency", pb.reference.frequency}, {"reference.phase", pb.reference.phase},
-      {"reference.slope", pb.reference.slope}, {"controller.rho", pb.controller.rho},
-      {"controller.kp", pb.controller.kp},     {"controller.kd", pb.controller.kd},
-      {"controller.ko", pb.controller.ko},     {"controller.ks", pb.controller.ks},
+      {"initial_state.theta_l", pb.x0[0]},
+      {"initial_state.omega_l", pb.x0[1]},
+      {"initial_state.theta_m", pb.x0[2]},
+      {"initial_state.omega_m", pb.x0[3]},
+      {"reference.value", pb.reference.value},
+      {"reference.initial", pb.reference.initial},
+      {"reference.time", pb.reference.time},
+      {"reference.amplitude", pb.reference.amplitude},
+      {"reference.offset", pb.reference.offset},
+      {"reference.period", pb.reference.period},
+      {"reference.frequency", pb.reference.frequency},
+      {"reference.phase", pb.reference.phase},
+      {"reference.slope", pb.reference.slope},
+      {"controller.rho", pb.controller.rho},
+      {"controller.kp", pb.controller.kp},
+      {"controller.kd", pb.controller.kd},
+      {"controller.ko", pb.controller.ko},
+      {"controller.ks", pb.controller.ks},
       {"controller.sample_time", pb.controller.sample_time},
       {"controller.iota_min", pb.controller.iota_min},
-      {"simulation.t_final", pb.t_final},      {"simulation.rtol", pb.integrator.rtol},
-      {"simulation.atol", pb.integrator.atol}, {"simulation.h_init", pb.integrator.h_init},
+      {"simulation.t_final", pb.t_final},
+      {"simulation.rtol", pb.integrator.rtol},
+      {"simulation.atol", pb.integrator.atol},
+      {"simulation.h_init", pb.integrator.h_init},
       {"simulation.h_min", pb.integrator.h_min},
       {"simulation.max_steps", double(pb.integrator.max_steps)},
       {"simulation.output_dt", pb.integrator.output_dt},
@@ -142,7 +156,8 @@ TEST_CASE("the key table's defaults are the defaults the parser applies", "[io]"
       {"metrics.limit_cycle_tol", pf.metrics.limit_cycle_tol},
       {"metrics.impact_speed_tol", pf.metrics.impact_speed_tol},
       {"metrics.rest_tol", pf.metrics.rest_tol},
-      {"sensor.rate", pf.sensor.rate},         {"sensor.counts_motor", double(pf.sensor.counts_motor)},
+      {"sensor.rate", pf.sensor.rate},
+      {"sensor.counts_motor", double(pf.sensor.counts_motor)},
       {"sensor.counts_load", double(pf.sensor.counts_load)},
       {"sensor.noise_theta_m", pf.sensor.noise_theta_m},
       {"sensor.noise_theta_l", pf.sensor.noise_theta_l},
@@ -215,16 +230,19 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   e = error_of(with_plant("controller: {poles: []}\n"));
   CHECK(e.find("controller.poles: need exactly 4 closed-loop poles") != std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, -3, -3, 0.5]}\n"));
-  CHECK(e.find("controller.poles: pole 0.5+0i is not in the open left half-plane") != std::string::npos);
+  CHECK(e.find("controller.poles: pole 0.5+0i is not in the open left half-plane") !=
+        std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, -3, -3, \"-2+1i\"]}\n"));
   CHECK(e.find("controller.poles: complex pole without its conjugate") != std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, {re: -2, im: 0}, -1]}\n"));
   CHECK(e.find("controller.poles[1].im: got 0 1/s: must be > 0") != std::string::npos);
   e = error_of(with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 13]}\n"));
-  CHECK(e.find("controller.k: k4 = 13 disagrees with the poles, which give 12") != std::string::npos);
+  CHECK(e.find("controller.k: k4 = 13 disagrees with the poles, which give 12") !=
+        std::string::npos);
   e = error_of(with_plant("controller: {k: [81, 108, 54]}\n"));
   CHECK(e.find("controller.k: expected 4 gains") != std::string::npos);
-  e = error_of(with_plant("controller: {k: [1, 1, 1, 1]}\n"));  // s^4+s^3+s^2+s+1: roots on |s|=1, Re>0 for two
+  e = error_of(with_plant(
+      "controller: {k: [1, 1, 1, 1]}\n"));  // s^4+s^3+s^2+s+1: roots on |s|=1, Re>0 for two
   CHECK(e.find("controller.k: A_c = A - b k' is not Hurwitz") != std::string::npos);
   e = error_of(with_plant("controller: {type: lqr}\n"));
   CHECK(e.find("controller.type: unknown value 'lqr'") != std::string::npos);
@@ -258,7 +276,8 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
   e = error_of(with_plant("sensor: {counts_motor: -1}\n"));
   CHECK(e.find("sensor.counts_motor: got -1: must be >= 0") != std::string::npos);
   e = error_of(with_plant("sensor: {rate: 2000}\nsimulation: {output_dt: 0.001}\n"));
-  CHECK(e.find("sensor.rate: sensor rate 2000 Hz is faster than the trajectory grid") != std::string::npos);
+  CHECK(e.find("sensor.rate: sensor rate 2000 Hz is faster than the trajectory grid") !=
+        std::string::npos);
   e = error_of(with_plant("plant_model: {deadzone: soft}\n"));
   CHECK(e.find("plant_model.deadzone: unknown value 'soft'") != std::string::npos);
   e = error_of("- just\n- a list\n");
@@ -267,26 +286,31 @@ TEST_CASE("bad problem files name the file, line and key", "[io]") {
 
 TEST_CASE("a sensor block sets a trajectory grid that divides the sensor period", "[io]") {
   // No output_dt given: the grid is 1/(rate·m), the coarsest not above 1 ms.
-  CHECK(load_problem_text(with_plant("sensor: {rate: 1000}\n"), "s.yaml").sim.integrator.output_dt ==
-        Approx(1e-3).epsilon(1e-15));
-  CHECK(load_problem_text(with_plant("sensor: {rate: 2000}\n"), "s.yaml").sim.integrator.output_dt ==
-        Approx(5e-4).epsilon(1e-15));
+  CHECK(
+      load_problem_text(with_plant("sensor: {rate: 1000}\n"), "s.yaml").sim.integrator.output_dt ==
+      Approx(1e-3).epsilon(1e-15));
+  CHECK(
+      load_problem_text(with_plant("sensor: {rate: 2000}\n"), "s.yaml").sim.integrator.output_dt ==
+      Approx(5e-4).epsilon(1e-15));
   CHECK(load_problem_text(with_plant("sensor: {rate: 300}\n"), "s.yaml").sim.integrator.output_dt ==
         Approx(1.0 / 1200).epsilon(1e-15));
   CHECK(load_problem_text(with_plant("sensor: {rate: 10}\n"), "s.yaml").sim.integrator.output_dt ==
         Approx(1e-3).epsilon(1e-12));
   // Given explicitly, it is kept, and must not be coarser than the sensor.
-  CHECK(load_problem_text(with_plant("sensor: {rate: 100}\nsimulation: {output_dt: 0.01}\n"), "s.yaml")
+  CHECK(load_problem_text(with_plant("sensor: {rate: 100}\nsimulation: {output_dt: 0.01}\n"),
+                          "s.yaml")
             .sim.integrator.output_dt == 0.01);
-  CHECK_THROWS_AS(load_problem_text(with_plant("sensor: {rate: 101}\nsimulation: {output_dt: 0.01}\n"), "s.yaml"),
+  CHECK_THROWS_AS(load_problem_text(
+                      with_plant("sensor: {rate: 101}\nsimulation: {output_dt: 0.01}\n"), "s.yaml"),
                   InputError);
   // Without a sensor block the grid is the simulation's.
-  CHECK(load_problem_text(with_plant("simulation: {output_dt: 0.02}\n"), "s.yaml").sim.integrator.output_dt == 0.02);
+  CHECK(load_problem_text(with_plant("simulation: {output_dt: 0.02}\n"), "s.yaml")
+            .sim.integrator.output_dt == 0.02);
 }
 
 TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
-  const ProblemFile pf = load_problem_text(
-      with_plant("controller: {poles: [-3, {re: -2, im: 1.5}, -4]}\n"), "p.yaml");
+  const ProblemFile pf =
+      load_problem_text(with_plant("controller: {poles: [-3, {re: -2, im: 1.5}, -4]}\n"), "p.yaml");
   const auto& c = pf.sim.controller;
   REQUIRE(c.poles.size() == 4);
   // (s+3)(s+4)((s+2)^2 + 2.25) = (s^2+7s+12)(s^2+4s+6.25)
@@ -297,9 +321,11 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   CHECK(c.gains.k[3] == Approx(11).epsilon(1e-13));
   const ProblemFile ps = load_problem_text(
       with_plant("controller: {poles: [-3, \"-2+1.5i\", \"-2-1.5i\", -4]}\n"), "p.yaml");
-  for (int i = 0; i < 4; ++i) CHECK(ps.sim.controller.gains.k[i] == Approx(c.gains.k[i]).epsilon(1e-14));
+  for (int i = 0; i < 4; ++i)
+    CHECK(ps.sim.controller.gains.k[i] == Approx(c.gains.k[i]).epsilon(1e-14));
   // Gains given directly: k_g defaults to feedforward_gain(k) = k1; poles are A_c's.
-  const ProblemFile pk = load_problem_text(with_plant("controller: {k: [81, 108, 54, 12]}\n"), "k.yaml");
+  const ProblemFile pk =
+      load_problem_text(with_plant("controller: {k: [81, 108, 54, 12]}\n"), "k.yaml");
   CHECK(pk.sim.controller.gains.k_g == Approx(81).epsilon(1e-12));
   for (const auto& p : pk.sim.controller.poles) CHECK(std::abs(p + 3.0) < 1e-3);  // 4-fold root
   const ProblemFile pg =
@@ -307,7 +333,8 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
   CHECK(pg.sim.controller.gains.k_g == 70);
   // Both poles and k (as `gts tune` writes a design) are accepted when they agree.
   const ProblemFile pb = load_problem_text(
-      with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12], k_g: 81}\n"), "d.yaml");
+      with_plant("controller: {poles: [-3, -3, -3, -3], k: [81, 108, 54, 12], k_g: 81}\n"),
+      "d.yaml");
   CHECK(pb.sim.controller.gains.k[3] == 12);
   CHECK(pb.sim.controller.gains.k_g == 81);
 }
@@ -315,7 +342,8 @@ TEST_CASE("pole lists: real, {re, im} pairs and complex strings", "[io]") {
 TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {
   const std::string text = with_plant("controller: {type: fl, rho: 20}\n");
   const ProblemFile a = load_problem_text(
-      text, "o.yaml", {"controller.rho=2", "controller.poles=[-2,-2,-3,-3]", "simulation.t_final=3"});
+      text, "o.yaml",
+      {"controller.rho=2", "controller.poles=[-2,-2,-3,-3]", "simulation.t_final=3"});
   CHECK(a.sim.controller.rho == 2);
   CHECK(a.sim.t_final == 3);
   CHECK(a.sim.controller.gains.k[0] == Approx(36).epsilon(1e-14));  // 2·2·3·3
@@ -326,7 +354,8 @@ TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {
   CHECK(e.find("controller.rhoo: unknown key 'rhoo'") != std::string::npos);
   CHECK(e.find("[from --set controller.rhoo=2]") != std::string::npos);
   e = error_of(text, {"controller.rho=abc"});
-  CHECK(e.find("bad.yaml: controller.rho: expected a number, got 'abc' [from --set") != std::string::npos);
+  CHECK(e.find("bad.yaml: controller.rho: expected a number, got 'abc' [from --set") !=
+        std::string::npos);
   e = error_of(text, {"controller.rho"});
   CHECK(e.find("expected key.path=value") != std::string::npos);
   // Removing a key with ~ restores its default.
@@ -336,16 +365,12 @@ TEST_CASE("overrides (--set) apply before the strict parse", "[io]") {
 
 TEST_CASE("piecewise-linear reference from a CSV next to the problem file", "[io]") {
   const fs::path dir = temp_dir("pwl");
-  {
-    std::ofstream(dir / "ref.csv") << "# a ramp then hold\nt,ref\n0,0\n1,2\n3,2\n";
-  }
+  { std::ofstream(dir / "ref.csv") << "# a ramp then hold\nt,ref\n0,0\n1,2\n3,2\n"; }
   const ProblemFile pf = load_problem_text(with_plant("reference: {type: pwl, file: ref.csv}\n"),
                                            (dir / "p.yaml").string(), {}, dir.string());
   CHECK(pf.sim.reference(0.5) == Approx(1.0).epsilon(1e-15));
   CHECK(pf.sim.reference(2.0) == 2.0);
-  {
-    std::ofstream(dir / "bad.csv") << "t,ref\n0,0\n1,2\n1,3\n";
-  }
+  { std::ofstream(dir / "bad.csv") << "t,ref\n0,0\n1,2\n1,3\n"; }
   std::string e = error_of(with_plant("reference: {type: pwl, file: bad.csv}\n"), {}, dir.string());
   CHECK(e.find("reference.file: piecewise-linear reference:") != std::string::npos);
   CHECK(e.find("bad.csv:4: row 3, column 't' (1): 1 is not greater") != std::string::npos);
@@ -369,8 +394,9 @@ TEST_CASE("CSV reader errors name the row and the column", "[io]") {
   e = csv_error("t,tau,theta_m,theta_l\n0,0,0,0\n0.001,0,0,-inf\n", log);
   CHECK(e.find("row 2, column 'theta_l' (4): non-finite") != std::string::npos);
   e = csv_error("t,tau,theta_m,theta_l\n0,0,0,0\n0.002,0,0,0\n0.002,0,0,0\n", log);
-  CHECK(e.find("x.csv:4: row 3, column 't' (1): 0.002 is not greater than the previous row's 0.002")
-        != std::string::npos);
+  CHECK(e.find(
+            "x.csv:4: row 3, column 't' (1): 0.002 is not greater than the previous row's 0.002") !=
+        std::string::npos);
   e = csv_error("t,tau,theta_m,theta_l\n0,0,0,0\n", log);
   CHECK(e.find("1 data rows, need at least 2") != std::string::npos);
   e = csv_error("t,tau,theta_m,theta_l\n0,0,0,0\n1,0,0\n", log);

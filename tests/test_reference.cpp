@@ -139,7 +139,8 @@ TEST_CASE("Sampled-data (ZOH) controller: time stops at every sample, DOPRI5 = R
   double worst = 0;
   for (size_t i = 0; i < dp.traj.t.size(); ++i)
     worst = std::max(worst, (dp.traj.x[i] - rk.traj.x[i]).head<4>().cwiseAbs().maxCoeff());
-  INFO("ZOH PD, Ts = 1 ms: max |x_dp - x_rk4| = " << worst << "; dopri steps " << dp.stats.steps_accepted);
+  INFO("ZOH PD, Ts = 1 ms: max |x_dp - x_rk4| = " << worst << "; dopri steps "
+                                                  << dp.stats.steps_accepted);
   CHECK(worst <= 1e-7);
   // ZOH is not the continuous law: the runs differ measurably.
   pb.controller.sample_time = 0.0;

@@ -48,13 +48,12 @@ TEST_CASE("gts identify: an in-range torque outlier ends in seconds with exit 3"
   // Row 301's torque set to -9e6 N·m (within |tau| <= 1e7): took 113 s before the bound at
   // 1000x the plant: value (the clean fit: under 1 s). `timeout` only guards against a hang
   // (exit 124); it asserts no speed.
-  const std::string edit =
-      "awk -F, -v OFS=, '/^[0-9]/&&++n==301{$2=\"-9e6\"}1' a.csv > b.csv && ";
-  const CliRun r = run_cli_env(
-      edit + "timeout 120",
-      "identify --log b.csv --plant " + std::string(GTS_SOURCE_DIR) +
-          "/problems/paper_fl_step_rho20.yaml --free k_l,k_r,alpha_l,alpha_r --out fit",
-      s);
+  const std::string edit = "awk -F, -v OFS=, '/^[0-9]/&&++n==301{$2=\"-9e6\"}1' a.csv > b.csv && ";
+  const CliRun r =
+      run_cli_env(edit + "timeout 120",
+                  "identify --log b.csv --plant " + std::string(GTS_SOURCE_DIR) +
+                      "/problems/paper_fl_step_rho20.yaml --free k_l,k_r,alpha_l,alpha_r --out fit",
+                  s);
   CHECK(r.rc == 3);
   const json rep = read_json(s.dir / "fit" / "report.json");
   CHECK(rep["status"] != "ok");
@@ -90,9 +89,10 @@ TEST_CASE("gts simulate: fixed-step RK4 that diverges and FL gains that overflow
   CHECK(slurp(s.dir / "g" / "trajectory.csv").find("inf") == std::string::npos);
 }
 
-TEST_CASE("SIGINT and SIGTERM: simulate, identify, tune --pareto keep what is done; verify and "
-          "reproduce write nothing; exit 3",
-          "[cli][reliability][interrupt]") {
+TEST_CASE(
+    "SIGINT and SIGTERM: simulate, identify, tune --pareto keep what is done; verify and "
+    "reproduce write nothing; exit 3",
+    "[cli][reliability][interrupt]") {
   ScratchDir s("signals");
   // simulate: the paper's square wave over 2e6 s (about a minute of integration), SIGINT
   // after 1 s.

@@ -3,9 +3,9 @@
 // through the gap: order 4 against DOPRI5 (rtol 1e-12, events located) where plain RK4 on
 // (2) loses its order; crossing times against DOPRI5's event times; Jet derivatives against
 // central differences; and the derivative continuous in α_r where plain RK4's jumps.
-#include <catch2/catch.hpp>
 #include <ceres/jet.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -142,8 +142,8 @@ TEST_CASE("rk4_events: order 4 with contact switches, plain RK4 loses it", "[rk4
   }
   INFO("plain RK4's worst ratio " << plain_min_ratio << "; at h = 2.5 ms events err " << e_fine
                                   << ", plain " << q_fine);
-  CHECK(plain_min_ratio < 8.0);     // plain RK4 on (2) does not keep order 4 ...
-  CHECK(q_fine > 100.0 * e_fine);   // ... and is far less accurate at the same step
+  CHECK(plain_min_ratio < 8.0);    // plain RK4 on (2) does not keep order 4 ...
+  CHECK(q_fine > 100.0 * e_fine);  // ... and is far less accurate at the same step
 }
 
 TEST_CASE("rk4_events: crossing times agree with DOPRI5 events", "[rk4_events]") {
@@ -207,8 +207,9 @@ TEST_CASE("rk4_events: derivative continuous in alpha_r, plain RK4's jumps", "[r
     for (int j = 0; j <= m; ++j) {
       PlantParams q = p;
       q.alpha_r = p.alpha_r + j * dalpha;
-      const PlantState<double> x = events ? events_end(q, PlantState<double>(PlantState<double>::Zero()), n)
-                                          : plain_end(q, PlantState<double>(PlantState<double>::Zero()), n);
+      const PlantState<double> x =
+          events ? events_end(q, PlantState<double>(PlantState<double>::Zero()), n)
+                 : plain_end(q, PlantState<double>(PlantState<double>::Zero()), n);
       v[j] = x[0];
     }
     double worst = 0;
@@ -221,8 +222,9 @@ TEST_CASE("rk4_events: derivative continuous in alpha_r, plain RK4's jumps", "[r
   const double pl1 = max_slope_jump(false, d1, 100), pl2 = max_slope_jump(false, d1 / 2, 200);
   // Largest change of the finite-difference slope between neighbouring grid points: for a
   // derivative that is continuous (Lipschitz) it halves with the grid spacing; a jump stays.
-  INFO("largest slope change, spacing 2e-7 and 1e-7: events " << ev1 << ", " << ev2 << " (ratio "
-       << ev1 / ev2 << ") | plain RK4 " << pl1 << ", " << pl2 << " (ratio " << pl1 / pl2 << ")");
+  INFO("largest slope change, spacing 2e-7 and 1e-7: events "
+       << ev1 << ", " << ev2 << " (ratio " << ev1 / ev2 << ") | plain RK4 " << pl1 << ", " << pl2
+       << " (ratio " << pl1 / pl2 << ")");
   CHECK(ev1 / ev2 > 1.8);
   CHECK(ev1 / ev2 < 2.2);
   CHECK(pl1 / pl2 < 1.2);

@@ -1,8 +1,9 @@
 // The recorded torque of sampled (zero-order-hold) controllers and at reference edges:
 // both integrators record τ right-continuous (sim/simulate.hpp): at a sampling instant
 // t_k, τ(t_k) = law(x(t_k)), the torque held on [t_k, t_{k+1}); between samples the held
-// value; the last row (t_final) what is in force up to the end. A `gts simulate --log` of a sampled loop is then reproduced by identification's
-// open-loop plant with `input_hold: zoh` (identify/open_loop.hpp).
+// value; the last row (t_final) what is in force up to the end. A `gts simulate --log` of a sampled
+// loop is then reproduced by identification's open-loop plant with `input_hold: zoh`
+// (identify/open_loop.hpp).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
@@ -49,8 +50,10 @@ const char* name_of(IntegrationMethod m) { return m == IntegrationMethod::rk4 ? 
 
 }  // namespace
 
-TEST_CASE("Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1}, "
-          "for both integrators", "[sim][zoh][tau]") {
+TEST_CASE(
+    "Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1}, "
+    "for both integrators",
+    "[sim][zoh][tau]") {
   for (ControllerType type : {ControllerType::fl, ControllerType::pd}) {
     for (double output_dt : {0.01, 0.005}) {
       SimulationResult runs[2];
@@ -78,7 +81,8 @@ TEST_CASE("Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1
             expected = held;  // the value taken at the last sampling instant
             ++n_between;
           }
-          worst = std::max(worst, std::abs(tr.tau[k] - expected) / std::max(std::abs(expected), 1e-300));
+          worst = std::max(worst,
+                           std::abs(tr.tau[k] - expected) / std::max(std::abs(expected), 1e-300));
         }
         INFO("samples " << n_samples << ", between " << n_between << ", worst rel " << worst);
         CHECK(n_samples == 400);
@@ -98,15 +102,17 @@ TEST_CASE("Sampled controllers: tau(t_k) is the law at x(t_k), held until t_{k+1
         dtau = std::max(dtau, std::abs(dp.tau[k] - rk.tau[k]));
         tau_max = std::max(tau_max, std::abs(dp.tau[k]));
       }
-      INFO(to_string(type) << ", output_dt " << output_dt << ": max |tau_dp - tau_rk4| = "
-                           << dtau << " of max |tau| = " << tau_max);
+      INFO(to_string(type) << ", output_dt " << output_dt << ": max |tau_dp - tau_rk4| = " << dtau
+                           << " of max |tau| = " << tau_max);
       CHECK(dtau <= 1e-7 * tau_max);
     }
   }
 }
 
-TEST_CASE("Reference edges: ref and tau are recorded with the new level r(t_e), "
-          "both integrators", "[sim][tau][reference]") {
+TEST_CASE(
+    "Reference edges: ref and tau are recorded with the new level r(t_e), "
+    "both integrators",
+    "[sim][tau][reference]") {
   // Square wave of period 2 s: edges at 1, 2, 3 s lie on the 1 ms output grid.
   for (ControllerType type : {ControllerType::fl, ControllerType::pd}) {
     SimulationProblem pb = test::paper_problem(type, 20.0, 3.5);
@@ -147,7 +153,8 @@ TEST_CASE("Reference edges: ref and tau are recorded with the new level r(t_e), 
       fine.integrator.output_dt = 1e-4;
       const double iae_1ms = compute_metrics(pb, dp).iae;
       const double iae_fine = compute_metrics(fine, simulate(fine)).iae;
-      INFO("iae: 1 ms grid " << iae_1ms << ", 0.1 ms grid " << iae_fine << ", diff " << iae_1ms - iae_fine);
+      INFO("iae: 1 ms grid " << iae_1ms << ", 0.1 ms grid " << iae_fine << ", diff "
+                             << iae_1ms - iae_fine);
       CHECK(std::abs(iae_1ms - iae_fine) <= 1e-5);
     }
     // A run that ends on an edge: the last row is r(t_final⁻) and its torque (nothing is
@@ -167,24 +174,26 @@ TEST_CASE("Reference edges: ref and tau are recorded with the new level r(t_e), 
   }
 }
 
-TEST_CASE("A gts simulate --log of a sampled PD loop is reproduced by identify's zoh "
-          "open-loop plant", "[sim][zoh][tau][cli]") {
+TEST_CASE(
+    "A gts simulate --log of a sampled PD loop is reproduced by identify's zoh "
+    "open-loop plant",
+    "[sim][zoh][tau][cli]") {
   test::ScratchDir s("zoh_log");
   // Noise-free, unquantised sensor; sampled PD at 10 ms; tight integrator tolerances.
   s.write("pd.yaml",
           test::plant_block_yaml(test::paper_plant()) +
-          "initial_state: {theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}\n"
-          "reference: {type: square, offset: 2.0, amplitude: 0.3, period: 2.0}\n"
-          "controller: {type: pd, kp: 0.5, kd: 0.05, sample_time: 0.01}\n"
-          "simulation: {t_final: 4, rtol: 1.0e-11, atol: 1.0e-13, output_dt: 0.001}\n");
+              "initial_state: {theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}\n"
+              "reference: {type: square, offset: 2.0, amplitude: 0.3, period: 2.0}\n"
+              "controller: {type: pd, kp: 0.5, kd: 0.05, sample_time: 0.01}\n"
+              "simulation: {t_final: 4, rtol: 1.0e-11, atol: 1.0e-13, output_dt: 0.001}\n");
   const PlantParams p = test::paper_plant();
   const PlantModel hard{DeadzoneKind::hard, 20.0};
   for (const char* rate : {"100", "1000"}) {
     const std::string log = std::string("log_") + rate + ".csv";
-    const test::CliRun run = test::run_cli("simulate pd.yaml --no-plots --out out_" +
-                                               std::string(rate) + " --set sensor.rate=" + rate +
-                                               " --log " + log,
-                                           s);
+    const test::CliRun run =
+        test::run_cli("simulate pd.yaml --no-plots --out out_" + std::string(rate) +
+                          " --set sensor.rate=" + rate + " --log " + log,
+                      s);
     INFO(run.err);
     REQUIRE(run.rc == 0);
     const SensorLog L = read_log((s.dir / log).string());
@@ -200,10 +209,10 @@ TEST_CASE("A gts simulate --log of a sampled PD loop is reproduced by identify's
       PlantState<double> xl = xz;
       advance_interval(xz, p, hard, torque_piece(L.t, L.tau, k, InputHold::zoh), h, n_sub);
       advance_interval(xl, p, hard, torque_piece(L.t, L.tau, k, InputHold::linear), h, n_sub);
-      err_zoh = std::max({err_zoh, std::abs(xz[2] - L.theta_m[k + 1]),
-                          std::abs(xz[0] - L.theta_l[k + 1])});
-      err_linear = std::max({err_linear, std::abs(xl[2] - L.theta_m[k + 1]),
-                             std::abs(xl[0] - L.theta_l[k + 1])});
+      err_zoh = std::max(
+          {err_zoh, std::abs(xz[2] - L.theta_m[k + 1]), std::abs(xz[0] - L.theta_l[k + 1])});
+      err_linear = std::max(
+          {err_linear, std::abs(xl[2] - L.theta_m[k + 1]), std::abs(xl[0] - L.theta_l[k + 1])});
     }
     INFO("log at " << rate << " Hz: max one-interval error zoh " << err_zoh << " rad, linear "
                    << err_linear << " rad");

@@ -1,12 +1,13 @@
 // Sensor model of `gts simulate --log`: quantisation step, noise statistics, sampling,
 // reproducibility, and the log file round trip.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <random>
-#include <filesystem>
-#include <unistd.h>
 
 #include "io/csv.hpp"
 #include "io/problem.hpp"
@@ -41,7 +42,8 @@ Trajectory synthetic(size_t n, double dt, bool constant = false) {
 struct Moments {
   double mean = 0, sd = 0, kurtosis = 0;
 };
-Moments moments(const std::vector<double>& v, const std::vector<double>& truth_or_empty, double truth) {
+Moments moments(const std::vector<double>& v, const std::vector<double>& truth_or_empty,
+                double truth) {
   Moments m;
   const double n = double(v.size());
   auto e = [&](size_t i) { return v[i] - (truth_or_empty.empty() ? truth : truth_or_empty[i]); };
@@ -85,7 +87,7 @@ TEST_CASE("encoder quantisation: step 2π/counts, error at most π/counts", "[io
   CHECK(err_l <= kPi / 1000 * (1 + 1e-9));
   CHECK(err_m > 0.95 * kPi / 4096);  // the sweep crosses many cells: the bound is attained
   CHECK(err_l > 0.95 * kPi / 1000);
-  CHECK(off_grid < 1e-6);            // every logged angle is a whole number of counts
+  CHECK(off_grid < 1e-6);  // every logged angle is a whole number of counts
   CHECK(quantize_angle(1.234, 0) == 1.234);
 }
 
@@ -142,8 +144,10 @@ TEST_CASE("sensor noise has the requested standard deviations", "[io]") {
     const std::vector<double>& v;
     double truth, sd;
   };
-  const Ch chans[] = {{"theta_m", log.theta_m, 10.0, 1e-5}, {"theta_l", log.theta_l, 2.0, 3e-4},
-                      {"omega_m", log.omega_m, 1.0, 0.02},  {"omega_l", log.omega_l, 0.5, 0.005},
+  const Ch chans[] = {{"theta_m", log.theta_m, 10.0, 1e-5},
+                      {"theta_l", log.theta_l, 2.0, 3e-4},
+                      {"omega_m", log.omega_m, 1.0, 0.02},
+                      {"omega_l", log.omega_l, 0.5, 0.005},
                       {"tau", log.tau, 2.0, 0.02}};
   for (const auto& c : chans) {
     INFO(c.name);
@@ -159,7 +163,8 @@ TEST_CASE("sensor noise has the requested standard deviations", "[io]") {
   CHECK(std::abs(mt.sd / std::hypot(0.02, 0.015) - 1.0) < tol);
   // Channels are independent: correlation of θ_m and θ_l noise ~ N(0, 1/N).
   double c = 0;
-  for (size_t i = 0; i < n; ++i) c += (log.theta_m[i] - 10.0) / 1e-5 * (log.theta_l[i] - 2.0) / 3e-4;
+  for (size_t i = 0; i < n; ++i)
+    c += (log.theta_m[i] - 10.0) / 1e-5 * (log.theta_l[i] - 2.0) / 3e-4;
   CHECK(std::abs(c / double(n)) < 5.0 / std::sqrt(double(n)));
   // Changing one channel's std leaves another channel's realisation unchanged.
   CHECK(both.theta_l == log.theta_l);
@@ -202,18 +207,21 @@ TEST_CASE("sampling at a lower rate picks grid points; off-grid samples interpol
   s.rate = 300;  // period 3.33 ms: between grid points; θ_l and ω_l are linear in t here
   const SensorLog b = sample_sensor(tr, s);
   REQUIRE(b.size() == 3001);
-  for (size_t k = 0; k < b.size(); ++k) CHECK(b.theta_l[k] == Approx(2.0 + 0.37 * b.t[k]).epsilon(1e-13));
+  for (size_t k = 0; k < b.size(); ++k)
+    CHECK(b.theta_l[k] == Approx(2.0 + 0.37 * b.t[k]).epsilon(1e-13));
   CHECK_THROWS_AS(check_sensor_grid(s, 1e-2, "p.yaml"), InputError);  // 300 Hz > 1/10 ms
   CHECK_NOTHROW(check_sensor_grid(s, 1e-3, "p.yaml"));
 }
 
 TEST_CASE("a written sensor log reads back with its metadata", "[io]") {
-  const ProblemFile pf = load_problem("embedded:paper_pd_step", {"sensor.seed=7", "sensor.counts_motor=65536"});
+  const ProblemFile pf =
+      load_problem("embedded:paper_pd_step", {"sensor.seed=7", "sensor.counts_motor=65536"});
   CHECK(pf.has_sensor);
   const Trajectory tr = synthetic(2001, 1e-3);
   const SensorLog log = sample_sensor(tr, pf.sensor);
   const std::string path =
-      (std::filesystem::temp_directory_path() / ("gts_log_" + std::to_string(::getpid()) + ".csv")).string();
+      (std::filesystem::temp_directory_path() / ("gts_log_" + std::to_string(::getpid()) + ".csv"))
+          .string();
   write_sensor_log(path, log, sensor_log_metadata(pf));
   const SensorLog back = read_log(path);
   std::remove(path.c_str());

@@ -3,7 +3,6 @@
 // the rows of the samples t_i ≥ T_s change, each as ((y - r)/(band (1 - m)))² - 1 =
 // (g₀ + 1)/(1 - m)² - 1, and nothing else does.
 #include <catch2/catch.hpp>
-
 #include <vector>
 
 #include "support/tune_paper_like.hpp"
@@ -13,7 +12,8 @@
 using namespace gts;
 using namespace gts::tune;
 
-TEST_CASE("settling rows use band x (1 - band_margin), the other rows do not move", "[tune][smooth]") {
+TEST_CASE("settling rows use band x (1 - band_margin), the other rows do not move",
+          "[tune][smooth]") {
   TuneProblem p0 = test::paper_like();
   p0.solver.band_margin = 0.0;
   TuneProblem p1 = p0;

@@ -28,7 +28,8 @@ struct Run {
 
 Run run(const std::string& args, const fs::path& dir) {
   const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(GTS_CLI) + " " + args + " 2> '" + err.string() + "' > /dev/null";
+  const std::string cmd =
+      std::string(GTS_CLI) + " " + args + " 2> '" + err.string() + "' > /dev/null";
   const int st = std::system(cmd.c_str());
   Run r;
   r.rc = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
@@ -55,7 +56,8 @@ std::string sets(const std::vector<std::string>& extra = {}) {
 struct Scratch {
   fs::path dir;
   explicit Scratch(const std::string& tag)
-      : dir(fs::temp_directory_path() / ("gts_tune_cli_" + tag + "_" + std::to_string(::getpid()))) {
+      : dir(fs::temp_directory_path() /
+            ("gts_tune_cli_" + tag + "_" + std::to_string(::getpid()))) {
     fs::remove_all(dir);
     fs::create_directories(dir);
   }
@@ -76,8 +78,8 @@ void check_design_reruns(const fs::path& out, const json& rep, const fs::path& d
   REQUIRE(sim.rc == 0);
   const json m = read_json(dir / "sim" / "metrics.json");
   const json& t = rep["tuned"]["scenarios"][0]["metrics"];
-  for (const char* k : {"steady_state_error_worst", "final_error", "torque_peak", "settling_time", "iae",
-                        "contact_switches", "peak_deviation"}) {
+  for (const char* k : {"steady_state_error_worst", "final_error", "torque_peak", "settling_time",
+                        "iae", "contact_switches", "peak_deviation"}) {
     INFO(k);
     CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-9));
   }
@@ -87,7 +89,8 @@ void check_design_reruns(const fs::path& out, const json& rep, const fs::path& d
     INFO(k);
     CHECK(m[k].get<double>() == Approx(t[k].get<double>()).epsilon(1e-6).margin(1e-9));
   }
-  CHECK(m["torque_peak"].get<double>() == Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
+  CHECK(m["torque_peak"].get<double>() ==
+        Approx(rep["metrics"]["torque_peak"].get<double>()).epsilon(1e-9));
 }
 
 }  // namespace
@@ -95,14 +98,16 @@ void check_design_reruns(const fs::path& out, const json& rep, const fs::path& d
 TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric", "[tune][cli]") {
   Scratch s("ok");
   const fs::path out = s.dir / "out";
-  const Run r = run("tune embedded:tune_paper_margins" + sets() + " --no-plots --out '" + out.string() + "'", s.dir);
+  const Run r =
+      run("tune embedded:tune_paper_margins" + sets() + " --no-plots --out '" + out.string() + "'",
+          s.dir);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   CHECK(r.err.find("global it 1,") != std::string::npos);  // progress lines on stderr
   const json rep = read_json(out / "report.json");
   CHECK(rep["status"] == "ok");
-  for (const char* k : {"objective", "metrics", "constraints", "solver", "iterations", "evaluations",
-                        "wall_time", "seed", "design", "baseline", "rest_check"})
+  for (const char* k : {"objective", "metrics", "constraints", "solver", "iterations",
+                        "evaluations", "wall_time", "seed", "design", "baseline", "rest_check"})
     CHECK(rep.contains(k));
   CHECK(rep["seed"] == 1);
   for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
@@ -159,8 +164,10 @@ ErrorSeries error_series(const fs::path& csv) {
   return s;
 }
 
-TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design from any start, at every t in [4, 100] s",
-          "[tune][cli][acceptance]") {
+TEST_CASE(
+    "gts tune on tune_paper as shipped: no worse than the paper's design from any start, at every "
+    "t in [4, 100] s",
+    "[tune][cli][acceptance]") {
   // The issue's acceptance through the binary: the default problem and solver, then every
   // start re-simulated by gts simulate (its scenarios/<start>.yaml) with the tuned design and
   // with the paper's (poles -3 x4, rho = 20), on the hard plant, 1 ms output grid.
@@ -173,8 +180,9 @@ TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design f
   CHECK(rep["status"] == "ok");
   for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
   REQUIRE(rep["tuned"]["scenarios"].size() == 8);
-  const std::string paper = " --set controller.rho=20 --set 'controller.poles=[-3, -3, -3, -3]' "
-                            "--set controller.k=~ --set controller.k_g=~";
+  const std::string paper =
+      " --set controller.rho=20 --set 'controller.poles=[-3, -3, -3, -3]' "
+      "--set controller.k=~ --set controller.k_g=~";
   std::vector<double> t;
   std::vector<double> env_tuned, env_paper;  // worst case over the starts at each row
   double window_max = 0.0;
@@ -185,8 +193,8 @@ TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design f
     REQUIRE(fs::exists(yaml));
     for (int k = 0; k < 2; ++k) {
       const fs::path o = s.dir / (name + (k ? "_paper" : "_tuned"));
-      const Run sim = run("simulate '" + yaml.string() + "'" + (k ? paper : std::string()) + " --no-plots --out '" +
-                              o.string() + "'",
+      const Run sim = run("simulate '" + yaml.string() + "'" + (k ? paper : std::string()) +
+                              " --no-plots --out '" + o.string() + "'",
                           s.dir);
       INFO(sim.err);
       REQUIRE(sim.rc == 0);
@@ -205,8 +213,11 @@ TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design f
         const json& tm = sc["metrics"];
         for (const char* key : {"torque_peak", "settling_time", "final_error", "iae"}) {
           INFO(key);
-          if (tm[key].is_null()) CHECK(m[key].is_null());
-          else CHECK(m[key].get<double>() == Approx(tm[key].get<double>()).epsilon(1e-9).margin(1e-15));
+          if (tm[key].is_null())
+            CHECK(m[key].is_null());
+          else
+            CHECK(m[key].get<double>() ==
+                  Approx(tm[key].get<double>()).epsilon(1e-9).margin(1e-15));
         }
         REQUIRE(m["window_error"].size() == 1);
         CHECK(m["window_error"][0]["value"].get<double>() ==
@@ -225,10 +236,14 @@ TEST_CASE("gts tune on tune_paper as shipped: no worse than the paper's design f
     if (t[i] < 4.0 - 1e-12 || t[i] > 100.0 + 1e-12) continue;
     ++rows;
     const double ratio = env_tuned[i] / std::max(env_paper[i], 1e-300);
-    if (ratio > worst_ratio) { worst_ratio = ratio; t_worst = t[i]; }
+    if (ratio > worst_ratio) {
+      worst_ratio = ratio;
+      t_worst = t[i];
+    }
     if (env_tuned[i] > env_paper[i]) ++worse;
   }
-  INFO("largest ratio tuned/paper " << worst_ratio << " at t = " << t_worst << " s, over " << rows << " rows");
+  INFO("largest ratio tuned/paper " << worst_ratio << " at t = " << t_worst << " s, over " << rows
+                                    << " rows");
   CHECK(rows == 96001);
   CHECK(worse == 0);
   // The tuned design's worst window error is below the paper design's on the same set.
@@ -242,25 +257,32 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
     std::string args, needle;
   };
   const std::vector<Case> cases = {
-      {sets({"constraints.torque_peak={maxx: 0.1}"}), "constraints.torque_peak.maxx: unknown key 'maxx'"},
+      {sets({"constraints.torque_peak={maxx: 0.1}"}),
+       "constraints.torque_peak.maxx: unknown key 'maxx'"},
       {sets({"objective={settle: 1}"}), "unknown metric 'settle'"},
       {sets({"design.poles=[{type: real, multiplicity: 3, rate: [1, 5]}]"}), "exactly 4"},
       {sets({"solver.global_algorithm=GN_NOPE"}), "unknown NLopt algorithm"},
       {sets({"plant.k_l=-1"}), "plant.k_l"},
-      {sets({"contact_stiffness=[0.5, 0.1]"}), "contact_stiffness: expected [lo, hi] with 0 < lo < hi"},
+      {sets({"contact_stiffness=[0.5, 0.1]"}),
+       "contact_stiffness: expected [lo, hi] with 0 < lo < hi"},
       {sets({"constraints.contact_decay_rate={max: 0.1}"}), "only a lower limit (min) makes sense"},
       {sets() + " --solver cplex", "--solver cplex"},
       {sets({"solver.polish_algorithm=LN_COBYLA"}), "solver.polish_algorithm = 'LN_COBYLA'"},
       {sets({"solver.band_margin=0.7"}), "solver.band_margin"},
       {sets({"initial_states=[{generate: spiral}]"}), "expected gap_edges or perturb"},
-      {sets({"initial_states=[{name: a, theta_l: 1}]"}), "missing required key 'omega_l' of start 'a'"},
-      {sets({"constraints.overshoot={vs_baseline: 1.1, starts: [nope]}", "solver.polish_algorithm=none"}), "no initial state named 'nope'"},
-      {sets({"objective={window_error: 1}"}), "use solver nlopt with a derivative-free local_algorithm"},
+      {sets({"initial_states=[{name: a, theta_l: 1}]"}),
+       "missing required key 'omega_l' of start 'a'"},
+      {sets({"constraints.overshoot={vs_baseline: 1.1, starts: [nope]}",
+             "solver.polish_algorithm=none"}),
+       "no initial state named 'nope'"},
+      {sets({"objective={window_error: 1}"}),
+       "use solver nlopt with a derivative-free local_algorithm"},
       {sets({"window=[5, 2]"}), "window: expected [t_a, t_b]"},
       {sets({"constraints.torque_peak=[]"}), "expected a non-empty list of limits"},
   };
   for (const auto& c : cases) {
-    const Run r = run("tune embedded:tune_paper_equilibrium" + c.args + " --out '" + out.string() + "'", s.dir);
+    const Run r = run(
+        "tune embedded:tune_paper_equilibrium" + c.args + " --out '" + out.string() + "'", s.dir);
     INFO(c.args << "\n" << r.err);
     CHECK(r.rc == 2);
     CHECK(r.err.find(c.needle) != std::string::npos);
@@ -271,9 +293,10 @@ TEST_CASE("gts tune: bad input exits 2, names the key, writes nothing", "[tune][
 TEST_CASE("gts tune: an infeasible spec exits 3 with the least-violating design", "[tune][cli]") {
   Scratch s("infeasible");
   const fs::path out = s.dir / "out";
-  const Run r = run("tune embedded:tune_paper_margins" + sets({"constraints.torque_peak={max: 0.02}"}) + " --no-plots --out '" +
-                        out.string() + "'",
-                    s.dir);
+  const Run r =
+      run("tune embedded:tune_paper_margins" + sets({"constraints.torque_peak={max: 0.02}"}) +
+              " --no-plots --out '" + out.string() + "'",
+          s.dir);
   INFO(r.err);
   CHECK(r.rc == 3);
   const json rep = read_json(out / "report.json");
@@ -282,7 +305,8 @@ TEST_CASE("gts tune: an infeasible spec exits 3 with the least-violating design"
   CHECK(fs::exists(out / "design.yaml"));
   bool torque_violated = false;
   for (const auto& c : rep["constraints"])
-    if (c["metric"] == "torque_peak") torque_violated = c["met"] == false && c["margin"].get<double>() < 0;
+    if (c["metric"] == "torque_peak")
+      torque_violated = c["met"] == false && c["margin"].get<double>() < 0;
   CHECK(torque_violated);
 }
 

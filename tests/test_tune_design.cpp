@@ -28,7 +28,8 @@ PoleGroup complex_group(double wlo, double whi, double zlo, double zhi) {
 }  // namespace
 
 TEST_CASE("design gains equal pole placement of the decoded poles", "[tune][design]") {
-  const DesignSpace two_pairs({complex_group(0.5, 10, 0.2, 3), complex_group(0.5, 10, 0.2, 3)}, {-1, 4});
+  const DesignSpace two_pairs({complex_group(0.5, 10, 0.2, 3), complex_group(0.5, 10, 0.2, 3)},
+                              {-1, 4});
   const DesignSpace mixed({real_group(2, 0.5, 8), complex_group(1, 6, 0.3, 0.9)}, {0, 3});
   const DesignSpace repeated({real_group(4, 1, 5)}, {1.30103, 1.30103});  // ϱ fixed at 20
   struct Case {
@@ -36,9 +37,9 @@ TEST_CASE("design gains equal pole placement of the decoded poles", "[tune][desi
     std::vector<double> values;
   };
   const std::vector<Case> cases = {
-      {&two_pairs, {2.7, 0.45, 5.9, 0.2, 0.3}},   // two complex pairs
+      {&two_pairs, {2.7, 0.45, 5.9, 0.2, 0.3}},             // two complex pairs
       {&two_pairs, {1.985, 1.0236, 4.3226, 0.48, 0.2967}},  // ζ > 1: a pair of real poles
-      {&two_pairs, {3.0, 1.0, 3.0, 1.0, 1.0}},     // ζ = 1: repeated poles -3 (the paper's)
+      {&two_pairs, {3.0, 1.0, 3.0, 1.0, 1.0}},  // ζ = 1: repeated poles -3 (the paper's)
       {&mixed, {2.5, 3.3, 0.7, 2.0}},
       {&repeated, {3.0, 1.30103}},
   };
@@ -73,9 +74,9 @@ TEST_CASE("design space: fixed variables, unit box round trip, bad input", "[tun
   const Design d = s.decode(v);
   for (int i = 0; i < 4; ++i) CHECK(k[i] == Approx(d.k[i]).epsilon(1e-14));
   CHECK(rho == Approx(std::pow(10.0, 1.7)));
-  CHECK_THROWS_AS(DesignSpace({real_group(3, 1, 2)}, {0, 1}), InputError);          // 3 poles
-  CHECK_THROWS_AS(DesignSpace({real_group(4, -1, 2)}, {0, 1}), InputError);         // a ≤ 0
-  CHECK_THROWS_AS(DesignSpace({real_group(4, 2, 1)}, {0, 1}), InputError);          // lo > hi
+  CHECK_THROWS_AS(DesignSpace({real_group(3, 1, 2)}, {0, 1}), InputError);   // 3 poles
+  CHECK_THROWS_AS(DesignSpace({real_group(4, -1, 2)}, {0, 1}), InputError);  // a ≤ 0
+  CHECK_THROWS_AS(DesignSpace({real_group(4, 2, 1)}, {0, 1}), InputError);   // lo > hi
   CHECK_THROWS_WITH(DesignSpace({complex_group(1, 2, 0.5, 0.6)}, {0, 1}, "tune.yaml: design"),
                     Catch::Contains("2 poles") && Catch::Contains("exactly 4"));
 }

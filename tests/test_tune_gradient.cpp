@@ -19,25 +19,23 @@ namespace gts {
 inline double value_of(long double x) { return double(x); }
 }  // namespace gts
 
-#include <catch2/catch.hpp>
-
 #include <ceres/jet.h>
 
-#include "sim/simulate.hpp"
+#include <catch2/catch.hpp>
 #include <type_traits>
 
-#include "tune/evaluate.hpp"
 #include "analysis/rest_analysis.hpp"
+#include "sim/simulate.hpp"
+#include "support/tune_paper_like.hpp"
+#include "tune/evaluate.hpp"
 #include "tune/sensitivity.hpp"
 #include "tune/smooth_nlp.hpp"
-#include "support/tune_paper_like.hpp"
 
 using namespace gts;
 using namespace gts::tune;
 using gts::test::paper_like;
 
 namespace {
-
 
 // The FL law's parameters (k, k_g = k_1, ϱ) of the design point u, in the scalar T.
 template <class T>
@@ -74,7 +72,8 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
   run_design<J>(p, uj, rj);
   REQUIRE(rj.finite);
   REQUIRE_FALSE(rj.singular);
-  const std::vector<size_t> samples = {3, 10, 25, 40, 60, 100, 150, 200, 300, 400, 500};  // t = 0.06 … 10 s
+  const std::vector<size_t> samples = {3,   10,  25,  40,  60, 100,
+                                       150, 200, 300, 400, 500};  // t = 0.06 … 10 s
   double worst = 0.0;
   int checked = 0, late = 0;
   for (int i = 0; i < N; ++i) {
@@ -87,8 +86,9 @@ TEST_CASE("trajectory sensitivities agree with central differences", "[tune][gra
     run_design<double>(p, up, rp);
     run_design<double>(p, um, rm);
     for (size_t s : samples) {
-      const double series[2][3] = {{rj.y[s].v[i], (rp.y[s] - rm.y[s]) / (2 * h), std::abs(rj.y[s].a - 2.0)},
-                                   {rj.tau[s].v[i], (rp.tau[s] - rm.tau[s]) / (2 * h), std::abs(rj.tau[s].a)}};
+      const double series[2][3] = {
+          {rj.y[s].v[i], (rp.y[s] - rm.y[s]) / (2 * h), std::abs(rj.y[s].a - 2.0)},
+          {rj.tau[s].v[i], (rp.tau[s] - rm.tau[s]) / (2 * h), std::abs(rj.tau[s].a)}};
       for (const auto& q : series) {
         const double jet = q[0], fd = q[1];
         // Rounding in the quotient: ~4e-10 absolute on the transient, ~2e-9 after 10^4 RK4
@@ -113,14 +113,16 @@ TEST_CASE("Ipopt rows: Jacobian agrees with central differences", "[tune][gradie
   REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
   const int n = nlp.n(), m = nlp.m();
   double f = 0;
-  std::vector<double> g(static_cast<size_t>(m)), grad(static_cast<size_t>(n)), jac(static_cast<size_t>(m * n));
+  std::vector<double> g(static_cast<size_t>(m)), grad(static_cast<size_t>(n)),
+      jac(static_cast<size_t>(m * n));
   REQUIRE(nlp.eval_derivatives(x.data(), f, grad.data(), g.data(), jac.data()));
   // Values agree with the double-precision evaluation.
   std::vector<double> g0(static_cast<size_t>(m));
   double f0 = 0;
   REQUIRE(nlp.eval(x.data(), f0, g0.data()));
   CHECK(f == Approx(f0).epsilon(1e-14));
-  for (int r = 0; r < m; r += 37) CHECK(g[size_t(r)] == Approx(g0[size_t(r)]).epsilon(1e-9).margin(1e-12));
+  for (int r = 0; r < m; r += 37)
+    CHECK(g[size_t(r)] == Approx(g0[size_t(r)]).epsilon(1e-9).margin(1e-12));
   // Row layout (smooth_nlp.cpp): 2·41 steady-state rows, one torque row per 20 ms sample,
   // settling rows (t ≥ 4 s), 2·41 rest-decay rows. Compare the closed-form rows and the torque
   // rows of the transient (t ≤ 2 s), see the header.
@@ -221,13 +223,14 @@ TEST_CASE("rest rows: Jet derivatives agree with extended-precision central diff
         up[i] += h;
         um[i] -= h;
         const RestPoint<long double> rp = rest_of(up, theta), rm = rest_of(um, theta);
-        const double fd[3] = {double((rp.error - rm.error) / (2 * h)), double((rp.d - rm.d) / (2 * h)),
-                              double((rp.q - rm.q) / (2 * h))};
+        const double fd[3] = {double((rp.error - rm.error) / (2 * h)),
+                              double((rp.d - rm.d) / (2 * h)), double((rp.q - rm.q) / (2 * h))};
         const double jet[3] = {rj.error.v[i], rj.d.v[i], rj.q.v[i]};
         const double scale[3] = {std::abs(rj.error.a), std::abs(rj.d.a), std::abs(rj.q.a)};
         for (int r = 0; r < 3; ++r) {
           if (std::abs(jet[r]) < 1e-3 * scale[r]) continue;  // a row this variable barely moves
-          INFO("start " << &u0 - starts << ", θ = " << theta << ", variable " << i << ", row " << r);
+          INFO("start " << &u0 - starts << ", θ = " << theta << ", variable " << i << ", row "
+                        << r);
           CHECK(fd[r] == Approx(jet[r]).epsilon(1e-5));
           worst = std::max(worst, std::abs(fd[r] - jet[r]) / std::abs(jet[r]));
           ++checked;

@@ -3,15 +3,14 @@
 // method, the central second differences of the Lagrangian VALUE (no Jet derivative used), to
 // a tolerance derived from the two methods' own error estimates (Richardson: a central
 // difference's error is O(h²), so |H(h) - H(2h)|/3 estimates the error of H(h)).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
+#include "support/tune_paper_like.hpp"
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/smooth_nlp.hpp"
-#include "support/tune_paper_like.hpp"
 
 using namespace gts;
 using namespace gts::tune;
@@ -19,10 +18,9 @@ using gts::test::paper_like;
 
 namespace {
 
-
 // ∇²L by second differences of L's value with step k on every coordinate (full matrix).
-std::vector<double> value_hessian(const SmoothNlp& nlp, const std::vector<double>& x,
-                                  double sigma, const std::vector<double>& lambda, double k) {
+std::vector<double> value_hessian(const SmoothNlp& nlp, const std::vector<double>& x, double sigma,
+                                  const std::vector<double>& lambda, double k) {
   const int n = nlp.n();
   auto L = [&](int i, int si, int j, int sj) {
     std::vector<double> y = x;
@@ -37,7 +35,8 @@ std::vector<double> value_hessian(const SmoothNlp& nlp, const std::vector<double
   for (int i = 0; i < n; ++i) {
     H[size_t(i * n + i)] = (L(i, 1, -1, 0) - 2 * l0 + L(i, -1, -1, 0)) / (k * k);
     for (int j = 0; j < i; ++j) {
-      const double v = (L(i, 1, j, 1) - L(i, 1, j, -1) - L(i, -1, j, 1) + L(i, -1, j, -1)) / (4 * k * k);
+      const double v =
+          (L(i, 1, j, 1) - L(i, 1, j, -1) - L(i, -1, j, 1) + L(i, -1, j, -1)) / (4 * k * k);
       H[size_t(i * n + j)] = H[size_t(j * n + i)] = v;
     }
   }
@@ -73,8 +72,10 @@ TEST_CASE("FD Hessian of the Lagrangian agrees with second differences of its va
   const double sigma = 0.7;
   // x is in the unit box (design) and ~1 (epigraph): absolute steps.
   const double h = 1e-4, kv = 2e-3;
-  const auto Ha = fd_hessian(nlp, x, sigma, lambda, h), Ha2 = fd_hessian(nlp, x, sigma, lambda, 2 * h);
-  const auto Hb = value_hessian(nlp, x, sigma, lambda, kv), Hb2 = value_hessian(nlp, x, sigma, lambda, 2 * kv);
+  const auto Ha = fd_hessian(nlp, x, sigma, lambda, h),
+             Ha2 = fd_hessian(nlp, x, sigma, lambda, 2 * h);
+  const auto Hb = value_hessian(nlp, x, sigma, lambda, kv),
+             Hb2 = value_hessian(nlp, x, sigma, lambda, 2 * kv);
   double scale = 0.0;
   for (double v : Ha) scale = std::max(scale, std::abs(v));
   REQUIRE(scale > 1.0);  // a Lagrangian with real curvature

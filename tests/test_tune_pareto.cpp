@@ -73,7 +73,8 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   for (const auto* a : kept)
     for (const auto* b : kept) {
       if (a == b) continue;
-      const double ta = a->result.best.metric(TuneMetric::torque_peak), tb = b->result.best.metric(TuneMetric::torque_peak);
+      const double ta = a->result.best.metric(TuneMetric::torque_peak),
+                   tb = b->result.best.metric(TuneMetric::torque_peak);
       const bool dominates = tb <= ta && b->result.best.objective <= a->result.best.objective &&
                              (tb < ta || b->result.best.objective < a->result.best.objective);
       CHECK_FALSE(dominates);
@@ -83,7 +84,8 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   CHECK(kept.front()->result.best.objective > 1.5 * kept.back()->result.best.objective);
 
   // Files: every point as a gts simulate problem; rerun and compare.
-  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gts_tune_pareto_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   write_pareto_outputs(dir.string(), p, r, "test", false);
   CHECK(fs::exists(dir / "pareto.csv"));
@@ -104,49 +106,63 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   fs::remove_all(dir);
 }
 
-TEST_CASE("Pareto front over the rest time constant: accuracy at rest against the time to get there", "[tune][pareto]") {
+TEST_CASE(
+    "Pareto front over the rest time constant: accuracy at rest against the time to get there",
+    "[tune][pareto]") {
   // pareto.metric rest_time_constant: each level is the rest rate >= 1/T; the objective
   // (equilibrium-set error) may only fall as the allowed time constant grows, every kept
   // point meets its level, and its written problem reruns to the reported rest rate.
-  const TuneProblem p = test::short_paper({"pareto.enabled=true", "pareto.levels=5", "pareto.metric=rest_time_constant",
+  const TuneProblem p = test::short_paper({"pareto.enabled=true", "pareto.levels=5",
+                                           "pareto.metric=rest_time_constant",
                                            "constraints.rest_decay_rate={min: 0.02}"});
   const ParetoResult r = run_pareto(p, {});
   REQUIRE(r.points.size() == 5);
   CHECK(r.status == Status::ok);
-  CHECK(r.torque_hi == Approx(r.min_objective.best.metric(TuneMetric::rest_time_constant)).epsilon(1e-12));
-  CHECK(r.torque_hi <= 1.0 / 0.02 * (1 + 1e-3));  // the problem's own rest limit bounds the right end
+  CHECK(r.torque_hi ==
+        Approx(r.min_objective.best.metric(TuneMetric::rest_time_constant)).epsilon(1e-12));
+  CHECK(r.torque_hi <=
+        1.0 / 0.02 * (1 + 1e-3));  // the problem's own rest limit bounds the right end
   for (size_t i = 0; i < r.points.size(); ++i) {
     const auto& q = r.points[i];
     INFO("level " << i << ": T <= " << q.torque_limit);
     CHECK(q.result.best.feasible);
-    CHECK(q.result.best.metric(TuneMetric::rest_time_constant) <= q.torque_limit * (1 + p.solver.feasibility_tol));
+    CHECK(q.result.best.metric(TuneMetric::rest_time_constant) <=
+          q.torque_limit * (1 + p.solver.feasibility_tol));
     if (i > 0) CHECK(q.result.best.objective <= r.points[i - 1].result.best.objective);
   }
   CHECK(r.points.front().result.best.objective > 2.0 * r.points.back().result.best.objective);
-  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_rest_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gts_tune_pareto_rest_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   write_pareto_outputs(dir.string(), p, r, "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Metrics m = rerun_point(dir, i);
     INFO("point " << i);
-    CHECK(m.steady_state_error_worst.value() ==
-          Approx(r.points[i].result.best.metric(TuneMetric::steady_state_error_worst)).epsilon(1e-9));
+    CHECK(
+        m.steady_state_error_worst.value() ==
+        Approx(r.points[i].result.best.metric(TuneMetric::steady_state_error_worst)).epsilon(1e-9));
   }
   fs::remove_all(dir);
 }
 
-TEST_CASE("Pareto front of the window error: every point reruns to its window error from every start", "[tune][pareto]") {
+TEST_CASE(
+    "Pareto front of the window error: every point reruns to its window error from every start",
+    "[tune][pareto]") {
   // A small finite-time front: tune_paper with two starts and a 12 s horizon, 4 torque levels
   // (the torque of every start), short budgets. Each point's problem file (the paper's x0)
   // re-simulates to its window error and torque peak; the front is monotone.
-  const TuneProblem p = load_tune_problem(
-      "embedded:tune_paper",
-      {"initial_states=[{name: paper, theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: 1.0}, "
-       "{name: move, theta_l: 1.5, omega_l: -0.3, theta_m: 7.5, omega_m: -1.0}]",
-       "constraints.torque_peak=[{max: 0.15, starts: [paper]}, {vs_baseline: 1.1, at_least: 0.15, starts: [move]}]",
-       "simulation.t_final=12", "window=[4, 12]", "solver.screen_points=0", "solver.global_max_evals=0",
-       "solver.local_starts=1", "solver.local_max_evals=150", "pareto.enabled=true", "pareto.levels=4",
-       "pareto.local_max_evals=80"}).problem;
+  const TuneProblem p =
+      load_tune_problem(
+          "embedded:tune_paper",
+          {"initial_states=[{name: paper, theta_l: 2.0, omega_l: 0.5, theta_m: 10.0, omega_m: "
+           "1.0}, "
+           "{name: move, theta_l: 1.5, omega_l: -0.3, theta_m: 7.5, omega_m: -1.0}]",
+           "constraints.torque_peak=[{max: 0.15, starts: [paper]}, {vs_baseline: 1.1, at_least: "
+           "0.15, starts: [move]}]",
+           "simulation.t_final=12", "window=[4, 12]", "solver.screen_points=0",
+           "solver.global_max_evals=0", "solver.local_starts=1", "solver.local_max_evals=150",
+           "pareto.enabled=true", "pareto.levels=4", "pareto.local_max_evals=80"})
+          .problem;
   const ParetoResult r = run_pareto(p, {});
   REQUIRE(r.points.size() == 4);
   std::vector<const ParetoPoint*> kept;
@@ -160,12 +176,14 @@ TEST_CASE("Pareto front of the window error: every point reruns to its window er
   for (const auto* a : kept)
     for (const auto* b : kept)
       if (a != b) {
-        const double ta = a->result.best.metric(TuneMetric::torque_peak), tb = b->result.best.metric(TuneMetric::torque_peak);
+        const double ta = a->result.best.metric(TuneMetric::torque_peak),
+                     tb = b->result.best.metric(TuneMetric::torque_peak);
         const bool dominates = tb <= ta && b->result.best.objective <= a->result.best.objective &&
                                (tb < ta || b->result.best.objective < a->result.best.objective);
         CHECK_FALSE(dominates);
       }
-  const fs::path dir = fs::temp_directory_path() / ("gts_tune_pareto_window_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("gts_tune_pareto_window_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   write_pareto_outputs(dir.string(), p, r, "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {

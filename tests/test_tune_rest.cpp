@@ -2,9 +2,8 @@
 // the equilibrium error against the analysis layer and against the closed form derived for
 // the derived FL law, and the rest decay rate against the eigenvalues of a numerical Jacobian
 // of the full closed-loop right-hand side at the rest point.
-#include <catch2/catch.hpp>
-
 #include <Eigen/Eigenvalues>
+#include <catch2/catch.hpp>
 
 #include "analysis/equilibrium.hpp"
 #include "analysis/rest_analysis.hpp"
@@ -19,8 +18,9 @@ using test::fl_design;
 
 TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
   const PlantParams p;
-  for (const auto& spec : {fl_design(20, {-3, -3, -3, -3}), fl_design(0.5, {{-1.6, 4.7}, {-1.6, -4.7}, -1.7, -2.1}),
-                           fl_design(300, {-2.5, -2.5, -4, -4})}) {
+  for (const auto& spec :
+       {fl_design(20, {-3, -3, -3, -3}), fl_design(0.5, {{-1.6, 4.7}, {-1.6, -4.7}, -1.7, -2.1}),
+        fl_design(300, {-2.5, -2.5, -4, -4})}) {
     const ControllerParamsT<double> c = controller_params<double>(spec);
     const double h = rest_theta_step(p, p, 1e4);
     for (double th : {-p.alpha_l, -0.0013, -0.0002, 0.0004, p.alpha_r}) {
@@ -42,13 +42,16 @@ TEST_CASE("equilibrium error: analysis layer and closed form", "[tune][rest]") {
   }
 }
 
-TEST_CASE("rest decay rate equals the slowest motor eigenvalue of the linearised loop", "[tune][rest]") {
+TEST_CASE("rest decay rate equals the slowest motor eigenvalue of the linearised loop",
+          "[tune][rest]") {
   const PlantParams p;
-  for (const auto& spec : {fl_design(20, {-3, -3, -3, -3}), fl_design(2, {-2.6, -2.6, -2.6, -2.6}),
-                           fl_design(5, {{-1.59, 4.74}, {-1.59, -4.74}, {-1.72, 0.41}, {-1.72, -0.41}})}) {
+  for (const auto& spec :
+       {fl_design(20, {-3, -3, -3, -3}), fl_design(2, {-2.6, -2.6, -2.6, -2.6}),
+        fl_design(5, {{-1.59, 4.74}, {-1.59, -4.74}, {-1.72, 0.41}, {-1.72, -0.41}})}) {
     const ControllerParamsT<double> c = controller_params<double>(spec);
     const double th = -0.0007;
-    const RestPoint<double> rp = rest_point<double>(th, 2.0, p, p, spec, c, rest_theta_step(p, p, 1e4));
+    const RestPoint<double> rp =
+        rest_point<double>(th, 2.0, p, p, spec, c, rest_theta_step(p, p, 1e4));
     // Rest state: y = r - e, θ in the gap, all speeds zero.
     Eigen::Matrix<double, 4, 1> x0;
     x0 << 2.0 - rp.error, 0.0, th + p.N0 * (2.0 - rp.error), 0.0;

@@ -2,9 +2,8 @@
 // (forward-sensitivity gradients, RK4) agree; a seed reproduces a design; an infeasible spec
 // gives the least-violating design with status infeasible; an interrupt keeps a design;
 // robust metrics are the worst case of the scenarios.
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 
 #include "analysis/equilibrium.hpp"
 #include "support/tune_support.hpp"
@@ -36,8 +35,8 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of the shortened paper tune", 
 TEST_CASE("a fixed seed gives the same design", "[tune][solvers]") {
   for (const char* solver : {"nlopt", "ipopt"}) {
     INFO(solver);
-    const TuneProblem p = test::short_paper({std::string("solver.name=") + solver, "solver.seed=7",
-                                             "solver.multistart=2"});
+    const TuneProblem p = test::short_paper(
+        {std::string("solver.name=") + solver, "solver.seed=7", "solver.multistart=2"});
     const TuneResult a = run_tune(p, {}), b = run_tune(p, {});
     REQUIRE(a.best.design.values.size() == b.best.design.values.size());
     for (size_t i = 0; i < a.best.design.values.size(); ++i)
@@ -109,7 +108,8 @@ TEST_CASE("robust metrics are the worst case over scenarios with the law on the 
   const SimulationProblem worn = scenario_problem(p, p.scenarios[1], d);
   REQUIRE(worn.law_plant);
   const EquilibriumSet es = equilibrium_set(p.reference, worn.plant, p.plant, worn.controller);
-  CHECK(all.scenarios[1].metrics.steady_state_error_worst.value() == Approx(es.worst).epsilon(1e-12));
+  CHECK(all.scenarios[1].metrics.steady_state_error_worst.value() ==
+        Approx(es.worst).epsilon(1e-12));
   // ... which differs from a law that knew the wear.
   const EquilibriumSet knew = equilibrium_set(p.reference, worn.plant, worn.controller);
   CHECK(std::abs(knew.worst - es.worst) > 1e-3 * es.worst);
@@ -141,7 +141,7 @@ TEST_CASE("multistart selection: Halton screening and best distinct starts", "[t
   // best_distinct: feasible points by objective first, then the others by violation, each at
   // least min_dist from those chosen.
   const std::vector<ArchivedPoint> pts = {{{0.10, 0.10}, 5.0, 0.0, true},
-                                          {{0.12, 0.10}, 4.0, 0.0, true},   // best, next to #0
+                                          {{0.12, 0.10}, 4.0, 0.0, true},  // best, next to #0
                                           {{0.80, 0.80}, 6.0, 0.0, true},
                                           {{0.50, 0.50}, 1.0, 0.3, false},
                                           {{0.50, 0.90}, 1.0, 0.1, false}};

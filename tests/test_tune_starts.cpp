@@ -35,23 +35,28 @@ TEST_CASE("initial_states: listed and generated starts, plants x starts", "[tune
   CHECK(named(p, "gap_right").x0 == PlantState<double>(2.0, 0.0, pl.N0 * 2.0 + pl.alpha_r, 0.0));
   // The paper's x0 moved by ±0.5 rad (θ kept) and ±0.5 rad/s (θ̇ kept).
   const PlantState<double> x0(2.0, 0.5, 10.0, 1.0);
-  const PlantState<double> up = named(p, "paper_pos_plus").x0, fast = named(p, "paper_vel_minus").x0;
+  const PlantState<double> up = named(p, "paper_pos_plus").x0,
+                           fast = named(p, "paper_vel_minus").x0;
   CHECK(up[0] == Approx(x0[0] + 0.5));
   CHECK(up[2] - pl.N0 * up[0] == Approx(x0[2] - pl.N0 * x0[0]));
   CHECK(fast[1] == Approx(x0[1] - 0.5));
   CHECK(fast[3] - pl.N0 * fast[1] == Approx(x0[3] - pl.N0 * x0[1]));
   // Two plants × the eight starts.
-  const TuneProblem q = load_tune_problem(
-      "embedded:tune_paper",
-      {"scenarios=[{name: nominal}, {name: worn, plant_scale: {alpha_l: 2, alpha_r: 2}}]"}).problem;
+  const TuneProblem q =
+      load_tune_problem(
+          "embedded:tune_paper",
+          {"scenarios=[{name: nominal}, {name: worn, plant_scale: {alpha_l: 2, alpha_r: 2}}]"})
+          .problem;
   REQUIRE(q.scenarios.size() == 16);
   CHECK(q.scenarios[9].name == "worn/move");
   CHECK(q.scenarios[9].start == "move");
   CHECK(q.scenarios[9].plant.alpha_l == Approx(2 * pl.alpha_l));
 }
 
-TEST_CASE("vs_baseline limits are f x the baseline's own metric from each start, at least at_least", "[tune][starts]") {
-  TuneProblem p = load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
+TEST_CASE("vs_baseline limits are f x the baseline's own metric from each start, at least at_least",
+          "[tune][starts]") {
+  TuneProblem p =
+      load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
   resolve_baseline_limits(p);
   const Constraint* rel = nullptr;
   for (const auto& c : p.constraints)
@@ -75,8 +80,9 @@ TEST_CASE("vs_baseline limits are f x the baseline's own metric from each start,
 TEST_CASE("a limit scoped to some starts ignores the others", "[tune][starts]") {
   // The paper's design meets torque <= 0.15 from the paper's x0 (0.061 N·m) but not from the
   // move (0.19 N·m): scoped to [paper] it is met, on every start it is not.
-  const std::vector<std::string> base = {"simulation.t_final=12", "window=[4, 12]", "constraints.rest_decay_rate=~",
-                                         "constraints.contact_decay_rate=~", "constraints.settling_time=~"};
+  const std::vector<std::string> base = {
+      "simulation.t_final=12", "window=[4, 12]", "constraints.rest_decay_rate=~",
+      "constraints.contact_decay_rate=~", "constraints.settling_time=~"};
   auto with = [&](const std::string& c) {
     std::vector<std::string> o = base;
     o.push_back(c);
@@ -93,8 +99,10 @@ TEST_CASE("a limit scoped to some starts ignores the others", "[tune][starts]") 
   CHECK(all.metric(TuneMetric::torque_peak) > 0.19);
 }
 
-TEST_CASE("window_error of a tune evaluation is the worst start's exact window error", "[tune][starts]") {
-  const TuneProblem p = load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
+TEST_CASE("window_error of a tune evaluation is the worst start's exact window error",
+          "[tune][starts]") {
+  const TuneProblem p =
+      load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
   const DesignEvaluation e = evaluate_design(p, baseline_design(p));
   double worst = 0.0;
   for (const auto& se : e.scenarios) {
@@ -107,7 +115,9 @@ TEST_CASE("window_error of a tune evaluation is the worst start's exact window e
   CHECK(e.scenarios[2].window_error < 1e-12);
 }
 
-TEST_CASE("robust.from_identification: plants on the 95 % boundary of the identification's covariance", "[tune][starts]") {
+TEST_CASE(
+    "robust.from_identification: plants on the 95 % boundary of the identification's covariance",
+    "[tune][starts]") {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("gts_tune_ident_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -121,8 +131,10 @@ TEST_CASE("robust.from_identification: plants on the 95 % boundary of the identi
       "estimates": {"k_l": {"value": 0.21, "std": 1e-3}, "alpha_l": {"value": 0.0021, "std": 2e-5}},
       "correlation": {"names": ["k_l", "alpha_l"], "matrix": [[1.0, 0.6], [0.6, 1.0]]}})";
   }
-  const TuneProblem p = load_tune_problem(
-      "embedded:tune_paper", {"robust={from_identification: '" + report + "', scenarios: 6, seed: 3}"}).problem;
+  const TuneProblem p =
+      load_tune_problem("embedded:tune_paper",
+                        {"robust={from_identification: '" + report + "', scenarios: 6, seed: 3}"})
+          .problem;
   REQUIRE(p.scenarios.size() == 7 * 8);  // (identified + 6 drawn) × 8 starts
   CHECK(p.scenarios[0].name == "identified/paper");
   CHECK(p.scenarios[0].plant.k_l == 0.21);
@@ -140,18 +152,22 @@ TEST_CASE("robust.from_identification: plants on the 95 % boundary of the identi
     std::ofstream o(report);
     o << R"({"status": "not_identifiable"})";
   }
-  CHECK_THROWS_WITH(load_tune_problem("embedded:tune_paper", {"robust={from_identification: '" + report + "'}"}),
-                    Catch::Contains("status 'not_identifiable'"));
+  CHECK_THROWS_WITH(
+      load_tune_problem("embedded:tune_paper", {"robust={from_identification: '" + report + "'}"}),
+      Catch::Contains("status 'not_identifiable'"));
   // --plant FILE: the plant block as an override, doubles exact.
   const std::string ident = (dir / "identified.yaml").string();
   {
     std::ofstream o(ident);
-    o << "name: x\nplant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2000019246, k_r: 0.3, "
+    o << "name: x\nplant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2000019246, "
+         "k_r: 0.3, "
          "alpha_l: 0.00200467429, alpha_r: 0.001}\n";
   }
-  const TuneProblem q = load_tune_problem("embedded:tune_paper", {plant_override_from_file(ident)}).problem;
+  const TuneProblem q =
+      load_tune_problem("embedded:tune_paper", {plant_override_from_file(ident)}).problem;
   CHECK(q.plant.k_l == 0.2000019246);
   CHECK(q.plant.alpha_l == 0.00200467429);
-  CHECK(q.scenarios[2].x0[2] == Approx(5 * 2.0 - 0.00200467429).epsilon(1e-15));  // gap_left on the new gap
+  CHECK(q.scenarios[2].x0[2] ==
+        Approx(5 * 2.0 - 0.00200467429).epsilon(1e-15));  // gap_left on the new gap
   fs::remove_all(dir);
 }

@@ -2,9 +2,8 @@
 // shortened paper tune it reaches the optimum NLopt and the plain Ipopt solve reach; on the
 // full tune_paper problem the two pipelines reach the same optimum within 1 %, 100x below the
 // paper's design and at rest (the acceptance of issue 4; results/tuning/README.md).
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <vector>
 
@@ -16,10 +15,12 @@
 using namespace gts;
 using namespace gts::tune;
 
-TEST_CASE("Ipopt in a trust region reaches the optimum of the shortened paper tune", "[tune][solvers]") {
+TEST_CASE("Ipopt in a trust region reaches the optimum of the shortened paper tune",
+          "[tune][solvers]") {
   const TuneResult rn = run_tune(test::short_paper({"solver.name=nlopt"}), {});
-  const TuneResult rt =
-      run_tune(test::short_paper({"solver.name=ipopt", "solver.trust_radius=0.05", "solver.max_iter=400"}), {});
+  const TuneResult rt = run_tune(
+      test::short_paper({"solver.name=ipopt", "solver.trust_radius=0.05", "solver.max_iter=400"}),
+      {});
   REQUIRE(rn.best.feasible);
   REQUIRE(rt.best.feasible);
   CHECK(rt.status == Status::ok);
@@ -35,15 +36,16 @@ TEST_CASE("NLopt and Ipopt reach the same optimum of tune_paper within 1 %, 100x
   // simulation, then SLSQP on the smooth program) and Ipopt (trust region, forward-sensitivity
   // gradients of the RK4 program, from the screening's two best designs).
   const TuneResult rn = run_tune(load_tune_problem("embedded:tune_paper_equilibrium").problem, {});
-  const TuneResult ri =
-      run_tune(load_tune_problem("embedded:tune_paper_equilibrium", {"solver.name=ipopt"}).problem, {});
+  const TuneResult ri = run_tune(
+      load_tune_problem("embedded:tune_paper_equilibrium", {"solver.name=ipopt"}).problem, {});
   INFO("nlopt " << rn.best.objective << " (" << rn.solver.solver << "), ipopt " << ri.best.objective
                 << " (" << ri.solver.solver << ")");
   REQUIRE(rn.best.feasible);
   REQUIRE(ri.best.feasible);  // both re-evaluated by the adaptive simulation
   CHECK(rn.status == Status::ok);
   CHECK(ri.status == Status::ok);
-  CHECK(std::abs(rn.best.objective - ri.best.objective) <= 0.01 * std::min(rn.best.objective, ri.best.objective));
+  CHECK(std::abs(rn.best.objective - ri.best.objective) <=
+        0.01 * std::min(rn.best.objective, ri.best.objective));
   const TuneProblem p = load_tune_problem("embedded:tune_paper_equilibrium").problem;
   for (const TuneResult* r : {&rn, &ri}) {
     // The issue's acceptance: at least 100x below the paper's design (poles -3, rho = 20).

@@ -85,8 +85,9 @@ TEST_CASE("gts verify: bad input exits 2, names the problem and writes nothing",
   s.write("typo.yaml", "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\ncontroler: {}\n");
   s.write("pd.yaml", "controller: {type: pd, kp: 0.5, kd: 0.05}\n");
   s.write("nokey.yaml", "name: x\n");
-  s.write("badsim.yaml", "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\n"
-                         "simulation: {t_final: -5}\n");
+  s.write("badsim.yaml",
+          "controller: {type: fl, rho: 20, poles: [-3, -3, -3, -3]}\n"
+          "simulation: {t_final: -5}\n");
   struct Case {
     std::string args, expect;
   };

@@ -43,9 +43,9 @@ struct VerifyInputs {
   ControllerSpec design;
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};
   Reference reference;
-  double t_final = 10.0;   // horizon of the design simulations          [s]
-  int n_rho_sweep = 41;    // ϱ grid of the sweeps, log-spaced 1 … 1e4    [-]
-  double t_steady = 60.0;  // horizon of the steady-state simulations     [s]
+  double t_final = 10.0;          // horizon of the design simulations          [s]
+  int n_rho_sweep = 41;           // ϱ grid of the sweeps, log-spaced 1 … 1e4    [-]
+  double t_steady = 60.0;         // horizon of the steady-state simulations     [s]
   int hunting_random_states = 4;  // random starts of the hunting runs (claim 8.6) [-]
 };
 

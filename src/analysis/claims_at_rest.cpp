@@ -44,13 +44,15 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   std::vector<double> fractions;
   for (int i = 0; i <= 60; ++i) fractions.push_back(std::pow(10.0, -5.0 + 5.0 * i / 60.0));
   const std::vector<double> profile = contact_rate_profile(pb, fractions);
-  DataTable tp{"contact_rate_vs_stiffness", {"stiffness_fraction", "stiffness", "slowest_decay_rate"}, {}};
+  DataTable tp{
+      "contact_rate_vs_stiffness", {"stiffness_fraction", "stiffness", "slowest_decay_rate"}, {}};
   const double kmax = std::max(pb.plant.k_l, pb.plant.k_r);
   const double lo = rs ? rs->contact_lo : 0.01;
   double below = std::numeric_limits<double>::infinity(), below_at = 0.0;
   for (size_t i = 0; i < profile.size(); ++i) {
     tp.rows.push_back({fractions[i], fractions[i] * kmax, profile[i]});
-    if (fractions[i] < lo * (1.0 - 1e-12) && profile[i] < below) below = profile[i], below_at = fractions[i];
+    if (fractions[i] < lo * (1.0 - 1e-12) && profile[i] < below)
+      below = profile[i], below_at = fractions[i];
   }
   if (!profile.empty()) tables.push_back(tp);
 
@@ -70,8 +72,9 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
 
   ClaimRow r;
   r.id = "8.6";
-  r.claim = "(23) presumes that the loop comes to rest: for this design every rest point of the "
-            "gap attracts and the loop does not hunt";
+  r.claim =
+      "(23) presumes that the loop comes to rest: for this design every rest point of the "
+      "gap attracts and the loop does not hunt";
   r.paper = "y → y_ss (the linearised loop (20) is exponentially stable)";
   std::string rates = "the law is singular at rest in the gap";
   if (rs && !singular)
@@ -89,7 +92,8 @@ void claims_at_rest(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
   else if (predicted)
     r.verdict = "holds";
   else
-    r.verdict = "holds only in these runs: a negative decay rate means it can hunt from other states";
+    r.verdict =
+        "holds only in these runs: a negative decay rate means it can hunt from other states";
   r.evidence = moving > 0
                    ? "not at rest from " + first_moving + " (hunting_runs.csv)"
                    : "starts: x0, rest at 0, r − 0.1, r + 0.1 moving back, r − 0.01, the gear "

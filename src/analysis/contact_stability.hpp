@@ -40,9 +40,9 @@
 #include <limits>
 #include <type_traits>
 
+#include "analysis/rest_analysis.hpp"
 #include "model/plant.hpp"
 #include "model/scalar.hpp"
-#include "analysis/rest_analysis.hpp"
 
 namespace gts {
 
@@ -64,12 +64,14 @@ ContactPolynomial<T> contact_polynomial(const RestPoint<T>& rp, const PlantParam
   return P;
 }
 
-// Coefficients of c(s - σ) for the monic quartic c (c_4 = 1): [s^j] = Σ_{k≥j} C(k,j) c_k (-σ)^(k-j).
+// Coefficients of c(s - σ) for the monic quartic c (c_4 = 1): [s^j] = Σ_{k≥j} C(k,j) c_k
+// (-σ)^(k-j).
 template <class T>
 std::array<T, 4> shifted(const std::array<T, 4>& c, double sigma, bool monic) {
-  static const double C[5][5] = {{1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0},
-                                 {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
-  const double m[5] = {1.0, -sigma, sigma * sigma, -sigma * sigma * sigma, sigma * sigma * sigma * sigma};
+  static const double C[5][5] = {
+      {1, 0, 0, 0, 0}, {1, 1, 0, 0, 0}, {1, 2, 1, 0, 0}, {1, 3, 3, 1, 0}, {1, 4, 6, 4, 1}};
+  const double m[5] = {1.0, -sigma, sigma * sigma, -sigma * sigma * sigma,
+                       sigma * sigma * sigma * sigma};
   std::array<T, 4> out;
   for (int j = 0; j < 4; ++j) {
     T sum = monic ? T(C[4][j] * m[4 - j]) : T(0.0);
@@ -108,8 +110,8 @@ std::array<T, kContactRows> contact_rows(const ContactPolynomial<T>& P, double s
       if (value_of(dv) < value_of(dmin)) dmin = dv;
     }
   }
-  return {A3 / S, A(2, N_lo) / S2, A(2, N_hi) / S2, A(1, N_lo) / S3, A(1, N_hi) / S3,
-          A(0, N_lo) / S4, A(0, N_hi) / S4, dmin / S6};
+  return {A3 / S,          A(2, N_lo) / S2, A(2, N_hi) / S2, A(1, N_lo) / S3,
+          A(1, N_hi) / S3, A(0, N_lo) / S4, A(0, N_hi) / S4, dmin / S6};
 }
 
 // Slowest decay rate min Re(-λ) of the roots of p_N (companion matrix; for the reports).
@@ -183,12 +185,15 @@ T contact_decay_rate_t(const ContactPolynomial<T>& P, double N_lo, double N_hi) 
         const double r = contact_decay_rate_at(Pd, N_at(double(i) / (n - 1)));
         if (r < best) best = r, ib = i;
       }
-      double a = double(std::max(ib - 1, 0)) / (n - 1), b = double(std::min(ib + 1, n - 1)) / (n - 1);
+      double a = double(std::max(ib - 1, 0)) / (n - 1),
+             b = double(std::min(ib + 1, n - 1)) / (n - 1);
       const double g = 0.5 * (std::sqrt(5.0) - 1.0);
       for (int it = 0; it < 60 && b - a > 1e-12; ++it) {
         const double t1 = b - g * (b - a), t2 = a + g * (b - a);
-        if (contact_decay_rate_at(Pd, N_at(t1)) < contact_decay_rate_at(Pd, N_at(t2))) b = t2;
-        else a = t1;
+        if (contact_decay_rate_at(Pd, N_at(t1)) < contact_decay_rate_at(Pd, N_at(t2)))
+          b = t2;
+        else
+          a = t1;
       }
       Ns = N_at(0.5 * (a + b));
     }

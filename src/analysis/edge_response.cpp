@@ -26,8 +26,10 @@ std::vector<EdgeResponse> edge_responses(const Trajectory& tr, double band) {
       r.overshoot = std::max(r.overshoot, sgn * d);
       if (std::abs(d) > band) last_out = long(i);
     }
-    if (last_out < 0) r.settle_lag = tr.t[i0] - r.t_edge;
-    else if (size_t(last_out) + 1 < i1) r.settle_lag = tr.t[size_t(last_out) + 1] - r.t_edge;
+    if (last_out < 0)
+      r.settle_lag = tr.t[i0] - r.t_edge;
+    else if (size_t(last_out) + 1 < i1)
+      r.settle_lag = tr.t[size_t(last_out) + 1] - r.t_edge;
     out.push_back(r);
   }
   return out;

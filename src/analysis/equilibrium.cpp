@@ -55,9 +55,17 @@ EquilibriumSet equilibrium_set(double r, const PlantParams& p, const PlantParams
   double g1 = g(x1), g2 = g(x2);
   for (int it = 0; it < 80 && hi - lo > 1e-15 * std::max(1.0, std::abs(hi)); ++it) {
     if (g1 >= g2) {
-      hi = x2; x2 = x1; g2 = g1; x1 = hi - phi * (hi - lo); g1 = g(x1);
+      hi = x2;
+      x2 = x1;
+      g2 = g1;
+      x1 = hi - phi * (hi - lo);
+      g1 = g(x1);
     } else {
-      lo = x1; x1 = x2; g1 = g2; x2 = lo + phi * (hi - lo); g2 = g(x2);
+      lo = x1;
+      x1 = x2;
+      g1 = g2;
+      x2 = lo + phi * (hi - lo);
+      g2 = g(x2);
     }
   }
   es.worst = std::abs(es.error[best]);

@@ -17,11 +17,11 @@ namespace gts {
 double equilibrium_error(double theta, double r, const PlantParams& p, const ControllerSpec& c);
 
 struct EquilibriumSet {
-  std::vector<double> theta;   // grid over [-α_l, α_r]
-  std::vector<double> error;   // e(θ) = r - y*(θ) on the grid          [rad]
-  double worst = 0.0;          // max |e| over the whole interval (grid + refinement) [rad]
-  double theta_worst = 0.0;    // where the worst case occurs           [rad]
-  bool singular = false;       // the law is singular somewhere in the gap
+  std::vector<double> theta;  // grid over [-α_l, α_r]
+  std::vector<double> error;  // e(θ) = r - y*(θ) on the grid          [rad]
+  double worst = 0.0;         // max |e| over the whole interval (grid + refinement) [rad]
+  double theta_worst = 0.0;   // where the worst case occurs           [rad]
+  bool singular = false;      // the law is singular somewhere in the gap
 };
 
 // e(θ) on `n` points and its worst case, refined by golden-section search around the

@@ -41,7 +41,12 @@ int monotone_breaks(const LoadSegment& g, double a, double b, std::array<double,
     if (flo != 0.0 && fhi != 0.0 && (flo < 0) != (fhi < 0)) {
       for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
         const double m = 0.5 * (lo + hi), fm = g.dy_ds(m);
-        if ((fm < 0) == (flo < 0)) { lo = m; flo = fm; } else { hi = m; }
+        if ((fm < 0) == (flo < 0)) {
+          lo = m;
+          flo = fm;
+        } else {
+          hi = m;
+        }
       }
       const double s = 0.5 * (lo + hi);
       if (s > p[np - 1] && s < b) p[np++] = s;
@@ -116,7 +121,10 @@ std::optional<double> last_time_outside(const std::vector<LoadSegment>& segs, do
       double lo = p[i - 1], hi = p[i];  // outside at lo, inside at hi: one crossing
       for (int k = 0; k < 100 && hi - lo > 1e-15; ++k) {
         const double m = 0.5 * (lo + hi);
-        if (std::abs(g.y(m) - c) > w) lo = m; else hi = m;
+        if (std::abs(g.y(m) - c) > w)
+          lo = m;
+        else
+          hi = m;
       }
       return g.t0 + lo * g.h;
     }

@@ -8,11 +8,13 @@
 namespace gts {
 
 int HuntingCheck::not_at_rest() const {
-  return int(std::count_if(runs.begin(), runs.end(), [](const HuntingRun& r) { return !r.at_rest; }));
+  return int(
+      std::count_if(runs.begin(), runs.end(), [](const HuntingRun& r) { return !r.at_rest; }));
 }
 
 int HuntingCheck::limit_cycles() const {
-  return int(std::count_if(runs.begin(), runs.end(), [](const HuntingRun& r) { return r.limit_cycle; }));
+  return int(
+      std::count_if(runs.begin(), runs.end(), [](const HuntingRun& r) { return r.limit_cycle; }));
 }
 
 std::vector<HuntingStart> hunting_starts(const SimulationProblem& pb, int random,
@@ -22,14 +24,13 @@ std::vector<HuntingStart> hunting_starts(const SimulationProblem& pb, int random
   auto at = [&](double y, double wl, double theta, double wm) {
     return PlantState<double>(y, wl, theta + N0 * y, wm);
   };
-  std::vector<HuntingStart> s = {
-      {"x0", pb.x0},
-      {"rest at 0", PlantState<double>(0.0, 0.0, 0.0, 0.0)},
-      {"r - 0.1 at rest", at(r - 0.1, 0.0, 0.0, 0.0)},
-      {"r + 0.1 moving back", at(r + 0.1, -0.5, 0.0, -1.0)},
-      {"r - 0.01 at rest", at(r - 0.01, 0.0, 0.0, 0.0)},
-      {"r, past the right flank", at(r, 0.0, p.alpha_r + g, 0.0)},
-      {"r, past the left flank", at(r, 0.0, -p.alpha_l - g, 0.0)}};
+  std::vector<HuntingStart> s = {{"x0", pb.x0},
+                                 {"rest at 0", PlantState<double>(0.0, 0.0, 0.0, 0.0)},
+                                 {"r - 0.1 at rest", at(r - 0.1, 0.0, 0.0, 0.0)},
+                                 {"r + 0.1 moving back", at(r + 0.1, -0.5, 0.0, -1.0)},
+                                 {"r - 0.01 at rest", at(r - 0.01, 0.0, 0.0, 0.0)},
+                                 {"r, past the right flank", at(r, 0.0, p.alpha_r + g, 0.0)},
+                                 {"r, past the left flank", at(r, 0.0, -p.alpha_l - g, 0.0)}};
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   for (int i = 0; i < random; ++i) {

@@ -3,8 +3,8 @@
 // from several initial states: the load's motion over the tail of each run tells a loop at
 // rest (no motion) from one that hunts, a limit cycle through both flanks (the condition that
 // predicts it: contact_decay_rate, analysis/contact_stability.hpp), or one still creeping
-// towards its rest point (a slow rest_decay_rate, analysis/rest_analysis.hpp). The evidence behind claim
-// 8.6 of `gts verify`; the same check as scripts/tuning_hunting.py for gts tune's designs.
+// towards its rest point (a slow rest_decay_rate, analysis/rest_analysis.hpp). The evidence behind
+// claim 8.6 of `gts verify`; the same check as scripts/tuning_hunting.py for gts tune's designs.
 #include <cstdint>
 #include <string>
 #include <vector>

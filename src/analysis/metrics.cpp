@@ -1,15 +1,14 @@
 #include "analysis/metrics.hpp"
 
-#include "analysis/finite_time_metrics.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
+#include "analysis/finite_time_metrics.hpp"
+
 namespace gts {
 
-LimitCycle detect_limit_cycle(const Trajectory& tr, double N0, double tail_fraction,
-                              double tol) {
+LimitCycle detect_limit_cycle(const Trajectory& tr, double N0, double tail_fraction, double tol) {
   LimitCycle lc;
   const size_t n = tr.t.size();
   if (n < 16) return lc;
@@ -112,9 +111,11 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
       const auto ts = last_time_outside(segs, rf, opt.settling_band);
       if (ts && (complete || *ts == 0.0)) m.settling_time = ts;
       const LoadRange all = load_range(segs, tr.t.front(), tr.t.back());
-      m.peak_deviation = std::max(m.peak_deviation, std::max(std::abs(all.lo - rf), std::abs(all.hi - rf)));
+      m.peak_deviation =
+          std::max(m.peak_deviation, std::max(std::abs(all.lo - rf), std::abs(all.hi - rf)));
       for (const auto& w : opt.windows)
-        if (const auto e = window_error(segs, rf, w[0], std::min(w[1], tr.t.back())); e && w[0] <= tr.t.back())
+        if (const auto e = window_error(segs, rf, w[0], std::min(w[1], tr.t.back()));
+            e && w[0] <= tr.t.back())
           m.window_error.push_back({w[0], w[1], *e});
       for (double t : opt.error_times)
         if (t <= tr.t.back() + 1e-12)
@@ -148,7 +149,8 @@ Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res
       m.impact_speed_max = std::max(m.impact_speed_max, std::abs(ev.theta_dot));
     }
   }
-  if (complete) m.limit_cycle = detect_limit_cycle(tr, pb.plant.N0, opt.tail_fraction, opt.limit_cycle_tol);
+  if (complete)
+    m.limit_cycle = detect_limit_cycle(tr, pb.plant.N0, opt.tail_fraction, opt.limit_cycle_tol);
   return m;
 }
 

@@ -35,13 +35,14 @@
 namespace gts {
 
 struct MetricsOptions {
-  double settling_band = 0.02;     // absolute band around r_f for settling  [rad]
-  double tail_fraction = 0.3;      // fraction of the horizon used for limit cycles [-]
-  double limit_cycle_tol = 1e-6;   // minimal amplitude of y for a limit cycle [rad]
-  double impact_speed_tol = 1e-8;  // minimal |θ̇| of a gap→flank transition counted as an impact [rad/s]
+  double settling_band = 0.02;    // absolute band around r_f for settling  [rad]
+  double tail_fraction = 0.3;     // fraction of the horizon used for limit cycles [-]
+  double limit_cycle_tol = 1e-6;  // minimal amplitude of y for a limit cycle [rad]
+  double impact_speed_tol =
+      1e-8;  // minimal |θ̇| of a gap→flank transition counted as an impact [rad/s]
   std::vector<std::array<double, 2>> windows;  // [t_a, t_b] of window_error                [s]
   std::vector<double> error_times;             // times of error_at                        [s]
-  double rest_tol = 1e-6;          // band |y - y(t_final)| of time_to_rest                   [rad]
+  double rest_tol = 1e-6;  // band |y - y(t_final)| of time_to_rest                   [rad]
 };
 
 struct WindowError {
@@ -68,23 +69,22 @@ struct Metrics {
   std::optional<double> steady_state_error_worst;  // constant r only
   double theta_worst = 0.0;
   double torque_peak = 0.0;
-  std::optional<double> overshoot;       // [%]
-  std::optional<double> rise_time;       // [s]
-  std::optional<double> settling_time;   // [s]
-  double peak_deviation = 0.0;           // [rad]
-  double iae = 0.0;                      // [rad·s]
+  std::optional<double> overshoot;      // [%]
+  std::optional<double> rise_time;      // [s]
+  std::optional<double> settling_time;  // [s]
+  double peak_deviation = 0.0;          // [rad]
+  double iae = 0.0;                     // [rad·s]
   long contact_switches = 0;
-  double impact_speed_max = 0.0;         // [rad/s]
-  std::vector<WindowError> window_error; // constant r only
-  std::vector<ErrorAt> error_at;         // constant r only, times within the run
-  std::optional<double> time_to_rest;    // [s] constant r, complete runs
+  double impact_speed_max = 0.0;          // [rad/s]
+  std::vector<WindowError> window_error;  // constant r only
+  std::vector<ErrorAt> error_at;          // constant r only, times within the run
+  std::optional<double> time_to_rest;     // [s] constant r, complete runs
   LimitCycle limit_cycle;
 };
 
 Metrics compute_metrics(const SimulationProblem& pb, const SimulationResult& res,
                         const MetricsOptions& opt = {});
 
-LimitCycle detect_limit_cycle(const Trajectory& tr, double N0, double tail_fraction,
-                              double tol);
+LimitCycle detect_limit_cycle(const Trajectory& tr, double N0, double tail_fraction, double tol);
 
 }  // namespace gts

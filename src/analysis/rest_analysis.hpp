@@ -34,8 +34,8 @@ namespace gts {
 
 template <class T>
 struct RestPoint {
-  T error;      // e(θ) = r - y*(θ)                               [rad]
-  T d, q;       // λ² + d λ + q of the motor at rest                [1/s], [1/s²]
+  T error;  // e(θ) = r - y*(θ)                               [rad]
+  T d, q;   // λ² + d λ + q of the motor at rest                [1/s], [1/s²]
   T tau_l, tau_wl;  // ∂τ/∂θ_l (θ_m fixed) and ∂τ/∂ω_l of the law at rest  [N·m/rad], [N·m·s/rad]
                     // (with d, q: the linearised law, analysis/contact_stability.hpp)
   bool singular = false;  // the law cannot be evaluated (ι too small) or y* undefined
@@ -94,8 +94,8 @@ RestPoint<T> rest_point(double theta_d, double r_d, const PlantParams& plant,
     return torque_at_rest(y_star, T(theta_d + dth), zero, r, plant, law, spec, c, &sing);
   };
   // Fourth-order central difference: (f(-2h) - 8f(-h) + 8f(h) - f(2h)) / 12h.
-  const T dtau_dth = (tau_th(-2.0 * ht) - 8.0 * tau_th(-ht) + 8.0 * tau_th(ht) - tau_th(2.0 * ht)) /
-                     (12.0 * ht);
+  const T dtau_dth =
+      (tau_th(-2.0 * ht) - 8.0 * tau_th(-ht) + 8.0 * tau_th(ht) - tau_th(2.0 * ht)) / (12.0 * ht);
   rp.d = (plant.c_m - dtau_dw) / plant.J_m;
   rp.q = -dtau_dth / plant.J_m;
   // τ is affine in y at rest: t1 - t0 = ∂τ/∂y at fixed θ = ∂τ/∂θ_l + N0 ∂τ/∂θ_m.

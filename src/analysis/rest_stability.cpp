@@ -20,8 +20,8 @@ bool for_each_rest_point(const SimulationProblem& pb, int theta_grid,
   const double step = rest_theta_step(pb.plant, law, pb.controller.rho);
   const int n = std::max(2, theta_grid);
   for (int j = 0; j < n; ++j) {
-    const RestPoint<double> rp =
-        rest_point<double>(gap_point(pb.plant, j, n), pb.reference.value, pb.plant, law, pb.controller, c, step);
+    const RestPoint<double> rp = rest_point<double>(gap_point(pb.plant, j, n), pb.reference.value,
+                                                    pb.plant, law, pb.controller, c, step);
     if (rp.singular) return false;
     visit(rp);
   }
@@ -48,12 +48,13 @@ std::optional<RestStability> rest_stability(const SimulationProblem& pb, int the
         rs.contact_decay_rate,
         contact_decay_rate(contact_polynomial(rp, pb.plant), contact_lo * kmax, contact_hi * kmax));
   });
-  if (rs.singular) rs.rest_decay_rate = rs.contact_decay_rate = -std::numeric_limits<double>::infinity();
+  if (rs.singular)
+    rs.rest_decay_rate = rs.contact_decay_rate = -std::numeric_limits<double>::infinity();
   return rs;
 }
 
-std::vector<double> contact_rate_profile(const SimulationProblem& pb, const std::vector<double>& fractions,
-                                         int theta_grid) {
+std::vector<double> contact_rate_profile(const SimulationProblem& pb,
+                                         const std::vector<double>& fractions, int theta_grid) {
   if (!analysable(pb)) return {};
   std::vector<double> rate(fractions.size(), std::numeric_limits<double>::infinity());
   const double kmax = std::max(pb.plant.k_l, pb.plant.k_r);

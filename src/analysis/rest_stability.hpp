@@ -13,10 +13,10 @@
 namespace gts {
 
 struct RestStability {
-  double rest_decay_rate = 0.0;     // [1/s]
-  double contact_decay_rate = 0.0;  // [1/s]
+  double rest_decay_rate = 0.0;                // [1/s]
+  double contact_decay_rate = 0.0;             // [1/s]
   double contact_lo = 0.01, contact_hi = 1.0;  // N range, fractions of max(k_l, k_r)
-  bool singular = false;            // the law cannot be evaluated at some rest point
+  bool singular = false;                       // the law cannot be evaluated at some rest point
 };
 
 // nullopt unless the controller is fl or fl_printed and the reference a step (its final
@@ -28,7 +28,7 @@ std::optional<RestStability> rest_stability(const SimulationProblem& pb, int the
 // `fractions`, the minimum over `theta_grid` rest points of the gap (contact_decay_rate_at):
 // where in N the loop is closest to hunting, also below contact_lo, where contact_decay_rate
 // does not look. Empty under the conditions of rest_stability; -inf where the law is singular.
-std::vector<double> contact_rate_profile(const SimulationProblem& pb, const std::vector<double>& fractions,
-                                         int theta_grid = 41);
+std::vector<double> contact_rate_profile(const SimulationProblem& pb,
+                                         const std::vector<double>& fractions, int theta_grid = 41);
 
 }  // namespace gts

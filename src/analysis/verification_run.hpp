@@ -16,7 +16,7 @@ struct VerifyOptions {
   std::uint64_t subset_seed = 1;  // seed of the subset choice
   int design_random_states = 10;  // random initial states of the design's own set  [-]
   int workers = 2;                // threads for the scenario sets                  [-]
-  std::function<void(const std::string&)> log;  // progress lines (stderr in the CLI)
+  std::function<void(const std::string&)> log;   // progress lines (stderr in the CLI)
   const std::atomic<bool>* interrupt = nullptr;  // Ctrl-C: stop (report.interrupted)
 };
 

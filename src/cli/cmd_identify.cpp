@@ -12,13 +12,13 @@
 #include <sstream>
 
 #include "cli/command.hpp"
-#include "cli/interrupt.hpp"
 #include "cli/identify_report.hpp"
+#include "cli/interrupt.hpp"
 #include "identify/identify.hpp"
 #include "io/experiment_log.hpp"
 #include "io/files.hpp"
-#include "io/output_folder.hpp"
 #include "io/identify_problem.hpp"
+#include "io/output_folder.hpp"
 #include "io/problem.hpp"
 #include "io/report.hpp"
 #include "io/sensor.hpp"
@@ -225,7 +225,8 @@ int run_identify(const IdentifyArgs& a) {
       write_fit_outputs(stage, logs, held, r, a.no_plots, written);
   const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
   nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
-  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(stage, *truth, mc, a.no_plots, written);
+  if (!mc.empty())
+    report["monte_carlo"] = write_monte_carlo(stage, *truth, mc, a.no_plots, written);
   write_file_atomic((fs::path(stage) / "identified.yaml").string(), identified_yaml(pb, r));
   write_json((fs::path(stage) / "report.json").string(), report);
   {

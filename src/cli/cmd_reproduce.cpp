@@ -619,7 +619,7 @@ const RegisterCommand kReproduce{Command{
                     << " is unchanged\n";
           return 3;
         }
-        rep.write(folder.staging());  // its sweeps poll the flag too (the runs' integrator)
+        rep.write(folder.staging());     // its sweeps poll the flag too (the runs' integrator)
         if (InterruptScope::raised()) {  // during the sweeps: the staging folder is dropped
           std::cerr << "reproduce: status interrupted: nothing written; " << *out
                     << " is unchanged\n";

@@ -66,8 +66,8 @@ std::vector<PlotSpec> simulate_plots(const ProblemFile& pf) {
     err.xlabel = "t [s]";
     err.ylabel = "|r − y| [rad] (log scale)";
     err.logy = true;
-    err.series.push_back({"t", "(abs(column(\"ref\") - column(\"theta_l\")))", "tracking error |r − y|",
-                          "lines", 1.5, "#1f77b4", "", ""});
+    err.series.push_back({"t", "(abs(column(\"ref\") - column(\"theta_l\")))",
+                          "tracking error |r − y|", "lines", 1.5, "#1f77b4", "", ""});
     s.panels.push_back(err);
     plots.push_back(s);
   }
@@ -86,8 +86,9 @@ std::vector<PlotSpec> simulate_plots(const ProblemFile& pf) {
   }
   {
     // Top: the whole run; bottom: zoom on the gap, where a run under FL comes to rest.
-    PlotSpec s{"theta", "Relative displacement θ = θ_m − N_0 θ_l and the deadzone — " + who, data,
-               {}, 900, 800};
+    PlotSpec s{"theta", "Relative displacement θ = θ_m − N_0 θ_l and the deadzone — " + who,
+               data,    {},
+               900,     800};
     PlotPanel full;
     full.title = "whole run";
     full.xlabel = "t [s]";
@@ -124,27 +125,31 @@ std::string describe(const ProblemFile& pf) {
   std::ostringstream os;
   os << to_string(pb.controller.type);
   if (pb.controller.is_fl()) os << " (rho " << pb.controller.rho << ")";
-  os << " on the " << (pb.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard")
-     << " plant" << (pb.law_plant ? " (law on law_plant)" : "") << ", " << to_string(pb.reference.type)
+  os << " on the " << (pb.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard") << " plant"
+     << (pb.law_plant ? " (law on law_plant)" : "") << ", " << to_string(pb.reference.type)
      << " reference, t_final " << pb.t_final << " s, ";
-  if (pb.method == IntegrationMethod::rk4) os << "rk4 dt " << pb.rk4_dt << " s";
-  else os << "dopri5 rtol " << pb.integrator.rtol << " atol " << pb.integrator.atol;
+  if (pb.method == IntegrationMethod::rk4)
+    os << "rk4 dt " << pb.rk4_dt << " s";
+  else
+    os << "dopri5 rtol " << pb.integrator.rtol << " atol " << pb.integrator.atol;
   return os.str();
 }
 
 int run_simulate(const SimulateArgs& a) {
   // 1. Parse and check everything; nothing is written before this block completes.
   ProblemFile pf = load_problem(a.problem, a.sets);
-  const std::string out = a.out.empty() ? (fs::path("results") / "simulate" / pf.name).string() : a.out;
+  const std::string out =
+      a.out.empty() ? (fs::path("results") / "simulate" / pf.name).string() : a.out;
   bool log_in_out = false;
   if (!a.log.empty()) {
     check_sensor_grid(pf.sensor, pf.sim.integrator.output_dt, pf.source);
     const fs::path lp(a.log);
     std::error_code ec;
-    if (fs::is_directory(lp, ec)) throw InputError("--log " + a.log + ": is a folder, need a file name");
+    if (fs::is_directory(lp, ec))
+      throw InputError("--log " + a.log + ": is a folder, need a file name");
     const fs::path parent = lp.parent_path();
     const bool in_out = !parent.empty() && fs::absolute(parent).lexically_normal() ==
-                                              fs::absolute(out).lexically_normal();
+                                               fs::absolute(out).lexically_normal();
     if (!parent.empty() && !in_out && !fs::is_directory(parent, ec))
       throw InputError("--log " + a.log + ": folder " + parent.string() +
                        " does not exist (only the --out folder is created)");
@@ -162,8 +167,7 @@ int run_simulate(const SimulateArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const SimulationResult res = simulate(pf.sim);
   const Metrics m = compute_metrics(pf.sim, res, pf.metrics);
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
   const std::string stage = folder.staging();
@@ -175,7 +179,8 @@ int run_simulate(const SimulateArgs& a) {
   report["controller"] = to_string(pf.sim.controller.type);
   if (pf.sim.law_plant) {  // the law's model of the plant, when it is not the plant
     nlohmann::json lp;
-    for (int i = 0; i < kNumPlantParams; ++i) lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
+    for (int i = 0; i < kNumPlantParams; ++i)
+      lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
     report["law_plant"] = lp;
   }
   // The loop at rest (FL laws, step reference): does it attract, and can it hunt?
@@ -184,10 +189,11 @@ int run_simulate(const SimulateArgs& a) {
     report["contact_decay_rate"] = json_number(rs->contact_decay_rate);
     report["contact_stiffness"] = {rs->contact_lo, rs->contact_hi};
     if (rs->contact_decay_rate < 0)
-      std::cerr << "gts simulate: " << pf.name << ": note: contact_decay_rate " << rs->contact_decay_rate
-                << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can hunt "
-                   "(a limit cycle) from other initial states or after a disturbance"
-                << std::endl;
+      std::cerr
+          << "gts simulate: " << pf.name << ": note: contact_decay_rate " << rs->contact_decay_rate
+          << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can hunt "
+             "(a limit cycle) from other initial states or after a disturbance"
+          << std::endl;
   } else {
     report["rest_decay_rate"] = nullptr;
     report["contact_decay_rate"] = nullptr;
@@ -230,8 +236,7 @@ int run_simulate(const SimulateArgs& a) {
 }
 
 const RegisterCommand reg{Command{
-    "simulate",
-    "Simulate one closed loop: trajectory.csv, metrics.json, plots (and a sensor log)",
+    "simulate", "Simulate one closed loop: trajectory.csv, metrics.json, plots (and a sensor log)",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<SimulateArgs>();
       sub.add_option("problem", args->problem,
@@ -252,9 +257,11 @@ const RegisterCommand reg{Command{
       sub.footer(
           "Writes DIR/trajectory.csv (t,ref,theta_l,omega_l,theta_m,omega_m,theta,tau and,\n"
           "for pd_observer, omega_m_hat,T_dead_hat), DIR/metrics.json and\n"
-          "DIR/{output,torque,theta,phase}.png with their .gp scripts. Exit codes: 0 ok, 2 bad input (nothing written), 3 the\n"
+          "DIR/{output,torque,theta,phase}.png with their .gp scripts. Exit codes: 0 ok, 2 bad "
+          "input (nothing written), 3 the\n"
           "simulation did not succeed (partial trajectory and metrics with its status).\n"
-          "tau and ref are recorded right-continuous: with controller.sample_time = Ts > 0, tau at\n"
+          "tau and ref are recorded right-continuous: with controller.sample_time = Ts > 0, tau "
+          "at\n"
           "t_k = k·Ts is the law at x(t_k), the torque held on [t_k, t_k+Ts) (so a --log of it is\n"
           "reproduced by gts identify's input_hold: zoh); at a reference edge, the new level.\n"
           "law_plant: gives the control law a plant model other than the simulated plant (model\n"

@@ -73,14 +73,17 @@ std::vector<std::string> write_scenario_problems(const std::string& out, const t
   for (const tune::Scenario& s : p.scenarios) {
     std::string stem = s.name;
     for (char& ch : stem)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.')) ch = '_';
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        ch = '_';
     const std::string file = stem + ".yaml";
     const std::string text = simulation_problem_yaml(
         tune::scenario_problem(p, s, r.best.design), mo, p.name + "_" + stem,
         "scenario " + s.name + " of " + p.name + ": tuned design, law on the nominal plant",
-        {"gts tune " + p.name + " (status " + std::string(to_string(r.status)) + "), scenario " + s.name,
+        {"gts tune " + p.name + " (status " + std::string(to_string(r.status)) + "), scenario " +
+             s.name,
          "Recheck: gts simulate scenarios/" + file + " reproduces report.json's",
-         "tuned.scenarios[] metrics of this scenario (true plant: plant, law's model: law_plant)."});
+         "tuned.scenarios[] metrics of this scenario (true plant: plant, law's model: "
+         "law_plant)."});
     write_file_atomic((dir / file).string(), text);
     names.push_back("scenarios/" + file);
   }
@@ -107,15 +110,19 @@ int run_tune_cmd(const TuneArgs& a) {
       if (c.metric == tune::TuneMetric::impacts)
         throw InputError("constraints.impacts: not differentiable; use --solver nlopt");
   const std::string out =
-      a.out.empty() ? (fs::path("results") / "tuning" / (p.name + (p.pareto.enabled ? "_pareto" : ""))).string()
-                    : a.out;
+      a.out.empty()
+          ? (fs::path("results") / "tuning" / (p.name + (p.pareto.enabled ? "_pareto" : "")))
+                .string()
+          : a.out;
   OutputFolder folder(out, "tune");  // checked (and recovered) before computing
 
   // 2. Tune.
   std::cerr << "gts tune: " << p.name << ": " << p.design.num_free() << " design variables, "
-            << p.scenarios.size() << " scenario(s), " << p.constraints.size() << " constraint(s), solver "
-            << to_string(p.solver.solver) << ", seed " << p.solver.seed
-            << (p.pareto.enabled ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels" : "")
+            << p.scenarios.size() << " scenario(s), " << p.constraints.size()
+            << " constraint(s), solver " << to_string(p.solver.solver) << ", seed " << p.solver.seed
+            << (p.pareto.enabled
+                    ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels"
+                    : "")
             << " (Ctrl-C stops and keeps the best design)" << std::endl;
   tune::SolverControl control;
   control.progress = print_progress;
@@ -127,10 +134,10 @@ int run_tune_cmd(const TuneArgs& a) {
     folder.commit();
     int kept = 0;
     for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
-    std::cerr << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept << " of "
-              << r.points.size() << " points on the front, " << r.wall_time << " s; wrote " << out
-              << "/{pareto.csv,report.json,pareto/point_NN.yaml" << (a.no_plots ? "" : ",pareto.png") << "}"
-              << std::endl;
+    std::cerr << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept
+              << " of " << r.points.size() << " points on the front, " << r.wall_time
+              << " s; wrote " << out << "/{pareto.csv,report.json,pareto/point_NN.yaml"
+              << (a.no_plots ? "" : ",pareto.png") << "}" << std::endl;
     return r.status == Status::ok ? 0 : 3;
   }
   const tune::TuneResult r = tune::run_tune(p, control);
@@ -139,10 +146,13 @@ int run_tune_cmd(const TuneArgs& a) {
   folder.commit();
   std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
             << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
-            << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations << " evaluations, "
-            << r.wall_time << " s; wrote " << out << "/{design.yaml,report.json,tuned.csv,baseline.csv"
+            << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations
+            << " evaluations, " << r.wall_time << " s; wrote " << out
+            << "/{design.yaml,report.json,tuned.csv,baseline.csv"
             << (a.no_plots ? "" : ",response.png")
-            << (scenario_files.empty() ? "" : ",scenarios/*.yaml (" + std::to_string(scenario_files.size()) + ")")
+            << (scenario_files.empty()
+                    ? ""
+                    : ",scenarios/*.yaml (" + std::to_string(scenario_files.size()) + ")")
             << "}" << std::endl;
   if (r.status != Status::ok) {
     std::cerr << "gts tune: " << p.name << ": did not succeed: " << to_string(r.status)
@@ -153,21 +163,22 @@ int run_tune_cmd(const TuneArgs& a) {
 }
 
 const RegisterCommand reg{Command{
-    "tune",
-    "Tune poles and soft degree for a spec (NLopt or Ipopt), or sweep a Pareto front",
+    "tune", "Tune poles and soft degree for a spec (NLopt or Ipopt), or sweep a Pareto front",
     [](CLI::App& sub) -> std::function<int()> {
       auto args = std::make_shared<TuneArgs>();
       sub.add_option("problem", args->problem,
                      "tuning problem (YAML), or embedded:NAME (default embedded:tune_paper; "
                      "also embedded:tune_paper_margins, embedded:tune_robust)");
       sub.add_option("--solver", args->solver, "nlopt or ipopt (overrides solver.name)");
-      sub.add_option("--plant", args->plant,
-                     "take the nominal plant (the law's model, and the simulated plant of scenarios without "
-                     "their own) from the plant: block of FILE, e.g. identified.yaml of gts identify");
+      sub.add_option(
+          "--plant", args->plant,
+          "take the nominal plant (the law's model, and the simulated plant of scenarios without "
+          "their own) from the plant: block of FILE, e.g. identified.yaml of gts identify");
       sub.add_flag("--pareto", args->pareto,
                    "sweep the ε-constraint on the torque peak (pareto.* keys) instead of one tune");
       sub.add_option("--set", args->sets,
-                     "override a problem key, e.g. --set solver.seed=3, --set constraints.contact_decay_rate=~ "
+                     "override a problem key, e.g. --set solver.seed=3, --set "
+                     "constraints.contact_decay_rate=~ "
                      "(removes it); repeatable, the value is YAML")
           ->allow_extra_args(false);
       sub.add_option("--out", args->out,
@@ -176,14 +187,18 @@ const RegisterCommand reg{Command{
       sub.footer(
           "Writes DIR/design.yaml (a gts simulate problem with the tuned controller block),\n"
           "DIR/report.json (status ok|infeasible|not_converged|interrupted, objective, metrics,\n"
-          "constraint margins, solver, iterations, evaluations, wall_time, seed, the baseline design,\n"
+          "constraint margins, solver, iterations, evaluations, wall_time, seed, the baseline "
+          "design,\n"
           "a long-horizon rest check), DIR/tuned.csv, DIR/baseline.csv and DIR/response.png; with\n"
           "several scenarios also DIR/scenarios/<scenario>.yaml, one gts simulate problem per\n"
-          "scenario (plant: its true plant, law_plant: the nominal plant, the tuned controller, its\n"
+          "scenario (plant: its true plant, law_plant: the nominal plant, the tuned controller, "
+          "its\n"
           "initial state) that reproduces that scenario's metrics in report.json; with\n"
           "--pareto DIR/pareto.csv, DIR/pareto.png, DIR/pareto/point_NN.yaml, DIR/report.json.\n"
-          "Progress goes to stderr, one line per stage and at most one per 2 s. Exit codes: 0 ok, 2 bad input (nothing\n"
-          "written), 3 infeasible / not converged / interrupted (results written with that status).\n\n" +
+          "Progress goes to stderr, one line per stage and at most one per 2 s. Exit codes: 0 ok, "
+          "2 bad input (nothing\n"
+          "written), 3 infeasible / not converged / interrupted (results written with that "
+          "status).\n\n" +
           tune_problem_keys_help());
       return [args]() { return run_tune_cmd(*args); };
     }}};

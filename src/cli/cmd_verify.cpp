@@ -82,7 +82,8 @@ int run_verify(const VerifyArgs& a) {
   const VerificationReport rep = run_verification(in, o);
   if (rep.interrupted || InterruptScope::raised()) {
     std::cerr << "gts verify: status interrupted: nothing written (the claims need every "
-                 "scenario); " << a.out << " is unchanged" << std::endl;
+                 "scenario); "
+              << a.out << " is unchanged" << std::endl;
     return 3;
   }
 
@@ -146,7 +147,8 @@ const RegisterCommand reg{Command{
           "verdict,\n"
           "evidence; then the toolkit checks), DIR/verification.json (status, every claim and "
           "check,\n"
-          "the design's bound, every scenario), DIR/*.csv (hunting_runs.csv: the long runs of claim\n"
+          "the design's bound, every scenario), DIR/*.csv (hunting_runs.csv: the long runs of "
+          "claim\n"
           "8.6) and DIR/{eta_vs_theta, eta_sup_vs_rho, iota_range, sigma_bound, scenario_bounds,\n"
           "steady_state_vs_rho, contact_rate_vs_stiffness}.png with their .gp scripts.\n"
           "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's "

@@ -2,7 +2,6 @@
 // Subcommand registry of the `gts` command line: each cli/cmd_<name>.cpp registers itself
 // with a static RegisterCommand, so commands live in their own files.
 #include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>

@@ -151,8 +151,8 @@ PlotSeries series(const std::string& x, const std::string& y, const std::string&
 }
 
 // A panel against the soft degree ϱ, logarithmic in both axes.
-PlotPanel rho_panel(const std::string& title, const std::string& ylabel,
-                    std::vector<PlotSeries> s, const std::string& key) {
+PlotPanel rho_panel(const std::string& title, const std::string& ylabel, std::vector<PlotSeries> s,
+                    const std::string& key) {
   PlotPanel a;
   a.title = title;
   a.xlabel = "soft degree ϱ [1/(N·m)]";
@@ -189,10 +189,10 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
         "zoom on the gap [−α_l, α_r]: the printed lower bound lies above the printed upper bound";
     b.series.erase(b.series.begin() + 1, b.series.begin() + 3);  // ±sup|η| would squash the view
     for (auto& se : b.series) se.data = "eta_vs_theta_zoom.csv";
-    b.series.push_back(series("theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines", 1.2,
-                              "#9467bd", "4", "eta_vs_theta_zoom.csv"));
-    b.series.push_back(series("theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines", 1.2,
-                              "#8c564b", "4", "eta_vs_theta_zoom.csv"));
+    b.series.push_back(series("theta", "paper8_lower_repaired", "(8) repaired: η(α_r)", "lines",
+                              1.2, "#9467bd", "4", "eta_vs_theta_zoom.csv"));
+    b.series.push_back(series("theta", "paper8_upper_repaired", "(8) repaired: η(−α_l)", "lines",
+                              1.2, "#8c564b", "4", "eta_vs_theta_zoom.csv"));
     a.key = b.key = "outside right top";
     out.push_back(figure("eta_vs_theta",
                          "Softening error η = Dead − T_s at ϱ = " + rho_txt + " against the bounds",
@@ -200,38 +200,40 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
   }
   out.push_back(figure(
       "eta_sup_vs_rho", "sup_θ|η| against ϱ: toolkit (exact), (8), ln2/ϱ", "eta_sup_vs_rho.csv",
-      {rho_panel("", "[N·m]",
-                 {series("rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4"),
-                  series("rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)",
-                         "lines", 1.6, "#d62728", "2"),
-                  series("rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3")},
-                 "bottom left")},
+      {rho_panel(
+          "", "[N·m]",
+          {series("rho", "sup_abs_eta", "sup_θ|η| (toolkit)", "linespoints", 2.0, "#1f77b4"),
+           series("rho", "paper8_max_abs", "max |bound (8)| = max(|η(α_r)|, |η(−α_l)|)", "lines",
+                  1.6, "#d62728", "2"),
+           series("rho", "ln2_over_rho", "ln2/ϱ (rigorous bound)", "lines", 1.6, "#2ca02c", "3")},
+          "bottom left")},
       900, 600));
-  out.push_back(figure(
-      "iota_range", "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M",
-      "iota_range_vs_rho.csv",
-      {rho_panel("", "ι [N·m/rad]",
-                 {series("rho", "iota_sup", "sup_θ ι", "linespoints", 2.0, "#d62728"),
-                  series("rho", "iota_inf", "inf_θ ι", "linespoints", 2.0, "#1f77b4"),
-                  series("rho", "k_M", "k_M = max(k_l, k_r)", "lines", 1.4, "#555555", "2"),
-                  series("rho", "k_m", "k_m = min(k_l, k_r)", "lines", 1.4, "#999999", "2"),
-                  series("rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4,
-                         "#2ca02c", "3")},
-                 "bottom left")},
-      900, 600));
+  out.push_back(
+      figure("iota_range", "Range of ι = dT_s/dθ against ϱ; the paper claims k_m ≤ ι ≤ k_M",
+             "iota_range_vs_rho.csv",
+             {rho_panel("", "ι [N·m/rad]",
+                        {series("rho", "iota_sup", "sup_θ ι", "linespoints", 2.0, "#d62728"),
+                         series("rho", "iota_inf", "inf_θ ι", "linespoints", 2.0, "#1f77b4"),
+                         series("rho", "k_M", "k_M = max(k_l, k_r)", "lines", 1.4, "#555555", "2"),
+                         series("rho", "k_m", "k_m = min(k_l, k_r)", "lines", 1.4, "#999999", "2"),
+                         series("rho", "k_l_plus_k_r", "k_l + k_r (true upper limit)", "lines", 1.4,
+                                "#2ca02c", "3")},
+                        "bottom left")},
+             900, 600));
   out.push_back(figure(
       "sigma_bound",
       "Modelling error σ of (18): Lemma 1's σ*/ϱ against the true sup and measured values",
       "sigma_bound_vs_rho.csv",
-      {rho_panel("", "‖σ‖ [SI]",
-                 {series("rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)",
-                         "lines", 1.8, "#d62728", "2"),
-                  series("rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c"),
-                  series("rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4"),
-                  series("rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios",
-                         "points pointtype 7 pointsize 0.6", 1.0, "#ff7f0e", "",
-                         "sigma_measured_scenarios.csv")},
-                 "bottom left")},
+      {rho_panel(
+          "", "‖σ‖ [SI]",
+          {series("rho", "paper_sigma_star_over_rho_abs", "|σ*|/ϱ (Lemma 1, sign repaired)",
+                  "lines", 1.8, "#d62728", "2"),
+           series("rho", "corrected_lemma1", "corrected Lemma 1 bound", "lines", 1.8, "#2ca02c"),
+           series("rho", "sup_theta_norm_sigma", "sup_θ ‖σ(θ)‖ (exact)", "lines", 1.8, "#1f77b4"),
+           series("rho", "sup_t_norm_sigma", "sup_t ‖σ(t)‖ measured on scenarios",
+                  "points pointtype 7 pointsize 0.6", 1.0, "#ff7f0e", "",
+                  "sigma_measured_scenarios.csv")},
+          "bottom left")},
       900, 600));
   {
     PlotPanel a;
@@ -266,10 +268,11 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
                   series("rho", "deviation_bound", "corrected deviation bound", "lines", 1.6,
                          "#2ca02c", "2")},
                  "top right"),
-       rho_panel("torque peak", "max|τ| [N·m]",
-                 {series("rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd"),
-                  series("rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b")},
-                 "top left")},
+       rho_panel(
+           "torque peak", "max|τ| [N·m]",
+           {series("rho", "torque_peak_step", "step from x0", "linespoints", 1.8, "#9467bd"),
+            series("rho", "torque_peak_square", "square wave", "linespoints", 1.8, "#8c564b")},
+           "top left")},
       950, 900));
   // Claim 8.6: the slowest contact mode against the contact stiffness (below 0: the loop at
   // rest is unstable against such a contact; contact_decay_rate looks from 1 % of max k on).
@@ -283,8 +286,8 @@ std::vector<PlotSpec> plots(const VerificationReport& rep, const VerifyInputs& i
     a.xlabel = "contact stiffness N / max(k_l, k_r) [-]";
     a.ylabel = "slowest decay rate [1/s]";
     a.logx = true;
-    a.series = {series("stiffness_fraction", "slowest_decay_rate", "min over the rest points of the gap",
-                       "linespoints", 1.8, "#1f77b4")};
+    a.series = {series("stiffness_fraction", "slowest_decay_rate",
+                       "min over the rest points of the gap", "linespoints", 1.8, "#1f77b4")};
     a.hlines.push_back({0.0, "0: below, unstable (hunting predicted)", "#d62728", "2"});
     // The interesting range is around 0: the curve climbs to the fast modes far above it.
     a.yrange = std::make_pair(std::min(1.5 * lo, -0.01), std::max(-3.0 * lo, 0.05));

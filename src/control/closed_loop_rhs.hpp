@@ -41,8 +41,7 @@ ControllerParamsT<T> controller_params(const ControllerSpec& s) {
 // Commanded torque of the controller (before saturation).
 template <class T, class P>
 T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
-                    const ControllerSpec& spec, const ControllerParamsT<T>& c,
-                    bool* singular) {
+                    const ControllerSpec& spec, const ControllerParamsT<T>& c, bool* singular) {
   const PlantState<T> x = X.template head<4>();
   switch (spec.type) {
     case ControllerType::fl:
@@ -50,9 +49,12 @@ T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
       return fl_torque(x, r, p, c.rho, c.k, c.k_g,
                        spec.type == ControllerType::fl ? FlVariant::derived : FlVariant::printed,
                        spec.iota_min, singular);
-    case ControllerType::pd: return c.kp * (r - x[0]) - c.kd * x[1];
-    case ControllerType::pd_observer: return c.kp * (r - x[0]) - c.kd * x[1] + c.ks * X[5];
-    case ControllerType::open_loop: return T(0.0);
+    case ControllerType::pd:
+      return c.kp * (r - x[0]) - c.kd * x[1];
+    case ControllerType::pd_observer:
+      return c.kp * (r - x[0]) - c.kd * x[1] + c.ks * X[5];
+    case ControllerType::open_loop:
+      return T(0.0);
   }
   return T(0.0);
 }

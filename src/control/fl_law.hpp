@@ -15,7 +15,6 @@
 // 1/J_l on c_l N0 ι θ̇ (c_l z4 = c_l N0 ι θ̇/J_l - c_l² z3/J_l).
 // u = -kᵀz + k_g r is (21).
 #include <Eigen/Core>
-
 #include <algorithm>
 #include <cmath>
 
@@ -34,8 +33,7 @@ struct FlCoordinates {
 
 // The coordinate change (15) (and the quantities the law needs).
 template <class T, class P, class R>
-FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p,
-                                const R& rho) {
+FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p, const R& rho) {
   FlCoordinates<T> c;
   const T theta = x[2] - p.N0 * x[0];
   c.theta_dot = x[3] - p.N0 * x[1];
@@ -66,14 +64,13 @@ T fl_torque_from_u(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u
   }
   T bracket;
   if (variant == FlVariant::derived) {
-    bracket = p.J_l * u - p.N0 * c.lambda * c.theta_dot * c.theta_dot +
-              p.N0 * N0i * c.z[2] + p.c_l * c.z[3];
+    bracket = p.J_l * u - p.N0 * c.lambda * c.theta_dot * c.theta_dot + p.N0 * N0i * c.z[2] +
+              p.c_l * c.z[3];
     const T tau = p.J_m / N0i * bracket + c.Ts + p.c_m * x[3];
     if (singular && !std::isfinite(value_of(tau))) *singular = true;
     return tau;
   }
-  bracket = u - p.N0 * c.lambda * c.theta_dot * c.theta_dot +
-            N0i / p.J_m * (c.Ts + p.c_m * x[3]) -
+  bracket = u - p.N0 * c.lambda * c.theta_dot * c.theta_dot + N0i / p.J_m * (c.Ts + p.c_m * x[3]) -
             (p.c_l * p.c_l / p.J_l - p.N0 * N0i) * c.z[2] + p.c_l * N0i * c.theta_dot;
   const T tau = p.J_m / N0i * bracket;
   if (singular && !std::isfinite(value_of(tau))) *singular = true;
@@ -83,8 +80,8 @@ T fl_torque_from_u(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u
 // (21) u = -kᵀz + k_g r and the law (derived or printed).
 template <class T, class P, class R>
 T fl_torque(const PlantState<T>& x, const T& r, const PlantParamsT<P>& p, const R& rho,
-            const Eigen::Matrix<T, 4, 1>& k, const T& k_g, FlVariant variant,
-            double iota_min_rel, bool* singular) {
+            const Eigen::Matrix<T, 4, 1>& k, const T& k_g, FlVariant variant, double iota_min_rel,
+            bool* singular) {
   const FlCoordinates<T> c = fl_coordinates(x, p, rho);
   const T u = -k.dot(c.z) + k_g * r;
   return fl_torque_from_u(c, x, u, p, variant, iota_min_rel, singular);

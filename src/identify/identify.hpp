@@ -32,10 +32,10 @@ struct ParameterEstimate {
 struct RhoStage {
   double rho = 0;  // soft degree [1/(N·m)]
   int iterations = 0;
-  double cost = 0;          // ½ Σ r² at the stage's end
-  double mismatch = 0;      // ‖r_smooth − r_hard‖/σ̂ at the stage's end [standard errors]
-  bool hard_events = false; // the stage fitted the hard model (2) (model: hard_events; rho unused)
-  std::string termination;  // Ceres' message
+  double cost = 0;           // ½ Σ r² at the stage's end
+  double mismatch = 0;       // ‖r_smooth − r_hard‖/σ̂ at the stage's end [standard errors]
+  bool hard_events = false;  // the stage fitted the hard model (2) (model: hard_events; rho unused)
+  std::string termination;   // Ceres' message
 };
 
 // Per-log quality of fit.

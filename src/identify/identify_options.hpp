@@ -84,7 +84,8 @@ struct IdentifyOptions {
   int max_rho_stages = 8;
   double mismatch_tol = 0.1;  // [standard errors]
   IdentifyModel model = IdentifyModel::smooth;
-  double events_switch = 10.0;  // hard_events: leave the continuation below this mismatch [std errors]
+  double events_switch =
+      10.0;  // hard_events: leave the continuation below this mismatch [std errors]
 
   // --- solver ---
   int max_iterations = 100;  // Levenberg–Marquardt iterations per stage

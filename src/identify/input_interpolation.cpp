@@ -6,15 +6,18 @@ namespace gts {
 
 const char* to_string(InputHold h) {
   switch (h) {
-    case InputHold::zoh: return "zoh";
-    case InputHold::linear: return "linear";
-    case InputHold::cubic: return "cubic";
+    case InputHold::zoh:
+      return "zoh";
+    case InputHold::linear:
+      return "linear";
+    case InputHold::cubic:
+      return "cubic";
   }
   return "?";
 }
 
-TorquePiece torque_piece(const std::vector<double>& t, const std::vector<double>& tau, std::size_t k,
-                         InputHold hold) {
+TorquePiece torque_piece(const std::vector<double>& t, const std::vector<double>& tau,
+                         std::size_t k, InputHold hold) {
   TorquePiece p;
   p.c[0] = tau[k];
   if (hold == InputHold::zoh) return p;

@@ -28,7 +28,7 @@ struct TorquePiece {
 };
 
 // The piece on [t[k], t[k+1]] (k + 1 < t.size()).
-TorquePiece torque_piece(const std::vector<double>& t, const std::vector<double>& tau, std::size_t k,
-                         InputHold hold);
+TorquePiece torque_piece(const std::vector<double>& t, const std::vector<double>& tau,
+                         std::size_t k, InputHold hold);
 
 }  // namespace gts

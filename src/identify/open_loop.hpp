@@ -4,9 +4,9 @@
 // for the Jacobians of the multiple-shooting problem).
 //
 // Between two log samples t_k < t_{k+1} the torque is the piece of input_interpolation.hpp
-// (zoh, linear or cubic in the local time), and the state is advanced by `n_sub` classical RK4 steps (sim/rk4.hpp) of equal size
-// (t_{k+1} − t_k)/n_sub. The transmission torque is the hard deadzone (2) or the smooth
-// model T_s (3) with soft degree ϱ (PlantModel).
+// (zoh, linear or cubic in the local time), and the state is advanced by `n_sub` classical RK4
+// steps (sim/rk4.hpp) of equal size (t_{k+1} − t_k)/n_sub. The transmission torque is the hard
+// deadzone (2) or the smooth model T_s (3) with soft degree ϱ (PlantModel).
 #include <cmath>
 
 #include "identify/input_interpolation.hpp"

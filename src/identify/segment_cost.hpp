@@ -118,8 +118,8 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
   const PlantParamsT<T> p = assemble_params(c, theta);
   PlantState<T> x;
   x << x0[0], x0[1], x0[2], x0[3];
-  Contact mode = contact_of(value_of(T(x[2] - p.N0 * x[0])), value_of(p.alpha_l),
-                            value_of(p.alpha_r));
+  Contact mode =
+      contact_of(value_of(T(x[2] - p.N0 * x[0])), value_of(p.alpha_l), value_of(p.alpha_r));
   const LossType loss = robust ? c.loss : LossType::none;
   int r = 0;
   for (int j = 0; j < s.count; ++j) {

@@ -1,8 +1,8 @@
 #include "io/csv.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,7 +55,8 @@ std::string format_shortest(double v) {
   return std::string(buf, r.ptr);
 }
 
-std::string csv_text(const std::vector<CsvColumn>& columns, const std::vector<std::string>& comments) {
+std::string csv_text(const std::vector<CsvColumn>& columns,
+                     const std::vector<std::string>& comments) {
   const size_t n = columns.empty() ? 0 : columns.front().values.size();
   for (const auto& c : columns)
     if (c.values.size() != n)
@@ -145,9 +146,8 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
       }
       for (const auto& r : opt.required)
         if (std::find(cells.begin(), cells.end(), r) == cells.end())
-          throw InputError(where(line_no) + "missing required column '" + r +
-                           "' (header has: " + join(cells) + "; required: " +
-                           join(opt.required) + ")");
+          throw InputError(where(line_no) + "missing required column '" + r + "' (header has: " +
+                           join(cells) + "; required: " + join(opt.required) + ")");
       for (size_t j = 0; j < cells.size(); ++j) {
         const bool wanted =
             opt.read_all ||
@@ -176,8 +176,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
       if (s.empty()) throw InputError(at(j) + "empty cell");
       char* end = nullptr;
       const double v = std::strtod(s.c_str(), &end);
-      if (end == s.c_str() || *end != '\0')
-        throw InputError(at(j) + "not a number: '" + s + "'");
+      if (end == s.c_str() || *end != '\0') throw InputError(at(j) + "not a number: '" + s + "'");
       if (!std::isfinite(v))
         throw InputError(at(j) + "non-finite value '" + s + "' (NaN and inf are not allowed)");
       tab.columns[c].push_back(v);
@@ -195,9 +194,9 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
         const auto j = size_t(std::find(tab.header.begin(), tab.header.end(), opt.increasing) -
                               tab.header.begin());
         throw InputError(where(tab.lines[i]) + "row " + std::to_string(i + 1) + ", column '" +
-                         opt.increasing + "' (" + std::to_string(j + 1) + "): " + format_shortest(t[i]) +
-                         " is not greater than the previous row's " + format_shortest(t[i - 1]) +
-                         " (must be strictly increasing)");
+                         opt.increasing + "' (" + std::to_string(j + 1) + "): " +
+                         format_shortest(t[i]) + " is not greater than the previous row's " +
+                         format_shortest(t[i - 1]) + " (must be strictly increasing)");
       }
   }
   return tab;
@@ -223,7 +222,8 @@ namespace {
 // Every value of `tab` within `lim`, and every angle step within max_speed · Δt.
 void check_plausible(const CsvTable& tab, const LogPlausibility& lim) {
   auto fail = [&](size_t i, const std::string& col, const std::string& why) {
-    const auto j = size_t(std::find(tab.header.begin(), tab.header.end(), col) - tab.header.begin());
+    const auto j =
+        size_t(std::find(tab.header.begin(), tab.header.end(), col) - tab.header.begin());
     throw InputError(tab.source + ":" + std::to_string(tab.lines[i]) + ": row " +
                      std::to_string(i + 1) + ", column '" + col + "' (" + std::to_string(j + 1) +
                      "): " + why + " (not physically plausible; a corrupt cell?)");
@@ -233,8 +233,9 @@ void check_plausible(const CsvTable& tab, const LogPlausibility& lim) {
     const auto& v = tab.column(col);
     for (size_t i = 0; i < v.size(); ++i)
       if (!(std::abs(v[i]) <= max))
-        fail(i, col, format_shortest(v[i]) + " " + unit + " exceeds |" + col + "| <= " +
-                         format_shortest(max) + " " + unit);
+        fail(i, col,
+             format_shortest(v[i]) + " " + unit + " exceeds |" + col +
+                 "| <= " + format_shortest(max) + " " + unit);
   };
   bound("t", lim.max_abs_time, "s");
   bound("tau", lim.max_abs_torque, "N·m");
@@ -248,10 +249,10 @@ void check_plausible(const CsvTable& tab, const LogPlausibility& lim) {
     for (size_t i = 1; i < th.size(); ++i) {
       const double speed = std::abs(th[i] - th[i - 1]) / (t[i] - t[i - 1]);
       if (!(speed <= lim.max_speed))
-        fail(i, col, format_shortest(th[i]) + " rad after " + format_shortest(th[i - 1]) +
-                         " rad in " + format_shortest(t[i] - t[i - 1]) + " s is a speed of " +
-                         format_shortest(speed) + " rad/s, beyond " + format_shortest(lim.max_speed) +
-                         " rad/s");
+        fail(i, col,
+             format_shortest(th[i]) + " rad after " + format_shortest(th[i - 1]) + " rad in " +
+                 format_shortest(t[i] - t[i - 1]) + " s is a speed of " + format_shortest(speed) +
+                 " rad/s, beyond " + format_shortest(lim.max_speed) + " rad/s");
     }
   }
 }

@@ -5,7 +5,6 @@
 #include <sstream>
 
 #include "io/csv.hpp"
-
 #include "io/files.hpp"
 #include "model/errors.hpp"
 
@@ -121,17 +120,19 @@ std::string simulation_problem_yaml(const SimulationProblem& pb, const MetricsOp
   }
   os << " (the gains below are the exact ones)\n";
   const Eigen::Vector4d& k = c.gains.k;
-  os << "  k: [" << num(k[0]) << ", " << num(k[1]) << ", " << num(k[2]) << ", " << num(k[3]) << "]\n";
+  os << "  k: [" << num(k[0]) << ", " << num(k[1]) << ", " << num(k[2]) << ", " << num(k[3])
+     << "]\n";
   os << "  k_g: " << num(c.gains.k_g) << "\n";
-  os << "  kp: " << num(c.kp) << "\n  kd: " << num(c.kd) << "\n  ko: " << num(c.ko) << "\n  ks: "
-     << num(c.ks) << "\n";
+  os << "  kp: " << num(c.kp) << "\n  kd: " << num(c.kd) << "\n  ko: " << num(c.ko)
+     << "\n  ks: " << num(c.ks) << "\n";
   if (std::isfinite(c.torque_limit)) os << "  torque_limit: " << num(c.torque_limit) << "\n";
   os << "  sample_time: " << num(c.sample_time) << "\n";
   os << "  iota_min: " << num(c.iota_min) << "\n";
   const IntegratorOptions& o = pb.integrator;
-  os << "simulation: {t_final: " << num(pb.t_final) << ", method: "
-     << (pb.method == IntegrationMethod::rk4 ? "rk4" : "dopri5") << ", rtol: " << num(o.rtol)
-     << ", atol: " << num(o.atol) << ", h_init: " << num(o.h_init) << ", h_min: " << num(o.h_min);
+  os << "simulation: {t_final: " << num(pb.t_final)
+     << ", method: " << (pb.method == IntegrationMethod::rk4 ? "rk4" : "dopri5")
+     << ", rtol: " << num(o.rtol) << ", atol: " << num(o.atol) << ", h_init: " << num(o.h_init)
+     << ", h_min: " << num(o.h_min);
   if (std::isfinite(o.h_max)) os << ", h_max: " << num(o.h_max);
   os << ", max_steps: " << o.max_steps << ", output_dt: " << num(o.output_dt)
      << ", event_tol: " << num(o.event_tol) << ", event_probes: " << o.event_probes
@@ -139,16 +140,19 @@ std::string simulation_problem_yaml(const SimulationProblem& pb, const MetricsOp
   os << "metrics: {settling_band: " << num(metrics.settling_band)
      << ", tail_fraction: " << num(metrics.tail_fraction)
      << ", limit_cycle_tol: " << num(metrics.limit_cycle_tol)
-     << ", impact_speed_tol: " << num(metrics.impact_speed_tol) << ", rest_tol: " << num(metrics.rest_tol);
+     << ", impact_speed_tol: " << num(metrics.impact_speed_tol)
+     << ", rest_tol: " << num(metrics.rest_tol);
   if (!metrics.windows.empty()) {
     os << ", windows: [";
     for (size_t i = 0; i < metrics.windows.size(); ++i)
-      os << (i ? ", " : "") << "[" << num(metrics.windows[i][0]) << ", " << num(metrics.windows[i][1]) << "]";
+      os << (i ? ", " : "") << "[" << num(metrics.windows[i][0]) << ", "
+         << num(metrics.windows[i][1]) << "]";
     os << "]";
   }
   if (!metrics.error_times.empty()) {
     os << ", error_times: [";
-    for (size_t i = 0; i < metrics.error_times.size(); ++i) os << (i ? ", " : "") << num(metrics.error_times[i]);
+    for (size_t i = 0; i < metrics.error_times.size(); ++i)
+      os << (i ? ", " : "") << num(metrics.error_times[i]);
     os << "]";
   }
   os << "}\n";

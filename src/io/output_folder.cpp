@@ -81,8 +81,8 @@ std::vector<std::string> files_under(const fs::path& root) {
 
 void rename_or_throw(const fs::path& from, const fs::path& to) {
   if (std::rename(from.c_str(), to.c_str()) != 0)
-    throw InputError(to.string() + ": cannot move the result into place (" +
-                     std::strerror(errno) + ")");
+    throw InputError(to.string() + ": cannot move the result into place (" + std::strerror(errno) +
+                     ")");
 }
 
 // Fault injection for the kill -9 test (tests/test_output_folder_kill.cpp): with
@@ -116,7 +116,8 @@ void roll_forward(const fs::path& dir, const FileList& journal) {
       if (std::find(journal.files.begin(), journal.files.end(), f) == journal.files.end()) {
         fs::remove(dir / f, ec);
         // Folders the previous run created and left empty (e.g. pareto/) go too.
-        for (fs::path p = (dir / f).parent_path(); p != dir && fs::is_empty(p, ec); p = p.parent_path())
+        for (fs::path p = (dir / f).parent_path(); p != dir && fs::is_empty(p, ec);
+             p = p.parent_path())
           fs::remove(p, ec);
       }
   write_file_atomic((dir / kManifest).string(), format_list(journal));

@@ -31,8 +31,10 @@ std::string q(const std::string& s) {
 std::string shq(const std::string& s) {
   std::string o = "'";
   for (char c : s) {
-    if (c == '\'') o += "'\\''";
-    else o += c;
+    if (c == '\'')
+      o += "'\\''";
+    else
+      o += c;
   }
   return o + "'";
 }
@@ -43,18 +45,27 @@ void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel&
   os << "set title " << q(p.title) << "\n";
   os << "set xlabel " << q(p.xlabel) << "\n";
   os << "set ylabel " << q(p.ylabel) << "\n";
-  os << (p.logx ? "set logscale x\nset format x \"10^{%L}\"\n" : "unset logscale x\nset format x \"% h\"\n");
-  os << (p.logy ? "set logscale y\nset format y \"10^{%L}\"\n" : "unset logscale y\nset format y \"% h\"\n");
-  if (p.xrange) os << "set xrange [" << num(p.xrange->first) << ":" << num(p.xrange->second) << "]\n";
-  else os << "set autoscale x\n";
-  if (p.yrange) os << "set yrange [" << num(p.yrange->first) << ":" << num(p.yrange->second) << "]\n";
-  else os << "set autoscale y\n";
-  if (p.key == "off") os << "unset key\n";
-  else os << "set key " << p.key << " box opaque\n";
+  os << (p.logx ? "set logscale x\nset format x \"10^{%L}\"\n"
+                : "unset logscale x\nset format x \"% h\"\n");
+  os << (p.logy ? "set logscale y\nset format y \"10^{%L}\"\n"
+                : "unset logscale y\nset format y \"% h\"\n");
+  if (p.xrange)
+    os << "set xrange [" << num(p.xrange->first) << ":" << num(p.xrange->second) << "]\n";
+  else
+    os << "set autoscale x\n";
+  if (p.yrange)
+    os << "set yrange [" << num(p.yrange->first) << ":" << num(p.yrange->second) << "]\n";
+  else
+    os << "set autoscale y\n";
+  if (p.key == "off")
+    os << "unset key\n";
+  else
+    os << "set key " << p.key << " box opaque\n";
   os << "unset object 1\n";
   if (p.band) {
-    os << "set object 1 rectangle from graph 0, first " << num(p.band->first) << " to graph 1, first "
-       << num(p.band->second) << " fillcolor rgb \"#dddddd\" fillstyle solid 0.6 noborder behind\n";
+    os << "set object 1 rectangle from graph 0, first " << num(p.band->first)
+       << " to graph 1, first " << num(p.band->second)
+       << " fillcolor rgb \"#dddddd\" fillstyle solid 0.6 noborder behind\n";
   }
   std::vector<std::string> items;
   for (const auto& s : p.series) {
@@ -148,7 +159,8 @@ PlotOutcome write_plot(const std::string& dir, const PlotSpec& spec) {
   std::remove(png.c_str());  // a PNG of an earlier run would not match the new script
   if (!gnuplot_available()) {
     std::cerr << "gts: warning: gnuplot not found; kept " << gp
-              << " and its data (install gnuplot and run it there to draw " << spec.name << ".png)\n";
+              << " and its data (install gnuplot and run it there to draw " << spec.name
+              << ".png)\n";
     return PlotOutcome::gnuplot_missing;
   }
   char log_name[] = "/tmp/gts_gnuplot_XXXXXX";

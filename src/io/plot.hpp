@@ -12,14 +12,14 @@
 namespace gts {
 
 struct PlotSeries {
-  std::string x, y;            // column names in the data CSV, or a gnuplot expression in
-                               // parentheses, e.g. "(column(\"ref\") - column(\"theta_l\"))"
-  std::string title;           // legend entry (gnuplot enhanced text: θ_l gives a subscript)
-  std::string style = "lines"; // gnuplot "with" style: lines, points, steps, linespoints
+  std::string x, y;             // column names in the data CSV, or a gnuplot expression in
+                                // parentheses, e.g. "(column(\"ref\") - column(\"theta_l\"))"
+  std::string title;            // legend entry (gnuplot enhanced text: θ_l gives a subscript)
+  std::string style = "lines";  // gnuplot "with" style: lines, points, steps, linespoints
   double line_width = 1.5;
-  std::string color;           // e.g. "#1f77b4"; "" = gnuplot's default sequence
-  std::string dash;            // gnuplot dashtype, e.g. "2"; "" = solid
-  std::string data;            // other CSV for this series; "" = the PlotSpec's data
+  std::string color;  // e.g. "#1f77b4"; "" = gnuplot's default sequence
+  std::string dash;   // gnuplot dashtype, e.g. "2"; "" = solid
+  std::string data;   // other CSV for this series; "" = the PlotSpec's data
 };
 
 // A horizontal line across the panel (e.g. a deadzone break point), with a legend entry.
@@ -36,16 +36,16 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
   std::vector<PlotHLine> hlines;
   std::optional<std::pair<double, double>> band;  // shaded y-band [lo, hi] (e.g. -α_l..α_r)
-  std::string band_title;                           // legend text of the band ("" = none)
+  std::string band_title;                         // legend text of the band ("" = none)
   std::optional<std::pair<double, double>> xrange, yrange;
   bool logx = false, logy = false;
   std::string key = "top right";  // gnuplot key position; "off" hides the legend
 };
 
 struct PlotSpec {
-  std::string name;   // files NAME.gp and NAME.png in the output folder
-  std::string title;  // figure title (above all panels)
-  std::string data;   // data CSV, relative to the output folder (or absolute)
+  std::string name;               // files NAME.gp and NAME.png in the output folder
+  std::string title;              // figure title (above all panels)
+  std::string data;               // data CSV, relative to the output folder (or absolute)
   std::vector<PlotPanel> panels;  // stacked vertically (multiplot) when more than one
   int width = 900, height = 550;  // pixels
 };

@@ -42,7 +42,8 @@ void check_rule(const YNode& n, const KeyDoc& d, double v) {
   const std::string unit = (*d.unit && std::string(d.unit) != "-") ? std::string(" ") + d.unit : "";
   const std::string got = "got " + num_text(v) + unit + ": ";
   switch (d.rule) {
-    case KeyRule::any: return;
+    case KeyRule::any:
+      return;
     case KeyRule::positive:
       if (!(v > 0)) n.fail(got + "must be > 0");
       return;
@@ -112,7 +113,8 @@ bool block_present(const YNode& n) {
 // Clears the source marks of a subtree (values set by --set have no line in the file).
 YAML::Node without_marks(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Scalar: return YAML::Node(n.Scalar());
+    case YAML::NodeType::Scalar:
+      return YAML::Node(n.Scalar());
     case YAML::NodeType::Sequence: {
       YAML::Node s(YAML::NodeType::Sequence);
       for (const auto& x : n) s.push_back(without_marks(x));
@@ -123,8 +125,10 @@ YAML::Node without_marks(const YAML::Node& n) {
       for (const auto& kv : n) m[YAML::Node(kv.first.Scalar())] = without_marks(kv.second);
       return m;
     }
-    case YAML::NodeType::Null: return YAML::Node(YAML::NodeType::Null);
-    default: return YAML::Node();
+    case YAML::NodeType::Null:
+      return YAML::Node(YAML::NodeType::Null);
+    default:
+      return YAML::Node();
   }
 }
 
@@ -187,8 +191,8 @@ PlantState<double> parse_initial_state(const YNode& node) {
 Reference parse_reference(const YNode& node, const std::string& base_dir) {
   Reference r;
   if (!block_present(node)) return r;
-  const std::string type = read_choice(node, "reference", "type",
-                                       {"step", "square", "sine", "ramp", "pwl"}, "step");
+  const std::string type =
+      read_choice(node, "reference", "type", {"step", "square", "sine", "ramp", "pwl"}, "step");
   check_block(node, "reference", type);
   const std::string s = "reference";
   if (type == "step") {
@@ -270,13 +274,18 @@ ControllerSpec parse_controller(const YNode& node) {
   if (!block_present(node)) return c;
   check_block(node, "controller");
   const std::string s = "controller";
-  const std::string type = read_choice(node, s, "type",
-                                       {"fl", "fl_printed", "pd", "pd_observer", "open_loop"}, "fl");
-  if (type == "fl") c.type = ControllerType::fl;
-  else if (type == "fl_printed") c.type = ControllerType::fl_printed;
-  else if (type == "pd") c.type = ControllerType::pd;
-  else if (type == "pd_observer") c.type = ControllerType::pd_observer;
-  else c.type = ControllerType::open_loop;
+  const std::string type =
+      read_choice(node, s, "type", {"fl", "fl_printed", "pd", "pd_observer", "open_loop"}, "fl");
+  if (type == "fl")
+    c.type = ControllerType::fl;
+  else if (type == "fl_printed")
+    c.type = ControllerType::fl_printed;
+  else if (type == "pd")
+    c.type = ControllerType::pd;
+  else if (type == "pd_observer")
+    c.type = ControllerType::pd_observer;
+  else
+    c.type = ControllerType::open_loop;
 
   read_number(node, s, "rho", c.rho);
   // Gains from poles, from k, or from both when they agree (a design written by `gts tune`
@@ -344,18 +353,20 @@ bool parse_simulation(const YNode& node, SimulationProblem& pb) {
   read_number(node, s, "event_tol", o.event_tol);
   long probes = o.event_probes;
   read_integer(node, s, "event_probes", probes);
-  if (probes > 1000) node.child("event_probes").fail("got " + std::to_string(probes) + ": must be <= 1000");
+  if (probes > 1000)
+    node.child("event_probes").fail("got " + std::to_string(probes) + ": must be <= 1000");
   o.event_probes = int(probes);
   read_number(node, s, "rk4_dt", pb.rk4_dt);
   // Cross-field rules.
   if (node.has("h_max") && o.h_min >= o.h_max)
-    node.child("h_max").fail("h_max = " + num_text(o.h_max) + " s must exceed h_min = " +
-                             num_text(o.h_min) + " s");
+    node.child("h_max").fail("h_max = " + num_text(o.h_max) +
+                             " s must exceed h_min = " + num_text(o.h_min) + " s");
   if (node.has("h_init") && o.h_init > o.h_max)
     node.child("h_init").fail("h_init = " + num_text(o.h_init) + " s exceeds h_max");
   const double n_out = pb.t_final / o.output_dt;
   if (n_out > 5e7)
-    node.fail("t_final/output_dt = " + num_text(n_out) + " output samples (more than 5e7): raise output_dt");
+    node.fail("t_final/output_dt = " + num_text(n_out) +
+              " output samples (more than 5e7): raise output_dt");
   if (pb.method == IntegrationMethod::rk4) {
     const double ratio = o.output_dt / pb.rk4_dt;
     if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio)
@@ -382,7 +393,8 @@ MetricsOptions parse_metrics(const YNode& node) {
     for (size_t i = 0; i < w.size(); ++i) {
       const YNode wi = w.at(i);
       const std::vector<double> v = wi.is_seq() ? wi.as_double_list() : std::vector<double>{};
-      if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !(v[0] >= 0) || !(v[1] > v[0]))
+      if (v.size() != 2 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !(v[0] >= 0) ||
+          !(v[1] > v[0]))
         wi.fail("expected [t_a, t_b] with 0 <= t_a < t_b (seconds)");
       m.windows.push_back({v[0], v[1]});
     }
@@ -390,7 +402,8 @@ MetricsOptions parse_metrics(const YNode& node) {
   if (node.has("error_times")) {
     const YNode e = node.child("error_times");
     for (double t : e.as_double_list()) {
-      if (!std::isfinite(t) || t < 0) e.fail("got " + num_text(t) + ": times must be finite and >= 0");
+      if (!std::isfinite(t) || t < 0)
+        e.fail("got " + num_text(t) + ": times must be finite and >= 0");
       m.error_times.push_back(t);
     }
   }
@@ -411,7 +424,8 @@ SensorOptions parse_sensor(const YNode& node) {
   read_number(node, s, "noise_omega_l", o.noise_omega_l);
   read_number(node, s, "noise_tau", o.noise_tau);
   read_number(node, s, "noise_tau_relative", o.noise_tau_relative);
-  o.random_encoder_phase = read_choice(node, s, "encoder_phase", {"zero", "random"}, "zero") == "random";
+  o.random_encoder_phase =
+      read_choice(node, s, "encoder_phase", {"zero", "random"}, "zero") == "random";
   long seed = long(o.seed);
   read_integer(node, s, "seed", seed);
   o.seed = std::uint64_t(seed);
@@ -420,7 +434,8 @@ SensorOptions parse_sensor(const YNode& node) {
 
 // ---- whole problems ---------------------------------------------------------------------
 
-ProblemFile parse_problem(const YNode& root, const std::string& file_stem, const std::string& base_dir) {
+ProblemFile parse_problem(const YNode& root, const std::string& file_stem,
+                          const std::string& base_dir) {
   if (!root.defined()) root.fail("empty problem file (need at least a plant: block)");
   if (!root.is_map()) root.fail("expected a mapping of top-level keys (plant:, controller:, ...)");
   check_block(root, "");
@@ -462,9 +477,9 @@ ProblemFile parse_problem(const YNode& root, const std::string& file_stem, const
       pb.integrator.output_dt = period / m;
     } else if (pf.sensor.rate * pb.integrator.output_dt > 1.0 + 1e-9) {
       (sen.has("rate") ? sen.child("rate") : sen)
-          .fail("sensor rate " + num_text(pf.sensor.rate) + " Hz is faster than the trajectory grid " +
-                "(simulation.output_dt = " + num_text(pb.integrator.output_dt) +
-                " s): lower the rate or output_dt");
+          .fail("sensor rate " + num_text(pf.sensor.rate) +
+                " Hz is faster than the trajectory grid " + "(simulation.output_dt = " +
+                num_text(pb.integrator.output_dt) + " s): lower the rate or output_dt");
     }
   }
   return pf;
@@ -492,7 +507,8 @@ YNode load_yaml_with_overrides(const std::string& text, const std::string& file,
 }
 
 ProblemFile load_problem_text(const std::string& text, const std::string& name,
-                              const std::vector<std::string>& overrides, const std::string& base_dir) {
+                              const std::vector<std::string>& overrides,
+                              const std::string& base_dir) {
   std::string stem = std::filesystem::path(name).stem().string();
   if (name.rfind("embedded:", 0) == 0) stem = name.substr(9);
   try {

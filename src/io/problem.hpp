@@ -31,10 +31,10 @@ enum class KeyRule {
 };
 
 struct KeyDoc {
-  const char* path;     // "controller.rho"; "controller.poles[].re" for items of a list
+  const char* path;  // "controller.rho"; "controller.poles[].re" for items of a list
   KeyType type;
-  const char* def;      // default as text ("required" when there is none)
-  const char* unit;     // SI unit, "-" when dimensionless, "" for non-numbers
+  const char* def;   // default as text ("required" when there is none)
+  const char* unit;  // SI unit, "-" when dimensionless, "" for non-numbers
   KeyRule rule;
   const char* only;     // reference keys: the reference types they belong to ("" = all)
   const char* meaning;  // one line
@@ -70,15 +70,15 @@ struct SensorOptions {
 
 // A parsed problem file.
 struct ProblemFile {
-  std::string name;         // `name:` or the file stem; safe as a folder name
+  std::string name;  // `name:` or the file stem; safe as a folder name
   std::string description;
-  std::string source;       // path, or "embedded:NAME"
-  std::string base_dir;     // folder against which relative file names resolve
+  std::string source;    // path, or "embedded:NAME"
+  std::string base_dir;  // folder against which relative file names resolve
   SimulationProblem sim;
   MetricsOptions metrics;
   SensorOptions sensor;
-  bool has_sensor = false;      // a `sensor:` block was given
-  bool output_dt_given = false; // simulation.output_dt was given explicitly
+  bool has_sensor = false;       // a `sensor:` block was given
+  bool output_dt_given = false;  // simulation.output_dt was given explicitly
 };
 
 // ---- reusable block parsers (node = the block itself, e.g. root.child("plant")) ----------

@@ -31,14 +31,16 @@ nlohmann::json limit_cycle_json(const LimitCycle& lc) {
           {"cycles", lc.cycles}};
 }
 
-nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s, const std::string& problem) {
+nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s,
+                            const std::string& problem) {
   nlohmann::json j;
   j["problem"] = problem;
   j["status"] = to_string(m.status);
   j["message"] = m.message;
   j["final_error"] = json_number(m.final_error);
   j["steady_state_error_worst"] = json_number(m.steady_state_error_worst);
-  j["theta_worst"] = m.steady_state_error_worst ? json_number(m.theta_worst) : nlohmann::json(nullptr);
+  j["theta_worst"] =
+      m.steady_state_error_worst ? json_number(m.theta_worst) : nlohmann::json(nullptr);
   j["torque_peak"] = json_number(m.torque_peak);
   j["overshoot"] = json_number(m.overshoot);
   j["rise_time"] = json_number(m.rise_time);
@@ -51,7 +53,8 @@ nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s, const st
   for (const auto& w : m.window_error)
     j["window_error"].push_back({{"t_a", w.t_a}, {"t_b", w.t_b}, {"value", json_number(w.value)}});
   j["error_at"] = nlohmann::json::array();
-  for (const auto& e : m.error_at) j["error_at"].push_back({{"t", e.t}, {"value", json_number(e.value)}});
+  for (const auto& e : m.error_at)
+    j["error_at"].push_back({{"t", e.t}, {"value", json_number(e.value)}});
   j["time_to_rest"] = json_number(m.time_to_rest);
   j["limit_cycle"] = limit_cycle_json(m.limit_cycle);
   j["integrator"] = integrator_stats_json(s);

@@ -85,8 +85,10 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
     const double n_tm = g.next(), n_tl = g.next(), n_wm = g.next(), n_wl = g.next();
     const double n_ta = g.next(), n_tr = g.next();
     log.t.push_back(tk);
-    log.theta_m.push_back(quantize_angle(theta_m + s.noise_theta_m * n_tm + u_m, s.counts_motor) - u_m);
-    log.theta_l.push_back(quantize_angle(theta_l + s.noise_theta_l * n_tl + u_l, s.counts_load) - u_l);
+    log.theta_m.push_back(quantize_angle(theta_m + s.noise_theta_m * n_tm + u_m, s.counts_motor) -
+                          u_m);
+    log.theta_l.push_back(quantize_angle(theta_l + s.noise_theta_l * n_tl + u_l, s.counts_load) -
+                          u_l);
     log.omega_m.push_back(omega_m + s.noise_omega_m * n_wm);
     log.omega_l.push_back(omega_l + s.noise_omega_l * n_wl);
     log.tau.push_back(tau * (1.0 + s.noise_tau_relative * n_tr) + s.noise_tau * n_ta);
@@ -96,14 +98,17 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
 
 std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   std::vector<std::string> md;
-  md.push_back("gts sensor log (gts simulate --log); SI units: t [s], tau [N·m], theta [rad], omega [rad/s]");
+  md.push_back(
+      "gts sensor log (gts simulate --log); SI units: t [s], tau [N·m], theta [rad], omega "
+      "[rad/s]");
   md.push_back("problem = " + pf.name);
   md.push_back("source = " + pf.source);
   for (int i = 0; i < kNumPlantParams; ++i)
     md.push_back("plant." + plant_param_names()[i] + " = " + num(plant_param(pf.sim.plant, i)));
   if (pf.sim.law_plant)
     for (int i = 0; i < kNumPlantParams; ++i)
-      md.push_back("law_plant." + plant_param_names()[i] + " = " + num(plant_param(*pf.sim.law_plant, i)));
+      md.push_back("law_plant." + plant_param_names()[i] + " = " +
+                   num(plant_param(*pf.sim.law_plant, i)));
   md.push_back(std::string("plant_model.deadzone = ") +
                (pf.sim.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard"));
   if (pf.sim.plant_model.kind == DeadzoneKind::smooth)

@@ -3,7 +3,8 @@
 namespace gts {
 
 std::vector<std::string> trajectory_column_names(bool has_observer) {
-  std::vector<std::string> n{"t", "ref", "theta_l", "omega_l", "theta_m", "omega_m", "theta", "tau"};
+  std::vector<std::string> n{"t",       "ref",     "theta_l", "omega_l",
+                             "theta_m", "omega_m", "theta",   "tau"};
   if (has_observer) {
     n.emplace_back("omega_m_hat");
     n.emplace_back("T_dead_hat");

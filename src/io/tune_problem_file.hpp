@@ -24,7 +24,8 @@ struct TuneProblemFile {
 
 // `path` may be "embedded:NAME". `overrides` are --set key.path=value strings (value "~"
 // removes a key, e.g. --set constraints.contact_decay_rate=~).
-TuneProblemFile load_tune_problem(const std::string& path, const std::vector<std::string>& overrides = {});
+TuneProblemFile load_tune_problem(const std::string& path,
+                                  const std::vector<std::string>& overrides = {});
 TuneProblemFile load_tune_problem_text(const std::string& text, const std::string& name,
                                        const std::vector<std::string>& overrides = {});
 tune::TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem);

@@ -5,13 +5,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "analysis/theorem4_bounds.hpp"
 #include "io/csv.hpp"
 #include "io/design_file.hpp"
 #include "io/files.hpp"
 #include "io/plot.hpp"
 #include "io/report.hpp"
 #include "io/trajectory_io.hpp"
-#include "analysis/theorem4_bounds.hpp"
 #include "sim/simulate.hpp"
 
 namespace gts {
@@ -39,8 +39,10 @@ std::string poles_yaml(const std::vector<std::complex<double>>& poles) {
     if (z.imag() < 0) continue;
     os << (first ? "" : ", ");
     first = false;
-    if (z.imag() == 0.0) os << num(z.real());
-    else os << "{re: " << num(z.real()) << ", im: " << num(z.imag()) << "}";
+    if (z.imag() == 0.0)
+      os << num(z.real());
+    else
+      os << "{re: " << num(z.real()) << ", im: " << num(z.imag()) << "}";
   }
   os << "]";
   return os.str();
@@ -54,7 +56,8 @@ json plant_json(const PlantParams& p) {
 
 json metrics_of(const DesignEvaluation& e) {
   json j;
-  for (int m = 0; m < kNumTuneMetrics; ++m) j[to_string(TuneMetric(m))] = json_number(e.worst[size_t(m)]);
+  for (int m = 0; m < kNumTuneMetrics; ++m)
+    j[to_string(TuneMetric(m))] = json_number(e.worst[size_t(m)]);
   if (!e.settled) j["settling_time"] = nullptr;
   return j;
 }
@@ -67,7 +70,8 @@ json constraints_of(const TuneProblem& p, const DesignEvaluation& e) {
     a.push_back({{"metric", to_string(c.metric)},
                  {"kind", c.upper ? "max" : "min"},
                  {"limit", c.limit},
-                 {"value", json_number(i < e.constraint_values.size() ? e.constraint_values[i] : e.metric(c.metric))},
+                 {"value", json_number(i < e.constraint_values.size() ? e.constraint_values[i]
+                                                                      : e.metric(c.metric))},
                  {"margin", json_number(margin)},
                  {"met", margin >= -constraint_tolerance(p, c)},
                  {"starts", c.starts},
@@ -88,7 +92,8 @@ std::string design_yaml(const TuneProblem& p, const Design& d, const std::string
   os << "# gts simulate problem).\n";
   os << "name: " << name << "\n";
   os << "description: \"design tuned by gts tune from " << p.name << "\"\n";
-  os << "plant:   # nominal plant: the law's model and the simulated plant\n" << plant_yaml(p.plant, "  ");
+  os << "plant:   # nominal plant: the law's model and the simulated plant\n"
+     << plant_yaml(p.plant, "  ");
   os << "initial_state: {theta_l: " << num(s.x0[0]) << ", omega_l: " << num(s.x0[1])
      << ", theta_m: " << num(s.x0[2]) << ", omega_m: " << num(s.x0[3]) << "}\n";
   os << "reference: {type: step, value: " << num(p.reference) << "}\n";
@@ -99,8 +104,9 @@ std::string design_yaml(const TuneProblem& p, const Design& d, const std::string
   os << "  k: [" << num(d.k[0]) << ", " << num(d.k[1]) << ", " << num(d.k[2]) << ", " << num(d.k[3])
      << "]   # coefficients of the pole polynomial (reference; agree with poles)\n";
   os << "  k_g: " << num(d.k_g) << "   # = k1, unit DC gain\n";
-  os << "simulation: {t_final: " << num(p.t_final) << ", rtol: " << num(o.rtol) << ", atol: " << num(o.atol)
-     << ", output_dt: " << num(o.output_dt) << ", h_init: " << num(o.h_init) << ", h_min: " << num(o.h_min);
+  os << "simulation: {t_final: " << num(p.t_final) << ", rtol: " << num(o.rtol)
+     << ", atol: " << num(o.atol) << ", output_dt: " << num(o.output_dt)
+     << ", h_init: " << num(o.h_init) << ", h_min: " << num(o.h_min);
   if (std::isfinite(o.h_max)) os << ", h_max: " << num(o.h_max);
   os << ", max_steps: " << o.max_steps << ", event_tol: " << num(o.event_tol)
      << ", event_probes: " << o.event_probes << "}\n";
@@ -124,7 +130,10 @@ json design_json(const TuneProblem& p, const Design& d) {
   json vars = json::array();
   const auto& vs = p.design.variables();
   for (size_t i = 0; i < vs.size() && i < d.values.size(); ++i)
-    vars.push_back({{"name", vs[i].name}, {"value", d.values[i]}, {"lo", vs[i].bounds.lo}, {"hi", vs[i].bounds.hi}});
+    vars.push_back({{"name", vs[i].name},
+                    {"value", d.values[i]},
+                    {"lo", vs[i].bounds.lo},
+                    {"hi", vs[i].bounds.hi}});
   j["variables"] = vars;
   return j;
 }
@@ -147,16 +156,18 @@ json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
     m["rest_decay_rate"] = json_number(s.rest_decay_rate);
     m["tail_motion"] = json_number(s.tail_motion);
     m["contact_decay_rate"] = json_number(s.contact_decay_rate);
-    sc.push_back({{"name", s.name}, {"plant", plant_json(p.scenarios[i].plant)},
-                  {"initial_state", {p.scenarios[i].x0[0], p.scenarios[i].x0[1], p.scenarios[i].x0[2],
-                                     p.scenarios[i].x0[3]}},
-                  {"metrics", m}});
+    sc.push_back(
+        {{"name", s.name},
+         {"plant", plant_json(p.scenarios[i].plant)},
+         {"initial_state",
+          {p.scenarios[i].x0[0], p.scenarios[i].x0[1], p.scenarios[i].x0[2], p.scenarios[i].x0[3]}},
+         {"metrics", m}});
   }
   j["scenarios"] = sc;
   // Theorem 4 (22) on the first scenario's initial state (analysis/theorem4_bounds.hpp):
   // the corrected rigorous bounds and the bound as printed.
-  const Theorem4Bound b = evaluate_bound(p.plant, design_controller(p, e.design), p.scenarios.front().x0,
-                                         std::abs(p.reference));
+  const Theorem4Bound b = evaluate_bound(p.plant, design_controller(p, e.design),
+                                         p.scenarios.front().x0, std::abs(p.reference));
   j["theorem4_bound"] = {{"status", to_string(b.status)},
                          {"applicable", b.applicable},
                          {"output_bound", json_number(b.output_bound)},
@@ -191,7 +202,8 @@ json tune_report_json(const TuneProblem& p, const TuneResult& r, const std::stri
   j["objective"] = json_number(r.best.objective);
   json terms = json::array();
   for (const auto& t : p.objective)
-    terms.push_back({{"metric", to_string(t.metric)}, {"weight", t.weight},
+    terms.push_back({{"metric", to_string(t.metric)},
+                     {"weight", t.weight},
                      {"value", json_number(r.best.metric(t.metric))}});
   j["objective_terms"] = terms;
   j["metrics"] = metrics_of(r.best);
@@ -227,19 +239,26 @@ void write_response(const std::string& dir, const TuneProblem& p, const Design& 
   auto short_poles = [](const Design& d) {
     std::ostringstream os;
     for (const auto& z : d.poles)
-      if (z.imag() >= 0) os << " " << short_num(z.real()) << (z.imag() > 0 ? "±" + short_num(z.imag()) + "i" : "");
+      if (z.imag() >= 0)
+        os << " " << short_num(z.real()) << (z.imag() > 0 ? "±" + short_num(z.imag()) + "i" : "");
     return os.str();
   };
   bl << "baseline (ϱ = " << short_num(base.rho) << ", poles" << short_poles(base) << ")";
-  const std::string tl = "tuned (ϱ = " + short_num(tuned.rho) + ", poles" + short_poles(tuned) + ")";
-  PlotSpec spec{"response", "Tuned design against the baseline — " + plot_literal(p.name) + ", scenario " +
-                                plot_literal(s.name),
-                "tuned.csv", {}, 900, 1000};
+  const std::string tl =
+      "tuned (ϱ = " + short_num(tuned.rho) + ", poles" + short_poles(tuned) + ")";
+  PlotSpec spec{"response",
+                "Tuned design against the baseline — " + plot_literal(p.name) + ", scenario " +
+                    plot_literal(s.name),
+                "tuned.csv",
+                {},
+                900,
+                1000};
   PlotPanel y;
   y.xlabel = "t [s]";
   y.ylabel = "y = θ_l [rad]";
   y.series.push_back({"t", "ref", "reference r", "lines", 1.2, "#555555", "2", ""});
-  y.series.push_back({"t", "theta_l", plot_literal(bl.str()), "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
+  y.series.push_back(
+      {"t", "theta_l", plot_literal(bl.str()), "lines", 1.5, "#ff7f0e", "", "baseline.csv"});
   y.series.push_back({"t", "theta_l", plot_literal(tl), "lines", 1.8, "#1f77b4", "", ""});
   PlotPanel e;
   e.xlabel = "t [s]";
@@ -279,8 +298,8 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
     pn->logy = true;
     pn->key = "outside right top";
   }
-  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
-                          "#7f7f7f", "#bcbd22", "#17becf"};
+  const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
   for (size_t i = 0; i < p.scenarios.size(); ++i) {
     const Scenario& s = p.scenarios[i];
     for (int which = 0; which < 2; ++which) {
@@ -292,22 +311,25 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
         c.values.push_back(k < res.traj.t.size() ? std::abs(p.reference - res.traj.x[k][0]) : NAN);
       if (cols[0].values.empty())
         for (size_t k = 0; k < 1001; ++k) cols[0].values.push_back(double(k) * p.t_final / 1000.0);
-      (which == 0 ? pt : pb).series.push_back({"t", c.name, plot_literal(s.name), "lines", 1.3,
-                                               colors[i % 10], "", ""});
+      (which == 0 ? pt : pb)
+          .series.push_back(
+              {"t", c.name, plot_literal(s.name), "lines", 1.3, colors[i % 10], "", ""});
       cols.push_back(std::move(c));
     }
   }
   // The worst case over the scenarios at each time: what the acceptance compares.
-  CsvColumn env_t{"worst_tuned", std::vector<double>(1001, 0.0)}, env_b{"worst_baseline", std::vector<double>(1001, 0.0)};
+  CsvColumn env_t{"worst_tuned", std::vector<double>(1001, 0.0)},
+      env_b{"worst_baseline", std::vector<double>(1001, 0.0)};
   for (size_t c = 1; c < cols.size(); ++c) {
     CsvColumn& env = cols[c].name.rfind("err_tuned_", 0) == 0 ? env_t : env_b;
     for (size_t k = 0; k < 1001; ++k) env.values[k] = std::max(env.values[k], cols[c].values[k]);
   }
   cols.push_back(env_t);
   cols.push_back(env_b);
-  write_csv((fs::path(dir) / "scenarios.csv").string(), cols,
-            {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant);",
-             "worst_*: the largest over the scenarios at each time"});
+  write_csv(
+      (fs::path(dir) / "scenarios.csv").string(), cols,
+      {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant);",
+       "worst_*: the largest over the scenarios at each time"});
   if (!plots) return;
   PlotPanel pw;
   pw.title = "worst case over the scenarios";
@@ -317,7 +339,9 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
   pw.key = "outside right top";
   pw.series.push_back({"t", "worst_baseline", "baseline", "lines", 1.8, "#ff7f0e", "", ""});
   pw.series.push_back({"t", "worst_tuned", "tuned", "lines", 2.0, "#1f77b4", "", ""});
-  PlotSpec spec{"scenarios", "Every scenario — " + plot_literal(p.name), "scenarios.csv", {pw, pt, pb}, 1000, 1200};
+  PlotSpec spec{
+      "scenarios", "Every scenario — " + plot_literal(p.name), "scenarios.csv", {pw, pt, pb}, 1000,
+      1200};
   write_plot(dir, spec);
 }
 
@@ -345,9 +369,14 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   const TuneMetric em = p.pareto.metric;
   const std::string en = to_string(em);
   const std::string lim = em == TuneMetric::torque_peak ? "torque_limit" : en + "_limit";
-  std::vector<CsvColumn> cols = {{lim, {}}, {en, {}}, {"objective", {}},
-                                 {"steady_state_error_worst", {}}, {"settling_time", {}},
-                                 {"feasible", {}}, {"dominated", {}}, {"rho", {}}};
+  std::vector<CsvColumn> cols = {{lim, {}},
+                                 {en, {}},
+                                 {"objective", {}},
+                                 {"steady_state_error_worst", {}},
+                                 {"settling_time", {}},
+                                 {"feasible", {}},
+                                 {"dominated", {}},
+                                 {"rho", {}}};
   for (int i = 0; i < 4; ++i) {
     cols.push_back({"pole" + std::to_string(i + 1) + "_re", {}});
     cols.push_back({"pole" + std::to_string(i + 1) + "_im", {}});
@@ -356,13 +385,18 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   for (size_t i = 0; i < r.points.size(); ++i) {
     const ParetoPoint& q = r.points[i];
     const DesignEvaluation& e = q.result.best;
-    const double vals[8] = {q.torque_limit, e.metric(em), e.objective,
+    const double vals[8] = {q.torque_limit,
+                            e.metric(em),
+                            e.objective,
                             e.metric(TuneMetric::steady_state_error_worst),
-                            e.metric(TuneMetric::settling_time), e.feasible ? 1.0 : 0.0,
-                            q.dominated ? 1.0 : 0.0, e.design.rho};
+                            e.metric(TuneMetric::settling_time),
+                            e.feasible ? 1.0 : 0.0,
+                            q.dominated ? 1.0 : 0.0,
+                            e.design.rho};
     for (int k = 0; k < 8; ++k) cols[size_t(k)].values.push_back(vals[k]);
     for (int k = 0; k < 4; ++k) {
-      const auto z = k < int(e.design.poles.size()) ? e.design.poles[size_t(k)] : std::complex<double>();
+      const auto z =
+          k < int(e.design.poles.size()) ? e.design.poles[size_t(k)] : std::complex<double>();
       cols[size_t(8 + 2 * k)].values.push_back(z.real());
       cols[size_t(9 + 2 * k)].values.push_back(z.imag());
     }
@@ -399,12 +433,9 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   j["levels"] = r.points.size();
   j["evaluations"] = r.evaluations;
   auto payoff = [&](const TuneResult& t) {
-    return json{{"status", to_string(t.status)},
-                {en, t.best.metric(em)},
-                {"objective", t.best.objective},
-                {"feasible", t.best.feasible},
-                {"evaluations", t.solver.evaluations},
-                {"wall_time", t.wall_time}};
+    return json{{"status", to_string(t.status)},       {en, t.best.metric(em)},
+                {"objective", t.best.objective},       {"feasible", t.best.feasible},
+                {"evaluations", t.solver.evaluations}, {"wall_time", t.wall_time}};
   };
   j["metric"] = en;
   j["payoff"] = {{"least_" + en, payoff(r.min_torque)},
@@ -433,18 +464,21 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   std::ostringstream cons;
   for (const auto& c : p.constraints)
     if (c.metric != em)
-      cons << (cons.tellp() > 0 ? ", " : "") << to_string(c.metric) << (c.upper ? " ≤ " : " ≥ ") << short_num(c.limit);
+      cons << (cons.tellp() > 0 ? ", " : "") << to_string(c.metric) << (c.upper ? " ≤ " : " ≥ ")
+           << short_num(c.limit);
   PlotSpec spec{"pareto", "Pareto front — " + plot_literal(p.name), "pareto.csv", {}, 900, 600};
   PlotPanel pn;
-  pn.xlabel = em == TuneMetric::torque_peak ? "torque peak [N·m]"
-              : em == TuneMetric::rest_time_constant ? "rest time constant 1/σ_{rest} [s]" : plot_literal(en);
+  pn.xlabel = em == TuneMetric::torque_peak          ? "torque peak [N·m]"
+              : em == TuneMetric::rest_time_constant ? "rest time constant 1/σ_{rest} [s]"
+                                                     : plot_literal(en);
   std::string obj;
-  for (const auto& t : p.objective) obj += (obj.empty() ? "" : " + ") + std::string(to_string(t.metric));
+  for (const auto& t : p.objective)
+    obj += (obj.empty() ? "" : " + ") + std::string(to_string(t.metric));
   pn.ylabel = "objective (" + plot_literal(obj) + ")";
   pn.logx = pn.logy = true;
   pn.series.push_back({en, "objective", "all levels", "points", 1.5, "#aaaaaa", "", ""});
-  pn.series.push_back({en, "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4",
-                       "", "pareto_front.csv"});
+  pn.series.push_back({en, "objective", "front (non-dominated)", "linespoints", 2.0, "#1f77b4", "",
+                       "pareto_front.csv"});
   pn.series.push_back({en, "objective", "baseline (paper's design)", "points", 3.0, "#ff7f0e", "",
                        "pareto_baseline.csv"});
   pn.key = "top left";

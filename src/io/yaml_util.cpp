@@ -100,7 +100,8 @@ double YNode::as_double() const {
 
 long YNode::as_long() const {
   const double v = as_double();
-  if (v != std::floor(v) || std::abs(v) > 9e15) fail("expected an integer, got " + scalar_text(node));
+  if (v != std::floor(v) || std::abs(v) > 9e15)
+    fail("expected an integer, got " + scalar_text(node));
   return long(v);
 }
 
@@ -150,17 +151,18 @@ namespace {
 // Every mapping key of the tree is a plain scalar (a problem file names its keys; `? [a, b]`
 // would reach yaml-cpp's string conversion as an internal error), and the nesting is
 // shallow enough for the recursive walks of the parsers.
-void check_tree(const YAML::Node& n, const std::string& file, const std::string& path,
-                int depth) {
+void check_tree(const YAML::Node& n, const std::string& file, const std::string& path, int depth) {
   constexpr int kMaxDepth = 64;
   const YNode here{n, file, path};
   if (depth > kMaxDepth) here.fail("nested deeper than " + std::to_string(kMaxDepth) + " levels");
   if (n.IsMap()) {
     for (const auto& kv : n) {
       if (!kv.first.IsScalar())
-        YNode{kv.first, file, path}.fail(
-            std::string("a key must be a plain name, got a ") +
-            (kv.first.IsSequence() ? "list" : kv.first.IsMap() ? "mapping" : "null") + " as key");
+        YNode{kv.first, file, path}.fail(std::string("a key must be a plain name, got a ") +
+                                         (kv.first.IsSequence() ? "list"
+                                          : kv.first.IsMap()    ? "mapping"
+                                                                : "null") +
+                                         " as key");
       check_tree(kv.second, file, join_path(path, kv.first.Scalar()), depth + 1);
     }
   } else if (n.IsSequence()) {

@@ -35,7 +35,7 @@ struct YNode {
   // The text of a mapping key of this node; fails (InputError) when it is not a scalar.
   std::string key_name(const YAML::Node& key) const;
 
-  double as_double() const;          // finite number required
+  double as_double() const;  // finite number required
   long as_long() const;
   bool as_bool() const;
   std::string as_string() const;

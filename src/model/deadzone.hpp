@@ -39,9 +39,12 @@ T dead_hard(const T& theta, const PlantParamsT<P>& p) {
 template <class T, class P>
 T dead_piece(const T& theta, const PlantParamsT<P>& p, Contact mode) {
   switch (mode) {
-    case Contact::right: return p.k_r * (theta - p.alpha_r);
-    case Contact::left: return p.k_l * (theta + p.alpha_l);
-    default: return T(0.0);
+    case Contact::right:
+      return p.k_r * (theta - p.alpha_r);
+    case Contact::left:
+      return p.k_l * (theta + p.alpha_l);
+    default:
+      return T(0.0);
   }
 }
 
@@ -87,8 +90,8 @@ T log_cosh(const T& x) {
 template <class T, class P, class R>
 T dead_smooth(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
   const T rho(rho_in);
-  const T dr = theta - p.alpha_r;       // θ - α_r
-  const T dl = -(theta + p.alpha_l);    // -(θ + α_l)
+  const T dr = theta - p.alpha_r;     // θ - α_r
+  const T dl = -(theta + p.alpha_l);  // -(θ + α_l)
   return detail::softplus_over_rho<T>(rho * p.k_r * dr, p.k_r * dr, rho) -
          detail::softplus_over_rho<T>(rho * p.k_l * dl, p.k_l * dl, rho);
 }

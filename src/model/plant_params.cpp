@@ -14,7 +14,7 @@ const std::array<std::string, kNumPlantParams>& plant_param_names() {
 }
 
 static double* field(PlantParams& p, int i) {
-  double* f[kNumPlantParams] = {&p.J_m, &p.J_l, &p.c_m, &p.c_l, &p.N0,
+  double* f[kNumPlantParams] = {&p.J_m, &p.J_l, &p.c_m,     &p.c_l,    &p.N0,
                                 &p.k_l, &p.k_r, &p.alpha_l, &p.alpha_r};
   return (i >= 0 && i < kNumPlantParams) ? f[i] : nullptr;
 }
@@ -55,17 +55,28 @@ void validate(const PlantParams& p, const std::string& where) {
 
 const char* to_string(Status s) {
   switch (s) {
-    case Status::ok: return "ok";
-    case Status::step_size_underflow: return "step_size_underflow";
-    case Status::max_steps_exceeded: return "max_steps_exceeded";
-    case Status::non_finite_state: return "non_finite_state";
-    case Status::controller_singular: return "controller_singular";
-    case Status::not_converged: return "not_converged";
-    case Status::infeasible: return "infeasible";
-    case Status::not_identifiable: return "not_identifiable";
-    case Status::interrupted: return "interrupted";
-    case Status::diverged: return "diverged";
-    case Status::failed: return "failed";
+    case Status::ok:
+      return "ok";
+    case Status::step_size_underflow:
+      return "step_size_underflow";
+    case Status::max_steps_exceeded:
+      return "max_steps_exceeded";
+    case Status::non_finite_state:
+      return "non_finite_state";
+    case Status::controller_singular:
+      return "controller_singular";
+    case Status::not_converged:
+      return "not_converged";
+    case Status::infeasible:
+      return "infeasible";
+    case Status::not_identifiable:
+      return "not_identifiable";
+    case Status::interrupted:
+      return "interrupted";
+    case Status::diverged:
+      return "diverged";
+    case Status::failed:
+      return "failed";
   }
   return "unknown";
 }

@@ -27,7 +27,11 @@ class ClosedLoop {
       : ClosedLoop(p, pm, spec, ref, p) {}
   ClosedLoop(const PlantParams& p, const PlantModel& pm, const ControllerSpec& spec,
              const Reference& ref, const PlantParams& law_p)
-      : p_(p), law_p_(law_p), pm_(pm), spec_(spec), ref_(ref),
+      : p_(p),
+        law_p_(law_p),
+        pm_(pm),
+        spec_(spec),
+        ref_(ref),
         c_(controller_params<double>(spec)) {}
 
   int initial_mode(const State& x) const {
@@ -96,8 +100,8 @@ class ClosedLoop {
       const double k = std::round(t / Ts);
       if (std::abs(t - k * Ts) <= 1e-9 * Ts || t == 0.0) {
         bool sing = false;
-        held_tau_ = saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, &sing),
-                             spec_.torque_limit);
+        held_tau_ =
+            saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, &sing), spec_.torque_limit);
         if (sing) failure_ = Status::controller_singular;
       }
     }

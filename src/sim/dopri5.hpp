@@ -55,8 +55,9 @@ namespace detail_dp5 {
 template <class Obs, class Dense, class = void>
 struct has_dense_hook : std::false_type {};
 template <class Obs, class Dense>
-struct has_dense_hook<Obs, Dense,
-                      std::void_t<decltype(std::declval<Obs&>().dense(std::declval<const Dense&>(), 1.0))>>
+struct has_dense_hook<
+    Obs, Dense,
+    std::void_t<decltype(std::declval<Obs&>().dense(std::declval<const Dense&>(), 1.0))>>
     : std::true_type {};
 template <class Sys, class = void>
 struct has_clear_failure : std::false_type {};
@@ -73,13 +74,13 @@ constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
 constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561,
                  a54 = -212.0 / 729;
-constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247,
-                 a64 = 49.0 / 176, a65 = -5103.0 / 18656;
-constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192,
-                 a75 = -2187.0 / 6784, a76 = 11.0 / 84;
+constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
+                 a65 = -5103.0 / 18656;
+constexpr double a71 = 35.0 / 384, a73 = 500.0 / 1113, a74 = 125.0 / 192, a75 = -2187.0 / 6784,
+                 a76 = 11.0 / 84;
 // Error weights b - b̂ (5th minus embedded 4th order).
-constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920,
-                 e5 = -17253.0 / 339200, e6 = 22.0 / 525, e7 = -1.0 / 40;
+constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
+                 e6 = 22.0 / 525, e7 = -1.0 / 40;
 // Dense output.
 constexpr double d1 = -12715105075.0 / 11282082432, d3 = 87487479700.0 / 32700410799,
                  d4 = -10690763975.0 / 1880347072, d5 = 701980252875.0 / 199316789632,
@@ -98,8 +99,8 @@ struct Dopri5Dense {
 };
 
 template <class Sys, class Obs>
-IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0,
-                                 double t_final, const IntegratorOptions& o, Obs& obs) {
+IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0, double t_final,
+                                 const IntegratorOptions& o, Obs& obs) {
   using State = typename Sys::State;
   constexpr int NE = Sys::kNumEvents;
   IntegratorStats st;
@@ -249,7 +250,10 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
       const int P = std::max(0, o.event_probes);
       for (int j = 1; j <= P + 1 && ev < 0; ++j) {
         const double s = (j == P + 1) ? 1.0 : double(j) / (P + 1);
-        if (j == P + 1) xt = y1; else dense.eval(s, xt);
+        if (j == P + 1)
+          xt = y1;
+        else
+          dense.eval(s, xt);
         for (int i = 0; i < NE && ev < 0; ++i) {
           if (sys.event(i, xt) * sys.event_side(i, mode) < 0) {
             ev = i;  // some surface was crossed in (s_prev, s]: located below
@@ -283,23 +287,28 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
             dense.eval(s, xt);
             const double gs = sys.event(i, xt) * side;
             if (gs <= 0) {  // zero counts as reached: end on the surface
-              b = s; gb = gs;
+              b = s;
+              gb = gs;
               if (last == -1) ga *= 0.5;
               last = -1;
             } else {
-              a = s; ga = gs;
+              a = s;
+              ga = gs;
               if (last == 1) gb *= 0.5;
               last = 1;
             }
           }
-          if (b < best_s || best_i < 0) { best_s = b; best_i = i; }
+          if (b < best_s || best_i < 0) {
+            best_s = b;
+            best_i = i;
+          }
         }
         ev = best_i;
         s_hi = best_s;
       }
     }
-    const double t_new = (ev >= 0) ? (s_hi >= 1.0 ? t + h : t + s_hi * h)
-                                   : (hits_stop ? t_stop : t + h);
+    const double t_new =
+        (ev >= 0) ? (s_hi >= 1.0 ? t + h : t + s_hi * h) : (hits_stop ? t_stop : t + h);
     if constexpr (detail_dp5::has_dense_hook<Obs, Dopri5Dense<State>>::value)
       obs.dense(dense, ev >= 0 ? std::min(s_hi, 1.0) : 1.0);
     // Output samples in (t, t_new]. At a time stop the system changes its input (a new ZOH
@@ -338,7 +347,10 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     log_err_prev = std::max(log_en, std::log(1e-4));
     const double h_next = h * fac;
     if (ev >= 0) {
-      if (s_hi >= 1.0) x = y1; else dense.eval(s_hi, x);
+      if (s_hi >= 1.0)
+        x = y1;
+      else
+        dense.eval(s_hi, x);
       t = t_new;
       const int old_mode = mode;
       mode = sys.mode_after(ev, mode);

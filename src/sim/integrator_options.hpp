@@ -9,12 +9,12 @@
 namespace gts {
 
 struct IntegratorOptions {
-  double rtol = 1e-8;        // relative tolerance per component                 [-]
-  double atol = 1e-10;       // absolute tolerance per component           [state units]
-  double h_init = 0.0;       // first step; 0 → Hairer's automatic guess           [s]
-  double h_min = 1e-14;      // step-size underflow below max(h_min, 16 ε |t|)      [s]
+  double rtol = 1e-8;    // relative tolerance per component                 [-]
+  double atol = 1e-10;   // absolute tolerance per component           [state units]
+  double h_init = 0.0;   // first step; 0 → Hairer's automatic guess           [s]
+  double h_min = 1e-14;  // step-size underflow below max(h_min, 16 ε |t|)      [s]
   double h_max = std::numeric_limits<double>::infinity();  // step cap             [s]
-  long max_steps = 5'000'000;  // budget of attempted steps
+  long max_steps = 5'000'000;                              // budget of attempted steps
   double event_tol = 1e-13;  // event times located to this width                  [s]
   int event_probes = 4;      // interior dense-output probes per step (double crossings)
   double output_dt = 1e-3;   // trajectory sampling interval (dense output)        [s]
@@ -26,7 +26,7 @@ struct IntegratorOptions {
 struct IntegratorStats {
   Status status = Status::ok;
   std::string message;
-  double t_end = 0.0;        // time reached
+  double t_end = 0.0;  // time reached
   long steps_accepted = 0;
   long steps_rejected = 0;
   long rhs_evals = 0;

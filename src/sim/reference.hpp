@@ -10,9 +10,9 @@ struct Reference {
   enum class Type { step, square, sine, ramp, pwl };
   Type type = Type::step;
   // step: r = initial for t < time, value after.
-  double value = 2.0;      // step level                               [rad]
-  double initial = 0.0;    // step level before `time`                 [rad]
-  double time = 0.0;       // step time (0: r = value from the start)  [s]
+  double value = 2.0;    // step level                               [rad]
+  double initial = 0.0;  // step level before `time`                 [rad]
+  double time = 0.0;     // step time (0: r = value from the start)  [s]
   // square: r = offset ± amplitude, starting high at `time`, period `period`.
   // sine:   r = offset + amplitude sin(2π frequency (t - time) + phase).
   // ramp:   r = offset + slope·max(0, t - time).
@@ -24,7 +24,7 @@ struct Reference {
   double slope = 0.1;      // [rad/s]
   // pwl: breakpoints (t_i, r_i), t strictly increasing; held constant outside.
   std::vector<double> pwl_t, pwl_r;
-  std::string source;      // file the pwl came from (for messages)
+  std::string source;  // file the pwl came from (for messages)
 
   double operator()(double t) const;
   // Left limit r(t⁻): differs from r(t) only at a jump (step, square-wave edges).

@@ -53,11 +53,11 @@
 namespace gts {
 
 struct EventStepOptions {
-  double root_tol = 1e-13;    // crossing fraction located to root_tol·h              [-]
-  int max_root_iter = 60;     // safeguarded Newton iterations per crossing
-  int max_crossings = 8;      // switches per step before the chattering fallback
-  double min_substep = 1e-10; // crossings closer than this·h are taken at the point  [-]
-  int max_halvings = 30;      // search for an inside point after entering a mode
+  double root_tol = 1e-13;     // crossing fraction located to root_tol·h              [-]
+  int max_root_iter = 60;      // safeguarded Newton iterations per crossing
+  int max_crossings = 8;       // switches per step before the chattering fallback
+  double min_substep = 1e-10;  // crossings closer than this·h are taken at the point  [-]
+  int max_halvings = 30;       // search for an inside point after entering a mode
 };
 
 struct EventStepStats {
@@ -122,18 +122,17 @@ inline Contact mode_after_exit(Contact mode, int which) {
 // One step x(t) → x(t + h) in hybrid mode `mode` (updated to the mode at t + h).
 // `on_crossing(t_c, from, to)` is called at each switch (t_c its double time).
 template <class T, int N, class Sys, class OnCrossing>
-void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double h,
-                     Contact& mode, const EventStepOptions& o, EventStepStats* stats,
-                     OnCrossing&& on_crossing) {
+void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double h, Contact& mode,
+                     const EventStepOptions& o, EventStepStats* stats, OnCrossing&& on_crossing) {
   using State = Eigen::Matrix<T, N, 1>;
   using namespace detail_rk4e;
   EventStepStats local;
   EventStepStats& st = stats ? *stats : local;
   ++st.steps;
   State k1, trial, xs, dxs;
-  T rem = T(h);     // rest of the step (carries ds/dp once a crossing has been taken)
-  double tc = t;    // current time (double value)
-  T tcT = T(t);     // current time in T (carries −ds/dp of the rest after a crossing)
+  T rem = T(h);   // rest of the step (carries ds/dp once a crossing has been taken)
+  double tc = t;  // current time (double value)
+  T tcT = T(t);   // current time in T (carries −ds/dp of the rest after a crossing)
   int switches = 0;
   for (;;) {
     const double remv = value_of(rem);
@@ -141,13 +140,11 @@ void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double
     sys.rhs(tcT, x, mode, k1);
     if (switches >= o.max_crossings) {  // chattering fallback: no more splitting
       ++st.chatter_fallbacks;
-      mode = contact_of(value_of(sys.theta(x)), value_of(sys.alpha_l()),
-                        value_of(sys.alpha_r()));
+      mode = contact_of(value_of(sys.theta(x)), value_of(sys.alpha_l()), value_of(sys.alpha_r()));
       sys.rhs(tcT, x, mode, k1);
       locked_step<T, N>(sys, tcT, x, k1, rem, mode, trial);
       x = trial;
-      mode = contact_of(value_of(sys.theta(x)), value_of(sys.alpha_l()),
-                        value_of(sys.alpha_r()));
+      mode = contact_of(value_of(sys.theta(x)), value_of(sys.alpha_l()), value_of(sys.alpha_r()));
       return;
     }
     locked_step<T, N>(sys, tcT, x, k1, rem, mode, trial);
@@ -278,8 +275,8 @@ void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double
 }
 
 template <class T, int N, class Sys>
-void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double h,
-                     Contact& mode, const EventStepOptions& o = EventStepOptions(),
+void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double h, Contact& mode,
+                     const EventStepOptions& o = EventStepOptions(),
                      EventStepStats* stats = nullptr) {
   rk4_events_step<T, N>(sys, t, x, h, mode, o, stats, [](double, Contact, Contact) {});
 }

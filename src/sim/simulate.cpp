@@ -44,7 +44,8 @@ struct Recorder {
     // The torque at the step's midpoint too: the peak between step ends then depends little
     // on the output grid (a tune's coarse grid and gts simulate's 1 ms grid agree).
     d.eval(0.5 * s_end, mid);
-    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.torque(d.t0 + 0.5 * s_end * d.h, mid)));
+    tr.torque_peak_all_steps =
+        std::max(tr.torque_peak_all_steps, std::abs(loop.torque(d.t0 + 0.5 * s_end * d.h, mid)));
   }
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();
@@ -78,9 +79,9 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   const double h = pb.rk4_dt;
   const long n = long(std::ceil(pb.t_final / h - 1e-9));
   const long out_every = std::max(1L, long(std::llround(pb.integrator.output_dt / h)));
-  const long hold_every =
-      pb.controller.sample_time > 0 ? std::max(1L, long(std::llround(pb.controller.sample_time / h)))
-                                    : 0;
+  const long hold_every = pb.controller.sample_time > 0
+                              ? std::max(1L, long(std::llround(pb.controller.sample_time / h)))
+                              : 0;
   bool singular = false;
   double held = 0.0;
   double t_step0 = 0.0, t_step_end = 0.0;  // the current step [t_step0, t_step_end]
@@ -92,12 +93,11 @@ SimulationResult simulate_rk4(const SimulationProblem& pb) {
   // reference jump belongs to the old level. Recorded and sampled values use r(t).
   auto law = [&](double t, const LoopState<double>& X) { return law_r(pb.reference(t), X); };
   auto f = [&](double t, const LoopState<double>& X, LoopState<double>& dX) {
-    const double r =
-        t > t_step0 + 0.75 * h ? pb.reference.left_limit(t_step_end) : pb.reference(t);
+    const double r = t > t_step0 + 0.75 * h ? pb.reference.left_limit(t_step_end) : pb.reference(t);
     const double tau = hold_every ? held : law_r(r, X);
     const double th = X[2] - pb.plant.N0 * X[0];
-    dX = closed_loop_rhs_given(X, tau, transmission_torque(th, pb.plant, pb.plant_model),
-                               pb.plant, pb.controller);
+    dX = closed_loop_rhs_given(X, tau, transmission_torque(th, pb.plant, pb.plant_model), pb.plant,
+                               pb.controller);
   };
   LoopState<double> X = initial_loop_state(pb);
   // The last row holds what is in force up to the end: r(t_final⁻), the last held value.
@@ -200,8 +200,9 @@ SimulationResult simulate(const SimulationProblem& pb) {
     while (keep < tr.t.size() && std::isfinite(tr.tau[keep])) ++keep;
     std::ostringstream os;
     if (keep < tr.t.size()) {
-      os << "feedback-linearising law: the torque is not finite (" << tr.tau[keep] << ") at t = "
-         << tr.t[keep] << " s although iota is fine: the gains are out of range (check "
+      os << "feedback-linearising law: the torque is not finite (" << tr.tau[keep]
+         << ") at t = " << tr.t[keep]
+         << " s although iota is fine: the gains are out of range (check "
          << "controller.poles / k, k_g)";
       tr.t.resize(keep);
       tr.ref.resize(keep);

@@ -18,7 +18,7 @@ enum class IntegrationMethod {
 
 struct SimulationProblem {
   PlantParams plant;
-  PlantModel plant_model;            // hard (true plant) or smooth (design model)
+  PlantModel plant_model;  // hard (true plant) or smooth (design model)
   // Plant parameters the controller's law is computed with (its model of the plant).
   // Unset: the law knows the plant exactly. Set: model mismatch, e.g. a law designed on
   // the nominal plant running on a worn one (robust tuning, src/tune).
@@ -26,10 +26,10 @@ struct SimulationProblem {
   ControllerSpec controller;
   Reference reference;
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m] (paper, Sec. IV)
-  double t_final = 10.0;             // horizon [s]
+  double t_final = 10.0;                       // horizon [s]
   IntegratorOptions integrator;
   IntegrationMethod method = IntegrationMethod::dopri5;
-  double rk4_dt = 1e-4;              // RK4 step [s]
+  double rk4_dt = 1e-4;  // RK4 step [s]
 };
 
 // A located change of contact (deadzone mode switch).
@@ -53,14 +53,14 @@ struct ContactEvent {
 // torque_peak_all_steps (and the torque_peak metric) is the max of |tau| over these
 // samples, the integrator's step ends and (DOPRI5) step midpoints, with the same convention.
 struct Trajectory {
-  std::vector<double> t, ref, tau;            // samples on the output grid
+  std::vector<double> t, ref, tau;  // samples on the output grid
   std::vector<LoopState<double>> x;
   std::vector<ContactEvent> events;
   // θ_l over every accepted step as a polynomial (sim/load_segment.hpp): the exact
   // finite-time metrics (window errors, settling, time to rest) need no output grid.
   std::vector<LoadSegment> y_segments;
   bool has_observer = false;
-  double torque_peak_all_steps = 0.0;         // max |τ| over samples, step ends and midpoints
+  double torque_peak_all_steps = 0.0;  // max |τ| over samples, step ends and midpoints
   double theta(size_t i, double N0) const { return x[i][2] - N0 * x[i][0]; }
 };
 

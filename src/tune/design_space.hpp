@@ -33,7 +33,7 @@ struct Bounds {
 struct PoleGroup {
   enum class Kind { real, complex };
   Kind kind = Kind::real;
-  int multiplicity = 1;   // real groups: number of coincident poles (1..4)
+  int multiplicity = 1;       // real groups: number of coincident poles (1..4)
   Bounds rate{1.0, 10.0};     // real: a, the pole is -a                     [1/s]
   Bounds omega_n{1.0, 10.0};  // complex: natural frequency                  [rad/s]
   Bounds zeta{0.3, 1.5};      // complex: damping ratio                       [-]

@@ -74,7 +74,8 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   se.name = s.name;
   SimulationProblem pb = scenario_problem(p, s, d);
   if (p.solver.eval_output_dt > 0)
-    pb.integrator.output_dt = std::max(pb.integrator.output_dt, std::min(p.solver.eval_output_dt, p.t_final));
+    pb.integrator.output_dt =
+        std::max(pb.integrator.output_dt, std::min(p.solver.eval_output_dt, p.t_final));
   const SimulationResult res = simulate(pb);
   MetricsOptions mo;
   mo.settling_band = p.settling_band;
@@ -96,7 +97,8 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   se.window_error = window_error(segs, p.reference, w[0], w[1]).value_or(kInf);
   const auto y_at = load_at(segs, p.error_time.value_or(p.t_final));
   se.error_at = y_at ? std::abs(p.reference - *y_at) : kInf;
-  const auto t_rest = tr.x.empty() ? std::nullopt : last_time_outside(segs, tr.x.back()[0], p.rest_tol);
+  const auto t_rest =
+      tr.x.empty() ? std::nullopt : last_time_outside(segs, tr.x.back()[0], p.rest_tol);
   se.time_to_rest = t_rest ? *t_rest : 2.0 * p.t_final;
   if (res.stats.status != Status::ok) se.window_error = se.error_at = kInf;
   se.tail_motion = 0.0;
@@ -106,8 +108,8 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
     const double y_end = tr.x.back()[0], th_end = tr.theta(tr.t.size() - 1, N0);
     for (size_t i = 0; i < tr.t.size(); ++i)
       if (tr.t[i] >= p.t_final - p.tail_window)
-        se.tail_motion = std::max(se.tail_motion, std::hypot(tr.x[i][0] - y_end,
-                                                             (tr.theta(i, N0) - th_end) / N0));
+        se.tail_motion = std::max(se.tail_motion,
+                                  std::hypot(tr.x[i][0] - y_end, (tr.theta(i, N0) - th_end) / N0));
   }
   // Rest analysis on the θ grid over this plant's gap.
   const double sig = decay_limit(p);
@@ -119,9 +121,9 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   const double N_lo = p.contact_lo * kmax, N_hi = p.contact_hi * kmax;
   const int n = std::max(2, p.solver.theta_grid);
   for (int j = 0; j < n; ++j) {
-    const RestPoint<double> rp =
-        rest_point<double>(gap_point(s.plant, j, n), p.reference, s.plant, p.plant, pb.controller, cp,
-                           rest_theta_step(s.plant, p.plant, std::pow(10.0, p.design.log10_rho().hi)));
+    const RestPoint<double> rp = rest_point<double>(
+        gap_point(s.plant, j, n), p.reference, s.plant, p.plant, pb.controller, cp,
+        rest_theta_step(s.plant, p.plant, std::pow(10.0, p.design.log10_rho().hi)));
     if (rp.singular || !std::isfinite(rp.error)) {
       if (status == Status::ok) {
         status = Status::controller_singular;
@@ -152,18 +154,30 @@ double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_fina
     case TuneMetric::steady_state_error_worst:
       return mt.steady_state_error_worst ? std::max(*mt.steady_state_error_worst, se.ss_error_grid)
                                          : kInf;
-    case TuneMetric::final_error: return std::abs(mt.final_error);
-    case TuneMetric::torque_peak: return mt.torque_peak;
-    case TuneMetric::settling_time: return mt.settling_time ? *mt.settling_time : 2.0 * t_final;
-    case TuneMetric::overshoot: return mt.overshoot ? *mt.overshoot : 0.0;
-    case TuneMetric::iae: return mt.iae;
-    case TuneMetric::impacts: return double(mt.contact_switches);
-    case TuneMetric::rest_decay_rate: return se.rest_decay_rate;
-    case TuneMetric::tail_motion: return se.tail_motion;
-    case TuneMetric::contact_decay_rate: return se.contact_decay_rate;
-    case TuneMetric::window_error: return se.window_error;
-    case TuneMetric::error_at: return se.error_at;
-    case TuneMetric::time_to_rest: return se.time_to_rest;
+    case TuneMetric::final_error:
+      return std::abs(mt.final_error);
+    case TuneMetric::torque_peak:
+      return mt.torque_peak;
+    case TuneMetric::settling_time:
+      return mt.settling_time ? *mt.settling_time : 2.0 * t_final;
+    case TuneMetric::overshoot:
+      return mt.overshoot ? *mt.overshoot : 0.0;
+    case TuneMetric::iae:
+      return mt.iae;
+    case TuneMetric::impacts:
+      return double(mt.contact_switches);
+    case TuneMetric::rest_decay_rate:
+      return se.rest_decay_rate;
+    case TuneMetric::tail_motion:
+      return se.tail_motion;
+    case TuneMetric::contact_decay_rate:
+      return se.contact_decay_rate;
+    case TuneMetric::window_error:
+      return se.window_error;
+    case TuneMetric::error_at:
+      return se.error_at;
+    case TuneMetric::time_to_rest:
+      return se.time_to_rest;
     case TuneMetric::rest_time_constant:
       return se.rest_decay_rate > 0 ? 1.0 / se.rest_decay_rate : kInf;
   }
@@ -261,7 +275,8 @@ void resolve_baseline_limits(TuneProblem& p) {
     if (!(c.vs_baseline > 0)) continue;
     c.scenario_limits.clear();
     for (const auto& se : b.scenarios)
-      c.scenario_limits.push_back(std::max(c.at_least, c.vs_baseline * scenario_metric(se, c.metric, p.t_final)));
+      c.scenario_limits.push_back(
+          std::max(c.at_least, c.vs_baseline * scenario_metric(se, c.metric, p.t_final)));
     double lo = kInf;
     for (double l : c.scenario_limits) lo = std::min(lo, l);
     c.limit = lo;  // the tightest, for scaling and display
@@ -269,8 +284,9 @@ void resolve_baseline_limits(TuneProblem& p) {
 }
 
 double constraint_tolerance(const TuneProblem& p, const Constraint& c) {
-  const double scale = c.metric == TuneMetric::contact_decay_rate ? contact_rate_scale(c.limit)
-                                                                  : std::max(std::abs(c.limit), 1e-12);
+  const double scale = c.metric == TuneMetric::contact_decay_rate
+                           ? contact_rate_scale(c.limit)
+                           : std::max(std::abs(c.limit), 1e-12);
   return p.solver.feasibility_tol * scale;
 }
 
@@ -294,8 +310,9 @@ RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, d
     const size_t n = tr.t.size();
     for (size_t i = 0; i < n; ++i)
       if (tr.t[i] >= 0.7 * t_final)
-        rc.tail_motion = std::max(rc.tail_motion, std::hypot(tr.x[i][0] - tr.x[n - 1][0],
-                                                             (tr.theta(i, N0) - tr.theta(n - 1, N0)) / N0));
+        rc.tail_motion = std::max(
+            rc.tail_motion,
+            std::hypot(tr.x[i][0] - tr.x[n - 1][0], (tr.theta(i, N0) - tr.theta(n - 1, N0)) / N0));
   }
   rc.inside = rc.status == Status::ok &&
               std::abs(rc.final_error) <= rc.steady_state_error_worst * (1.0 + 1e-3);

@@ -16,34 +16,34 @@ namespace gts::tune {
 
 struct ScenarioEvaluation {
   std::string name;
-  Metrics metrics;              // compute_metrics of the simulated run
-  double ss_error_grid = 0.0;   // max |e(θ_j)| on the θ grid used by the solvers   [rad]
-  double rest_decay_rate = 0.0; // min over the θ grid of σ(θ)                       [1/s]
-  double routh_d = 0.0;         // min over θ of the Routh margin d - 2σ_min (σ_min of the constraint)
-  double routh_q = 0.0;         // min over θ of σ_min² - dσ_min + q
-  double settle_excess = 0.0;   // max |y - r| - band over t ≥ settling limit          [rad]
-  double tail_motion = 0.0;     // max |y(t) - y(t_final)| over the tail window          [rad]
+  Metrics metrics;               // compute_metrics of the simulated run
+  double ss_error_grid = 0.0;    // max |e(θ_j)| on the θ grid used by the solvers   [rad]
+  double rest_decay_rate = 0.0;  // min over the θ grid of σ(θ)                       [1/s]
+  double routh_d = 0.0;  // min over θ of the Routh margin d - 2σ_min (σ_min of the constraint)
+  double routh_q = 0.0;  // min over θ of σ_min² - dσ_min + q
+  double settle_excess = 0.0;       // max |y - r| - band over t ≥ settling limit          [rad]
+  double tail_motion = 0.0;         // max |y(t) - y(t_final)| over the tail window          [rad]
   double contact_decay_rate = 0.0;  // min over the θ grid (analysis/contact_stability.hpp)    [1/s]
-  double window_error = 0.0;    // max |r - y| over error_window(p), exact (dense output)   [rad]
-  double error_at = 0.0;        // |r - y(error_time)|                                     [rad]
-  double time_to_rest = 0.0;    // last time |y - y(t_final)| > rest_tol (2 t_final: moving) [s]
+  double window_error = 0.0;  // max |r - y| over error_window(p), exact (dense output)   [rad]
+  double error_at = 0.0;      // |r - y(error_time)|                                     [rad]
+  double time_to_rest = 0.0;  // last time |y - y(t_final)| > rest_tol (2 t_final: moving) [s]
 };
 
 struct DesignEvaluation {
   Design design;
-  Status status = Status::ok;   // first non-ok status of a scenario (singular law, ...)
+  Status status = Status::ok;  // first non-ok status of a scenario (singular law, ...)
   std::string message;
   std::vector<ScenarioEvaluation> scenarios;
   std::array<double, kNumTuneMetrics> worst{};  // worst case of each metric over scenarios
-  bool settled = true;          // every scenario settles within the horizon
-  double objective = 0.0;       // Σ w_j worst_j
+  bool settled = true;                          // every scenario settles within the horizon
+  double objective = 0.0;                       // Σ w_j worst_j
   std::vector<double> g;        // scaled constraint functions (≤ 0: met), one per constraint
                                 // (two for rest_decay_rate)
   std::vector<double> margins;  // per constraint: limit - value (upper) or value - limit, SI
   std::vector<double> constraint_values;  // per constraint: its worst case over the scenarios
                                           // it applies to (Constraint::starts)
-  double violation = 0.0;       // Σ max(0, g) (infinite when the simulation failed)
-  bool feasible = false;        // every constraint met within feasibility_tol of its limit
+  double violation = 0.0;                 // Σ max(0, g) (infinite when the simulation failed)
+  bool feasible = false;  // every constraint met within feasibility_tol of its limit
   double metric(TuneMetric m) const { return worst[size_t(m)]; }
 };
 
@@ -76,13 +76,13 @@ double constraint_tolerance(const TuneProblem& p, const Constraint& c);
 // equilibrium set? (A small equilibrium set can be left by a coasting load: the loop then
 // hunts, a limit cycle, and the steady-state error is never reached.)
 struct RestCheck {
-  double t_final = 0.0;          // [s]
+  double t_final = 0.0;  // [s]
   Status status = Status::ok;
-  double final_error = 0.0;      // r - y(t_final)                                  [rad]
-  double tail_motion = 0.0;      // over the last 30 % of the long run               [rad]
-  bool limit_cycle = false;      // analysis/metrics.hpp detector on the long run
+  double final_error = 0.0;               // r - y(t_final)                                  [rad]
+  double tail_motion = 0.0;               // over the last 30 % of the long run               [rad]
+  bool limit_cycle = false;               // analysis/metrics.hpp detector on the long run
   double steady_state_error_worst = 0.0;  // the equilibrium set's bound              [rad]
-  bool inside = false;           // |final_error| ≤ steady_state_error_worst (1e-3 slack)
+  bool inside = false;                    // |final_error| ≤ steady_state_error_worst (1e-3 slack)
 };
 RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, double t_final);
 

@@ -24,7 +24,7 @@ double chi2_95(int n);
 
 // `count` plants on the 95 % boundary (seeded). Throws InputError (naming `where`) when the
 // covariance is not positive definite or a drawn plant is not physical (a gap below zero).
-std::vector<PlantParams> identified_plants(const IdentifiedUncertainty& u, int count, unsigned long seed,
-                                           const std::string& where);
+std::vector<PlantParams> identified_plants(const IdentifiedUncertainty& u, int count,
+                                           unsigned long seed, const std::string& where);
 
 }  // namespace gts::tune

@@ -16,8 +16,8 @@ bool lagrangian_value(const SmoothNlp& nlp, const double* x, double sigma, const
   return std::isfinite(l);
 }
 
-bool lagrangian_gradient(const SmoothNlp& nlp, const double* x, double sigma,
-                         const double* lambda, double* grad) {
+bool lagrangian_gradient(const SmoothNlp& nlp, const double* x, double sigma, const double* lambda,
+                         double* grad) {
   const int n = nlp.n(), m = nlp.m();
   double f = 0.0;
   std::vector<double> g(static_cast<size_t>(m)), jac(static_cast<size_t>(m) * size_t(n));
@@ -48,7 +48,8 @@ bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
     xs[size_t(j)] = xm;
     if (!lagrangian_gradient(nlp, xs.data(), sigma, lambda, gm.data())) return false;
     xs[size_t(j)] = x[j];
-    for (int i = 0; i < n; ++i) full[size_t(i) * nn + size_t(j)] = (gp[size_t(i)] - gm[size_t(i)]) / span;
+    for (int i = 0; i < n; ++i)
+      full[size_t(i) * nn + size_t(j)] = (gp[size_t(i)] - gm[size_t(i)]) / span;
   }
   for (int i = 0; i < n; ++i)
     for (int j = 0; j <= i; ++j)

@@ -30,8 +30,8 @@ bool lagrangian_value(const SmoothNlp& nlp, const double* x, double sigma, const
                       double& value);
 
 // ∇L(x) (size n). False when the NLP cannot be evaluated at x.
-bool lagrangian_gradient(const SmoothNlp& nlp, const double* x, double sigma,
-                         const double* lambda, double* grad);
+bool lagrangian_gradient(const SmoothNlp& nlp, const double* x, double sigma, const double* lambda,
+                         double* grad);
 
 // The dense lower triangle of ∇²L(x), packed by rows: entry (i, j), j ≤ i, at i(i+1)/2 + j
 // (the order of Ipopt's sparsity pattern in the adapter). False when any evaluation fails.

@@ -30,10 +30,10 @@ namespace gts::tune {
 
 template <class T>
 struct SampledRun {
-  std::vector<double> t;          // sample times: every `sample_every` steps and t_final [s]
-  std::vector<T> y, theta, tau;   // θ_l, θ = θ_m - N0 θ_l (plant's N0), τ at the samples
-  bool singular = false;          // the law could not be evaluated somewhere
-  bool finite = true;             // the state stayed finite
+  std::vector<double> t;         // sample times: every `sample_every` steps and t_final [s]
+  std::vector<T> y, theta, tau;  // θ_l, θ = θ_m - N0 θ_l (plant's N0), τ at the samples
+  bool singular = false;         // the law could not be evaluated somewhere
+  bool finite = true;            // the state stayed finite
 };
 
 // The closed-loop right-hand side with the law on `law` and the plant on `plant`. Flattened:

@@ -35,12 +35,15 @@ std::vector<double> objective_references(const TuneProblem& p) {
   return refs;
 }
 
-SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs) : p_(p), refs_(std::move(refs)) {
+SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs)
+    : p_(p), refs_(std::move(refs)) {
   n_design_ = p.design.num_free();
   n_epi_ = int(p.objective.size());
   if (n() > kMaxVars)
-    throw InputError("design: " + std::to_string(n()) + " variables (free design variables + one per "
-                     "objective term); the Ipopt adapter handles at most " + std::to_string(kMaxVars));
+    throw InputError("design: " + std::to_string(n()) +
+                     " variables (free design variables + one per "
+                     "objective term); the Ipopt adapter handles at most " +
+                     std::to_string(kMaxVars));
   sample_every_ = std::max(1L, long(std::llround(p.solver.sample_dt / p.solver.rk4_dt)));
   const long nsteps = std::max(1L, long(std::llround(p.t_final / p.solver.rk4_dt)));
   for (long i = 0; i <= nsteps; ++i)
@@ -56,22 +59,33 @@ SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs) : p_(p), re
   int rows = 0;
   auto rows_of = [&](TuneMetric m) {
     switch (m) {
-      case TuneMetric::steady_state_error_worst: return 2 * nth;
-      case TuneMetric::final_error: return 1;
-      case TuneMetric::torque_peak: return ns;
-      case TuneMetric::overshoot: return ns;
-      case TuneMetric::iae: return 1;
-      case TuneMetric::settling_time: return n_settle;
-      case TuneMetric::tail_motion: return n_tail;
-      case TuneMetric::rest_decay_rate: return 2 * nth;
-      case TuneMetric::contact_decay_rate: return nth;
+      case TuneMetric::steady_state_error_worst:
+        return 2 * nth;
+      case TuneMetric::final_error:
+        return 1;
+      case TuneMetric::torque_peak:
+        return ns;
+      case TuneMetric::overshoot:
+        return ns;
+      case TuneMetric::iae:
+        return 1;
+      case TuneMetric::settling_time:
+        return n_settle;
+      case TuneMetric::tail_motion:
+        return n_tail;
+      case TuneMetric::rest_decay_rate:
+        return 2 * nth;
+      case TuneMetric::contact_decay_rate:
+        return nth;
       case TuneMetric::impacts:
-        throw InputError("constraints.impacts: the impact count is not differentiable; use solver nlopt");
+        throw InputError(
+            "constraints.impacts: the impact count is not differentiable; use solver nlopt");
       case TuneMetric::window_error:
       case TuneMetric::error_at:
       case TuneMetric::time_to_rest:
       case TuneMetric::rest_time_constant:  // rejected by validate() (smooth_program_lacks)
-        throw InputError(std::string(to_string(m)) + ": not in the smooth program; use solver nlopt "
+        throw InputError(std::string(to_string(m)) +
+                         ": not in the smooth program; use solver nlopt "
                          "with a derivative-free local stage and no polish");
     }
     return 0;
@@ -143,9 +157,10 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
     auto iae = [&]() {
       T sum(0.0);
       for (size_t i = 0; i < ns; ++i) {
-        const double w = (i == 0 ? run.t[1] - run.t[0]
+        const double w = (i == 0        ? run.t[1] - run.t[0]
                           : i + 1 == ns ? run.t[i] - run.t[i - 1]
-                                        : run.t[i + 1] - run.t[i - 1]) * 0.5;
+                                        : run.t[i + 1] - run.t[i - 1]) *
+                         0.5;
         const T e = T(r) - run.y[i];
         sum += w * (sqrt(e * e + T(kIaeEps * kIaeEps)) - T(kIaeEps));
       }
@@ -184,7 +199,8 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
           break;
         case TuneMetric::overshoot:
           for (size_t i = 0; i < ns; ++i) {
-            const T o = step_metrics ? (run.y[i] - r) * (100.0 * sgn / (std::abs(delta) * ref)) : T(0.0);
+            const T o =
+                step_metrics ? (run.y[i] - r) * (100.0 * sgn / (std::abs(delta) * ref)) : T(0.0);
             note(o);
             g.push_back(o - b);
           }
@@ -195,7 +211,8 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
           g.push_back(v - b);
           break;
         }
-        default: break;
+        default:
+          break;
       }
     };
     for (size_t j = 0; j < p.objective.size(); ++j)
@@ -236,7 +253,8 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
           }
           break;
         }
-        default: rows(cn.metric, L, T(1.0), nullptr);
+        default:
+          rows(cn.metric, L, T(1.0), nullptr);
       }
     }
   }

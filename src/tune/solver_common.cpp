@@ -21,8 +21,7 @@ const DesignEvaluation& UnitEvaluator::operator()(const double* u, int n) {
   last_ = evaluate_design(p_, p_.design.decode_unit(last_u_));
   ++evals_;
   tracker_.offer(last_);
-  if (archive_on_)
-    archive_.push_back({last_u_, last_.objective, last_.violation, last_.feasible});
+  if (archive_on_) archive_.push_back({last_u_, last_.objective, last_.violation, last_.feasible});
   return last_;
 }
 

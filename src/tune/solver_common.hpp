@@ -14,29 +14,29 @@
 namespace gts::tune {
 
 struct Progress {
-  std::string stage;         // "global", "local", "ipopt start 2/4", "pareto 3/15 ..."
-  long iteration = 0;        // iteration of this stage
-  long evaluations = 0;      // simulations so far (all stages)
-  double objective = 0.0;    // best feasible objective so far (inf: none yet)
-  double current = 0.0;      // objective of the latest iterate
-  double violation = 0.0;    // constraint violation of the latest iterate (scaled)
-  double elapsed = 0.0;      // wall time since the start [s]
+  std::string stage;       // "global", "local", "ipopt start 2/4", "pareto 3/15 ..."
+  long iteration = 0;      // iteration of this stage
+  long evaluations = 0;    // simulations so far (all stages)
+  double objective = 0.0;  // best feasible objective so far (inf: none yet)
+  double current = 0.0;    // objective of the latest iterate
+  double violation = 0.0;  // constraint violation of the latest iterate (scaled)
+  double elapsed = 0.0;    // wall time since the start [s]
 };
 
 struct SolverControl {
-  std::function<void(const Progress&)> progress;   // one call per iteration (may be empty)
-  const std::atomic<bool>* interrupt = nullptr;    // set (by SIGINT) to stop early
+  std::function<void(const Progress&)> progress;  // one call per iteration (may be empty)
+  const std::atomic<bool>* interrupt = nullptr;   // set (by SIGINT) to stop early
   bool interrupted() const { return interrupt && interrupt->load(); }
 };
 
 struct SolverOutcome {
-  Status status = Status::ok;    // ok, not_converged, infeasible or interrupted
+  Status status = Status::ok;  // ok, not_converged, infeasible or interrupted
   std::string message;
-  std::string solver;            // e.g. "nlopt GN_ISRES + LN_COBYLA"
-  std::vector<double> values;    // best design (all variables, physical units)
+  std::string solver;          // e.g. "nlopt GN_ISRES + LN_COBYLA"
+  std::vector<double> values;  // best design (all variables, physical units)
   long iterations = 0;
-  long evaluations = 0;          // double-precision evaluations (simulations of all scenarios)
-  long gradient_evaluations = 0; // sensitivity (Jet) evaluations
+  long evaluations = 0;           // double-precision evaluations (simulations of all scenarios)
+  long gradient_evaluations = 0;  // sensitivity (Jet) evaluations
 };
 
 // Keeps the best feasible and the least-violating design of every evaluation.

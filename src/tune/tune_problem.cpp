@@ -9,20 +9,34 @@ namespace gts::tune {
 
 const char* to_string(TuneMetric m) {
   switch (m) {
-    case TuneMetric::steady_state_error_worst: return "steady_state_error_worst";
-    case TuneMetric::final_error: return "final_error";
-    case TuneMetric::torque_peak: return "torque_peak";
-    case TuneMetric::settling_time: return "settling_time";
-    case TuneMetric::overshoot: return "overshoot";
-    case TuneMetric::iae: return "iae";
-    case TuneMetric::impacts: return "impacts";
-    case TuneMetric::rest_decay_rate: return "rest_decay_rate";
-    case TuneMetric::tail_motion: return "tail_motion";
-    case TuneMetric::contact_decay_rate: return "contact_decay_rate";
-    case TuneMetric::window_error: return "window_error";
-    case TuneMetric::error_at: return "error_at";
-    case TuneMetric::time_to_rest: return "time_to_rest";
-    case TuneMetric::rest_time_constant: return "rest_time_constant";
+    case TuneMetric::steady_state_error_worst:
+      return "steady_state_error_worst";
+    case TuneMetric::final_error:
+      return "final_error";
+    case TuneMetric::torque_peak:
+      return "torque_peak";
+    case TuneMetric::settling_time:
+      return "settling_time";
+    case TuneMetric::overshoot:
+      return "overshoot";
+    case TuneMetric::iae:
+      return "iae";
+    case TuneMetric::impacts:
+      return "impacts";
+    case TuneMetric::rest_decay_rate:
+      return "rest_decay_rate";
+    case TuneMetric::tail_motion:
+      return "tail_motion";
+    case TuneMetric::contact_decay_rate:
+      return "contact_decay_rate";
+    case TuneMetric::window_error:
+      return "window_error";
+    case TuneMetric::error_at:
+      return "error_at";
+    case TuneMetric::time_to_rest:
+      return "time_to_rest";
+    case TuneMetric::rest_time_constant:
+      return "rest_time_constant";
   }
   return "?";
 }
@@ -38,8 +52,8 @@ bool larger_is_better(TuneMetric m) {
 }
 
 bool smooth_program_lacks(TuneMetric m) {
-  return m == TuneMetric::window_error || m == TuneMetric::error_at || m == TuneMetric::time_to_rest ||
-         m == TuneMetric::rest_time_constant;
+  return m == TuneMetric::window_error || m == TuneMetric::error_at ||
+         m == TuneMetric::time_to_rest || m == TuneMetric::rest_time_constant;
 }
 
 bool Constraint::applies_to(const Scenario& s) const {
@@ -72,7 +86,8 @@ void validate(const TuneProblem& p, const std::string& where) {
     fail("contact_stiffness: need 0 < lo < hi (fractions of max(k_l, k_r))");
   const bool ipopt = p.solver.solver == SolverKind::ipopt;
   // Ipopt, NLopt's gradient-based local stages and its polish run the smooth program.
-  const bool smooth = ipopt || p.solver.polish_algorithm != "none" || p.solver.local_algorithm.rfind("LD_", 0) == 0;
+  const bool smooth =
+      ipopt || p.solver.polish_algorithm != "none" || p.solver.local_algorithm.rfind("LD_", 0) == 0;
   for (const auto& t : p.objective) {
     if (!(t.weight > 0) || !std::isfinite(t.weight))
       fail(std::string("objective.") + to_string(t.metric) + ": weight must be > 0");
@@ -80,14 +95,17 @@ void validate(const TuneProblem& p, const std::string& where) {
         larger_is_better(t.metric))
       fail(std::string("objective.") + to_string(t.metric) +
            ": not available as an objective (use it as a constraint); objectives: "
-           "steady_state_error_worst, final_error, torque_peak, overshoot, iae, window_error, error_at, "
+           "steady_state_error_worst, final_error, torque_peak, overshoot, iae, window_error, "
+           "error_at, "
            "time_to_rest, rest_time_constant");
     if (smooth && smooth_program_lacks(t.metric))
       fail(std::string("objective.") + to_string(t.metric) +
-           ": not in the smooth program of Ipopt and NLopt's LD_ stages (tune/smooth_nlp.hpp); use solver "
+           ": not in the smooth program of Ipopt and NLopt's LD_ stages (tune/smooth_nlp.hpp); use "
+           "solver "
            "nlopt with a derivative-free local_algorithm and polish_algorithm: none");
   }
-  if (p.window && !((*p.window)[0] >= 0 && (*p.window)[1] > (*p.window)[0] && (*p.window)[1] <= p.t_final))
+  if (p.window &&
+      !((*p.window)[0] >= 0 && (*p.window)[1] > (*p.window)[0] && (*p.window)[1] <= p.t_final))
     fail("window: need 0 <= t_a < t_b <= simulation.t_final");
   if (p.error_time && !(*p.error_time >= 0 && *p.error_time <= p.t_final))
     fail("error_time: must be in [0, simulation.t_final]");
@@ -96,8 +114,10 @@ void validate(const TuneProblem& p, const std::string& where) {
   for (const auto& c : p.constraints) {
     const std::string key = std::string("constraints.") + to_string(c.metric);
     if (smooth && (smooth_program_lacks(c.metric) || !c.starts.empty() || c.vs_baseline > 0))
-      fail(key + ": not in the smooth program of Ipopt and NLopt's LD_ stages (this metric, starts: or "
-           "vs_baseline:); use solver nlopt with a derivative-free local_algorithm and polish_algorithm: none");
+      fail(key +
+           ": not in the smooth program of Ipopt and NLopt's LD_ stages (this metric, starts: or "
+           "vs_baseline:); use solver nlopt with a derivative-free local_algorithm and "
+           "polish_algorithm: none");
     if (c.vs_baseline < 0 || !std::isfinite(c.vs_baseline)) fail(key + ": vs_baseline must be > 0");
     for (const auto& st : c.starts) {
       bool found = false;
@@ -108,7 +128,8 @@ void validate(const TuneProblem& p, const std::string& where) {
     if (c.vs_baseline > 0) continue;  // the limits come from the baseline design
     if (!std::isfinite(c.limit)) fail(key + ": limit must be finite");
     if (c.upper == larger_is_better(c.metric))
-      fail(key + (c.upper ? ": only a lower limit (min) makes sense" : ": only an upper limit (max) makes sense"));
+      fail(key + (c.upper ? ": only a lower limit (min) makes sense"
+                          : ": only an upper limit (max) makes sense"));
     if (larger_is_better(c.metric) ? c.limit < 0 : !(c.limit > 0))
       fail(key + ": limit must be > 0 (rest_decay_rate, contact_decay_rate: ≥ 0)");
     if (ipopt && c.metric == TuneMetric::impacts)
@@ -117,9 +138,11 @@ void validate(const TuneProblem& p, const std::string& where) {
       fail(key + ": limit beyond the horizon simulation.t_final");
   }
   const SolverOptions& s = p.solver;
-  if (!(s.feasibility_tol >= 0 && s.feasibility_tol < 0.5)) fail("solver.feasibility_tol must be in [0, 0.5)");
+  if (!(s.feasibility_tol >= 0 && s.feasibility_tol < 0.5))
+    fail("solver.feasibility_tol must be in [0, 0.5)");
   if (s.theta_grid < 2) fail("solver.theta_grid must be ≥ 2");
-  if (s.global_max_evals < 0 || s.local_max_evals < 1) fail("solver: evaluation budgets must be ≥ 1");
+  if (s.global_max_evals < 0 || s.local_max_evals < 1)
+    fail("solver: evaluation budgets must be ≥ 1");
   if (s.multistart < 1) fail("solver.multistart must be ≥ 1");
   if (s.max_iter < 1) fail("solver.max_iter must be ≥ 1");
   if (!(s.rk4_dt > 0) || !(s.sample_dt >= s.rk4_dt))
@@ -127,10 +150,12 @@ void validate(const TuneProblem& p, const std::string& where) {
   if (p.pareto.enabled) {
     if (p.pareto.levels < 2) fail("pareto.levels must be ≥ 2");
     if (ipopt && smooth_program_lacks(p.pareto.metric))
-      fail(std::string("pareto.metric ") + to_string(p.pareto.metric) + ": not in Ipopt's smooth program; use solver nlopt");
+      fail(std::string("pareto.metric ") + to_string(p.pareto.metric) +
+           ": not in Ipopt's smooth program; use solver nlopt");
     if ((p.pareto.torque_min && !(*p.pareto.torque_min > 0)) ||
         (p.pareto.torque_max && !(*p.pareto.torque_max > 0)) ||
-        (p.pareto.torque_min && p.pareto.torque_max && !(*p.pareto.torque_max > *p.pareto.torque_min)))
+        (p.pareto.torque_min && p.pareto.torque_max &&
+         !(*p.pareto.torque_max > *p.pareto.torque_min)))
       fail("pareto: need 0 < torque_min < torque_max");
   }
   if (p.design.variables().empty()) fail("design: no design variables");

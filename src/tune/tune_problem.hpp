@@ -32,10 +32,10 @@ enum class TuneMetric {
   contact_decay_rate,        // slowest decay at rest against any contact stiffness       [1/s]
                              // N ∈ contact_stiffness (no hunting, analysis/contact_stability.hpp)
   // Finite-time accuracy, exact on the integrator's dense output (analysis/finite_time_metrics):
-  window_error,              // max |r - y(t)| over the problem's window [t_a, t_b]          [rad]
-  error_at,                  // |r - y(error_time)|                                        [rad]
-  time_to_rest,              // last time |y - y(t_final)| > rest_tol                       [s]
-  rest_time_constant,        // 1/rest_decay_rate (inf when a rest point does not attract)  [s]
+  window_error,        // max |r - y(t)| over the problem's window [t_a, t_b]          [rad]
+  error_at,            // |r - y(error_time)|                                        [rad]
+  time_to_rest,        // last time |y - y(t_final)| > rest_tol                       [s]
+  rest_time_constant,  // 1/rest_decay_rate (inf when a rest point does not attract)  [s]
 };
 constexpr int kNumTuneMetrics = 14;
 const char* to_string(TuneMetric m);
@@ -46,9 +46,9 @@ bool larger_is_better(TuneMetric m);
 
 struct Scenario {
   std::string name;
-  std::string start;                    // name of its initial state (initial_states), or ""
+  std::string start;  // name of its initial state (initial_states), or ""
 
-  PlantParams plant;                    // the true plant of this scenario
+  PlantParams plant;                           // the true plant of this scenario
   PlantState<double> x0{2.0, 0.5, 10.0, 1.0};  // [θ_l, ω_l, θ_m, ω_m]
 };
 
@@ -59,8 +59,8 @@ struct ObjectiveTerm {
 
 struct Constraint {
   TuneMetric metric = TuneMetric::torque_peak;
-  double limit = 0.0;   // in the metric's unit
-  bool upper = true;    // true: metric ≤ limit; false: metric ≥ limit
+  double limit = 0.0;  // in the metric's unit
+  bool upper = true;   // true: metric ≤ limit; false: metric ≥ limit
   // Only the scenarios whose start (Scenario::start) is listed; empty: every scenario.
   std::vector<std::string> starts;
   // > 0: the limit of each scenario is vs_baseline × the baseline design's value there (e.g.
@@ -89,9 +89,9 @@ const char* to_string(SolverKind s);
 
 struct SolverOptions {
   SolverKind solver = SolverKind::nlopt;
-  unsigned long seed = 1;            // random seed (global stage, multistart points)
-  double feasibility_tol = 1e-3;     // a constraint counts as met within this fraction of its limit
-  int theta_grid = 41;               // equilibrium grid points over each scenario's gap
+  unsigned long seed = 1;         // random seed (global stage, multistart points)
+  double feasibility_tol = 1e-3;  // a constraint counts as met within this fraction of its limit
+  int theta_grid = 41;            // equilibrium grid points over each scenario's gap
   // NLopt: a global stage, then a local one from its best point.
   std::string global_algorithm = "GN_ISRES";  // GN_ISRES, or GN_DIRECT_L/GN_CRS2_LM in AUGLAG
   // LN_COBYLA, or LN_BOBYQA in AUGLAG; or LD_SLSQP / LD_MMA / LD_CCSAQ on the smooth
@@ -99,18 +99,18 @@ struct SolverOptions {
   std::string local_algorithm = "LN_COBYLA";
   long global_max_evals = 1500;
   long local_max_evals = 1500;
-  long population = 0;               // ISRES/CRS population; 0: NLopt's default
-  double xtol_rel = 1e-7;            // local stage stopping tolerance on the unit-box variables
-  double ftol_rel = 1e-9;            // local stage stopping tolerance on the objective
+  long population = 0;     // ISRES/CRS population; 0: NLopt's default
+  double xtol_rel = 1e-7;  // local stage stopping tolerance on the unit-box variables
+  double ftol_rel = 1e-9;  // local stage stopping tolerance on the objective
   // Ipopt: exact gradients by forward sensitivities (fixed-step RK4 on ceres::Jet), multistart.
-  int multistart = 4;                // number of starting points (first: the box centre)
-  int max_iter = 150;                // Ipopt iterations per start
-  double tol = 1e-7;                 // Ipopt tol
-  double rk4_dt = 1e-3;              // RK4 step of the sensitivity simulation         [s]
-  double sample_dt = 5e-3;           // spacing of the per-sample constraints           [s]
-  int print_level = 0;               // Ipopt's own output on stdout (0: none, 5: per iteration)
+  int multistart = 4;                    // number of starting points (first: the box centre)
+  int max_iter = 150;                    // Ipopt iterations per start
+  double tol = 1e-7;                     // Ipopt tol
+  double rk4_dt = 1e-3;                  // RK4 step of the sensitivity simulation         [s]
+  double sample_dt = 5e-3;               // spacing of the per-sample constraints           [s]
+  int print_level = 0;                   // Ipopt's own output on stdout (0: none, 5: per iteration)
   std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
-  double mu_init = 1e-4;             // Ipopt's initial barrier parameter (ipopt_solver.cpp)
+  double mu_init = 1e-4;                 // Ipopt's initial barrier parameter (ipopt_solver.cpp)
   // Ipopt's Hessian of the Lagrangian: exact_fd (central differences of the exact
   // forward-sensitivity gradient, tune/lagrangian_hessian.hpp) | limited_memory (L-BFGS).
   std::string hessian = "limited_memory";
@@ -118,7 +118,7 @@ struct SolverOptions {
   // solves with the design boxed to ±radius (unit box) around the current point. 0: off
   // (one Ipopt solve per start on the whole box).
   double trust_radius = 0.0;
-  int trust_inner_iter = 30;         // Ipopt iterations per trust-region subproblem
+  int trust_inner_iter = 30;  // Ipopt iterations per trust-region subproblem
   // Ipopt's first start: the best point of NLopt's global stage (global_algorithm,
   // global_max_evals, seed), i.e. the hybrid global + gradient-based local scheme.
   bool ipopt_global = false;
@@ -126,7 +126,7 @@ struct SolverOptions {
   // simulation; the best distinct ones start Ipopt (and, with local_starts > 1, NLopt's
   // local runs). 0: none.
   long screen_points = 0;
-  int local_starts = 1;              // NLopt: local runs from the best distinct points seen
+  int local_starts = 1;  // NLopt: local runs from the best distinct points seen
   // NLopt: after the local stage, a gradient-based run (LD_SLSQP, LD_MMA, LD_CCSAQ) on the
   // smooth program from the best feasible design; "none": no polish.
   std::string polish_algorithm = "none";
@@ -157,12 +157,12 @@ struct ParetoOptions {
 struct TuneProblem {
   std::string name = "tune";
   std::string description;
-  PlantParams plant;                 // nominal plant: the law's model
-  std::vector<Scenario> scenarios;   // true plants and initial states (≥ 1)
-  double reference = 2.0;            // constant reference r (step at t = 0)   [rad]
-  double t_final = 10.0;             // horizon                                [s]
-  double settling_band = 0.02;       // |y - r| band of the settling time      [rad]
-  double tail_window = 3.0;          // the tail [t_final - tail_window, t_final] of tail_motion [s]
+  PlantParams plant;                // nominal plant: the law's model
+  std::vector<Scenario> scenarios;  // true plants and initial states (≥ 1)
+  double reference = 2.0;           // constant reference r (step at t = 0)   [rad]
+  double t_final = 10.0;            // horizon                                [s]
+  double settling_band = 0.02;      // |y - r| band of the settling time      [rad]
+  double tail_window = 3.0;         // the tail [t_final - tail_window, t_final] of tail_motion [s]
   // Window [t_a, t_b] of window_error; unset: [settling-time limit (or 0), t_final].
   std::optional<std::array<double, 2>> window;
   std::optional<double> error_time;  // time of error_at; unset: t_final              [s]
@@ -170,7 +170,7 @@ struct TuneProblem {
   // Contact stiffnesses N of contact_decay_rate, as fractions of each scenario plant's
   // max(k_l, k_r) (the describing function of the deadzone lies in [0, max k]).
   double contact_lo = 0.01, contact_hi = 1.0;
-  IntegratorOptions integrator;      // adaptive simulation of every evaluation (DOPRI5)
+  IntegratorOptions integrator;             // adaptive simulation of every evaluation (DOPRI5)
   ControllerType law = ControllerType::fl;  // fl (derived) or fl_printed
   DesignSpace design;
   std::vector<ObjectiveTerm> objective;

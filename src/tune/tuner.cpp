@@ -23,14 +23,15 @@ TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
   BestTracker tracker;
   res.baseline = evaluate_design(fine, baseline_design(p));
   res.solver = p.solver.solver == SolverKind::ipopt ? solve_ipopt(p, control, tracker, start)
-                                                     : solve_nlopt(p, control, tracker, start);
+                                                    : solve_nlopt(p, control, tracker, start);
   if (const DesignEvaluation* b = tracker.best()) {
     // The solvers' evaluation, or the same design again on the output grid.
     res.best = p.solver.eval_output_dt > 0 ? evaluate_design(fine, b->design) : *b;
   } else {
     // Nothing could be evaluated (e.g. interrupted at once): report the starting design.
-    const std::vector<double> v =
-        start ? *start : p.initial_values ? *p.initial_values : p.design.center_values();
+    const std::vector<double> v = start              ? *start
+                                  : p.initial_values ? *p.initial_values
+                                                     : p.design.center_values();
     res.best = evaluate_design(fine, p.design.decode(v));
   }
   res.status = res.solver.status;
@@ -85,8 +86,10 @@ TuneProblem with_torque_limit(const TuneProblem& base, std::optional<double> lim
     if (!(c.metric == m && c.upper)) cs.push_back(c);
   // A rest time constant ≤ T is the rest rate ≥ 1/T, which the smooth program has (its Routh
   // rows); an existing rest_decay_rate limit stays, the tighter one binds.
-  if (limit && m == TuneMetric::rest_time_constant) cs.push_back(Constraint::bound(TuneMetric::rest_decay_rate, 1.0 / *limit, false));
-  else if (limit) cs.push_back(Constraint::bound(m, *limit, true));
+  if (limit && m == TuneMetric::rest_time_constant)
+    cs.push_back(Constraint::bound(TuneMetric::rest_decay_rate, 1.0 / *limit, false));
+  else if (limit)
+    cs.push_back(Constraint::bound(m, *limit, true));
   p.constraints = cs;
   return p;
 }
@@ -153,21 +156,22 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     const double t_hi = out.min_objective.best.metric(base.pareto.metric);
     out.torque_lo = base.pareto.torque_min.value_or(t_lo);
     out.torque_hi = base.pareto.torque_max.value_or(std::max(t_hi, out.torque_lo * (1.0 + 1e-3)));
-    levels = pareto_levels(out.torque_lo, out.torque_hi, base.pareto.levels, base.pareto.log_spacing);
+    levels =
+        pareto_levels(out.torque_lo, out.torque_hi, base.pareto.levels, base.pareto.log_spacing);
     const size_t n = levels.size();
     fwd.assign(n, std::nullopt);
     bwd.assign(n, std::nullopt);
     auto level_tag = [&](size_t i, const char* dir) {
       std::ostringstream tag;
-      tag << "pareto " << dir << " " << i + 1 << "/" << n << " (" << to_string(base.pareto.metric) << " ≤ "
-          << levels[i] << ") ";
+      tag << "pareto " << dir << " " << i + 1 << "/" << n << " (" << to_string(base.pareto.metric)
+          << " ≤ " << levels[i] << ") ";
       return tag.str();
     };
     // 2. Forward sweep from the least-torque design, backward from the right end's design.
     std::vector<double> warm = out.min_torque.best.design.values;
     for (size_t i = 0; i < n && !control.interrupted(); ++i) {
-      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")), warm,
-                         base.pareto.local_max_evals);
+      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")),
+                         warm, base.pareto.local_max_evals);
       out.evaluations += fwd[i]->solver.evaluations;
       if (fwd[i]->best.feasible) warm = fwd[i]->best.design.values;
     }
@@ -179,24 +183,27 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     const bool last = pass + 1 == kMaxPasses;
     for (const auto& r : fwd) {
       if (last || !r || !r->best.feasible) continue;
-      if (r->best.objective < out.min_objective.best.objective * (1.0 - 1e-3) && !base.pareto.torque_max) {
+      if (r->best.objective < out.min_objective.best.objective * (1.0 - 1e-3) &&
+          !base.pareto.torque_max) {
         out.min_objective = *r;
-        out.min_objective.message = "right end found by the forward sweep (better than the payoff run)";
+        out.min_objective.message =
+            "right end found by the forward sweep (better than the payoff run)";
         moved = true;
       }
       if (r->best.metric(base.pareto.metric) <
               out.min_torque.best.metric(base.pareto.metric) * (1.0 - 1e-3) &&
           !base.pareto.torque_min) {
         out.min_torque = *r;
-        out.min_torque.message = "left end found by the forward sweep (less torque than the payoff run)";
+        out.min_torque.message =
+            "left end found by the forward sweep (less torque than the payoff run)";
         moved = true;
       }
     }
     if (moved) continue;
     warm = out.min_objective.best.design.values;
     for (size_t k = n; k-- > 0 && !control.interrupted();) {
-      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")), warm,
-                         base.pareto.local_max_evals);
+      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")),
+                         warm, base.pareto.local_max_evals);
       out.evaluations += bwd[k]->solver.evaluations;
       warm = bwd[k]->best.design.values;
     }

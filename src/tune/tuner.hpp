@@ -31,11 +31,11 @@ TuneResult run_tune(const TuneProblem& p, const SolverControl& control,
 struct ParetoPoint {
   double torque_limit = 0.0;  // ε of this point [N·m]
   TuneResult result;
-  bool dominated = false;     // dropped from the front (or a duplicate of a kept point)
+  bool dominated = false;  // dropped from the front (or a duplicate of a kept point)
 };
 
 struct ParetoResult {
-  Status status = Status::ok;  // interrupted, or ok when at least one point is feasible
+  Status status = Status::ok;       // interrupted, or ok when at least one point is feasible
   std::vector<ParetoPoint> points;  // in increasing torque limit
   // The payoff table: the least torque peak meeting the other constraints (the front's
   // left end) and the optimum of the objective without a torque limit (its right end).
@@ -57,8 +57,8 @@ std::vector<double> pareto_levels(double lo, double hi, int n, bool log_spacing)
 //      than the payoff run, or a smaller torque peak than the least-torque run, that design
 //      becomes the end and the levels are laid out again (at most 3 passes);
 //   2. a forward sweep over the levels from torque_lo up, each warm-started from the
-//      previous level's design (local stage only, pareto.local_max_evals), and a backward sweep from torque_hi down,
-//      each warm-started from the next level's design;
+//      previous level's design (local stage only, pareto.local_max_evals), and a backward sweep
+//      from torque_hi down, each warm-started from the next level's design;
 //   3. each level keeps the best feasible design of the two sweeps and of every smaller
 //      level (feasible there too), so the front's objective cannot increase with ε.
 // Points not feasible, duplicates or dominated in (torque_peak, objective) are marked

@@ -21,7 +21,9 @@ inline ControllerSpec fl_design(double rho, std::vector<std::complex<double>> po
 
 // The roots of s² + 2ζω_n s + ω_n² (ζ ≥ 1: two real poles).
 inline std::vector<std::complex<double>> pole_pair(double wn, double zeta) {
-  if (zeta < 1) return {{-zeta * wn, wn * std::sqrt(1 - zeta * zeta)}, {-zeta * wn, -wn * std::sqrt(1 - zeta * zeta)}};
+  if (zeta < 1)
+    return {{-zeta * wn, wn * std::sqrt(1 - zeta * zeta)},
+            {-zeta * wn, -wn * std::sqrt(1 - zeta * zeta)}};
   const double s = std::sqrt(zeta * zeta - 1);
   return {-wn * (zeta - s), -wn * (zeta + s)};
 }
@@ -31,8 +33,9 @@ inline std::vector<std::complex<double>> pole_pair(double wn, double zeta) {
 // cycle, from other initial states (contact_decay_rate < 0).
 inline ControllerSpec tail_design() {
   return fl_design(2.2211858049604354, {{-2.0086276144134385, 3.3017168880480052},
-                                         {-2.0086276144134385, -3.3017168880480052},
-                                         -1.5493221332831724, -3.322913978886338});
+                                        {-2.0086276144134385, -3.3017168880480052},
+                                        -1.5493221332831724,
+                                        -3.322913978886338});
 }
 
 // A design of similar error stable against every contact stiffness (contact_decay_rate > 0).

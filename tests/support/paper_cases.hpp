@@ -83,16 +83,14 @@ inline BothIntegrators simulate_both(SimulationProblem pb, double rk4_dt) {
 
 inline bool all_finite(const Trajectory& tr) {
   for (size_t i = 0; i < tr.t.size(); ++i)
-    if (!tr.x[i].allFinite() || !std::isfinite(tr.tau[i]) || !std::isfinite(tr.t[i]))
-      return false;
+    if (!tr.x[i].allFinite() || !std::isfinite(tr.tau[i]) || !std::isfinite(tr.t[i])) return false;
   return true;
 }
 
 // n points log-spaced on [a, b] (a, b > 0), both ends included.
 inline std::vector<double> logspace(double a, double b, int n) {
   std::vector<double> v(n);
-  for (int i = 0; i < n; ++i)
-    v[i] = a * std::pow(b / a, n == 1 ? 0.0 : double(i) / double(n - 1));
+  for (int i = 0; i < n; ++i) v[i] = a * std::pow(b / a, n == 1 ? 0.0 : double(i) / double(n - 1));
   return v;
 }
 

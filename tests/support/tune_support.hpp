@@ -10,18 +10,12 @@
 namespace gts::test {
 
 inline std::vector<std::string> short_paper_overrides() {
-  return {"design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]",
-          "design.log10_rho=[-1, 2]",
-          "solver.global_max_evals=300",
-          "solver.local_max_evals=600",
-          "solver.multistart=1",
-          "solver.screen_points=0",
-          "solver.local_starts=1",
+  return {"design.poles=[{type: real, multiplicity: 4, rate: [1, 5]}]", "design.log10_rho=[-1, 2]",
+          "solver.global_max_evals=300", "solver.local_max_evals=600", "solver.multistart=1",
+          "solver.screen_points=0", "solver.local_starts=1",
           // Ipopt: one plain solve per start (tune_paper.yaml's trust region and hybrid start
           // are for the full problem; test_tune_trust_region.cpp sets them itself)
-          "solver.ipopt_global=false",
-          "solver.trust_radius=0",
-          "solver.mu_init=1e-4",
+          "solver.ipopt_global=false", "solver.trust_radius=0", "solver.mu_init=1e-4",
           "solver.max_iter=150"};
 }
 

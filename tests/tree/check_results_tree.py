@@ -4,7 +4,8 @@
 than a summary (64 kB) and no JSON larger than 100 kB, and every relative link of a committed
 Markdown file under results/ (and of the top-level README) reaches a committed file or folder.
 
-    python3 tests/tree/check_results_tree.py [repo]      exit 0 clean, 1 with the failures listed
+    python3 tests/tree/check_results_tree.py [repo]      exit 0 clean, 1 with the failures listed,
+                                                          77 outside a git checkout
 """
 import os
 import re
@@ -22,6 +23,9 @@ def git(repo, *args):
 
 def main():
     repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
+    if subprocess.run(["git", "-C", repo, "rev-parse", "--git-dir"], capture_output=True).returncode:
+        print(f"{repo} is not a git checkout: nothing to check")
+        return 77  # ctest: skipped (SKIP_RETURN_CODE)
     every = [f for f in git(repo, "ls-files", "-z") if f]
     files = [f for f in every if f.startswith("results/") or f == "README.md"]
     tracked = set(every)
