@@ -41,63 +41,132 @@ if(GTS_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# --- core library: model, control, sim, analysis (no solver libraries) -------------
-file(GLOB GTS_CORE_SOURCES CONFIGURE_DEPENDS
-  src/model/*.cpp src/control/*.cpp src/sim/*.cpp src/analysis/*.cpp)
-add_library(gts_core STATIC ${GTS_CORE_SOURCES})
-target_include_directories(gts_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gts_core PUBLIC Eigen3::Eigen)
+# --- the layers (DESIGN.md; README "Where the code lives") -----------------------------
+# One static library per layer of src/, with an explicit source list. Each target links
+# exactly the layers and libraries its files include: PUBLIC when one of its headers does,
+# PRIVATE when only its .cpp files do (ctest link_graph checks this against the #includes,
+# tests/tree/check_link_graph.py). NLopt, Ipopt and Ceres are private to their adapters,
+# except Ceres in identify/, whose headers template on ceres::Jet.
+#   gts_layer(<target> SOURCES <.cpp ...> [PUBLIC <dep ...>] [PRIVATE <dep ...>])
+function(gts_layer target)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${target} STATIC ${L_SOURCES})
+  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
+gts_layer(gts_model
+  SOURCES src/model/plant_params.cpp
+  PUBLIC Eigen3::Eigen)
+gts_layer(gts_control
+  SOURCES src/control/controller.cpp src/control/pole_placement.cpp
+  PUBLIC gts_model Eigen3::Eigen)
+gts_layer(gts_sim
+  SOURCES src/sim/reference.cpp src/sim/simulate.cpp
+  PUBLIC gts_model gts_control Eigen3::Eigen)
+gts_layer(gts_analysis
+  SOURCES
+    src/analysis/claims_at_rest.cpp src/analysis/claims_deadzone.cpp
+    src/analysis/claims_format.cpp src/analysis/claims_linearisation.cpp
+    src/analysis/claims_steady_state.cpp src/analysis/claims_theorem4.cpp
+    src/analysis/edge_response.cpp src/analysis/equilibrium.cpp
+    src/analysis/finite_time_metrics.cpp src/analysis/hunting_check.cpp
+    src/analysis/iota_range.cpp src/analysis/l1_norm.cpp src/analysis/linear_response.cpp
+    src/analysis/metrics.cpp src/analysis/modelling_error.cpp src/analysis/rest_stability.cpp
+    src/analysis/softening_error_sup.cpp src/analysis/theorem4_bounds.cpp
+    src/analysis/theta_search.cpp src/analysis/verification_run.cpp
+    src/analysis/verification_scenarios.cpp
+  PUBLIC gts_model gts_control gts_sim Eigen3::Eigen)
+# model, control, sim and analysis: Eigen only.
+add_library(gts_core INTERFACE)
+target_link_libraries(gts_core INTERFACE gts_model gts_control gts_sim gts_analysis)
+
+# tune: the NLopt and Ipopt adapters (and Ceres' Jets for exact gradients), all private.
+gts_layer(gts_tune
+  SOURCES
+    src/tune/design_space.cpp src/tune/evaluate.cpp src/tune/identified_scenarios.cpp
+    src/tune/ipopt_solver.cpp src/tune/lagrangian_hessian.cpp src/tune/nlopt_solver.cpp
+    src/tune/smooth_nlp.cpp src/tune/solver_common.cpp src/tune/tune_problem.cpp
+    src/tune/tuner.cpp
+  PUBLIC gts_model gts_control gts_sim gts_analysis Eigen3::Eigen
+  PRIVATE NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
+# identify: Ceres (public: its headers template the dynamics on ceres::Jet).
+gts_layer(gts_identify
+  SOURCES
+    src/identify/equation_error.cpp src/identify/experiment.cpp src/identify/identify.cpp
+    src/identify/input_interpolation.cpp src/identify/multiple_shooting.cpp
+    src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
+  PUBLIC gts_model gts_sim Ceres::ceres Eigen3::Eigen)
 
 # --- embedded default problems (problems/*.yaml compiled into the binary) ------------
-file(GLOB GTS_PROBLEM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/problems/*.yaml)
+set(GTS_PROBLEM_FILES
+  problems/identify_paper_pd_sine.yaml problems/identify_stiff_gear_pd_fast_sine.yaml
+  problems/identify_stiff_gear_pd_sine.yaml problems/paper_fl_printed_step_rho20.yaml
+  problems/paper_fl_square_rho2.yaml problems/paper_fl_square_rho20.yaml
+  problems/paper_fl_step_rho2.yaml problems/paper_fl_step_rho20.yaml
+  problems/paper_pd_observer_square.yaml problems/paper_pd_square.yaml
+  problems/paper_pd_step.yaml problems/tune_paper.yaml problems/tune_paper_equilibrium.yaml
+  problems/tune_paper_margins.yaml problems/tune_robust.yaml)
+list(TRANSFORM GTS_PROBLEM_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+string(REPLACE ";" "|" GTS_PROBLEM_FILES_ARG "${GTS_PROBLEM_FILES}")
 set(GTS_EMBED_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_problems.cpp)
 add_custom_command(
   OUTPUT ${GTS_EMBED_CPP}
-  COMMAND ${CMAKE_COMMAND} -DOUT=${GTS_EMBED_CPP} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/problems
+  COMMAND ${CMAKE_COMMAND} -DOUT=${GTS_EMBED_CPP} "-DFILES=${GTS_PROBLEM_FILES_ARG}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_problems.cmake
   DEPENDS ${GTS_PROBLEM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_problems.cmake
-  COMMENT "Embedding problems/*.yaml")
+  COMMENT "Embedding problems/*.yaml"
+  VERBATIM)
 
-# --- io: problem files, CSV, JSON, plots ------------------------------------------------
-file(GLOB GTS_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
-add_library(gts_io STATIC ${GTS_IO_SOURCES} ${GTS_EMBED_CPP})
-target_link_libraries(gts_io PUBLIC gts_core yaml-cpp nlohmann_json::nlohmann_json)
+# io: problem files, CSV, JSON, plots. (Its tuning-problem parser builds tune:: types and
+# its identify-problem parser identify:: ones, so io sits above tune and identify.)
+gts_layer(gts_io
+  SOURCES
+    src/io/bound_json.cpp src/io/csv.cpp src/io/design_file.cpp
+    src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
+    src/io/output_folder.cpp src/io/plot.cpp src/io/problem.cpp src/io/problem_keys.cpp
+    src/io/report.cpp src/io/sensor.cpp src/io/trajectory_io.cpp
+    src/io/tune_problem_file.cpp src/io/tune_report.cpp src/io/yaml_util.cpp
+    ${GTS_EMBED_CPP}
+  PUBLIC gts_model gts_sim gts_analysis gts_tune gts_identify yaml-cpp
+         nlohmann_json::nlohmann_json)
 
-# --- tune (NLopt, Ipopt adapters) and identify (Ceres) layers ----------------------
-# Solver libraries are linked only here; model/control/sim/analysis never see them.
-file(GLOB GTS_TUNE_SOURCES CONFIGURE_DEPENDS src/tune/*.cpp)
-file(GLOB GTS_IDENTIFY_SOURCES CONFIGURE_DEPENDS src/identify/*.cpp)
-set(GTS_LAYERS gts_core gts_io)
-if(GTS_TUNE_SOURCES)
-  add_library(gts_tune STATIC ${GTS_TUNE_SOURCES})
-  target_link_libraries(gts_tune PUBLIC gts_core gts_io NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
-  list(APPEND GTS_LAYERS gts_tune)
-  # The tuning-problem parser (io/tune_problem_file.cpp) builds tune:: types and draws robust
-  # scenarios from an identification (tune/identified_scenarios.hpp): io needs tune at link
-  # time, a static-library cycle CMake resolves by repeating both (issue 12 untangles it).
-  target_link_libraries(gts_io PUBLIC gts_tune)
-endif()
-if(GTS_IDENTIFY_SOURCES)
-  add_library(gts_identify STATIC ${GTS_IDENTIFY_SOURCES})
-  target_link_libraries(gts_identify PUBLIC gts_core gts_io Ceres::ceres)
-  list(APPEND GTS_LAYERS gts_identify)
-endif()
-
+# Every layer, for the tests, benches, fuzz harnesses and examples.
 add_library(gts INTERFACE)
-target_link_libraries(gts INTERFACE ${GTS_LAYERS})
+target_link_libraries(gts INTERFACE gts_core gts_tune gts_identify gts_io)
 add_library(gts::gts ALIAS gts)
 
 # --- command line -----------------------------------------------------------------------
-file(GLOB GTS_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-add_executable(gts_cli ${GTS_CLI_SOURCES})
+add_executable(gts_cli
+  src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp src/cli/cmd_simulate.cpp
+  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/identify_report.cpp
+  src/cli/interrupt.cpp src/cli/main.cpp src/cli/verify_report.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
-target_link_libraries(gts_cli PRIVATE gts::gts CLI11::CLI11)
+target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
+                                      CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(BUILD_TESTING)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
-  file(GLOB GTS_TEST_SOURCES CONFIGURE_DEPENDS tests/test_*.cpp)
-  add_executable(gts_tests tests/main.cpp ${GTS_TEST_SOURCES})
+  add_executable(gts_tests tests/main.cpp
+    tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_simulate.cpp
+    tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
+    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_finite_time_metrics.cpp
+    tests/test_fl_law.cpp tests/test_hunting_check.cpp tests/test_identify_cli.cpp
+    tests/test_identify_covariance.cpp tests/test_identify_drive_params.cpp
+    tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
+    tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
+    tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
+    tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_metrics.cpp
+    tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_plant.cpp
+    tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
+    tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp
+    tests/test_sampled_torque.cpp tests/test_sensor.cpp tests/test_tune_band_margin.cpp
+    tests/test_tune_cli.cpp tests/test_tune_design.cpp tests/test_tune_gradient.cpp
+    tests/test_tune_hessian.cpp tests/test_tune_pareto.cpp tests/test_tune_rest.cpp
+    tests/test_tune_smooth_local.cpp tests/test_tune_solvers.cpp tests/test_tune_starts.cpp
+    tests/test_tune_trust_region.cpp tests/test_verify_cli.cpp tests/test_verify_scenarios.cpp
+    tests/test_verify_sigma.cpp)
   target_link_libraries(gts_tests PRIVATE gts::gts Catch2::Catch2 Ceres::ceres)
   target_compile_definitions(gts_tests PRIVATE
     GTS_CLI="$<TARGET_FILE:gts_cli>" GTS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -108,16 +177,24 @@ if(BUILD_TESTING)
   add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
+  # The tree itself: results/ as committed (size, ignore rules, README links) and the link
+  # graph against the #includes (tests/tree).
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  add_test(NAME results_tree
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/tree/check_results_tree.py
+                   ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(results_tree PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME link_graph
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/tree/check_link_graph.py
+                   ${CMAKE_CURRENT_SOURCE_DIR})
   # Parser fuzz harnesses (tests/fuzz): ctests fuzz_replay_* replay their seed corpora.
   add_subdirectory(tests/fuzz)
 endif()
 
 if(BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  file(GLOB GTS_BENCH_SOURCES CONFIGURE_DEPENDS benches/bench_*.cpp)
-  foreach(src ${GTS_BENCH_SOURCES})
-    get_filename_component(name ${src} NAME_WE)
-    add_executable(${name} ${src})
+  foreach(name bench_identify bench_simulate bench_tune)
+    add_executable(${name} benches/${name}.cpp)
     target_link_libraries(${name} PRIVATE gts::gts benchmark::benchmark)
   endforeach()
 endif()

@@ -1,5 +1,6 @@
-# Writes OUT: a C++ table {name, yaml text} of every DIR/*.yaml (the embedded defaults).
-file(GLOB files ${DIR}/*.yaml)
+# Writes OUT: a C++ table {name, yaml text} of the problem files FILES (a |-separated list,
+# the explicit GTS_PROBLEM_FILES of CMakeLists.txt; the embedded defaults), sorted by name.
+string(REPLACE "|" ";" files "${FILES}")
 list(SORT files)
 set(body "// Generated from problems/*.yaml by cmake/embed_problems.cmake. Do not edit.\n")
 string(APPEND body "#include \"io/embedded_problems.hpp\"\nnamespace gts {\n")
