@@ -2,7 +2,6 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <random>
@@ -11,7 +10,7 @@
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/nlopt_solver.hpp"
 #include "tune/smooth_nlp.hpp"
-#include "tune/trust_box.hpp"
+#include "tune/trust_region.hpp"
 
 namespace gts::tune {
 
@@ -25,9 +24,17 @@ class TuneTnlp : public Ipopt::TNLP {
   TuneTnlp(const SmoothNlp& nlp, std::vector<double> x0, const SolverControl& control,
            const Stopwatch& clock, std::string stage, long* gradient_evals, long* evals_so_far,
            const BestTracker& tracker, bool exact_hessian)
-      : nlp_(nlp), x0_(std::move(x0)), control_(control), clock_(clock), stage_(std::move(stage)),
-        gradient_evals_(gradient_evals), evals_(evals_so_far), tracker_(tracker),
-        exact_hessian_(exact_hessian), lo_(nlp.lower()), hi_(nlp.upper()) {}
+      : nlp_(nlp),
+        x0_(std::move(x0)),
+        control_(control),
+        clock_(clock),
+        stage_(std::move(stage)),
+        gradient_evals_(gradient_evals),
+        evals_(evals_so_far),
+        tracker_(tracker),
+        exact_hessian_(exact_hessian),
+        lo_(nlp.lower()),
+        hi_(nlp.upper()) {}
 
   // Trust-region subproblem: the design variables boxed to [lo, hi] (inside the unit box),
   // and the objective multiplied by `scale` (Ipopt sees scale·f; the minimiser is the same).
@@ -119,8 +126,8 @@ class TuneTnlp : public Ipopt::TNLP {
     obj_final_ = obj;
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr, Number,
-                             Number, Number, Number, Number, Number, Index,
-                             const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+                             Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
+                             Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
     if (control_.progress) {
       Progress pr;
@@ -194,46 +201,50 @@ bool converged(Ipopt::SolverReturn s) {
 
 const char* status_name(Ipopt::SolverReturn s) {
   switch (s) {
-    case Ipopt::SUCCESS: return "success";
-    case Ipopt::MAXITER_EXCEEDED: return "max_iter";
-    case Ipopt::CPUTIME_EXCEEDED: return "cpu_time";
-    case Ipopt::STOP_AT_TINY_STEP: return "tiny_step";
-    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
-    case Ipopt::LOCAL_INFEASIBILITY: return "local_infeasibility";
-    case Ipopt::USER_REQUESTED_STOP: return "user_stop";
-    case Ipopt::DIVERGING_ITERATES: return "diverging";
-    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
-    case Ipopt::ERROR_IN_STEP_COMPUTATION: return "error_in_step";
-    case Ipopt::INVALID_NUMBER_DETECTED: return "invalid_number";
-    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM: return "too_few_dof";
-    case Ipopt::INTERNAL_ERROR: return "internal_error";
-    default: return "unassigned";
+    case Ipopt::SUCCESS:
+      return "success";
+    case Ipopt::MAXITER_EXCEEDED:
+      return "max_iter";
+    case Ipopt::CPUTIME_EXCEEDED:
+      return "cpu_time";
+    case Ipopt::STOP_AT_TINY_STEP:
+      return "tiny_step";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return "acceptable";
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return "local_infeasibility";
+    case Ipopt::USER_REQUESTED_STOP:
+      return "user_stop";
+    case Ipopt::DIVERGING_ITERATES:
+      return "diverging";
+    case Ipopt::RESTORATION_FAILURE:
+      return "restoration_failure";
+    case Ipopt::ERROR_IN_STEP_COMPUTATION:
+      return "error_in_step";
+    case Ipopt::INVALID_NUMBER_DETECTED:
+      return "invalid_number";
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM:
+      return "too_few_dof";
+    case Ipopt::INTERNAL_ERROR:
+      return "internal_error";
+    default:
+      return "unassigned";
   }
-}
-
-// The smooth program at x: objective and largest row (the constraint violation, ≤ 0 when
-// feasible). False when it cannot be evaluated.
-bool nlp_merit(const SmoothNlp& nlp, const std::vector<double>& x, double& f, double& viol) {
-  std::vector<double> g(size_t(nlp.m()));
-  if (!nlp.eval(x.data(), f, g.data())) return false;
-  viol = -1e300;
-  for (double v : g) viol = std::max(viol, v);
-  return true;
 }
 
 struct StartRun {
   Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
-  std::vector<double> x;          // final point (empty: none)
+  std::vector<double> x;  // final point (empty: none)
   long iterations = 0;
   long value_evaluations = 0;
-  std::string note;               // trust-region summary
+  std::string note;  // trust-region summary
 };
 
 // One Ipopt solve from x0 on the whole box.
-StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app, const std::vector<double>& x0,
-                     const SolverControl& control, const Stopwatch& clock, const std::string& stage,
-                     long* gradient_evals, long* value_evals, const BestTracker& tracker,
-                     bool exact_hessian) {
+StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
+                     const std::vector<double>& x0, const SolverControl& control,
+                     const Stopwatch& clock, const std::string& stage, long* gradient_evals,
+                     long* value_evals, const BestTracker& tracker, bool exact_hessian) {
   StartRun r;
   Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals,
                                                 value_evals, tracker, exact_hessian);
@@ -245,84 +256,48 @@ StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app, const s
   return r;
 }
 
-// Trust region around Ipopt. Each subproblem is the smooth program with the design boxed to
-// x_k ± Δ (∩ the unit box), solved by Ipopt from x_k with at most trust_inner_iter
-// iterations and the objective scaled to 1 at x_k. Its result x⁺ is accepted when it is
-// feasible (largest row ≤ 1e-4: the rows are relative to their limits) and lowers the
-// objective, or, from an infeasible
-// x_k, lowers the violation; then Δ doubles if x⁺ lies on the box (up to 0.5), else stays.
-// A rejected x⁺ quarters Δ. Stops when Ipopt converges with no design variable on the trust
-// box (a KKT point of the program on the unit box: the box's multipliers are zero) and the
-// objective fell by at most 0.1 % in that subproblem, when Δ falls below 1e-6, or after
-// solver.max_iter Ipopt iterations in all.
-// Why: L-BFGS steps on this program are far longer than the region where its per-sample
-// rows are near-linear (the late trajectory's sensitivity is large); the filter line search
-// then accepts a jump into the hunting region and cannot return (results/tuning/README.md).
+// Trust region around Ipopt (tune/trust_region.hpp, run_trust_region): each subproblem is
+// solved by Ipopt from x_k with at most trust_inner_iter iterations and the objective scaled
+// to 1 at x_k; Ipopt's convergence is the subproblem's; at most solver.max_iter Ipopt
+// iterations in all. Why a trust region: the comment of run_trust_region.
 StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
                             const std::vector<double>& x0, const TuneProblem& p,
                             const SolverControl& control, const Stopwatch& clock,
                             const std::string& stage, long* gradient_evals, long* value_evals,
                             const BestTracker& tracker) {
   StartRun r;
-  const int nd = nlp.n_design();
-  const double vtol = 1e-4;  // rows are relative to their limits (Ipopt stops at 1e-7 in its own row scaling)
-  const std::vector<double> lo0 = nlp.lower(), hi0 = nlp.upper();
   std::vector<double> x = x0;
   double f = 0, v = 0;
-  if (!nlp_merit(nlp, x, f, v)) return r;
-  r.x = x;
-  double radius = p.solver.trust_radius;
-  int subproblems = 0, accepted = 0;
-  bool done = false;
-  while (r.iterations < p.solver.max_iter && radius >= 1e-6 && !control.interrupted()) {
-    const TrustBox box = trust_box(x, lo0, hi0, nd, radius);
+  if (!smooth_merit(nlp, x, f, v)) return r;
+  TrustRegionOptions o;
+  o.radius = p.solver.trust_radius;
+  o.print_level = p.solver.print_level;  // with Ipopt's own output, on stdout
+  auto solve = [&](const TrustBox& box, const std::vector<double>& xk, double fk, long budget) {
     Ipopt::SmartPtr<TuneTnlp> tnlp =
-        new TuneTnlp(nlp, x, control, clock, stage, gradient_evals, value_evals, tracker,
+        new TuneTnlp(nlp, xk, control, clock, stage, gradient_evals, value_evals, tracker,
                      p.solver.hessian == "exact_fd");
     tnlp->set_box(box.lo, box.hi);
-    tnlp->set_objective_scale(1.0 / std::max(std::abs(f), 1e-12));
-    app.Options()->SetIntegerValue(
-        "max_iter", int(std::min<long>(p.solver.trust_inner_iter, p.solver.max_iter - r.iterations)));
+    tnlp->set_objective_scale(1.0 / std::max(std::abs(fk), 1e-12));
+    app.Options()->SetIntegerValue("max_iter", int(budget));
     app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-    ++subproblems;
     r.iterations += std::max(1L, tnlp->iterations());
     r.value_evaluations += tnlp->value_evaluations();
-    double f1 = 0, v1 = 0;
-    const std::vector<double>& x1 = tnlp->x_final();
-    const bool ok = !x1.empty() && nlp_merit(nlp, x1, f1, v1);
-    const bool better = ok && trust_step_accepted(f, v, f1, v1, vtol);
-    if (p.solver.print_level > 0)  // with Ipopt's own output, on stdout
-      std::printf("trust region: radius %g, Ipopt status %d, objective %.6e -> %.6e, largest row "
-                  "%.3e -> %.3e: %s\n", radius, int(tnlp->status()), f, f1, v, v1,
-                  better ? "accepted" : "rejected");
-    if (!better) {
-      radius *= 0.25;
-      continue;
-    }
-    const bool on_box = on_trust_box_face(x1, box, lo0, hi0, nd, radius);
-    // Converged off the trust box is a KKT point, but only to Ipopt's tolerances at the
-    // objective scale of the subproblem's start: when the objective fell by more than 0.1 %,
-    // re-solve at the new scale (else a variable held by a weak gradient at its bound sits
-    // ~μ/z inside it, e.g. 8 % of the objective on the shortened paper tune).
-    const bool settled = f - f1 <= 1e-3 * std::abs(f);
-    x = x1;
-    f = f1;
-    v = v1;
-    ++accepted;
-    if (converged(tnlp->status()) && !on_box && settled) {
-      done = true;
-      break;
-    }
-    if (on_box) radius = std::min(2.0 * radius, 0.5);
-  }
+    TrustSubproblem s;
+    s.x = tnlp->x_final();
+    s.met_tolerances = converged(tnlp->status());
+    s.status = "Ipopt status " + std::to_string(int(tnlp->status()));
+    return s;
+  };
+  const TrustRegionResult tr = run_trust_region(
+      nlp, x, f, v, o, p.solver.trust_inner_iter, solve,
+      [&] { return long(p.solver.max_iter) - r.iterations; },
+      [&] { return control.interrupted(); });
   r.x = x;
-  r.status = done ? Ipopt::SUCCESS
-             : control.interrupted() ? Ipopt::USER_REQUESTED_STOP
-             : radius < 1e-6         ? Ipopt::STOP_AT_TINY_STEP
-                                     : Ipopt::MAXITER_EXCEEDED;
-  std::ostringstream os;
-  os << subproblems << " subproblems, " << accepted << " accepted, final radius " << radius;
-  r.note = os.str();
+  r.status = tr.end == TrustRegionEnd::converged          ? Ipopt::SUCCESS
+             : tr.end == TrustRegionEnd::interrupted      ? Ipopt::USER_REQUESTED_STOP
+             : tr.end == TrustRegionEnd::radius_underflow ? Ipopt::STOP_AT_TINY_STEP
+                                                          : Ipopt::MAXITER_EXCEEDED;
+  r.note = tr.note();
   return r;
 }
 
@@ -373,10 +348,11 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   // of the screening of the box, or seeded random points without screening.
   std::vector<std::vector<double>> starts;
   const bool explicit_start = start || p.initial_values;
-  const bool use_global = p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0;
+  const bool use_global =
+      p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0;
   // Without screening the first start is the box centre, or the global stage's best point.
   if (explicit_start || (p.solver.screen_points <= 0 && !use_global))
-    starts.push_back(p.design.unit_from_values(start ? *start
+    starts.push_back(p.design.unit_from_values(start              ? *start
                                                : p.initial_values ? *p.initial_values
                                                                   : p.design.center_values()));
   // The global stage and the screening have their own tracker: the result is the best of
@@ -409,9 +385,9 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   while (int(starts.size()) < p.solver.multistart) starts.push_back(random_u());
   const long screen_evals = screen.evaluations() + global_evals;
   std::ostringstream desc;
-  desc << "ipopt (" << (exact_hessian ? "exact_fd" : "limited-memory")
-       << " Hessian, mu_strategy " << p.solver.mu_strategy
-       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt << " s";
+  desc << "ipopt (" << (exact_hessian ? "exact_fd" : "limited-memory") << " Hessian, mu_strategy "
+       << p.solver.mu_strategy << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt
+       << " s";
   if (trust)
     desc << ", trust region from radius " << p.solver.trust_radius << ", "
          << p.solver.trust_inner_iter << " iterations per subproblem";
@@ -421,7 +397,8 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
     long nf = 0;
     for (const auto& a : screen.archive()) nf += a.feasible ? 1 : 0;
     desc << " from a screening of " << screen.evaluations() << " designs (" << nf << " feasible";
-    if (screen_tracker.best_feasible()) desc << ", best " << screen_tracker.best_feasible()->objective;
+    if (screen_tracker.best_feasible())
+      desc << ", best " << screen_tracker.best_feasible()->objective;
     desc << ")";
   }
   desc << "; status per start:";

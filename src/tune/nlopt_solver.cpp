@@ -1,17 +1,16 @@
 #include "tune/nlopt_solver.hpp"
 
-#include <nlopt.hpp>
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
+#include <nlopt.hpp>
 #include <optional>
 #include <sstream>
 
 #include "model/errors.hpp"
 #include "tune/smooth_nlp.hpp"
-#include "tune/trust_box.hpp"
+#include "tune/trust_region.hpp"
 
 namespace gts::tune {
 
@@ -93,8 +92,8 @@ void constraints_cb(unsigned m, double* result, unsigned n, const double* u, dou
 
 // Runs one stage; returns NLopt's result (forced_stop when interrupted).
 nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& ctx,
-                        const TuneProblem& p, std::vector<double>& u, long max_evals,
-                        bool local, std::string& text) {
+                        const TuneProblem& p, std::vector<double>& u, long max_evals, bool local,
+                        std::string& text) {
   const unsigned n = unsigned(u.size());
   const unsigned m = unsigned(num_constraint_functions(p));
   const bool wrap = !takes_constraints(alg) && m > 0;
@@ -126,7 +125,6 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   }
   return optimize_to_result(opt, u);
 }
-
 
 // Gradient-based local stage (solver.local_algorithm LD_SLSQP, LD_MMA or LD_CCSAQ) on the
 // smooth program of the Ipopt adapter (tune/smooth_nlp.hpp): variables (u, s), the same
@@ -207,7 +205,8 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
   opt.set_min_objective(smooth_objective_cb, &ctx);
   // Rows are relative to their limits (or references): the same 1e-7 Ipopt's
   // constr_viol_tol asks.
-  opt.add_inequality_mconstraint(smooth_constraints_cb, &ctx, std::vector<double>(size_t(nlp.m()), 1e-7));
+  opt.add_inequality_mconstraint(smooth_constraints_cb, &ctx,
+                                 std::vector<double>(size_t(nlp.m()), 1e-7));
   opt.set_xtol_rel(p.solver.xtol_rel);
   opt.set_ftol_rel(p.solver.ftol_rel);
   opt.set_maxeval(int(std::max(1L, max_evals)));
@@ -215,8 +214,8 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
 }
 
 // The gradient-based local stage from design u (unit box); u receives the final design.
-// solver.trust_radius = 0: one solve on the whole box. > 0: the trust region of the Ipopt
-// adapter (tune/ipopt_solver.cpp, trust_region_start) around NLopt: each subproblem boxes
+// solver.trust_radius = 0: one solve on the whole box. > 0: the trust region shared with the
+// Ipopt adapter (tune/trust_region.hpp, run_trust_region) around NLopt: each subproblem boxes
 // the design to x_k ± Δ with at most solver.trust_inner_iter derivative evaluations; its
 // point is accepted when feasible (largest row ≤ 1e-4) and lower, or less violating from an
 // infeasible x_k; Δ doubles when the point lies on the box (up to 0.5), a rejection quarters
@@ -243,73 +242,38 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
       const double last = *std::max_element(ctx.g.begin(), ctx.g.end());
       if (last > 1e-4 && r != nlopt::FORCED_STOP) {
         std::ostringstream os;
-        os << "the last iterate is infeasible, largest row " << last << "; returned its best feasible point";
+        os << "the last iterate is infeasible, largest row " << last
+           << "; returned its best feasible point";
         note = os.str();
         r = nlopt::FAILURE;
       }
     }
   } else {
-    const int nd = nlp.n_design();
-    const double vtol = 1e-4;
-    auto merit = [&](const std::vector<double>& y, double& f, double& v) {
-      std::vector<double> g(size_t(nlp.m()));
-      if (!nlp.eval(y.data(), f, g.data())) return false;
-      v = *std::max_element(g.begin(), g.end());
-      return true;
-    };
     double f = 0, v = 0;
-    if (!merit(x, f, v)) return nlopt::FAILURE;
-    double radius = p.solver.trust_radius;
-    int subproblems = 0, accepted = 0;
-    bool done = false;
-    r = nlopt::MAXEVAL_REACHED;
-    while (ctx.gradient_evals < p.solver.local_max_evals && radius >= 1e-6) {
-      const TrustBox box = trust_box(x, lo0, hi0, nd, radius);
-      std::vector<double> x1 = x;
-      const long left = p.solver.local_max_evals - ctx.gradient_evals;
-      const nlopt::result rs = smooth_solve(alg, p, ctx, box.lo, box.hi, std::min<long>(p.solver.trust_inner_iter, left), x1);
-      ++subproblems;
-      if (rs == nlopt::FORCED_STOP) {
-        r = rs;
-        break;
-      }
-      double f1 = 0, v1 = 0;
-      const bool ok = merit(x1, f1, v1);
-      const bool better = ok && trust_step_accepted(f, v, f1, v1, vtol);
-      if (p.solver.print_level > 0)
-        std::printf("trust region (NLopt): radius %g, result %s, objective %.6e -> %.6e, largest "
-                    "row %.3e -> %.3e: %s\n", radius, nlopt_result_to_string(nlopt_result(rs)), f,
-                    f1, v, v1, better ? "accepted" : "rejected");
-      const bool stopped = rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
-      if (!better) {
-        // A subproblem that met its own tolerances from a feasible x_k without lowering the
-        // objective at all certifies x_k: no lower feasible point near it (to ftol_rel).
-        // Shrinking the region would only repeat that answer until Δ underflows.
-        if (stopped && ok && v <= vtol && f1 >= f && f1 - f <= 1e-3 * std::abs(f)) {
-          done = true;
-          r = nlopt::SUCCESS;
-          break;
-        }
-        radius *= 0.25;
-        continue;
-      }
-      const bool on_box = on_trust_box_face(x1, box, lo0, hi0, nd, radius);
-      const bool settled = f - f1 <= 1e-3 * std::abs(f);
-      x = x1;
-      f = f1;
-      v = v1;
-      ++accepted;
-      if (stopped && !on_box && settled) {
-        done = true;
-        r = nlopt::SUCCESS;
-        break;
-      }
-      if (on_box) radius = std::min(2.0 * radius, 0.5);
-    }
-    if (!done && r != nlopt::FORCED_STOP && radius < 1e-6) r = nlopt::ROUNDOFF_LIMITED;
-    std::ostringstream os;
-    os << subproblems << " subproblems, " << accepted << " accepted, final radius " << radius;
-    note = os.str();
+    if (!smooth_merit(nlp, x, f, v)) return nlopt::FAILURE;
+    TrustRegionOptions o;
+    o.radius = p.solver.trust_radius;
+    o.certify_without_decrease = true;
+    o.print_level = p.solver.print_level;
+    o.label = "trust region (NLopt)";
+    auto solve = [&](const TrustBox& box, const std::vector<double>& xk, double, long budget) {
+      TrustSubproblem s;
+      s.x = xk;
+      const nlopt::result rs = smooth_solve(alg, p, ctx, box.lo, box.hi, budget, s.x);
+      s.forced_stop = rs == nlopt::FORCED_STOP;
+      s.met_tolerances =
+          rs == nlopt::FTOL_REACHED || rs == nlopt::XTOL_REACHED || rs == nlopt::SUCCESS;
+      s.status = std::string("result ") + nlopt_result_to_string(nlopt_result(rs));
+      return s;
+    };
+    const TrustRegionResult tr = run_trust_region(
+        nlp, x, f, v, o, p.solver.trust_inner_iter, solve,
+        [&] { return p.solver.local_max_evals - ctx.gradient_evals; }, [] { return false; });
+    r = tr.end == TrustRegionEnd::converged          ? nlopt::SUCCESS
+        : tr.end == TrustRegionEnd::forced_stop      ? nlopt::FORCED_STOP
+        : tr.end == TrustRegionEnd::radius_underflow ? nlopt::ROUNDOFF_LIMITED
+                                                     : nlopt::MAXEVAL_REACHED;
+    note = tr.note();
   }
   gradient_evals = ctx.gradient_evals;
   u.assign(x.begin(), x.begin() + nlp.n_design());
@@ -330,7 +294,8 @@ struct PolishOutcome {
 };
 
 PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& control,
-                                 const Stopwatch& clock, BestTracker& tracker, UnitEvaluator& eval) {
+                                 const Stopwatch& clock, BestTracker& tracker,
+                                 UnitEvaluator& eval) {
   PolishOutcome out;
   const auto& best = tracker.best_feasible();
   if (!best) return out;
@@ -338,12 +303,14 @@ PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& cont
   const double before = best->objective;
   std::vector<double> u = p.design.unit_from_values(best->design.values);
   std::string note;
-  const nlopt::result r = run_smooth_stage(a, p, control, clock, tracker, u, out.gradient_evals, note);
+  const nlopt::result r =
+      run_smooth_stage(a, p, control, clock, tracker, u, out.gradient_evals, note);
   out.interrupted = r == nlopt::FORCED_STOP;
   std::ostringstream os;
-  os << " + polish " << p.solver.polish_algorithm << " on the smooth program (" << out.gradient_evals
-     << " derivative evaluations, NLopt result " << nlopt_result_to_string(nlopt_result(r))
-     << (note.empty() ? "" : " (" + note + ")") << "; from " << before;
+  os << " + polish " << p.solver.polish_algorithm << " on the smooth program ("
+     << out.gradient_evals << " derivative evaluations, NLopt result "
+     << nlopt_result_to_string(nlopt_result(r)) << (note.empty() ? "" : " (" + note + ")")
+     << "; from " << before;
   if (!out.interrupted) {
     const DesignEvaluation& e = eval(u.data(), p.design.num_free());
     const bool kept = e.feasible && e.objective <= before;
@@ -363,16 +330,20 @@ void check_nlopt_algorithms(const SolverOptions& o) {
   const nlopt::algorithm l = algorithm_of(o.local_algorithm, "solver.local_algorithm");
   const std::string gn = o.global_algorithm, ln = o.local_algorithm;
   if (gn.rfind("GN_", 0) != 0)
-    throw InputError("solver.global_algorithm = '" + gn + "': need a derivative-free global "
+    throw InputError("solver.global_algorithm = '" + gn +
+                     "': need a derivative-free global "
                      "algorithm (GN_ISRES, GN_DIRECT_L, GN_CRS2_LM, ...)");
   if (ln.rfind("LN_", 0) != 0 && !smooth_local(l))
-    throw InputError("solver.local_algorithm = '" + ln + "': need a derivative-free local "
+    throw InputError("solver.local_algorithm = '" + ln +
+                     "': need a derivative-free local "
                      "algorithm (LN_COBYLA, LN_BOBYQA, ...) or a gradient-based one with "
                      "inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
   if (o.polish_algorithm != "none" &&
       !smooth_local(algorithm_of(o.polish_algorithm, "solver.polish_algorithm")))
-    throw InputError("solver.polish_algorithm = '" + o.polish_algorithm + "': need none or a "
-                     "gradient-based algorithm with inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
+    throw InputError(
+        "solver.polish_algorithm = '" + o.polish_algorithm +
+        "': need none or a "
+        "gradient-based algorithm with inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
   (void)g;
   (void)l;
 }
@@ -385,8 +356,8 @@ bool nlopt_global_stage(const TuneProblem& p, const SolverControl& control, Unit
   nlopt::srand(p.solver.seed);
   Context ctx{&eval, &control, &clock, &tracker, "global", 0, 1, 0};
   ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
-  std::vector<double> u = p.design.unit_from_values(p.initial_values ? *p.initial_values
-                                                                     : p.design.center_values());
+  std::vector<double> u =
+      p.design.unit_from_values(p.initial_values ? *p.initial_values : p.design.center_values());
   std::string text;
   const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
   const nlopt::result r =
@@ -405,8 +376,9 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
   const int n = p.design.num_free();
   nlopt::srand(p.solver.seed);
   Context ctx{&eval, &control, &clock, &tracker, "", 0, 1, 0};
-  std::vector<double> u = p.design.unit_from_values(
-      start ? *start : p.initial_values ? *p.initial_values : p.design.center_values());
+  std::vector<double> u = p.design.unit_from_values(start              ? *start
+                                                    : p.initial_values ? *p.initial_values
+                                                                       : p.design.center_values());
   std::ostringstream desc;
   desc << "nlopt ";
   bool interrupted = false;
@@ -427,8 +399,8 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
       std::string text;
       std::vector<double> ug = u;
-      const nlopt::result r =
-          run_stage(g, p.solver.global_algorithm, ctx, p, ug, p.solver.global_max_evals, false, text);
+      const nlopt::result r = run_stage(g, p.solver.global_algorithm, ctx, p, ug,
+                                        p.solver.global_max_evals, false, text);
       interrupted = r == nlopt::FORCED_STOP;
       out.iterations += ctx.iteration;
       desc << text << " (" << ctx.stage_evals << " evaluations) + ";
@@ -436,8 +408,10 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
     // Starting points of the local stage: the best point so far, then (local_starts > 1) the
     // next best distinct points of the screening and the global stage.
     std::vector<std::vector<double>> starts;
-    if (const DesignEvaluation* b = tracker.best()) starts.push_back(p.design.unit_from_values(b->design.values));
-    else starts.push_back(u);
+    if (const DesignEvaluation* b = tracker.best())
+      starts.push_back(p.design.unit_from_values(b->design.values));
+    else
+      starts.push_back(u);
     if (p.solver.local_starts > 1) {
       for (auto& s2 : best_distinct(eval.archive(), p.solver.local_starts, 0.1)) {
         bool dup = false;
@@ -500,7 +474,8 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
         if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
         if (r == nlopt::FORCED_STOP) break;
         const double after = own.best_objective();
-        const bool improved = std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
+        const bool improved =
+            std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
         if (!improved) break;
       }
       local_evals += ctx.stage_evals;
@@ -508,7 +483,8 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       // start running out (from a poor point) does not make the best design less converged.
       const bool this_budget_out = ctx.stage_evals >= p.solver.local_max_evals;
       const DesignEvaluation* ob = own.best();
-      const double ob_value = ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
+      const double ob_value =
+          ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
       if (k == 0 || ob_value < best_start_value) {
         best_start_value = ob_value;
         budget_out = this_budget_out;
@@ -542,10 +518,12 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       if (budget_out) {
         out.status = Status::not_converged;
         out.message = "the local run that found the best design used up its budget of " +
-                      std::to_string(p.solver.local_max_evals) + " evaluations (solver.local_max_evals)";
+                      std::to_string(p.solver.local_max_evals) +
+                      " evaluations (solver.local_max_evals)";
       } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
         out.status = Status::not_converged;
-        out.message = std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));
+        out.message =
+            std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));
       }
     }
   }
