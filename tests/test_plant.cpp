@@ -4,6 +4,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 
 #include "model/errors.hpp"
 #include "model/plant.hpp"
@@ -19,7 +20,8 @@ TEST_CASE("State equations (14) satisfy the power balance of (1)", "[plant]") {
   std::mt19937 g(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (const PlantParams& p : {test::paper_plant(), test::generic_plant()}) {
-    for (const PlantModel& pm : {PlantModel{DeadzoneKind::hard, 0.0}, PlantModel{DeadzoneKind::smooth, 50.0}}) {
+    for (const PlantModel& pm :
+         {PlantModel{DeadzoneKind::hard, 0.0}, PlantModel{DeadzoneKind::smooth, 50.0}}) {
       for (int trial = 0; trial < 200; ++trial) {
         PlantState<double> x(2 * u(g), u(g), 0.0, 3 * u(g));
         x[2] = p.N0 * x[0] + 0.01 * u(g);
@@ -54,9 +56,16 @@ TEST_CASE("validate() rejects non-physical parameters, naming field and value", 
     const char* field;
     double value;
   };
-  const Bad bad[] = {{"J_m", 0.0},       {"J_l", -1.0},     {"c_m", -0.1}, {"c_l", -1e-9},
-                     {"N0", 0.0},        {"k_l", 0.0},      {"k_r", -2.0}, {"alpha_l", -1e-3},
-                     {"alpha_r", -1e-6}, {"J_m", std::numeric_limits<double>::quiet_NaN()},
+  const Bad bad[] = {{"J_m", 0.0},
+                     {"J_l", -1.0},
+                     {"c_m", -0.1},
+                     {"c_l", -1e-9},
+                     {"N0", 0.0},
+                     {"k_l", 0.0},
+                     {"k_r", -2.0},
+                     {"alpha_l", -1e-3},
+                     {"alpha_r", -1e-6},
+                     {"J_m", std::numeric_limits<double>::quiet_NaN()},
                      {"k_r", std::numeric_limits<double>::infinity()}};
   for (const Bad& b : bad) {
     PlantParams p = test::paper_plant();
@@ -78,4 +87,31 @@ TEST_CASE("validate() rejects non-physical parameters, naming field and value", 
   CHECK(plant_param_index("alpha_r") == 8);
   CHECK(plant_param_index("nope") == -1);
   CHECK(plant_param_names()[4] == "N0");
+}
+
+TEST_CASE("Named parameter indices address the fields of their names", "[plant]") {
+  PlantParams p;
+  const std::pair<int, double PlantParams::*> fields[] = {
+      {kJm, &PlantParams::J_m}, {kJl, &PlantParams::J_l},         {kCm, &PlantParams::c_m},
+      {kCl, &PlantParams::c_l}, {kN0, &PlantParams::N0},          {kKl, &PlantParams::k_l},
+      {kKr, &PlantParams::k_r}, {kAlphaL, &PlantParams::alpha_l}, {kAlphaR, &PlantParams::alpha_r}};
+  const char* names[] = {"J_m", "J_l", "c_m", "c_l", "N0", "k_l", "k_r", "alpha_l", "alpha_r"};
+  for (int k = 0; k < kNumPlantParams; ++k) {
+    const auto [index, member] = fields[k];
+    CHECK(index == k);
+    CHECK(plant_param_names()[index] == names[k]);
+    CHECK(plant_param_index(names[k]) == index);
+    CHECK(&plant_param(p, index) == &(p.*member));
+    // plant_param_must_be_positive agrees with validate(): a zero is rejected exactly when
+    // the parameter must be > 0 (the other parameters may be 0).
+    PlantParams q;
+    plant_param(q, index) = 0.0;
+    bool rejected = false;
+    try {
+      validate(q);
+    } catch (const InputError&) {
+      rejected = true;
+    }
+    CHECK(rejected == plant_param_must_be_positive(index));
+  }
 }

@@ -3,11 +3,11 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
-#include <deque>
 #include <cmath>
+#include <deque>
 #include <limits>
-#include <set>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -18,7 +18,6 @@
 #include "model/errors.hpp"
 
 namespace gts {
-
 
 const char* to_string(LossType t) {
   switch (t) {
@@ -86,8 +85,6 @@ void set_fit_percent(LogFit& f, const ExperimentLog& log, double N0) {
   f.fit_theta_m = fit_percent(ym, hm);
   f.fit_theta = fit_percent(yt, ht);
 }
-
-bool positive_param(int i) { return i == 0 || i == 1 || i == 4 || i == 5 || i == 6; }
 
 // Per-log settings of the fit.
 struct LogSetup {
@@ -204,6 +201,18 @@ class Fit {
   // fits only when the model still evaluates (interrupted).
   void finish_stopped(IdentifyResult& r, Status st, const std::string& msg);
 
+  // The steps of run(), in order. Those returning bool return true when the fit stopped
+  // early (r is then final: finish_stopped).
+  void prepare(const std::vector<ExperimentLog>& validation, IdentifyResult& r);
+  double initial_rho() const;
+  bool stopped(IdentifyResult& r, const std::string& what);
+  bool continuation(IdentifyResult& r, ceres::Solver::Summary& last, bool& converged);
+  bool final_stage(IdentifyResult& r, ceres::Solver::Summary& last);
+  void hard_model_check(IdentifyResult& r);
+  bool uncertainty(IdentifyResult& r, UncertaintyResult& u);
+  void final_status(IdentifyResult& r, const UncertaintyResult& u,
+                    const ceres::Solver::Summary& last, bool converged) const;
+
   const std::vector<ExperimentLog>& logs_;
   const IdentifyOptions& o_;
   std::vector<int> free_idx_;  // plant index of each free parameter
@@ -213,6 +222,7 @@ class Fit {
   std::unique_ptr<MultipleShooting> ms_;
   double rho_ = 0;
   bool settled_ = false;  // the hard_events final stage stopped by the settle rule
+  Clock::time_point t0_;  // start of run()
 };
 
 PlantParams Fit::current_plant() const {
@@ -249,27 +259,29 @@ void Fit::start_values(IdentifyResult& r) {
       e.initial_source = "plant";
     }
     double lo = f.lower, hi = f.upper;
-    if (!std::isfinite(lo)) lo = positive_param(f.index) ? 1e-6 * std::abs(v) : 0.0;
+    if (!std::isfinite(lo)) lo = plant_param_must_be_positive(f.index) ? 1e-6 * std::abs(v) : 0.0;
     if (!std::isfinite(hi)) {
       // A positive parameter 1000× its nominal value (the plant: block) is a fit running away:
       // an outlier in a log drives the stiffnesses up, and the RK4 sub-steps with them (hours
       // instead of seconds). Not 1000× the start: an equation-error start is corrupted by the
       // same outlier. The estimate then ends on this bound, which the report flags.
       const double nominal = std::abs(plant_param(o_.plant, f.index));
-      hi = positive_param(f.index) && nominal > 0 ? 1e3 * std::max(nominal, std::abs(lo)) : HUGE_VAL;
+      hi = plant_param_must_be_positive(f.index) && nominal > 0
+               ? 1e3 * std::max(nominal, std::abs(lo))
+               : HUGE_VAL;
       // A break point beyond every measured θ would switch its flank off: bound α_r by the
       // largest measured θ = θ_m − N0 θ_l and α_l by the largest −θ (when positive).
-      if (f.index == 7 || f.index == 8) {
+      if (f.index == kAlphaL || f.index == kAlphaR) {
         double m = 0;
         for (const auto& l : logs_)
           for (size_t k = 0; k < l.size(); ++k) {
             const double th = l.theta_m[k] - o_.plant.N0 * l.theta_l[k];
-            m = std::max(m, f.index == 8 ? th : -th);
+            m = std::max(m, f.index == kAlphaR ? th : -th);
           }
         if (m > 0) hi = m;
       }
     }
-    if (positive_param(f.index) && !(v > 0))
+    if (plant_param_must_be_positive(f.index) && !(v > 0))
       throw InputError("identify: free." + e.name + ": initial guess must be > 0");
     v = std::clamp(v, lo, hi);
     e.initial = v;
@@ -707,9 +719,9 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
 
 std::optional<std::pair<Status, std::string>> Fit::stop_reason(const std::string& what) {
   if (o_.interrupt && o_.interrupt->load())
-    return std::make_pair(Status::interrupted,
-                          "interrupted in " + what +
-                              "; the estimates reached so far are kept (no standard errors)");
+    return std::make_pair(
+        Status::interrupted,
+        "interrupted in " + what + "; the estimates reached so far are kept (no standard errors)");
   double cost = 0;
   if (ms_->evaluate(&cost, nullptr, nullptr)) return std::nullopt;
   std::ostringstream os;
@@ -741,9 +753,9 @@ void Fit::finish_stopped(IdentifyResult& r, Status st, const std::string& msg) {
     for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
 }
 
-IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
-  const auto t0 = Clock::now();
-  IdentifyResult r;
+// Checks, start values, log setups and the multiple-shooting problem with its initial
+// segment states.
+void Fit::prepare(const std::vector<ExperimentLog>& validation, IdentifyResult& r) {
   check_options(o_);
   if (logs_.empty()) throw InputError("identify: no log given");
   for (const auto& l : logs_) validate_log(l);
@@ -764,37 +776,44 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
   ms_ = std::make_unique<MultipleShooting>(ctx, make_segments(), theta0_);
   ms_->set_bounds(lower_, upper_);
   initial_states();
+}
 
+// ϱ_0: the smooth corner no wider than the gap, 1/(ϱ k) ≤ α_l + α_r, and the largest
+// softening error (8), ≈ ln 2/ϱ, at most a tenth of the RMS logged torque.
+double Fit::initial_rho() const {
+  if (o_.rho_initial > 0) return o_.rho_initial;
   const PlantParams p0 = current_plant();
   const double gap = std::max(p0.alpha_l + p0.alpha_r, 1e-9);
-  // ϱ_0: the smooth corner no wider than the gap, 1/(ϱ k) ≤ α_l + α_r, and the largest
-  // softening error (8), ≈ ln 2/ϱ, at most a tenth of the RMS logged torque.
   double tau_rms = 0;
   long n_tau = 0;
   for (const auto& l : logs_)
     for (double v : l.tau) tau_rms += v * v, ++n_tau;
   tau_rms = std::sqrt(tau_rms / double(std::max<long>(1, n_tau)));
-  rho_ = o_.rho_initial > 0
-             ? o_.rho_initial
-             : std::max(1.0 / (std::max(p0.k_l, p0.k_r) * gap), 10.0 * std::log(2.0) / tau_rms);
+  return std::max(1.0 / (std::max(p0.k_l, p0.k_r) * gap), 10.0 * std::log(2.0) / tau_rms);
+}
 
-  bool converged = false;
-  auto stopped = [&](const std::string& what) {
-    const auto why = stop_reason(what);
-    if (why) {
-      finish_stopped(r, why->first, why->second);
-      r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
-    }
-    return bool(why);
-  };
+// After a solve: stop (true) when interrupted or when the cost turned non-finite.
+bool Fit::stopped(IdentifyResult& r, const std::string& what) {
+  const auto why = stop_reason(what);
+  if (why) {
+    finish_stopped(r, why->first, why->second);
+    r.wall_time = std::chrono::duration<double>(Clock::now() - t0_).count();
+  }
+  return bool(why);
+}
+
+// The segment states alone, then the continuation in ϱ: each stage fits at ϱ and multiplies
+// it by rho_factor until the smooth-vs-hard mismatch is below tolerance (`converged`).
+bool Fit::continuation(IdentifyResult& r, ceres::Solver::Summary& last, bool& converged) {
   // The segment states first, the parameters held at their initial guesses: the states then
   // start from a trajectory that fits the data, not from finite differences.
-  ceres::Solver::Summary last = solve(0, true);
+  last = solve(0, true);
   r.iterations += std::max(0, int(last.iterations.size()) - 1);
-  if (stopped("the initial fit of the segment states")) return r;
+  if (stopped(r, "the initial fit of the segment states")) return true;
   for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
     last = solve(stage);
-    if (stopped("stage " + std::to_string(stage) + " (rho " + std::to_string(rho_) + ")")) return r;
+    if (stopped(r, "stage " + std::to_string(stage) + " (rho " + std::to_string(rho_) + ")"))
+      return true;
     RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
     // Re-estimate the encoder noise only once the smooth model is close to the hard one:
@@ -814,19 +833,24 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     // hard_events: the final solve fits the hard model itself, so the continuation only has
     // to bring the estimates close (events_switch) — the high-ϱ stages, where every impact
     // is a kink inside a sub-step and Levenberg–Marquardt creeps, are skipped.
-    if (rs.mismatch < (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch)
-                                     : o_.mismatch_tol)) {
+    if (rs.mismatch <
+        (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch) : o_.mismatch_tol)) {
       converged = true;
       break;
     }
     rho_ *= o_.rho_factor;
   }
-  // Final solve with the re-estimated weights (and the robust loss) at the last soft degree.
+  return false;
+}
+
+// Final solve with the re-estimated weights (and the robust loss): on the hard model (2) with
+// event-located RK4 (hard_events), else at the last soft degree.
+bool Fit::final_stage(IdentifyResult& r, ceres::Solver::Summary& last) {
   ms_->context().loss = o_.loss;
-  if (hard_events()) {  // the final solve on the hard model (2), event-located RK4
+  if (hard_events()) {
     if (o_.reweight) reweight();
     last = solve(int(r.stages.size()), false, true);
-    if (stopped("the hard-model stage")) return r;
+    if (stopped(r, "the hard-model stage")) return true;
     const RhoStage rs = stage_summary(last, true);
     r.iterations += std::max(0, rs.iterations);
     r.stages.push_back(rs);
@@ -838,32 +862,37 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     }
   } else if (o_.reweight || o_.loss != LossType::none) {
     last = solve(int(r.stages.size()));
-    if (stopped("the final stage")) return r;
+    if (stopped(r, "the final stage")) return true;
     const RhoStage rs = stage_summary(last, false);
     r.iterations += std::max(0, rs.iterations);
     r.stages.push_back(rs);
   }
+  return false;
+}
 
-  // Hard-model check (hard_events: the final model against plain RK4 on (2)).
-  {
-    SegmentContext hard = ms_->context();
-    hard.model = PlantModel{DeadzoneKind::hard, 0.0};
-    hard.events = false;
-    r.rms_smooth = weighted_rms(ms_->context(), true);
-    r.rms_hard = weighted_rms(hard, true);
-  }
+// The residual RMS of the final model against the hard deadzone (2) with plain RK4.
+void Fit::hard_model_check(IdentifyResult& r) {
+  SegmentContext hard = ms_->context();
+  hard.model = PlantModel{DeadzoneKind::hard, 0.0};
+  hard.events = false;
+  r.rms_smooth = weighted_rms(ms_->context(), true);
+  r.rms_hard = weighted_rms(hard, true);
+}
 
+// Covariance, correlation and the estimates with their standard errors; true when the
+// covariance could not be evaluated (status failed).
+bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   r.plant = current_plant();
   UncertaintyOptions uo;
   uo.rcond = o_.identifiability_rcond;
   uo.max_relative_std = o_.max_relative_std;
   uo.cluster_segments = o_.cluster_segments;
   uo.threads = o_.threads;
-  const UncertaintyResult u = parameter_uncertainty(*ms_, free_names_, uo);
+  u = parameter_uncertainty(*ms_, free_names_, uo);
   if (!u.evaluated) {
     finish_stopped(r, Status::failed, "covariance: " + u.note);
-    r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
-    return r;
+    r.wall_time = std::chrono::duration<double>(Clock::now() - t0_).count();
+    return true;
   }
   r.sigma2 = u.sigma2;
   r.num_residuals = u.m;
@@ -897,10 +926,13 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
                  (std::isfinite(e.upper) && std::abs(e.value - e.upper) <= tol);
     if (bad) r.not_identifiable.push_back(e.name);
   }
+  return false;
+}
 
-  for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
-  for (const auto& v : validation) r.fits.push_back(validation_fit(v));
-
+// The status and its message, in order of precedence: not identifiable, continuation not
+// converged, Ceres' failure or iteration cap in the final stage, the hard-model check, ok.
+void Fit::final_status(IdentifyResult& r, const UncertaintyResult& u,
+                       const ceres::Solver::Summary& last, bool converged) const {
   std::ostringstream msg;
   if (!u.identifiable) {
     r.status = Status::not_identifiable;
@@ -915,8 +947,7 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
     msg << "continuation in rho stopped after " << o_.max_rho_stages
         << " stages with smooth-vs-hard mismatch " << smooth_last.mismatch
         << " standard errors (tolerance "
-        << (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch) : o_.mismatch_tol)
-        << ")";
+        << (hard_events() ? std::max(o_.mismatch_tol, o_.events_switch) : o_.mismatch_tol) << ")";
   } else if (last.termination_type == ceres::FAILURE ||
              last.termination_type == ceres::USER_FAILURE) {
     r.status = Status::not_converged;
@@ -936,7 +967,24 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
           << o_.settle_tolerance << " relative over " << o_.settle_window << " iterations)";
   }
   r.message = msg.str();
-  r.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
+  t0_ = Clock::now();
+  IdentifyResult r;
+  prepare(validation, r);
+  rho_ = initial_rho();
+  ceres::Solver::Summary last;
+  bool converged = false;
+  if (continuation(r, last, converged)) return r;
+  if (final_stage(r, last)) return r;
+  hard_model_check(r);
+  UncertaintyResult u;
+  if (uncertainty(r, u)) return r;
+  for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
+  for (const auto& v : validation) r.fits.push_back(validation_fit(v));
+  final_status(r, u, last, converged);
+  r.wall_time = std::chrono::duration<double>(Clock::now() - t0_).count();
   return r;
 }
 
