@@ -173,23 +173,10 @@ std::vector<std::string> parse_free_list(const std::string& csv) {
   return out;
 }
 
-IdentifyProblem parse_identify_problem(const YNode& root, const std::string& file_stem,
-                                       const std::string& base_dir) {
-  IdentifyProblem pb;
-  check(root, {"name", "description", "plant", "identify"});
-  pb.name = problem_name(root, file_stem);
-  root.get("description", pb.description);
-  pb.base_dir = base_dir;
-  if (!root.has("plant")) root.fail("missing block 'plant' (the nine plant parameters)");
-  IdentifyOptions& o = pb.options;
-  o.plant = parse_plant(root.child("plant"));
-  const YNode id = root.child("identify");
-  if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
-  check(id, {"logs", "synthetic", "validate", "free", "model", "input_hold", "use_speeds",
-             "segment_time",
-             "substeps", "noise", "loss", "rho", "solver", "covariance", "cluster_segments",
-             "identifiability"});
+namespace {
 
+// identify.logs | identify.synthetic, and identify.validate.
+void parse_log_sources(const YNode& id, const std::string& base_dir, IdentifyProblem& pb) {
   const YNode logs = id.child("logs");
   const YNode syn = id.child("synthetic");
   if (logs.defined() == syn.defined())
@@ -216,7 +203,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   }
   for (const auto& f : string_list(id.child("validate")))
     pb.validate.push_back(resolve_path(base_dir, f));
+}
 
+// identify.free: a list of names or a mapping name → {initial, lower, upper}.
+void parse_free_parameters(const YNode& id, IdentifyOptions& o) {
   const YNode free = id.child("free");
   if (!free.defined()) id.fail("missing key 'free' (parameters to identify)");
   std::set<int> seen;
@@ -258,7 +248,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     free.fail("expected a list of parameter names or a mapping name → {initial, lower, upper}");
   }
   if (o.free.empty()) free.fail("no free parameter");
+}
 
+// identify.model, input_hold, use_speeds, segment_time, substeps.
+void parse_model_keys(const YNode& id, IdentifyProblem& pb, IdentifyOptions& o) {
   if (id.has("model")) {
     const std::string m = id.child("model").as_string();
     if (m == "smooth")
@@ -309,6 +302,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
       o.substeps = int(v);
     }
   }
+}
+
+// identify.noise: the sensors' noise and the torque noise, and reweighting.
+void parse_noise(const YNode& id, IdentifyOptions& o) {
   if (id.has("noise")) {
     const YNode n = id.child("noise");
     check(n, {"theta_m", "theta_l", "omega_m", "omega_l", "torque", "torque_relative", "reweight"});
@@ -327,6 +324,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     }
     n.get("reweight", o.reweight);
   }
+}
+
+// identify.loss and identify.rho (the continuation in ϱ).
+void parse_loss_and_rho(const YNode& id, IdentifyOptions& o) {
   if (id.has("loss")) {
     const YNode n = id.child("loss");
     check(n, {"type", "scale"});
@@ -356,6 +357,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     o.mismatch_tol = positive(n.child("mismatch_tol"), o.mismatch_tol);
     o.events_switch = positive(n.child("events_switch"), o.events_switch);
   }
+}
+
+// identify.solver: Ceres' budget and tolerances, the settle rule, threads.
+void parse_solver(const YNode& id, IdentifyOptions& o) {
   if (id.has("solver")) {
     const YNode n = id.child("solver");
     check(n, {"max_iterations", "function_tolerance", "parameter_tolerance", "threads",
@@ -369,7 +374,8 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     o.parameter_tolerance = positive(n.child("parameter_tolerance"), o.parameter_tolerance);
     if (n.has("settle_tolerance")) {
       const double v = n.child("settle_tolerance").as_double();
-      if (!(v >= 0.0) || !std::isfinite(v)) n.child("settle_tolerance").fail("must be a number ≥ 0");
+      if (!(v >= 0.0) || !std::isfinite(v))
+        n.child("settle_tolerance").fail("must be a number ≥ 0");
       o.settle_tolerance = v;
     }
     if (n.has("settle_window")) {
@@ -383,6 +389,10 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
       o.threads = int(v);
     }
   }
+}
+
+// identify.covariance, cluster_segments, identifiability.
+void parse_uncertainty_keys(const YNode& id, IdentifyOptions& o) {
   if (id.has("covariance")) {
     const std::string c = id.child("covariance").as_string();
     if (c == "robust")
@@ -403,6 +413,33 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
     o.identifiability_rcond = positive(n.child("rcond"), o.identifiability_rcond);
     o.max_relative_std = positive(n.child("max_relative_std"), o.max_relative_std);
   }
+}
+
+}  // namespace
+
+IdentifyProblem parse_identify_problem(const YNode& root, const std::string& file_stem,
+                                       const std::string& base_dir) {
+  IdentifyProblem pb;
+  check(root, {"name", "description", "plant", "identify"});
+  pb.name = problem_name(root, file_stem);
+  root.get("description", pb.description);
+  pb.base_dir = base_dir;
+  if (!root.has("plant")) root.fail("missing block 'plant' (the nine plant parameters)");
+  IdentifyOptions& o = pb.options;
+  o.plant = parse_plant(root.child("plant"));
+  const YNode id = root.child("identify");
+  if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
+  check(id, {"logs", "synthetic", "validate", "free", "model", "input_hold", "use_speeds",
+             "segment_time", "substeps", "noise", "loss", "rho", "solver", "covariance",
+             "cluster_segments", "identifiability"});
+
+  parse_log_sources(id, base_dir, pb);
+  parse_free_parameters(id, o);
+  parse_model_keys(id, pb, o);
+  parse_noise(id, o);
+  parse_loss_and_rho(id, o);
+  parse_solver(id, o);
+  parse_uncertainty_keys(id, o);
   return pb;
 }
 
