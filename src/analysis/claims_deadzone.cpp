@@ -17,8 +17,6 @@ namespace gts {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 // Dense uniform samples of f over [a, b] (n points) and over the gap ± 10ℓ (n/10 points):
 // the largest |f| and the smallest/largest f.
 struct DenseStats {
@@ -95,8 +93,16 @@ DeadzoneClaimData deadzone_claim_data(const ClaimContext& ctx) {
 // The sweep tables (sup|η| and the ι range against ϱ) and η(θ) at the design ϱ: a wide view
 // and a zoom on the gap.
 void deadzone_tables(const DeadzoneClaimData& d, std::vector<DataTable>& tables) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& w_eff = d.w_eff;
+  const auto& km = d.km;
+  const auto& kM = d.kM;
+  const auto& S = d.S;
+  const auto& I = d.I;
+  const auto& Sd = d.Sd;
+  const auto& B8d = d.B8d;
   DataTable t_sup{"eta_sup_vs_rho",
                   {"rho", "sup_abs_eta", "theta_at", "eta_at_alpha_r", "eta_at_minus_alpha_l",
                    "paper8_lower_printed", "paper8_upper_printed", "ln2_over_rho"},
@@ -139,8 +145,10 @@ void deadzone_tables(const DeadzoneClaimData& d, std::vector<DataTable>& tables)
 
 // 1.1 Theorem 1
 void claim_1_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& rho_d = d.rho_d;
+  const auto& S = d.S;
+  const auto& Sd = d.Sd;
   double lo = INFINITY, hi = 0;
   for (const auto& s : S) {
     lo = std::min(lo, s.rho * s.sup_abs);
@@ -161,8 +169,10 @@ void claim_1_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.2 (4): T_s at the break points
 void claim_1_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& w = d.w;
+  const auto& equal_k = d.equal_k;
   const double Ts_ar = dead_smooth(p.alpha_r, p, rho_d), Ts_mal = dead_smooth(-p.alpha_l, p, rho_d);
   auto f = [&](double k) { return std::log(2.0 / (1.0 + std::exp(-rho_d * k * w))) / rho_d; };
   const double e_ar_kl = std::abs(Ts_ar - f(p.k_l)), e_ar_kr = std::abs(Ts_ar - f(p.k_r));
@@ -189,8 +199,10 @@ void claim_1_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.3 (7): sign structure
 void claim_1_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& w = d.w;
+  const auto& Sd = d.Sd;
   ClaimRow r;
   r.id = "1.3";
   r.claim =
@@ -223,8 +235,11 @@ void claim_1_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.4 (8) as printed
 void claim_1_4(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& Sd = d.Sd;
+  const auto& B8d = d.B8d;
   int empty = 0;
   for (double rho : ctx.rho_grid) {
     const PaperBound8 b = paper_bound_8(p, rho);
@@ -247,8 +262,12 @@ void claim_1_4(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.5 (8) repaired
 void claim_1_5(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& S = d.S;
+  const auto& Sd = d.Sd;
+  const auto& B8d = d.B8d;
   int fail = 0;
   double worst_ratio = 0, worst_rho = 0, worst_theta = 0;
   for (size_t i = 0; i < S.size(); ++i) {
@@ -303,8 +322,10 @@ void claim_1_5(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.6 Theorem 2: cosh models
 void claim_1_6(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& w = d.w;
+  const auto& ln2 = d.ln2;
   double worst_ratio = 0, worst_k = 0, worst_rho = 0;
   int viol = 0, n = 0;
   for (double k : {0.5 * (p.k_l + p.k_r), 1.0, 2.0, 5.0}) {
@@ -346,8 +367,11 @@ void claim_1_6(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 1.7 toolkit: sup|η| computation and ln2/ϱ
 void claim_1_7(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& km = d.km;
+  const auto& kM = d.kM;
+  const auto& S = d.S;
   bool ok = true;
   double worst_excess = -INFINITY;  // max (dense sample / computed sup) - 1
   double worst_ln2 = 0;
@@ -380,8 +404,12 @@ void claim_1_7(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 2.1 ι range
 void claim_2_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& rho_d = d.rho_d;
+  const auto& km = d.km;
+  const auto& kM = d.kM;
+  const auto& I = d.I;
+  const auto& Id = d.Id;
   int lo_fail = 0, hi_fail = 0;
   double min_inf = INFINITY, max_sup = 0, rho_min_inf = 0;
   for (size_t i = 0; i < I.size(); ++i) {
@@ -415,8 +443,11 @@ void claim_2_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 2.2 toolkit ι range vs dense sampling
 void claim_2_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& km = d.km;
+  const auto& kM = d.kM;
+  const auto& I = d.I;
   bool ok = true;
   double worst = 0;
   for (size_t i = 0; i < I.size(); ++i) {
@@ -448,8 +479,11 @@ void claim_2_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 2.3 Jacobian determinant of (15)
 void claim_2_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& ctx = d.ctx;
+  const auto& p = d.p;
+  const auto& rho_d = d.rho_d;
+  const auto& w_eff = d.w_eff;
+  const auto& I = d.I;
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   double worst = 0;
@@ -480,8 +514,8 @@ void claim_2_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 3 Theorem 3 and (11)-(13)
 void claim_3_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& p = d.p;
+  const auto& rho3 = d.rho3;
   double diff_k2 = 0, diff_min_other = INFINITY, reparam = 0;
   for (double k : {0.5, 1.0, 2.0, 3.0}) {
     PlantParams q = p;
@@ -523,8 +557,7 @@ void claim_3_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 void claim_3_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& rho3 = d.rho3;
   // (13): dD/dx = k [S(ϱ k x) − S(2ϱ x)]: sign at x = ±1/ϱ for k = 1 and k = 3.
   auto dD = [&](double x, double k) {
     return k * (detail::logistic(rho3 * k * x) - detail::logistic(2 * rho3 * x));
@@ -545,8 +578,8 @@ void claim_3_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 void claim_3_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, p, rho_d, w, w_eff, km, kM, ln2, equal_k, S, I, Sd, Id, B8d,
-                                rho3] = d;
+  const auto& p = d.p;
+  const auto& rho3 = d.rho3;
   // Which model is closer to Dead = 0 on [(α_r − α_l)/2, α_r] at equal ϱ.
   std::string txt;
   bool reversed = true;

@@ -133,7 +133,7 @@ Theorem4ClaimData theorem4_claim_data(const ClaimContext& ctx) {
 
 // 7.1 L1 norms
 void claim_7_1(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& in = d.in;
   const Eigen::MatrixXd Ac = closed_loop_matrix(in.design.gains.k);
   const Eigen::VectorXd b = chain_b(), c = chain_c();
   const ClosedLoopNorms nrm = closed_loop_norms(in.design.gains.k);
@@ -184,7 +184,8 @@ void claim_7_1(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 7.2 (22) as printed, the design
 void claim_7_2(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& bd = d.bd;
+  const auto& d0 = d.d0;
   ClaimRow r;
   r.id = "7.2";
   r.claim =
@@ -216,7 +217,8 @@ void claim_7_2(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 7.3 (22) on the scenario set
 void claim_7_3(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& ctx = d.ctx;
+  const auto& S = d.S;
   ClaimRow r;
   r.id = "7.3";
   r.claim = "(22) (read as in 7.2) bounds ‖y‖∞ on the scenario set";
@@ -236,7 +238,8 @@ void claim_7_3(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 7.4/7.5 corrected bounds on the scenario set
 void claim_7_4_7_5(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& ctx = d.ctx;
+  const auto& S = d.S;
   ClaimRow r;
   r.id = "7.4";
   r.claim =
@@ -276,7 +279,7 @@ void claim_7_4_7_5(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 7.6 stability claim
 void claim_7_6(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& ctx = d.ctx;
   int bad = 0, ok = 0;
   double rho_bad_min = INFINITY, tp_max = 0;
   std::string plant_bad;
@@ -312,7 +315,10 @@ void claim_7_6(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 
 // 7.7 the design's own scenarios
 void claim_7_7(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& in = d.in;
+  const auto& bd = d.bd;
+  const auto& D = d.D;
+  const auto& d0 = d.d0;
   const SetSummary Sd = summarise(D);
   ClaimRow r;
   r.id = "7.7";
@@ -347,7 +353,10 @@ void claim_7_7(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 // 7.8 1/ϱ scaling of the corrected bound (design gains over the sweep)
 void claim_7_8(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows,
                std::vector<DataTable>& tables) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& ctx = d.ctx;
+  const auto& in = d.in;
+  const auto& p = d.p;
+  const auto& r_inf = d.r_inf;
   DataTable t{
       "design_bound_vs_rho", {"rho", "deviation_bound", "output_bound", "paper22_abs_sigma"}, {}};
   const ClosedLoopNorms nrm = closed_loop_norms(in.design.gains.k);
@@ -376,7 +385,7 @@ void claim_7_8(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows,
 
 // The scenario table: every scenario's bounds and measured peaks.
 void scenario_table(const Theorem4ClaimData& d, std::vector<DataTable>& tables) {
-  [[maybe_unused]] const auto& [ctx, in, p, r_inf, bd, D, d0, S] = d;
+  const auto& ctx = d.ctx;
   DataTable t{"scenario_bounds",
               {"id", "rho", "deviation_simulated", "deviation_bound", "deviation_bound_posterior",
                "y_inf_simulated", "output_bound", "paper22", "paper22_abs_sigma", "status_ok"},
