@@ -31,10 +31,15 @@ nlopt::result optimize_to_result(nlopt::opt& opt, std::vector<double>& x) {
   }
 }
 
+// By name among NLopt's algorithms. (Not nlopt_algorithm_from_string: for an unknown name it
+// returns -1 as an nlopt_algorithm, a value outside the enum — UBSan's finding in make
+// sanitize.)
 nlopt::algorithm algorithm_of(const std::string& name, const std::string& key) {
-  const nlopt_algorithm a = nlopt_algorithm_from_string(name.c_str());
-  if (int(a) < 0) throw InputError(key + " = '" + name + "': unknown NLopt algorithm");
-  return nlopt::algorithm(a);
+  for (int i = 0; i < NLOPT_NUM_ALGORITHMS; ++i) {
+    const char* n = nlopt_algorithm_to_string(nlopt_algorithm(i));
+    if (n && name == n) return nlopt::algorithm(i);
+  }
+  throw InputError(key + " = '" + name + "': unknown NLopt algorithm");
 }
 
 bool takes_constraints(nlopt::algorithm a) {
