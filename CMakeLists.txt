@@ -148,7 +148,8 @@ target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identi
 if(BUILD_TESTING)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
-  add_executable(gts_tests tests/main.cpp
+  # (src/cli/interrupt.cpp too: its signal handling is tested in-process, in a child.)
+  add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp
     tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
     tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_finite_time_metrics.cpp

@@ -2,11 +2,16 @@
 // (those are in tests/bad_inputs/catalogue.yaml): a fit whose cost turns non-finite, an
 // in-range outlier that used to run a fit for minutes, fixed-step RK4 diverging, FL gains
 // that overflow, and SIGINT / SIGTERM in simulate, identify and tune --pareto.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "cli/interrupt.hpp"
 #include "identify/identify.hpp"
 #include "support/cli_run.hpp"
 #include "support/identify_cases.hpp"
@@ -119,7 +124,8 @@ TEST_CASE(
   CHECK(ve.rc == 3);
   CHECK(ve.err.find("interrupted") != std::string::npos);
   CHECK((!fs::exists(s.dir / "ve") || fs::is_empty(s.dir / "ve")));
-  const CliRun rp = run_cli_env("timeout --preserve-status -s INT 3", "reproduce --out rp", s);
+  const CliRun rp = run_cli_env("timeout --preserve-status -s INT 0.5", "reproduce --out rp",
+                                s);  // it takes ~2 s
   CHECK(rp.rc == 3);
   CHECK_FALSE(fs::exists(s.dir / "rp" / "README.md"));
   // tune --pareto interrupted in its payoff runs: the ends reached are kept as points.
@@ -130,4 +136,48 @@ TEST_CASE(
   CHECK(pr["status"] == "interrupted");
   CHECK(pr["points"].size() >= 1);
   CHECK(fs::exists(s.dir / "pa" / "pareto" / "point_01.yaml"));
+}
+
+TEST_CASE("SIGINT delivered twice at once (as timeout and init systems do) is one request",
+          "[cli][reliability][interrupt]") {
+  ScratchDir s("double_signal");
+  // The paper's square wave over 2e6 s (about a minute of integration), two SIGINTs 10 ms
+  // apart after 1 s; the shell reports gts' exit status.
+  const CliRun r = run_cli_env(
+      "(",
+      "simulate embedded:paper_fl_square_rho20 --set simulation.t_final=2e6 --set "
+      "simulation.output_dt=10 --set simulation.max_steps=1000000000 --no-plots --out a & "
+      "p=$!; sleep 1; kill -INT $p; sleep 0.01; kill -INT $p; wait $p; echo rc=$? >&2)",
+      s);
+  INFO(r.err);
+  CHECK(r.err.find("rc=3") != std::string::npos);
+  CHECK(read_json(s.dir / "a" / "metrics.json")["status"] == "interrupted");
+}
+
+TEST_CASE("InterruptScope: a repeat within 0.5 s is ignored, a later second signal kills",
+          "[cli][reliability][interrupt]") {
+  // In a child process each: raise() runs the handler before it returns.
+  auto child = [](bool second_later) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      cli::InterruptScope scope;
+      raise(SIGINT);
+      raise(SIGINT);  // the same request
+      if (!cli::InterruptScope::raised()) _exit(10);
+      if (second_later) {
+        usleep(600000);
+        raise(SIGTERM);  // a second request: the default action
+      }
+      _exit(3);
+    }
+    int st = 0;
+    waitpid(pid, &st, 0);
+    return st;
+  };
+  const int once = child(false);
+  CHECK(WIFEXITED(once));
+  CHECK(WEXITSTATUS(once) == 3);
+  const int twice = child(true);
+  CHECK(WIFSIGNALED(twice));
+  CHECK(WTERMSIG(twice) == SIGTERM);
 }
