@@ -322,3 +322,16 @@ TEST_CASE("gts --help and gts simulate --help document every problem key", "[cli
   for (const char* opt : {"--set", "--out", "--log", "--no-plots"})
     CHECK(sim.out.find(opt) != std::string::npos);
 }
+
+TEST_CASE("gts simulate without --out writes results/simulation/<name> (the default-folder scheme)",
+          "[cli]") {
+  Scratch s("default_out");
+  const Run r =
+      run_gts("simulate embedded:paper_fl_step_rho20 --set simulation.t_final=1 --no-plots", s);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  // The folder of the problem's name under the results/ area of the command, and no other.
+  CHECK(std::filesystem::exists(s.dir / "results" / "simulation" / "paper_fl_step_rho20" /
+                                "trajectory.csv"));
+  CHECK(!std::filesystem::exists(s.dir / "results" / "simulate"));
+}

@@ -164,8 +164,7 @@ int run_identify(const IdentifyArgs& a) {
   }
   for (size_t k = 0; k < pb.validate.size(); ++k)
     held.push_back(read_named_log(pb, "identify.validate", k, false, false));
-  const std::string out =
-      a.out.empty() ? (fs::path("results") / "identify" / pb.name).string() : a.out;
+  const std::string out = a.out.empty() ? default_out_folder("identification", pb.name) : a.out;
   OutputFolder folder(out, "identify");  // checked (and recovered) before computing
 
   // 2. Identify (and the Monte Carlo of a synthetic study). Ctrl-C: the estimates so far and
@@ -266,7 +265,7 @@ const RegisterCommand reg{Command{
                      "override a problem key, e.g. --set identify.free.k_l.initial=0.4 "
                      "(repeatable; the value is YAML)")
           ->allow_extra_args(false);
-      sub.add_option("--out", args->out, "output folder (default results/identify/<name>)");
+      sub.add_option("--out", args->out, "output folder (default results/identification/<name>)");
       sub.add_option("--log", args->logs,
                      "log CSV to fit (repeatable: experiments sharing the plant)")
           ->allow_extra_args(false);

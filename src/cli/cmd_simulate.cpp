@@ -138,8 +138,7 @@ std::string describe(const ProblemFile& pf) {
 int run_simulate(const SimulateArgs& a) {
   // 1. Parse and check everything; nothing is written before this block completes.
   ProblemFile pf = load_problem(a.problem, a.sets);
-  const std::string out =
-      a.out.empty() ? (fs::path("results") / "simulate" / pf.name).string() : a.out;
+  const std::string out = a.out.empty() ? default_out_folder("simulation", pf.name) : a.out;
   bool log_in_out = false;
   if (!a.log.empty()) {
     check_sensor_grid(pf.sensor, pf.sim.integrator.output_dt, pf.source);
@@ -247,7 +246,7 @@ const RegisterCommand reg{Command{
                      "override a problem key before checking, e.g. --set controller.rho=2 "
                      "(repeatable; the value is YAML)")
           ->allow_extra_args(false);
-      sub.add_option("--out", args->out, "output folder (default results/simulate/<name>)");
+      sub.add_option("--out", args->out, "output folder (default results/simulation/<name>)");
       sub.add_option("--log", args->log,
                      "also write a sensor log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) "
                      "through the sensor model of the problem's sensor: block (default: 1 kHz, "

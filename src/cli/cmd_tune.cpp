@@ -110,10 +110,8 @@ int run_tune_cmd(const TuneArgs& a) {
       if (c.metric == tune::TuneMetric::impacts)
         throw InputError("constraints.impacts: not differentiable; use --solver nlopt");
   const std::string out =
-      a.out.empty()
-          ? (fs::path("results") / "tuning" / (p.name + (p.pareto.enabled ? "_pareto" : "")))
-                .string()
-          : a.out;
+      a.out.empty() ? default_out_folder("tuning", p.name + (p.pareto.enabled ? "_pareto" : ""))
+                    : a.out;
   OutputFolder folder(out, "tune");  // checked (and recovered) before computing
 
   // 2. Tune.

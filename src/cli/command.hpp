@@ -19,6 +19,13 @@ struct Command {
 
 std::vector<Command>& registry();
 
+// The one scheme of default output folders: results/<area>/<name>, where <area> is the
+// folder of results/ that holds the command's own studies (simulation, tuning,
+// identification; verify and reproduce write results/verification and results/paper).
+inline std::string default_out_folder(const std::string& area, const std::string& name) {
+  return "results/" + area + "/" + name;
+}
+
 // Levenshtein distance (for "did you mean" on a mistyped command).
 size_t edit_distance(const std::string& a, const std::string& b);
 

@@ -16,7 +16,7 @@ const std::vector<KeyDoc>& problem_keys() {
   static const std::vector<KeyDoc> keys = {
       // top level
       {"name", T::string, "file stem", "", R::any, "",
-       "problem name; [A-Za-z0-9_.-] only (results/simulate/<name>)"},
+       "problem name; [A-Za-z0-9_.-] only (results/simulation/<name>)"},
       {"description", T::string, "\"\"", "", R::any, "", "free text, copied into reports"},
       {"plant", T::mapping, "required", "", R::any, "",
        "plant parameters, Table I (all nine required)"},
