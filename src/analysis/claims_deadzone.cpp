@@ -45,9 +45,9 @@ DenseStats dense_sample(const std::function<double(double)>& f, double a, double
 
 namespace {
 
-// What every claim of claims_deadzone reads: the plant, the design's ϱ, the gap and the
+// Claims 1-3, each a member, on what they all read: the plant, the design's ϱ, the gap and the
 // sweeps of sup|η| (softening_error_sup) and of the ι range over the ϱ grid.
-struct DeadzoneClaimData {
+struct DeadzoneClaims {
   const ClaimContext& ctx;
   const PlantParams& p;
   double rho_d;  // the design's ϱ
@@ -61,28 +61,44 @@ struct DeadzoneClaimData {
   IotaRange Id;
   PaperBound8 B8d;
   double rho3;  // ϱ with ϱ(α_l+α_r) = 1: the models of Theorem 3 differ visibly
+
+  // The claims, one each (defined below).
+  void deadzone_tables(std::vector<DataTable>& tables) const;
+  void claim_1_1(std::vector<ClaimRow>& rows) const;
+  void claim_1_2(std::vector<ClaimRow>& rows) const;
+  void claim_1_3(std::vector<ClaimRow>& rows) const;
+  void claim_1_4(std::vector<ClaimRow>& rows) const;
+  void claim_1_5(std::vector<ClaimRow>& rows) const;
+  void claim_1_6(std::vector<ClaimRow>& rows) const;
+  void claim_1_7(std::vector<ClaimRow>& rows) const;
+  void claim_2_1(std::vector<ClaimRow>& rows) const;
+  void claim_2_2(std::vector<ClaimRow>& rows) const;
+  void claim_2_3(std::vector<ClaimRow>& rows) const;
+  void claim_3_1(std::vector<ClaimRow>& rows) const;
+  void claim_3_2(std::vector<ClaimRow>& rows) const;
+  void claim_3_3(std::vector<ClaimRow>& rows) const;
 };
 
-DeadzoneClaimData deadzone_claim_data(const ClaimContext& ctx) {
+DeadzoneClaims deadzone_claim_data(const ClaimContext& ctx) {
   const PlantParams& p = ctx.in.plant;
   const double rho_d = ctx.in.design.rho;
   const double w = p.alpha_l + p.alpha_r;
   const double w_eff = w > 0 ? w : 1.0 / (rho_d * std::max(p.k_l, p.k_r));
-  DeadzoneClaimData d{ctx,
-                      p,
-                      rho_d,
-                      w,
-                      w_eff,
-                      std::min(p.k_l, p.k_r),
-                      std::max(p.k_l, p.k_r),
-                      std::log(2.0),
-                      p.k_l == p.k_r,
-                      {},
-                      {},
-                      softening_error_sup(p, rho_d),
-                      iota_range(p, rho_d),
-                      paper_bound_8(p, rho_d),
-                      1.0 / w_eff};
+  DeadzoneClaims d{ctx,
+                   p,
+                   rho_d,
+                   w,
+                   w_eff,
+                   std::min(p.k_l, p.k_r),
+                   std::max(p.k_l, p.k_r),
+                   std::log(2.0),
+                   p.k_l == p.k_r,
+                   {},
+                   {},
+                   softening_error_sup(p, rho_d),
+                   iota_range(p, rho_d),
+                   paper_bound_8(p, rho_d),
+                   1.0 / w_eff};
   for (double rho : ctx.rho_grid) {
     d.S.push_back(softening_error_sup(p, rho));
     d.I.push_back(iota_range(p, rho));
@@ -92,17 +108,7 @@ DeadzoneClaimData deadzone_claim_data(const ClaimContext& ctx) {
 
 // The sweep tables (sup|η| and the ι range against ϱ) and η(θ) at the design ϱ: a wide view
 // and a zoom on the gap.
-void deadzone_tables(const DeadzoneClaimData& d, std::vector<DataTable>& tables) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& w_eff = d.w_eff;
-  const auto& km = d.km;
-  const auto& kM = d.kM;
-  const auto& S = d.S;
-  const auto& I = d.I;
-  const auto& Sd = d.Sd;
-  const auto& B8d = d.B8d;
+void DeadzoneClaims::deadzone_tables(std::vector<DataTable>& tables) const {
   DataTable t_sup{"eta_sup_vs_rho",
                   {"rho", "sup_abs_eta", "theta_at", "eta_at_alpha_r", "eta_at_minus_alpha_l",
                    "paper8_lower_printed", "paper8_upper_printed", "ln2_over_rho"},
@@ -144,11 +150,7 @@ void deadzone_tables(const DeadzoneClaimData& d, std::vector<DataTable>& tables)
 }
 
 // 1.1 Theorem 1
-void claim_1_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& rho_d = d.rho_d;
-  const auto& S = d.S;
-  const auto& Sd = d.Sd;
+void DeadzoneClaims::claim_1_1(std::vector<ClaimRow>& rows) const {
   double lo = INFINITY, hi = 0;
   for (const auto& s : S) {
     lo = std::min(lo, s.rho * s.sup_abs);
@@ -168,11 +170,7 @@ void claim_1_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.2 (4): T_s at the break points
-void claim_1_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& w = d.w;
-  const auto& equal_k = d.equal_k;
+void DeadzoneClaims::claim_1_2(std::vector<ClaimRow>& rows) const {
   const double Ts_ar = dead_smooth(p.alpha_r, p, rho_d), Ts_mal = dead_smooth(-p.alpha_l, p, rho_d);
   auto f = [&](double k) { return std::log(2.0 / (1.0 + std::exp(-rho_d * k * w))) / rho_d; };
   const double e_ar_kl = std::abs(Ts_ar - f(p.k_l)), e_ar_kr = std::abs(Ts_ar - f(p.k_r));
@@ -198,11 +196,7 @@ void claim_1_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.3 (7): sign structure
-void claim_1_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& w = d.w;
-  const auto& Sd = d.Sd;
+void DeadzoneClaims::claim_1_3(std::vector<ClaimRow>& rows) const {
   ClaimRow r;
   r.id = "1.3";
   r.claim =
@@ -234,12 +228,7 @@ void claim_1_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.4 (8) as printed
-void claim_1_4(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& Sd = d.Sd;
-  const auto& B8d = d.B8d;
+void DeadzoneClaims::claim_1_4(std::vector<ClaimRow>& rows) const {
   int empty = 0;
   for (double rho : ctx.rho_grid) {
     const PaperBound8 b = paper_bound_8(p, rho);
@@ -261,13 +250,7 @@ void claim_1_4(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.5 (8) repaired
-void claim_1_5(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& S = d.S;
-  const auto& Sd = d.Sd;
-  const auto& B8d = d.B8d;
+void DeadzoneClaims::claim_1_5(std::vector<ClaimRow>& rows) const {
   int fail = 0;
   double worst_ratio = 0, worst_rho = 0, worst_theta = 0;
   for (size_t i = 0; i < S.size(); ++i) {
@@ -321,11 +304,7 @@ void claim_1_5(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.6 Theorem 2: cosh models
-void claim_1_6(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& w = d.w;
-  const auto& ln2 = d.ln2;
+void DeadzoneClaims::claim_1_6(std::vector<ClaimRow>& rows) const {
   double worst_ratio = 0, worst_k = 0, worst_rho = 0;
   int viol = 0, n = 0;
   for (double k : {0.5 * (p.k_l + p.k_r), 1.0, 2.0, 5.0}) {
@@ -366,12 +345,7 @@ void claim_1_6(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 1.7 toolkit: sup|η| computation and ln2/ϱ
-void claim_1_7(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& km = d.km;
-  const auto& kM = d.kM;
-  const auto& S = d.S;
+void DeadzoneClaims::claim_1_7(std::vector<ClaimRow>& rows) const {
   bool ok = true;
   double worst_excess = -INFINITY;  // max (dense sample / computed sup) - 1
   double worst_ln2 = 0;
@@ -403,13 +377,7 @@ void claim_1_7(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 2.1 ι range
-void claim_2_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& rho_d = d.rho_d;
-  const auto& km = d.km;
-  const auto& kM = d.kM;
-  const auto& I = d.I;
-  const auto& Id = d.Id;
+void DeadzoneClaims::claim_2_1(std::vector<ClaimRow>& rows) const {
   int lo_fail = 0, hi_fail = 0;
   double min_inf = INFINITY, max_sup = 0, rho_min_inf = 0;
   for (size_t i = 0; i < I.size(); ++i) {
@@ -442,12 +410,7 @@ void claim_2_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 2.2 toolkit ι range vs dense sampling
-void claim_2_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& km = d.km;
-  const auto& kM = d.kM;
-  const auto& I = d.I;
+void DeadzoneClaims::claim_2_2(std::vector<ClaimRow>& rows) const {
   bool ok = true;
   double worst = 0;
   for (size_t i = 0; i < I.size(); ++i) {
@@ -478,12 +441,7 @@ void claim_2_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 2.3 Jacobian determinant of (15)
-void claim_2_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& p = d.p;
-  const auto& rho_d = d.rho_d;
-  const auto& w_eff = d.w_eff;
-  const auto& I = d.I;
+void DeadzoneClaims::claim_2_3(std::vector<ClaimRow>& rows) const {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   double worst = 0;
@@ -513,9 +471,7 @@ void claim_2_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 3 Theorem 3 and (11)-(13)
-void claim_3_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& p = d.p;
-  const auto& rho3 = d.rho3;
+void DeadzoneClaims::claim_3_1(std::vector<ClaimRow>& rows) const {
   double diff_k2 = 0, diff_min_other = INFINITY, reparam = 0;
   for (double k : {0.5, 1.0, 2.0, 3.0}) {
     PlantParams q = p;
@@ -556,8 +512,7 @@ void claim_3_1(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
   rows.push_back(r);
 }
 
-void claim_3_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& rho3 = d.rho3;
+void DeadzoneClaims::claim_3_2(std::vector<ClaimRow>& rows) const {
   // (13): dD/dx = k [S(ϱ k x) − S(2ϱ x)]: sign at x = ±1/ϱ for k = 1 and k = 3.
   auto dD = [&](double x, double k) {
     return k * (detail::logistic(rho3 * k * x) - detail::logistic(2 * rho3 * x));
@@ -577,9 +532,7 @@ void claim_3_2(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
   rows.push_back(r);
 }
 
-void claim_3_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& p = d.p;
-  const auto& rho3 = d.rho3;
+void DeadzoneClaims::claim_3_3(std::vector<ClaimRow>& rows) const {
   // Which model is closer to Dead = 0 on [(α_r − α_l)/2, α_r] at equal ϱ.
   std::string txt;
   bool reversed = true;
@@ -625,21 +578,21 @@ void claim_3_3(const DeadzoneClaimData& d, std::vector<ClaimRow>& rows) {
 
 void claims_deadzone(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                      std::vector<DataTable>& tables) {
-  const DeadzoneClaimData d = deadzone_claim_data(ctx);
-  deadzone_tables(d, tables);
-  claim_1_1(d, rows);
-  claim_1_2(d, rows);
-  claim_1_3(d, rows);
-  claim_1_4(d, rows);
-  claim_1_5(d, rows);
-  claim_1_6(d, rows);
-  claim_1_7(d, rows);
-  claim_2_1(d, rows);
-  claim_2_2(d, rows);
-  claim_2_3(d, rows);
-  claim_3_1(d, rows);
-  claim_3_2(d, rows);
-  claim_3_3(d, rows);
+  const DeadzoneClaims d = deadzone_claim_data(ctx);
+  d.deadzone_tables(tables);
+  d.claim_1_1(rows);
+  d.claim_1_2(rows);
+  d.claim_1_3(rows);
+  d.claim_1_4(rows);
+  d.claim_1_5(rows);
+  d.claim_1_6(rows);
+  d.claim_1_7(rows);
+  d.claim_2_1(rows);
+  d.claim_2_2(rows);
+  d.claim_2_3(rows);
+  d.claim_3_1(rows);
+  d.claim_3_2(rows);
+  d.claim_3_3(rows);
 }
 
 }  // namespace gts

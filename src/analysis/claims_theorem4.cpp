@@ -103,9 +103,9 @@ std::string describe(const ScenarioSetResult& R, int id) {
 
 namespace {
 
-// What every claim of claims_theorem4 reads: the inputs, the bound (22) of the design and
+// Claims 7.x, each a member, on what they all read: the inputs, the bound (22) of the design and
 // the outcomes of the design's own scenarios and of the scenario set.
-struct Theorem4ClaimData {
+struct Theorem4Claims {
   const ClaimContext& ctx;
   const VerifyInputs& in;
   const PlantParams& p;
@@ -114,9 +114,19 @@ struct Theorem4ClaimData {
   const ScenarioSetResult& D;  // the design's own scenarios
   const ScenarioOutcome* d0;   // the first of them (null: none)
   SetSummary S;                // the scenario set
+
+  // The claims, one each (defined below).
+  void claim_7_1(std::vector<ClaimRow>& rows) const;
+  void claim_7_2(std::vector<ClaimRow>& rows) const;
+  void claim_7_3(std::vector<ClaimRow>& rows) const;
+  void claim_7_4_7_5(std::vector<ClaimRow>& rows) const;
+  void claim_7_6(std::vector<ClaimRow>& rows) const;
+  void claim_7_7(std::vector<ClaimRow>& rows) const;
+  void claim_7_8(std::vector<ClaimRow>& rows, std::vector<DataTable>& tables) const;
+  void scenario_table(std::vector<DataTable>& tables) const;
 };
 
-Theorem4ClaimData theorem4_claim_data(const ClaimContext& ctx) {
+Theorem4Claims theorem4_claim_data(const ClaimContext& ctx) {
   const VerifyInputs& in = ctx.in;
   const PlantParams& p = in.plant;
   const double r_inf = reference_sup_norm(in.reference, in.t_final);
@@ -132,8 +142,7 @@ Theorem4ClaimData theorem4_claim_data(const ClaimContext& ctx) {
 }
 
 // 7.1 L1 norms
-void claim_7_1(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& in = d.in;
+void Theorem4Claims::claim_7_1(std::vector<ClaimRow>& rows) const {
   const Eigen::MatrixXd Ac = closed_loop_matrix(in.design.gains.k);
   const Eigen::VectorXd b = chain_b(), c = chain_c();
   const ClosedLoopNorms nrm = closed_loop_norms(in.design.gains.k);
@@ -183,9 +192,7 @@ void claim_7_1(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.2 (22) as printed, the design
-void claim_7_2(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& bd = d.bd;
-  const auto& d0 = d.d0;
+void Theorem4Claims::claim_7_2(std::vector<ClaimRow>& rows) const {
   ClaimRow r;
   r.id = "7.2";
   r.claim =
@@ -216,9 +223,7 @@ void claim_7_2(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.3 (22) on the scenario set
-void claim_7_3(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& S = d.S;
+void Theorem4Claims::claim_7_3(std::vector<ClaimRow>& rows) const {
   ClaimRow r;
   r.id = "7.3";
   r.claim = "(22) (read as in 7.2) bounds ‖y‖∞ on the scenario set";
@@ -237,9 +242,7 @@ void claim_7_3(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.4/7.5 corrected bounds on the scenario set
-void claim_7_4_7_5(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
-  const auto& S = d.S;
+void Theorem4Claims::claim_7_4_7_5(std::vector<ClaimRow>& rows) const {
   ClaimRow r;
   r.id = "7.4";
   r.claim =
@@ -278,8 +281,7 @@ void claim_7_4_7_5(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.6 stability claim
-void claim_7_6(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& ctx = d.ctx;
+void Theorem4Claims::claim_7_6(std::vector<ClaimRow>& rows) const {
   int bad = 0, ok = 0;
   double rho_bad_min = INFINITY, tp_max = 0;
   std::string plant_bad;
@@ -314,11 +316,7 @@ void claim_7_6(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.7 the design's own scenarios
-void claim_7_7(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
-  const auto& in = d.in;
-  const auto& bd = d.bd;
-  const auto& D = d.D;
-  const auto& d0 = d.d0;
+void Theorem4Claims::claim_7_7(std::vector<ClaimRow>& rows) const {
   const SetSummary Sd = summarise(D);
   ClaimRow r;
   r.id = "7.7";
@@ -351,12 +349,7 @@ void claim_7_7(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows) {
 }
 
 // 7.8 1/ϱ scaling of the corrected bound (design gains over the sweep)
-void claim_7_8(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows,
-               std::vector<DataTable>& tables) {
-  const auto& ctx = d.ctx;
-  const auto& in = d.in;
-  const auto& p = d.p;
-  const auto& r_inf = d.r_inf;
+void Theorem4Claims::claim_7_8(std::vector<ClaimRow>& rows, std::vector<DataTable>& tables) const {
   DataTable t{
       "design_bound_vs_rho", {"rho", "deviation_bound", "output_bound", "paper22_abs_sigma"}, {}};
   const ClosedLoopNorms nrm = closed_loop_norms(in.design.gains.k);
@@ -384,8 +377,7 @@ void claim_7_8(const Theorem4ClaimData& d, std::vector<ClaimRow>& rows,
 }
 
 // The scenario table: every scenario's bounds and measured peaks.
-void scenario_table(const Theorem4ClaimData& d, std::vector<DataTable>& tables) {
-  const auto& ctx = d.ctx;
+void Theorem4Claims::scenario_table(std::vector<DataTable>& tables) const {
   DataTable t{"scenario_bounds",
               {"id", "rho", "deviation_simulated", "deviation_bound", "deviation_bound_posterior",
                "y_inf_simulated", "output_bound", "paper22", "paper22_abs_sigma", "status_ok"},
@@ -403,15 +395,15 @@ void scenario_table(const Theorem4ClaimData& d, std::vector<DataTable>& tables) 
 
 void claims_theorem4(const ClaimContext& ctx, std::vector<ClaimRow>& rows,
                      std::vector<DataTable>& tables) {
-  const Theorem4ClaimData d = theorem4_claim_data(ctx);
-  claim_7_1(d, rows);
-  claim_7_2(d, rows);
-  claim_7_3(d, rows);
-  claim_7_4_7_5(d, rows);
-  claim_7_6(d, rows);
-  claim_7_7(d, rows);
-  claim_7_8(d, rows, tables);
-  scenario_table(d, tables);
+  const Theorem4Claims d = theorem4_claim_data(ctx);
+  d.claim_7_1(rows);
+  d.claim_7_2(rows);
+  d.claim_7_3(rows);
+  d.claim_7_4_7_5(rows);
+  d.claim_7_6(rows);
+  d.claim_7_7(rows);
+  d.claim_7_8(rows, tables);
+  d.scenario_table(tables);
 }
 
 }  // namespace gts
