@@ -72,10 +72,11 @@ gts_layer(gts_analysis
     src/analysis/edge_response.cpp src/analysis/equilibrium.cpp
     src/analysis/finite_time_metrics.cpp src/analysis/hunting_check.cpp
     src/analysis/iota_range.cpp src/analysis/l1_norm.cpp src/analysis/linear_response.cpp
-    src/analysis/metrics.cpp src/analysis/modelling_error.cpp src/analysis/rest_stability.cpp
-    src/analysis/softening_error_sup.cpp src/analysis/theorem4_bounds.cpp
-    src/analysis/theta_search.cpp src/analysis/verification_run.cpp
-    src/analysis/verification_scenarios.cpp
+    src/analysis/metrics.cpp src/analysis/modelling_error.cpp
+    src/analysis/paper_reproduction.cpp src/analysis/rest_stability.cpp
+    src/analysis/simulation_run.cpp src/analysis/softening_error_sup.cpp
+    src/analysis/theorem4_bounds.cpp src/analysis/theta_search.cpp
+    src/analysis/verification_run.cpp src/analysis/verification_scenarios.cpp
   PUBLIC gts_model gts_control gts_sim Eigen3::Eigen)
 # model, control, sim and analysis: Eigen only.
 add_library(gts_core INTERFACE)
@@ -86,16 +87,17 @@ gts_layer(gts_tune
   SOURCES
     src/tune/design_space.cpp src/tune/evaluate.cpp src/tune/identified_scenarios.cpp
     src/tune/ipopt_solver.cpp src/tune/lagrangian_hessian.cpp src/tune/nlopt_solver.cpp
-    src/tune/smooth_nlp.cpp src/tune/solver_common.cpp src/tune/tune_problem.cpp
-    src/tune/tuner.cpp
+    src/tune/smooth_nlp.cpp src/tune/solver_common.cpp src/tune/tune_outcome.cpp
+    src/tune/tune_problem.cpp src/tune/tuner.cpp
   PUBLIC gts_model gts_control gts_sim gts_analysis Eigen3::Eigen
   PRIVATE NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
 # identify: Ceres (public: its headers template the dynamics on ceres::Jet).
 gts_layer(gts_identify
   SOURCES
     src/identify/equation_error.cpp src/identify/experiment.cpp src/identify/identify.cpp
-    src/identify/input_interpolation.cpp src/identify/multiple_shooting.cpp
-    src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
+    src/identify/input_interpolation.cpp src/identify/monte_carlo.cpp
+    src/identify/multiple_shooting.cpp src/identify/signal_estimates.cpp
+    src/identify/uncertainty.cpp
   PUBLIC gts_model gts_sim Ceres::ceres Eigen3::Eigen)
 
 # --- embedded default problems (problems/*.yaml compiled into the binary) ------------
@@ -125,25 +127,32 @@ gts_layer(gts_io
     src/io/bound_json.cpp src/io/csv.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
     src/io/output_folder.cpp src/io/plot.cpp src/io/problem.cpp src/io/problem_keys.cpp
-    src/io/report.cpp src/io/sensor.cpp src/io/trajectory_io.cpp
-    src/io/tune_problem_file.cpp src/io/tune_report.cpp src/io/yaml_util.cpp
+    src/io/report.cpp src/io/sensor.cpp src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp
+    src/io/tune_problem_file.cpp src/io/yaml_util.cpp
     ${GTS_EMBED_CPP}
   PUBLIC gts_model gts_sim gts_analysis gts_tune gts_identify yaml-cpp
          nlohmann_json::nlohmann_json)
 
+# report: formats each command's result (one struct per command, computed below it) into
+# files and plots; never simulates or calls a solver (ctest link_graph checks its includes).
+gts_layer(gts_report
+  SOURCES
+    src/report/identify_report.cpp src/report/reproduce_report.cpp
+    src/report/simulate_report.cpp src/report/tune_report.cpp src/report/verify_report.cpp
+  PUBLIC gts_analysis gts_identify gts_io gts_tune nlohmann_json::nlohmann_json)
+
 # Every layer, for the tests, benches, fuzz harnesses and examples.
 add_library(gts INTERFACE)
-target_link_libraries(gts INTERFACE gts_core gts_tune gts_identify gts_io)
+target_link_libraries(gts INTERFACE gts_core gts_tune gts_identify gts_io gts_report)
 add_library(gts::gts ALIAS gts)
 
 # --- command line -----------------------------------------------------------------------
 add_executable(gts_cli
   src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp src/cli/cmd_simulate.cpp
-  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/identify_report.cpp
-  src/cli/interrupt.cpp src/cli/main.cpp src/cli/verify_report.cpp)
+  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
-                                      CLI11::CLI11 nlohmann_json::nlohmann_json)
+                                      gts_report CLI11::CLI11)
 
 if(BUILD_TESTING)
   enable_testing()

@@ -13,7 +13,7 @@
 
 #include "analysis/metrics.hpp"
 #include "io/problem.hpp"
-#include "io/tune_report.hpp"
+#include "report/tune_report.hpp"
 #include "support/tune_support.hpp"
 #include "tune/tuner.hpp"
 
@@ -87,7 +87,7 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   const fs::path dir =
       fs::temp_directory_path() / ("gts_tune_pareto_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pareto_outputs(dir.string(), p, r, "test", false);
+  write_pareto_outputs(dir.string(), p, pareto_outcome(p, r), "test", false);
   CHECK(fs::exists(dir / "pareto.csv"));
   CHECK(fs::exists(dir / "report.json"));
   for (size_t i = 0; i < r.points.size(); ++i) {
@@ -134,7 +134,7 @@ TEST_CASE(
   const fs::path dir =
       fs::temp_directory_path() / ("gts_tune_pareto_rest_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pareto_outputs(dir.string(), p, r, "test", false);
+  write_pareto_outputs(dir.string(), p, pareto_outcome(p, r), "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Metrics m = rerun_point(dir, i);
     INFO("point " << i);
@@ -185,7 +185,7 @@ TEST_CASE(
   const fs::path dir =
       fs::temp_directory_path() / ("gts_tune_pareto_window_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  write_pareto_outputs(dir.string(), p, r, "test", false);
+  write_pareto_outputs(dir.string(), p, pareto_outcome(p, r), "test", false);
   for (size_t i = 0; i < r.points.size(); ++i) {
     const Metrics m = rerun_point(dir, i);
     const ScenarioEvaluation& se = r.points[i].result.best.scenarios.front();

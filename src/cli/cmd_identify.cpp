@@ -12,17 +12,16 @@
 #include <sstream>
 
 #include "cli/command.hpp"
-#include "cli/identify_report.hpp"
 #include "cli/interrupt.hpp"
 #include "identify/identify.hpp"
+#include "identify/monte_carlo.hpp"
 #include "io/experiment_log.hpp"
 #include "io/files.hpp"
 #include "io/identify_problem.hpp"
 #include "io/output_folder.hpp"
-#include "io/problem.hpp"
-#include "io/report.hpp"
-#include "io/sensor.hpp"
+#include "io/synthetic_experiment.hpp"
 #include "model/errors.hpp"
+#include "report/identify_report.hpp"
 
 namespace gts::cli {
 
@@ -86,33 +85,6 @@ YNode shorthand_tree(const IdentifyArgs& a) {
   return load_yaml_with_overrides(em.c_str(), "(command line; plant from " + a.plant + ")", a.sets);
 }
 
-// A simulated experiment: the trajectory of a problem and its sensor model.
-struct Simulated {
-  ProblemFile pf;
-  SimulationResult res;
-};
-
-Simulated simulate_experiment(const std::string& problem, const std::vector<std::string>& sets) {
-  Simulated s;
-  s.pf = load_problem(problem, sets);
-  check_sensor_grid(s.pf.sensor, s.pf.sim.integrator.output_dt, s.pf.source);
-  s.res = simulate(s.pf.sim);
-  if (s.res.stats.status != Status::ok)
-    throw InputError("identify.synthetic.problem " + problem + ": simulation did not succeed: " +
-                     to_string(s.res.stats.status) + " " + s.res.stats.message);
-  return s;
-}
-
-// The sensor model always writes omega_m, omega_l; they are fitted only with use_speeds.
-ExperimentLog sampled(const Simulated& s, const SensorOptions& sensor, const std::string& name,
-                      bool with_omega_m, bool with_omega_l) {
-  ExperimentLog e =
-      experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), with_omega_m, with_omega_l);
-  e.name = name;
-  validate_log(e);
-  return e;
-}
-
 // Log `k` of the problem's list `key`; a bad log's message also names the problem file and
 // key (a shorthand's --log names itself).
 ExperimentLog read_named_log(const IdentifyProblem& pb, const std::string& key, size_t k,
@@ -149,14 +121,14 @@ int run_identify(const IdentifyArgs& a) {
   pb.source = source;
 
   std::vector<ExperimentLog> logs, held;
-  std::optional<Simulated> train, heldout;
+  std::optional<SimulatedExperiment> train, heldout;
   if (pb.synthetic) {
     train = simulate_experiment(pb.synthetic->problem, {});
     logs.push_back(
-        sampled(*train, train->pf.sensor, "logs/train.csv", pb.use_omega_m, pb.use_omega_l));
+        sampled_log(*train, train->pf.sensor, "logs/train.csv", pb.use_omega_m, pb.use_omega_l));
     if (pb.synthetic->has_validate) {
       heldout = simulate_experiment(pb.synthetic->problem, pb.synthetic->validate_set);
-      held.push_back(sampled(*heldout, heldout->pf.sensor, "logs/validate.csv", false, false));
+      held.push_back(sampled_log(*heldout, heldout->pf.sensor, "logs/validate.csv", false, false));
     }
   } else {
     for (size_t k = 0; k < pb.logs.size(); ++k)
@@ -181,22 +153,20 @@ int run_identify(const IdentifyArgs& a) {
   if (pb.synthetic && pb.synthetic->monte_carlo > 0) {
     IdentifyOptions quiet = pb.options;
     quiet.interrupt = InterruptScope::flag();
-    for (int s = 1; s <= pb.synthetic->monte_carlo && !InterruptScope::raised(); ++s) {
+    const auto log_of_seed = [&](int s) {
       SensorOptions sensor = train->pf.sensor;
       sensor.seed = std::uint64_t(s);
-      MonteCarloRun run;
-      run.seed = (unsigned long)s;
-      run.result = identify(
-          {sampled(*train, sensor, "seed " + std::to_string(s), pb.use_omega_m, pb.use_omega_l)},
-          quiet);
+      return sampled_log(*train, sensor, "seed " + std::to_string(s), pb.use_omega_m,
+                         pb.use_omega_l);
+    };
+    const int n = pb.synthetic->monte_carlo;
+    mc = identify_monte_carlo(n, log_of_seed, quiet, [n](const MonteCarloRun& run) {
       std::ostringstream os;
-      os << "gts identify: monte carlo seed " << s << "/" << pb.synthetic->monte_carlo << ": "
+      os << "gts identify: monte carlo seed " << run.seed << "/" << n << ": "
          << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
       for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
       std::cerr << os.str() << std::endl;
-      if (run.result.status == Status::interrupted) break;  // a seed cut short is not kept
-      mc.push_back(std::move(run));
-    }
+    });
     if (InterruptScope::raised() && r.status == Status::ok) {
       r.status = Status::interrupted;
       r.message = "interrupted in the Monte Carlo study: " + std::to_string(mc.size()) + " of " +
@@ -205,36 +175,13 @@ int run_identify(const IdentifyArgs& a) {
   }
 
   // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
-  const std::string stage = folder.staging();
-  std::vector<std::string> written = {"identified.yaml", "report.json", "problem.yaml"};
-  if (pb.synthetic) {
-    make_dirs((fs::path(stage) / "logs").string());
-    write_sensor_log((fs::path(stage) / "logs" / "train.csv").string(),
-                     sample_sensor(train->res.traj, train->pf.sensor),
-                     sensor_log_metadata(train->pf));
-    written.push_back("logs/train.csv");
-    if (heldout) {
-      write_sensor_log((fs::path(stage) / "logs" / "validate.csv").string(),
-                       sample_sensor(heldout->res.traj, heldout->pf.sensor),
-                       sensor_log_metadata(heldout->pf));
-      written.push_back("logs/validate.csv");
-    }
-  }
-  const std::vector<std::string> fit_files =
-      write_fit_outputs(stage, logs, held, r, a.no_plots, written);
-  const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
-  nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
-  if (!mc.empty())
-    report["monte_carlo"] = write_monte_carlo(stage, *truth, mc, a.no_plots, written);
-  write_file_atomic((fs::path(stage) / "identified.yaml").string(), identified_yaml(pb, r));
-  write_json((fs::path(stage) / "report.json").string(), report);
-  {
-    YAML::Emitter em;
-    em << tree.node;
-    write_file_atomic((fs::path(stage) / "problem.yaml").string(),
-                      "# gts identify: the problem as run (after --set), from " + source + "\n" +
-                          std::string(em.c_str()) + "\n");
-  }
+  YAML::Emitter em;
+  em << tree.node;
+  const std::vector<std::string> written = write_identify_outputs(
+      folder.staging(), pb,
+      "# gts identify: the problem as run (after --set), from " + source + "\n" +
+          std::string(em.c_str()) + "\n",
+      logs, held, r, mc, train ? &*train : nullptr, heldout ? &*heldout : nullptr, a.no_plots);
   folder.commit();
 
   std::ostringstream done;

@@ -5,25 +5,18 @@
 // still writes its valid partial trajectory and metrics.json with that status (exit 3).
 #include <unistd.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
 
-#include "analysis/metrics.hpp"
-#include "analysis/rest_stability.hpp"
+#include "analysis/simulation_run.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
-#include "io/files.hpp"
 #include "io/output_folder.hpp"
-#include "io/plot.hpp"
 #include "io/problem.hpp"
-#include "io/report.hpp"
 #include "io/sensor.hpp"
-#include "io/trajectory_io.hpp"
 #include "model/errors.hpp"
+#include "report/simulate_report.hpp"
 
 namespace gts::cli {
 
@@ -38,87 +31,6 @@ struct SimulateArgs {
   std::string log;
   bool no_plots = false;
 };
-
-std::string fmt_g(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-// The four figures of a run, all drawn from trajectory.csv.
-std::vector<PlotSpec> simulate_plots(const ProblemFile& pf) {
-  const PlantParams& p = pf.sim.plant;
-  const std::string data = "trajectory.csv";
-  const std::string who =
-      plot_literal(pf.name) + " (" + plot_literal(to_string(pf.sim.controller.type)) + ")";
-  std::vector<PlotSpec> plots;
-  {
-    // Top: y and r; bottom: the tracking error on a log scale, where steady-state errors and
-    // limit cycles far below the scale of r show.
-    PlotSpec s{"output", "Output y = θ_l and reference r — " + who, data, {}, 900, 800};
-    PlotPanel pn;
-    pn.xlabel = "t [s]";
-    pn.ylabel = "angle [rad]";
-    pn.series.push_back({"t", "ref", "reference r", "lines", 1.5, "#d62728", "2", ""});
-    pn.series.push_back({"t", "theta_l", "output y = θ_l", "lines", 1.8, "#1f77b4", "", ""});
-    s.panels.push_back(pn);
-    PlotPanel err;
-    err.xlabel = "t [s]";
-    err.ylabel = "|r − y| [rad] (log scale)";
-    err.logy = true;
-    err.series.push_back({"t", "(abs(column(\"ref\") - column(\"theta_l\")))",
-                          "tracking error |r − y|", "lines", 1.5, "#1f77b4", "", ""});
-    s.panels.push_back(err);
-    plots.push_back(s);
-  }
-  {
-    PlotSpec s{"torque", "Motor torque τ — " + who, data, {}, 900, 550};
-    PlotPanel pn;
-    pn.xlabel = "t [s]";
-    pn.ylabel = "τ [N·m]";
-    pn.series.push_back({"t", "tau", "τ", "lines", 1.5, "#2ca02c", "", ""});
-    if (std::isfinite(pf.sim.controller.torque_limit)) {
-      pn.hlines.push_back({pf.sim.controller.torque_limit, "torque limit", "#555555", "2"});
-      pn.hlines.push_back({-pf.sim.controller.torque_limit, "", "#555555", "2"});
-    }
-    s.panels.push_back(pn);
-    plots.push_back(s);
-  }
-  {
-    // Top: the whole run; bottom: zoom on the gap, where a run under FL comes to rest.
-    PlotSpec s{"theta", "Relative displacement θ = θ_m − N_0 θ_l and the deadzone — " + who,
-               data,    {},
-               900,     800};
-    PlotPanel full;
-    full.title = "whole run";
-    full.xlabel = "t [s]";
-    full.ylabel = "θ [rad]";
-    full.key = "bottom right";
-    full.series.push_back({"t", "theta", "θ", "lines", 1.5, "#9467bd", "", ""});
-    full.band = std::make_pair(-p.alpha_l, p.alpha_r);
-    full.band_title = "gap (−α_l, α_r)";
-    PlotPanel zoom = full;
-    zoom.title = "zoom on the gap";
-    const double w = std::max(p.alpha_l + p.alpha_r, 1e-12);
-    zoom.yrange = std::make_pair(-p.alpha_l - 1.5 * w, p.alpha_r + 1.5 * w);
-    zoom.band_title.clear();
-    zoom.hlines.push_back({p.alpha_r, "α_r = " + fmt_g(p.alpha_r) + " rad", "#d62728", "2"});
-    zoom.hlines.push_back({-p.alpha_l, "−α_l = −" + fmt_g(p.alpha_l) + " rad", "#ff7f0e", "2"});
-    s.panels.push_back(full);
-    s.panels.push_back(zoom);
-    plots.push_back(s);
-  }
-  {
-    PlotSpec s{"phase", "Load phase portrait θ_l – ω_l — " + who, data, {}, 900, 550};
-    PlotPanel pn;
-    pn.xlabel = "θ_l [rad]";
-    pn.ylabel = "ω_l [rad/s]";
-    pn.series.push_back({"theta_l", "omega_l", "trajectory", "lines", 1.2, "#1f77b4", "", ""});
-    s.panels.push_back(pn);
-    plots.push_back(s);
-  }
-  return plots;
-}
 
 std::string describe(const ProblemFile& pf) {
   const SimulationProblem& pb = pf.sim;
@@ -163,43 +75,18 @@ int run_simulate(const SimulateArgs& a) {
   std::cerr << "gts simulate: " << pf.name << ": " << describe(pf) << " ..." << std::endl;
   InterruptScope interrupt;
   pf.sim.integrator.interrupt = InterruptScope::flag();
-  const auto t0 = std::chrono::steady_clock::now();
-  const SimulationResult res = simulate(pf.sim);
-  const Metrics m = compute_metrics(pf.sim, res, pf.metrics);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const SimulationRun run = run_simulation(pf.sim, pf.metrics);
+  const SimulationResult& res = run.result;
+  if (run.rest && run.rest->contact_decay_rate < 0)
+    std::cerr << "gts simulate: " << pf.name << ": note: contact_decay_rate "
+              << run.rest->contact_decay_rate
+              << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can "
+                 "hunt (a limit cycle) from other initial states or after a disturbance"
+              << std::endl;
 
   // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
   const std::string stage = folder.staging();
-  const std::string traj = (fs::path(stage) / "trajectory.csv").string();
-  write_trajectory_csv(traj, res.traj, pf.sim.plant);
-  nlohmann::json report = metrics_json(m, res.stats, pf.name);
-  report["description"] = pf.description;
-  report["source"] = pf.source;
-  report["controller"] = to_string(pf.sim.controller.type);
-  if (pf.sim.law_plant) {  // the law's model of the plant, when it is not the plant
-    nlohmann::json lp;
-    for (int i = 0; i < kNumPlantParams; ++i)
-      lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
-    report["law_plant"] = lp;
-  }
-  // The loop at rest (FL laws, step reference): does it attract, and can it hunt?
-  if (const auto rs = rest_stability(pf.sim)) {
-    report["rest_decay_rate"] = json_number(rs->rest_decay_rate);
-    report["contact_decay_rate"] = json_number(rs->contact_decay_rate);
-    report["contact_stiffness"] = {rs->contact_lo, rs->contact_hi};
-    if (rs->contact_decay_rate < 0)
-      std::cerr
-          << "gts simulate: " << pf.name << ": note: contact_decay_rate " << rs->contact_decay_rate
-          << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can hunt "
-             "(a limit cycle) from other initial states or after a disturbance"
-          << std::endl;
-  } else {
-    report["rest_decay_rate"] = nullptr;
-    report["contact_decay_rate"] = nullptr;
-  }
-  report["wall_time"] = wall;
-  write_json((fs::path(stage) / "metrics.json").string(), report);
-  std::vector<std::string> written{"trajectory.csv", "metrics.json"};
+  std::vector<std::string> written = write_simulation_data(stage, pf, run);
   if (!a.log.empty()) {
     const SensorLog log = sample_sensor(res.traj, pf.sensor);
     const std::string path =
@@ -209,10 +96,7 @@ int run_simulate(const SimulateArgs& a) {
               << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")" << std::endl;
   }
   if (!a.no_plots)
-    for (const auto& spec : simulate_plots(pf)) {
-      const PlotOutcome o = write_plot(stage, spec);
-      written.push_back(spec.name + (o == PlotOutcome::drawn ? ".png" : ".gp"));
-    }
+    for (const std::string& f : write_simulation_plots(stage, pf)) written.push_back(f);
   folder.commit();
   if (a.no_plots)  // figures of an earlier run (written before folders had a .gts-run record)
     for (const auto& spec : simulate_plots(pf))
@@ -222,7 +106,7 @@ int run_simulate(const SimulateArgs& a) {
   done << "gts simulate: " << pf.name << ": status " << to_string(res.stats.status) << ", t_end "
        << res.stats.t_end << " s, " << res.stats.steps_accepted << " steps ("
        << res.stats.steps_rejected << " rejected), " << res.stats.events << " contact events, "
-       << wall << " s; wrote " << out << "/{";
+       << run.wall_time << " s; wrote " << out << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
   std::cerr << done.str() << std::endl;

@@ -6,8 +6,6 @@
 // before anything is written (bad input: exit 2, nothing written). A run that ends
 // infeasible, not converged or interrupted (Ctrl-C keeps the best design so far) still
 // writes its results with that status and exits 3.
-#include <cctype>
-#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -15,20 +13,16 @@
 
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
-#include "io/design_file.hpp"
-#include "io/files.hpp"
 #include "io/output_folder.hpp"
 #include "io/tune_problem_file.hpp"
-#include "io/tune_report.hpp"
 #include "model/errors.hpp"
+#include "report/tune_report.hpp"
 #include "tune/nlopt_solver.hpp"
-#include "tune/tuner.hpp"
+#include "tune/tune_outcome.hpp"
 
 namespace gts::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 struct TuneArgs {
   std::string problem = "embedded:tune_paper";
@@ -53,41 +47,6 @@ void print_progress(const tune::Progress& pr) {
      << ", violation " << std::setprecision(3) << pr.violation << ", " << std::fixed
      << std::setprecision(1) << pr.elapsed << " s";
   std::cerr << os.str() << "\n";
-}
-
-// A robust problem (several scenarios): DIR/scenarios/<name>.yaml, one `gts simulate`
-// problem per scenario — its true plant as plant:, the nominal plant as law_plant:, the
-// tuned controller and the scenario's initial state — whose metrics.json reproduces the
-// scenario's metrics in report.json. Returns the file names written.
-std::vector<std::string> write_scenario_problems(const std::string& out, const tune::TuneProblem& p,
-                                                 const tune::TuneResult& r) {
-  std::vector<std::string> names;
-  if (p.scenarios.size() < 2) return names;
-  const fs::path dir = fs::path(out) / "scenarios";
-  make_dirs(dir.string());
-  MetricsOptions mo;  // as tune/evaluate.cpp
-  mo.settling_band = p.settling_band;
-  mo.windows = {tune::error_window(p)};
-  mo.error_times = {p.error_time.value_or(p.t_final)};
-  mo.rest_tol = p.rest_tol;
-  for (const tune::Scenario& s : p.scenarios) {
-    std::string stem = s.name;
-    for (char& ch : stem)
-      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
-        ch = '_';
-    const std::string file = stem + ".yaml";
-    const std::string text = simulation_problem_yaml(
-        tune::scenario_problem(p, s, r.best.design), mo, p.name + "_" + stem,
-        "scenario " + s.name + " of " + p.name + ": tuned design, law on the nominal plant",
-        {"gts tune " + p.name + " (status " + std::string(to_string(r.status)) + "), scenario " +
-             s.name,
-         "Recheck: gts simulate scenarios/" + file + " reproduces report.json's",
-         "tuned.scenarios[] metrics of this scenario (true plant: plant, law's model: "
-         "law_plant)."});
-    write_file_atomic((dir / file).string(), text);
-    names.push_back("scenarios/" + file);
-  }
-  return names;
 }
 
 int run_tune_cmd(const TuneArgs& a) {
@@ -127,8 +86,9 @@ int run_tune_cmd(const TuneArgs& a) {
   InterruptScope interrupt;
   control.interrupt = InterruptScope::flag();
   if (p.pareto.enabled) {
-    const tune::ParetoResult r = tune::run_pareto(p, control);
-    write_pareto_outputs(folder.staging(), p, r, f.source, !a.no_plots);
+    const tune::ParetoOutcome o = tune::pareto_outcome(p, tune::run_pareto(p, control));
+    const tune::ParetoResult& r = o.result;
+    write_pareto_outputs(folder.staging(), p, o, f.source, !a.no_plots);
     folder.commit();
     int kept = 0;
     for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
@@ -138,9 +98,10 @@ int run_tune_cmd(const TuneArgs& a) {
               << (a.no_plots ? "" : ",pareto.png") << "}" << std::endl;
     return r.status == Status::ok ? 0 : 3;
   }
-  const tune::TuneResult r = tune::run_tune(p, control);
-  write_tune_outputs(folder.staging(), p, r, f.source, !a.no_plots);
-  const std::vector<std::string> scenario_files = write_scenario_problems(folder.staging(), p, r);
+  const tune::TuneOutcome o = tune::tune_outcome(p, tune::run_tune(p, control));
+  const tune::TuneResult& r = o.result;
+  const std::vector<std::string> scenario_files =
+      write_tune_outputs(folder.staging(), p, o, f.source, !a.no_plots);
   folder.commit();
   std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
             << r.best.objective << " (baseline " << r.baseline.objective << ", ×"

@@ -16,11 +16,11 @@
 #include "analysis/verification_run.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
-#include "cli/verify_report.hpp"
 #include "io/design_file.hpp"
 #include "io/output_folder.hpp"
 #include "io/problem.hpp"
 #include "model/errors.hpp"
+#include "report/verify_report.hpp"
 
 namespace gts::cli {
 

@@ -1,7 +1,8 @@
 #pragma once
 // `gts tune` as a library call: one tuning run (run_tune) and the ε-constraint Pareto
 // sweep on the torque peak (run_pareto). The CLI (cli/cmd_tune.cpp) only parses, calls
-// these and writes files (io/tune_report.hpp).
+// these; tune/tune_outcome.hpp adds the checks the report shows and report/tune_report.hpp
+// writes the files.
 //
 // Status of a run:
 //   interrupted    the interrupt flag was raised (SIGINT); the best design so far is kept

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """The CMake link graph equals the include graph (issue 12, CMakeLists.txt "the layers"), and
 the explicit source lists miss no file: every src/**/*.cpp, tests/test_*.cpp,
-benches/bench_*.cpp and problems/*.yaml is named in CMakeLists.txt.
+benches/bench_*.cpp and problems/*.yaml is named in CMakeLists.txt. And the formatting layers
+compute nothing: no file under src/report/ or src/cli/ includes sim/ or a solver adapter (a
+header of src/ whose file or .cpp includes NLopt, Ipopt or Ceres).
 
 For each layer target declared with gts_layer(<gts_X> SOURCES ... PUBLIC ... PRIVATE ...) and
 for the gts_cli executable, the layers and libraries it links must be exactly those its files
@@ -57,6 +59,34 @@ def declared(repo):
     return out
 
 
+SOLVER_LIBRARIES = ("ceres/", "nlopt", "Ip")
+
+
+def adapter_headers(repo):
+    """src-relative headers of the solver adapters: X.hpp where X.hpp or X.cpp includes a
+    solver library."""
+    out = set()
+    for f in glob.glob(os.path.join(repo, "src", "**", "*.[ch]pp"), recursive=True):
+        incs = INCLUDE.findall(open(f, encoding="utf-8").read())
+        if any(i.startswith(SOLVER_LIBRARIES) for i in incs):
+            out.add(os.path.relpath(os.path.splitext(f)[0] + ".hpp", os.path.join(repo, "src")))
+    return out
+
+
+def computing_includes(repo):
+    """Files of src/report/ and src/cli/ that include sim/ or a solver adapter."""
+    adapters = adapter_headers(repo)
+    failures = []
+    for layer in ("report", "cli"):
+        for f in sorted(glob.glob(os.path.join(repo, "src", layer, "**", "*.[ch]pp"),
+                                  recursive=True)):
+            for inc in INCLUDE.findall(open(f, encoding="utf-8").read()):
+                if inc.startswith("sim/") or inc in adapters:
+                    failures.append(f"{os.path.relpath(f, repo)}: includes {inc} (src/{layer}/ "
+                                    "formats results; computing belongs below it)")
+    return failures
+
+
 def main():
     repo = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else ".")
     targets = declared(repo)
@@ -86,6 +116,7 @@ def main():
             rel = os.path.relpath(f, repo)
             if rel not in listed:
                 failures.append(f"{rel}: not named in any source list of CMakeLists.txt")
+    failures += computing_includes(repo)
     for msg in failures:
         print(msg)
     print(f"link graph: {len(layers)} layers checked, {len(failures)} difference(s)")

@@ -1,4 +1,4 @@
-#include "cli/verify_report.hpp"
+#include "report/verify_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,7 @@
 #include "io/plot.hpp"
 #include "io/report.hpp"
 
-namespace gts::cli {
+namespace gts {
 
 namespace {
 
@@ -464,4 +464,4 @@ std::vector<std::string> write_verification_report(const std::string& dir,
   return written;
 }
 
-}  // namespace gts::cli
+}  // namespace gts

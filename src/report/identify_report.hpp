@@ -1,14 +1,16 @@
 #pragma once
-// Output files of `gts identify` (cmd_identify.cpp): identified.yaml, report.json, the fit
+// Output files of `gts identify` (cli/cmd_identify.cpp): identified.yaml, report.json, the fit
 // CSVs and plots of each log, and the Monte Carlo summary of a synthetic study.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "identify/identify.hpp"
+#include "identify/monte_carlo.hpp"
 #include "io/identify_problem.hpp"
+#include "io/synthetic_experiment.hpp"
 
-namespace gts::cli {
+namespace gts {
 
 std::string g6(double v);  // 6 significant digits
 
@@ -29,11 +31,6 @@ std::vector<std::string> write_fit_outputs(const std::string& out,
                                            const IdentifyResult& r, bool no_plots,
                                            std::vector<std::string>& written);
 
-struct MonteCarloRun {
-  unsigned long seed = 0;
-  IdentifyResult result;
-};
-
 // monte_carlo.csv (one row per seed), monte_carlo.json (per parameter: truth, mean, spread,
 // mean std, spread/std, 95 % coverage, largest relative error) and monte_carlo.png (z-scores
 // per seed against ±1.96). Returns the summary JSON.
@@ -41,4 +38,14 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
                                  const std::vector<MonteCarloRun>& runs, bool no_plots,
                                  std::vector<std::string>& written);
 
-}  // namespace gts::cli
+// Everything `gts identify` writes into `dir`: identified.yaml, report.json, problem.yaml
+// (`problem_yaml`: the problem as run), the fits of write_fit_outputs, and for a synthetic
+// study (`train`, `heldout` may be null) logs/train.csv, logs/validate.csv and the Monte Carlo
+// summary. Returns the file names written.
+std::vector<std::string> write_identify_outputs(
+    const std::string& dir, const IdentifyProblem& pb, const std::string& problem_yaml,
+    const std::vector<ExperimentLog>& logs, const std::vector<ExperimentLog>& held,
+    const IdentifyResult& r, const std::vector<MonteCarloRun>& mc, const SimulatedExperiment* train,
+    const SimulatedExperiment* heldout, bool no_plots);
+
+}  // namespace gts

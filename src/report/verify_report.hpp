@@ -6,7 +6,7 @@
 
 #include "analysis/verification_run.hpp"
 
-namespace gts::cli {
+namespace gts {
 
 struct VerifyReportInfo {
   std::string problem_name;
@@ -22,4 +22,4 @@ std::vector<std::string> write_verification_report(const std::string& dir,
                                                    const VerifyInputs& in,
                                                    const VerifyReportInfo& info);
 
-}  // namespace gts::cli
+}  // namespace gts

@@ -9,14 +9,17 @@
 //                 (paper's) design on the same spec, and a long-horizon rest check
 //   tuned.csv, baseline.csv   trajectories (nominal scenario) of the tuned and baseline designs
 //   response.png (+ .gp)      tuned against baseline: output, |r - y| (log), torque
+//   scenarios.csv, scenarios.png (+ .gp)   with several scenarios: every scenario's |r - y|
+//   scenarios/<name>.yaml   with several scenarios: one gts simulate problem per scenario
 // and, for the Pareto sweep (--pareto):
 //   pareto.csv    one row per torque level: limit, status, torque_peak, objective,
 //                 steady_state_error_worst, settling_time, dominated, rho, poles
 //   pareto.png (+ .gp), pareto/point_NN.yaml (a gts simulate problem per point), report.json
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
-#include "tune/tuner.hpp"
+#include "tune/tune_outcome.hpp"
 
 namespace gts {
 
@@ -25,16 +28,21 @@ std::string design_yaml(const tune::TuneProblem& p, const tune::Design& d, const
                         const std::string& comment);
 
 nlohmann::json design_json(const tune::TuneProblem& p, const tune::Design& d);
-nlohmann::json evaluation_json(const tune::TuneProblem& p, const tune::DesignEvaluation& e);
-nlohmann::json tune_report_json(const tune::TuneProblem& p, const tune::TuneResult& r,
-                                const std::string& source, const tune::RestCheck& rest);
+// `b`: the Theorem 4 bound of e.design (tune::design_bound).
+nlohmann::json evaluation_json(const tune::TuneProblem& p, const tune::DesignEvaluation& e,
+                               const Theorem4Bound& b);
+nlohmann::json tune_report_json(const tune::TuneProblem& p, const tune::TuneOutcome& o,
+                                const std::string& source);
 
 // Writes design.yaml, report.json, tuned.csv, baseline.csv and the response plot into `dir`
-// (created). `plots`: draw PNGs (gnuplot) as well as the .gp scripts.
-void write_tune_outputs(const std::string& dir, const tune::TuneProblem& p,
-                        const tune::TuneResult& r, const std::string& source, bool plots);
+// (created), with several scenarios also scenarios.csv/png and scenarios/<name>.yaml.
+// `plots`: draw PNGs (gnuplot) as well as the .gp scripts. Returns the scenario problems'
+// file names (relative to `dir`; none with one scenario).
+std::vector<std::string> write_tune_outputs(const std::string& dir, const tune::TuneProblem& p,
+                                            const tune::TuneOutcome& o, const std::string& source,
+                                            bool plots);
 
 void write_pareto_outputs(const std::string& dir, const tune::TuneProblem& p,
-                          const tune::ParetoResult& r, const std::string& source, bool plots);
+                          const tune::ParetoOutcome& o, const std::string& source, bool plots);
 
 }  // namespace gts

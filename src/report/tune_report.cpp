@@ -1,18 +1,17 @@
-#include "io/tune_report.hpp"
+#include "report/tune_report.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
-#include "analysis/theorem4_bounds.hpp"
 #include "io/csv.hpp"
 #include "io/design_file.hpp"
 #include "io/files.hpp"
 #include "io/plot.hpp"
 #include "io/report.hpp"
 #include "io/trajectory_io.hpp"
-#include "sim/simulate.hpp"
 
 namespace gts {
 
@@ -138,7 +137,7 @@ json design_json(const TuneProblem& p, const Design& d) {
   return j;
 }
 
-json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
+json evaluation_json(const TuneProblem& p, const DesignEvaluation& e, const Theorem4Bound& b) {
   json j;
   j["status"] = to_string(e.status);
   if (!e.message.empty()) j["message"] = e.message;
@@ -166,8 +165,6 @@ json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
   j["scenarios"] = sc;
   // Theorem 4 (22) on the first scenario's initial state (analysis/theorem4_bounds.hpp):
   // the corrected rigorous bounds and the bound as printed.
-  const Theorem4Bound b = evaluate_bound(p.plant, design_controller(p, e.design),
-                                         p.scenarios.front().x0, std::abs(p.reference));
   j["theorem4_bound"] = {{"status", to_string(b.status)},
                          {"applicable", b.applicable},
                          {"output_bound", json_number(b.output_bound)},
@@ -180,8 +177,9 @@ json evaluation_json(const TuneProblem& p, const DesignEvaluation& e) {
   return j;
 }
 
-json tune_report_json(const TuneProblem& p, const TuneResult& r, const std::string& source,
-                      const RestCheck& rest) {
+json tune_report_json(const TuneProblem& p, const TuneOutcome& o, const std::string& source) {
+  const TuneResult& r = o.result;
+  const RestCheck& rest = o.rest;
   json j;
   j["status"] = to_string(r.status);
   j["message"] = r.message;
@@ -209,8 +207,8 @@ json tune_report_json(const TuneProblem& p, const TuneResult& r, const std::stri
   j["metrics"] = metrics_of(r.best);
   j["constraints"] = constraints_of(p, r.best);
   j["design"] = design_json(p, r.best.design);
-  j["tuned"] = evaluation_json(p, r.best);
-  j["baseline"] = evaluation_json(p, r.baseline);
+  j["tuned"] = evaluation_json(p, r.best, o.tuned_bound);
+  j["baseline"] = evaluation_json(p, r.baseline, o.baseline_bound);
   j["improvement"] = json_number(r.baseline.objective / r.best.objective);
   j["rest_check"] = {{"scenario", p.scenarios.front().name},
                      {"t_final", rest.t_final},
@@ -225,15 +223,13 @@ json tune_report_json(const TuneProblem& p, const TuneResult& r, const std::stri
 
 namespace {
 
-void write_response(const std::string& dir, const TuneProblem& p, const Design& tuned,
-                    const Design& base, bool plots) {
+void write_response(const std::string& dir, const TuneProblem& p, const TuneOutcome& o,
+                    bool plots) {
   const Scenario& s = p.scenarios.front();
-  // Thinned to about 1000 samples (the files are for the plot; report.json has the metrics).
-  SimulationProblem pt = scenario_problem(p, s, tuned), pbase = scenario_problem(p, s, base);
-  const double dt = std::max(pt.integrator.output_dt, p.t_final / 1000.0);
-  pt.integrator.output_dt = pbase.integrator.output_dt = dt;
-  write_trajectory_csv((fs::path(dir) / "tuned.csv").string(), simulate(pt).traj, s.plant);
-  write_trajectory_csv((fs::path(dir) / "baseline.csv").string(), simulate(pbase).traj, s.plant);
+  const Design& tuned = o.result.best.design;
+  const Design& base = o.result.baseline.design;
+  write_trajectory_csv((fs::path(dir) / "tuned.csv").string(), o.tuned_response, s.plant);
+  write_trajectory_csv((fs::path(dir) / "baseline.csv").string(), o.baseline_response, s.plant);
   if (!plots) return;
   std::ostringstream bl;
   auto short_poles = [](const Design& d) {
@@ -285,10 +281,10 @@ void write_response(const std::string& dir, const TuneProblem& p, const Design& 
 }
 
 // With several scenarios: |r - y| of both designs in every scenario (scenarios.csv, 1000 samples).
-void write_scenario_errors(const std::string& dir, const TuneProblem& p, const Design& tuned,
-                           const Design& base, bool plots) {
+void write_scenario_errors(const std::string& dir, const TuneProblem& p, const TuneOutcome& o,
+                           bool plots) {
   if (p.scenarios.size() < 2) return;
-  std::vector<CsvColumn> cols{{"t", {}}};
+  std::vector<CsvColumn> cols{{"t", o.error_times}};
   PlotPanel pt, pb;
   pt.title = "tuned design";
   pb.title = "baseline design";
@@ -300,32 +296,19 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
   }
   const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-  for (size_t i = 0; i < p.scenarios.size(); ++i) {
-    const Scenario& s = p.scenarios[i];
+  for (size_t i = 0; i < o.scenario_errors.size(); ++i) {
+    const ScenarioErrorCurves& s = o.scenario_errors[i];
     for (int which = 0; which < 2; ++which) {
-      SimulationProblem pb_ = scenario_problem(p, s, which == 0 ? tuned : base);
-      pb_.integrator.output_dt = p.t_final / 1000.0;
-      const SimulationResult res = simulate(pb_);
-      CsvColumn c{(which == 0 ? "err_tuned_" : "err_baseline_") + s.name, {}};
-      for (size_t k = 0; k < 1001; ++k)
-        c.values.push_back(k < res.traj.t.size() ? std::abs(p.reference - res.traj.x[k][0]) : NAN);
-      if (cols[0].values.empty())
-        for (size_t k = 0; k < 1001; ++k) cols[0].values.push_back(double(k) * p.t_final / 1000.0);
+      CsvColumn c{(which == 0 ? "err_tuned_" : "err_baseline_") + s.name,
+                  which == 0 ? s.tuned : s.baseline};
       (which == 0 ? pt : pb)
           .series.push_back(
               {"t", c.name, plot_literal(s.name), "lines", 1.3, colors[i % 10], "", ""});
       cols.push_back(std::move(c));
     }
   }
-  // The worst case over the scenarios at each time: what the acceptance compares.
-  CsvColumn env_t{"worst_tuned", std::vector<double>(1001, 0.0)},
-      env_b{"worst_baseline", std::vector<double>(1001, 0.0)};
-  for (size_t c = 1; c < cols.size(); ++c) {
-    CsvColumn& env = cols[c].name.rfind("err_tuned_", 0) == 0 ? env_t : env_b;
-    for (size_t k = 0; k < 1001; ++k) env.values[k] = std::max(env.values[k], cols[c].values[k]);
-  }
-  cols.push_back(env_t);
-  cols.push_back(env_b);
+  cols.push_back({"worst_tuned", o.worst_tuned});
+  cols.push_back({"worst_baseline", o.worst_baseline});
   write_csv(
       (fs::path(dir) / "scenarios.csv").string(), cols,
       {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant);",
@@ -345,24 +328,62 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const D
   write_plot(dir, spec);
 }
 
+// A robust problem (several scenarios): DIR/scenarios/<name>.yaml, one `gts simulate`
+// problem per scenario — its true plant as plant:, the nominal plant as law_plant:, the
+// tuned controller and the scenario's initial state — whose metrics.json reproduces the
+// scenario's metrics in report.json. Returns the file names written.
+std::vector<std::string> write_scenario_problems(const std::string& out, const TuneProblem& p,
+                                                 const TuneResult& r) {
+  std::vector<std::string> names;
+  if (p.scenarios.size() < 2) return names;
+  const fs::path dir = fs::path(out) / "scenarios";
+  make_dirs(dir.string());
+  MetricsOptions mo;  // as tune/evaluate.cpp
+  mo.settling_band = p.settling_band;
+  mo.windows = {error_window(p)};
+  mo.error_times = {p.error_time.value_or(p.t_final)};
+  mo.rest_tol = p.rest_tol;
+  for (const Scenario& s : p.scenarios) {
+    std::string stem = s.name;
+    for (char& ch : stem)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.'))
+        ch = '_';
+    const std::string file = stem + ".yaml";
+    const std::string text = simulation_problem_yaml(
+        scenario_problem(p, s, r.best.design), mo, p.name + "_" + stem,
+        "scenario " + s.name + " of " + p.name + ": tuned design, law on the nominal plant",
+        {"gts tune " + p.name + " (status " + std::string(to_string(r.status)) + "), scenario " +
+             s.name,
+         "Recheck: gts simulate scenarios/" + file + " reproduces report.json's",
+         "tuned.scenarios[] metrics of this scenario (true plant: plant, law's model: "
+         "law_plant)."});
+    write_file_atomic((dir / file).string(), text);
+    names.push_back("scenarios/" + file);
+  }
+  return names;
+}
+
 }  // namespace
 
-void write_tune_outputs(const std::string& dir, const TuneProblem& p, const TuneResult& r,
-                        const std::string& source, bool plots) {
+std::vector<std::string> write_tune_outputs(const std::string& dir, const TuneProblem& p,
+                                            const TuneOutcome& o, const std::string& source,
+                                            bool plots) {
   make_dirs(dir);
-  const RestCheck rest = rest_check(p, p.scenarios.front(), r.best.design, 100.0 * p.t_final);
+  const TuneResult& r = o.result;
   std::ostringstream c;
   c << "gts tune " << p.name << ": status " << to_string(r.status) << ", objective "
     << num(r.best.objective) << " (baseline " << num(r.baseline.objective) << ")";
   write_file_atomic((fs::path(dir) / "design.yaml").string(),
                     design_yaml(p, r.best.design, p.name + "_design", c.str()));
-  write_json((fs::path(dir) / "report.json").string(), tune_report_json(p, r, source, rest));
-  write_response(dir, p, r.best.design, r.baseline.design, plots);
-  write_scenario_errors(dir, p, r.best.design, r.baseline.design, plots);
+  write_json((fs::path(dir) / "report.json").string(), tune_report_json(p, o, source));
+  write_response(dir, p, o, plots);
+  write_scenario_errors(dir, p, o, plots);
+  return write_scenario_problems(dir, p, r);
 }
 
-void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const ParetoResult& r,
+void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const ParetoOutcome& o,
                           const std::string& source, bool plots) {
+  const ParetoResult& r = o.result;
   make_dirs(dir);
   make_dirs((fs::path(dir) / "pareto").string());
   // The front's x axis: the ε-constrained metric (torque_peak unless pareto.metric says otherwise).
@@ -418,7 +439,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
                    {"dominated", q.dominated},
                    {"wall_time", q.result.wall_time},
                    {"evaluations", q.result.solver.evaluations},
-                   {"result", evaluation_json(pi, e)}});
+                   {"result", evaluation_json(pi, e, o.point_bounds[i])}});
   }
   write_csv((fs::path(dir) / "pareto.csv").string(), cols,
             {"Pareto front of " + p.name + ": minimal objective under " + en + " <= " + lim,

@@ -1,4 +1,4 @@
-#include "cli/identify_report.hpp"
+#include "report/identify_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 #include "io/plot.hpp"
 #include "io/report.hpp"
 
-namespace gts::cli {
+namespace gts {
 
 namespace fs = std::filesystem;
 
@@ -401,4 +401,34 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   return summary;
 }
 
-}  // namespace gts::cli
+std::vector<std::string> write_identify_outputs(
+    const std::string& dir, const IdentifyProblem& pb, const std::string& problem_yaml,
+    const std::vector<ExperimentLog>& logs, const std::vector<ExperimentLog>& held,
+    const IdentifyResult& r, const std::vector<MonteCarloRun>& mc, const SimulatedExperiment* train,
+    const SimulatedExperiment* heldout, bool no_plots) {
+  std::vector<std::string> written = {"identified.yaml", "report.json", "problem.yaml"};
+  if (train) {
+    make_dirs((fs::path(dir) / "logs").string());
+    write_sensor_log((fs::path(dir) / "logs" / "train.csv").string(),
+                     sample_sensor(train->res.traj, train->pf.sensor),
+                     sensor_log_metadata(train->pf));
+    written.push_back("logs/train.csv");
+    if (heldout) {
+      write_sensor_log((fs::path(dir) / "logs" / "validate.csv").string(),
+                       sample_sensor(heldout->res.traj, heldout->pf.sensor),
+                       sensor_log_metadata(heldout->pf));
+      written.push_back("logs/validate.csv");
+    }
+  }
+  const std::vector<std::string> fit_files =
+      write_fit_outputs(dir, logs, held, r, no_plots, written);
+  const PlantParams* truth = train ? &train->pf.sim.plant : nullptr;
+  nlohmann::json report = identify_report_json(pb, r, fit_files, truth);
+  if (!mc.empty()) report["monte_carlo"] = write_monte_carlo(dir, *truth, mc, no_plots, written);
+  write_file_atomic((fs::path(dir) / "identified.yaml").string(), identified_yaml(pb, r));
+  write_json((fs::path(dir) / "report.json").string(), report);
+  write_file_atomic((fs::path(dir) / "problem.yaml").string(), problem_yaml);
+  return written;
+}
+
+}  // namespace gts
