@@ -15,10 +15,10 @@ using namespace gts::tune;
 TEST_CASE("settling rows use band x (1 - band_margin), the other rows do not move",
           "[tune][smooth]") {
   TuneProblem p0 = test::paper_like();
-  p0.solver.band_margin = 0.0;
+  p0.solver.smooth.band_margin = 0.0;
   TuneProblem p1 = p0;
   const double m = 0.01;
-  p1.solver.band_margin = m;
+  p1.solver.smooth.band_margin = m;
   const SmoothNlp nlp0(p0, objective_references(p0)), nlp1(p1, objective_references(p1));
   REQUIRE(nlp0.m() == nlp1.m());
   std::vector<double> x;
@@ -36,6 +36,6 @@ TEST_CASE("settling rows use band x (1 - band_margin), the other rows do not mov
     CHECK(g1[i] == Approx((g0[i] + 1.0) / ((1 - m) * (1 - m)) - 1.0).epsilon(1e-12).margin(1e-14));
   }
   // Samples every sample_dt = 20 ms over 10 s; the settling limit is 4 s: t_i = 4.00 … 10.00.
-  REQUIRE(p0.solver.sample_dt == Approx(0.02));
+  REQUIRE(p0.solver.smooth.sample_dt == Approx(0.02));
   CHECK(changed == 301);
 }

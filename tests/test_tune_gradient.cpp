@@ -56,7 +56,7 @@ void run_design(const TuneProblem& p, const T* u, SampledRun<T>& run) {
   const ControllerParamsT<T> c = fl_params(p, u);
   ControllerSpec spec;
   simulate_sampled<T>(p.plant, p.plant, spec, c, p.scenarios[0].x0, p.reference, p.t_final,
-                      p.solver.rk4_dt, 20, run);
+                      p.solver.smooth.rk4_dt, 20, run);
 }
 
 }  // namespace

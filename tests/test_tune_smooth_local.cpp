@@ -39,8 +39,8 @@ TEST_CASE("NLopt LD_SLSQP and Ipopt exact_fd reach COBYLA's optimum of the short
 
 TEST_CASE("NLopt local algorithm without constraint support is rejected", "[tune][solvers]") {
   SolverOptions o;
-  o.local_algorithm = "LD_LBFGS";
+  o.local.algorithm = "LD_LBFGS";
   CHECK_THROWS_AS(check_nlopt_algorithms(o), InputError);
-  o.local_algorithm = "LD_SLSQP";
+  o.local.algorithm = "LD_SLSQP";
   CHECK_NOTHROW(check_nlopt_algorithms(o));
 }

@@ -622,43 +622,44 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
     o.seed = (unsigned long)seed;
     s.get("feasibility_tol", o.feasibility_tol);
     s.get("theta_grid", o.theta_grid);
-    s.get("global_algorithm", o.global_algorithm);
-    s.get("local_algorithm", o.local_algorithm);
-    s.get("global_max_evals", o.global_max_evals);
-    s.get("local_max_evals", o.local_max_evals);
-    s.get("population", o.population);
-    s.get("xtol_rel", o.xtol_rel);
-    s.get("ftol_rel", o.ftol_rel);
-    s.get("multistart", o.multistart);
-    s.get("max_iter", o.max_iter);
-    s.get("tol", o.tol);
-    s.get("rk4_dt", o.rk4_dt);
-    s.get("sample_dt", o.sample_dt);
+    s.get("global_algorithm", o.global.algorithm);
+    s.get("local_algorithm", o.local.algorithm);
+    s.get("global_max_evals", o.global.max_evals);
+    s.get("local_max_evals", o.local.max_evals);
+    s.get("population", o.global.population);
+    s.get("xtol_rel", o.local.xtol_rel);
+    s.get("ftol_rel", o.local.ftol_rel);
+    s.get("multistart", o.ipopt.multistart);
+    s.get("max_iter", o.ipopt.max_iter);
+    s.get("tol", o.ipopt.tol);
+    s.get("rk4_dt", o.smooth.rk4_dt);
+    s.get("sample_dt", o.smooth.sample_dt);
     s.get("print_level", o.print_level);
-    s.get("mu_strategy", o.mu_strategy);
-    if (o.mu_strategy != "monotone" && o.mu_strategy != "adaptive")
-      s.child("mu_strategy").fail("got '" + o.mu_strategy + "': expected monotone or adaptive");
-    s.get("hessian", o.hessian);
-    if (o.hessian != "exact_fd" && o.hessian != "limited_memory")
-      s.child("hessian").fail("got '" + o.hessian + "': expected exact_fd or limited_memory");
-    s.get("mu_init", o.mu_init);
-    if (!(o.mu_init > 0)) s.child("mu_init").fail("must be > 0");
-    s.get("trust_radius", o.trust_radius);
-    if (!(o.trust_radius >= 0 && o.trust_radius <= 1))
+    s.get("mu_strategy", o.ipopt.mu_strategy);
+    if (o.ipopt.mu_strategy != "monotone" && o.ipopt.mu_strategy != "adaptive")
+      s.child("mu_strategy")
+          .fail("got '" + o.ipopt.mu_strategy + "': expected monotone or adaptive");
+    s.get("hessian", o.ipopt.hessian);
+    if (o.ipopt.hessian != "exact_fd" && o.ipopt.hessian != "limited_memory")
+      s.child("hessian").fail("got '" + o.ipopt.hessian + "': expected exact_fd or limited_memory");
+    s.get("mu_init", o.ipopt.mu_init);
+    if (!(o.ipopt.mu_init > 0)) s.child("mu_init").fail("must be > 0");
+    s.get("trust_radius", o.trust.radius);
+    if (!(o.trust.radius >= 0 && o.trust.radius <= 1))
       s.child("trust_radius").fail("must be in [0, 1]");
-    s.get("trust_inner_iter", o.trust_inner_iter);
-    if (o.trust_inner_iter < 1) s.child("trust_inner_iter").fail("must be >= 1");
-    s.get("ipopt_global", o.ipopt_global);
-    s.get("screen_points", o.screen_points);
-    if (o.screen_points < 0) s.child("screen_points").fail("must be >= 0");
-    s.get("local_starts", o.local_starts);
-    if (o.local_starts < 1) s.child("local_starts").fail("must be >= 1");
-    s.get("polish_algorithm", o.polish_algorithm);
-    s.get("band_margin", o.band_margin);
+    s.get("trust_inner_iter", o.trust.inner_iter);
+    if (o.trust.inner_iter < 1) s.child("trust_inner_iter").fail("must be >= 1");
+    s.get("ipopt_global", o.ipopt.from_global);
+    s.get("screen_points", o.screen.points);
+    if (o.screen.points < 0) s.child("screen_points").fail("must be >= 0");
+    s.get("local_starts", o.local.starts);
+    if (o.local.starts < 1) s.child("local_starts").fail("must be >= 1");
+    s.get("polish_algorithm", o.polish.algorithm);
+    s.get("band_margin", o.smooth.band_margin);
     s.get("eval_output_dt", o.eval_output_dt);
     if (!(o.eval_output_dt >= 0) || !std::isfinite(o.eval_output_dt))
       s.child("eval_output_dt").fail("must be >= 0 s");
-    if (!(o.band_margin >= 0 && o.band_margin < 0.5))
+    if (!(o.smooth.band_margin >= 0 && o.smooth.band_margin < 0.5))
       s.child("band_margin").fail("must be in [0, 0.5)");
   }
   if (root.has("pareto")) {

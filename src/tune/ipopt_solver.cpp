@@ -269,13 +269,13 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
   std::vector<double> x = x0;
   double f = 0, v = 0;
   if (!smooth_merit(nlp, x, f, v)) return r;
-  TrustRegionOptions o;
-  o.radius = p.solver.trust_radius;
+  TrustLoopOptions o;
+  o.radius = p.solver.trust.radius;
   o.print_level = p.solver.print_level;  // with Ipopt's own output, on stdout
   auto solve = [&](const TrustBox& box, const std::vector<double>& xk, double fk, long budget) {
     Ipopt::SmartPtr<TuneTnlp> tnlp =
         new TuneTnlp(nlp, xk, control, clock, stage, gradient_evals, value_evals, tracker,
-                     p.solver.hessian == "exact_fd");
+                     p.solver.ipopt.hessian == "exact_fd");
     tnlp->set_box(box.lo, box.hi);
     tnlp->set_objective_scale(1.0 / std::max(std::abs(fk), 1e-12));
     app.Options()->SetIntegerValue("max_iter", int(budget));
@@ -289,8 +289,8 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
     return s;
   };
   const TrustRegionResult tr = run_trust_region(
-      nlp, x, f, v, o, p.solver.trust_inner_iter, solve,
-      [&] { return long(p.solver.max_iter) - r.iterations; },
+      nlp, x, f, v, o, p.solver.trust.inner_iter, solve,
+      [&] { return long(p.solver.ipopt.max_iter) - r.iterations; },
       [&] { return control.interrupted(); });
   r.x = x;
   r.status = tr.end == TrustRegionEnd::converged          ? Ipopt::SUCCESS
@@ -320,19 +320,19 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
-  const bool exact_hessian = p.solver.hessian == "exact_fd";
+  const bool exact_hessian = p.solver.ipopt.hessian == "exact_fd";
   app->Options()->SetStringValue("hessian_approximation",
                                  exact_hessian ? "exact" : "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", p.solver.mu_strategy);
+  app->Options()->SetStringValue("mu_strategy", p.solver.ipopt.mu_strategy);
   // Hundreds of rows share each epigraph variable: with the default initial barrier
   // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
   // to large s first; start with a small one.
-  app->Options()->SetNumericValue("mu_init", p.solver.mu_init);
-  app->Options()->SetNumericValue("tol", p.solver.tol);
+  app->Options()->SetNumericValue("mu_init", p.solver.ipopt.mu_init);
+  app->Options()->SetNumericValue("tol", p.solver.ipopt.tol);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetNumericValue("acceptable_tol", 1e-5);
-  app->Options()->SetIntegerValue("max_iter", p.solver.max_iter);
-  const bool trust = p.solver.trust_radius > 0;
+  app->Options()->SetIntegerValue("max_iter", p.solver.ipopt.max_iter);
+  const bool trust = p.solver.trust.radius > 0;
   if (trust) {
     // Each subproblem starts at the current point: do not move it into the box's interior
     // by more than a sliver (the default push, 1e-2, is larger than the epigraph variable).
@@ -349,9 +349,9 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   std::vector<std::vector<double>> starts;
   const bool explicit_start = start || p.initial_values;
   const bool use_global =
-      p.solver.ipopt_global && nd > 0 && !explicit_start && p.solver.global_max_evals > 0;
+      p.solver.ipopt.from_global && nd > 0 && !explicit_start && p.solver.global.max_evals > 0;
   // Without screening the first start is the box centre, or the global stage's best point.
-  if (explicit_start || (p.solver.screen_points <= 0 && !use_global))
+  if (explicit_start || (p.solver.screen.points <= 0 && !use_global))
     starts.push_back(p.design.unit_from_values(start              ? *start
                                                : p.initial_values ? *p.initial_values
                                                                   : p.design.center_values()));
@@ -370,30 +370,30 @@ SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, Be
   }
   BestTracker screen_tracker;
   UnitEvaluator screen(p, screen_tracker);
-  if (p.solver.screen_points > 0 && nd > 0) {
-    screen_unit_box(screen, nd, p.solver.screen_points, p.solver.seed, control);
-    for (auto& u : best_distinct(screen.archive(), p.solver.multistart, 0.1)) {
+  if (p.solver.screen.points > 0 && nd > 0) {
+    screen_unit_box(screen, nd, p.solver.screen.points, p.solver.seed, control);
+    for (auto& u : best_distinct(screen.archive(), p.solver.ipopt.multistart, 0.1)) {
       bool near = false;  // the global stage's point may be among the screening's best
       for (const auto& q : starts) {
         double d2 = 0;
         for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - u[j]) * (q[j] - u[j]);
         near |= d2 < 1e-2;
       }
-      if (!near && int(starts.size()) < p.solver.multistart) starts.push_back(std::move(u));
+      if (!near && int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(std::move(u));
     }
   }
-  while (int(starts.size()) < p.solver.multistart) starts.push_back(random_u());
+  while (int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(random_u());
   const long screen_evals = screen.evaluations() + global_evals;
   std::ostringstream desc;
   desc << "ipopt (" << (exact_hessian ? "exact_fd" : "limited-memory") << " Hessian, mu_strategy "
-       << p.solver.mu_strategy << ", forward-sensitivity gradients, RK4 dt = " << p.solver.rk4_dt
-       << " s";
+       << p.solver.ipopt.mu_strategy
+       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.smooth.rk4_dt << " s";
   if (trust)
-    desc << ", trust region from radius " << p.solver.trust_radius << ", "
-         << p.solver.trust_inner_iter << " iterations per subproblem";
+    desc << ", trust region from radius " << p.solver.trust.radius << ", "
+         << p.solver.trust.inner_iter << " iterations per subproblem";
   desc << ") × " << starts.size() << " starts";
   if (!global_text.empty()) desc << ", the first from the best point of " << global_text;
-  if (p.solver.screen_points > 0) {
+  if (p.solver.screen.points > 0) {
     long nf = 0;
     for (const auto& a : screen.archive()) nf += a.feasible ? 1 : 0;
     desc << " from a screening of " << screen.evaluations() << " designs (" << nf << " feasible";

@@ -107,11 +107,11 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   if (wrap) {
     inner = nlopt::opt(alg, n);
     if (local) {
-      inner.set_xtol_rel(p.solver.xtol_rel);
-      inner.set_ftol_rel(p.solver.ftol_rel);
+      inner.set_xtol_rel(p.solver.local.xtol_rel);
+      inner.set_ftol_rel(p.solver.local.ftol_rel);
     }
     inner.set_maxeval(int(max_evals));
-    if (p.solver.population > 0) inner.set_population(unsigned(p.solver.population));
+    if (p.solver.global.population > 0) inner.set_population(unsigned(p.solver.global.population));
     opt.set_local_optimizer(inner);
     text = "AUGLAG(" + sub + ")";
   } else {
@@ -122,10 +122,11 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   opt.set_min_objective(objective_cb, &ctx);
   if (m > 0) opt.add_inequality_mconstraint(constraints_cb, &ctx, std::vector<double>(m, 1e-9));
   opt.set_maxeval(int(max_evals));
-  if (!wrap && p.solver.population > 0 && !local) opt.set_population(unsigned(p.solver.population));
+  if (!wrap && p.solver.global.population > 0 && !local)
+    opt.set_population(unsigned(p.solver.global.population));
   if (local) {
-    opt.set_xtol_rel(p.solver.xtol_rel);
-    opt.set_ftol_rel(p.solver.ftol_rel);
+    opt.set_xtol_rel(p.solver.local.xtol_rel);
+    opt.set_ftol_rel(p.solver.local.ftol_rel);
     opt.set_initial_step(std::vector<double>(n, 0.02));
   }
   return optimize_to_result(opt, u);
@@ -212,8 +213,8 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
   // constr_viol_tol asks.
   opt.add_inequality_mconstraint(smooth_constraints_cb, &ctx,
                                  std::vector<double>(size_t(nlp.m()), 1e-7));
-  opt.set_xtol_rel(p.solver.xtol_rel);
-  opt.set_ftol_rel(p.solver.ftol_rel);
+  opt.set_xtol_rel(p.solver.local.xtol_rel);
+  opt.set_ftol_rel(p.solver.local.ftol_rel);
   opt.set_maxeval(int(std::max(1L, max_evals)));
   return optimize_to_result(opt, x);
 }
@@ -239,8 +240,8 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
   SmoothContext ctx{&nlp, &control, &clock, &tracker, {}, {}, {}, {}, 0, false, 0};
   const std::vector<double> lo0 = nlp.lower(), hi0 = nlp.upper();
   nlopt::result r = nlopt::FAILURE;
-  if (p.solver.trust_radius <= 0) {
-    r = smooth_solve(alg, p, ctx, lo0, hi0, p.solver.local_max_evals, x);
+  if (p.solver.trust.radius <= 0) {
+    r = smooth_solve(alg, p, ctx, lo0, hi0, p.solver.local.max_evals, x);
     // SLSQP returns the best point it saw within the row tolerance, also when its iterates
     // ended far outside the feasible set: then its stopping test certifies nothing.
     if (ctx.ok && !ctx.g.empty()) {
@@ -256,8 +257,8 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
   } else {
     double f = 0, v = 0;
     if (!smooth_merit(nlp, x, f, v)) return nlopt::FAILURE;
-    TrustRegionOptions o;
-    o.radius = p.solver.trust_radius;
+    TrustLoopOptions o;
+    o.radius = p.solver.trust.radius;
     o.certify_without_decrease = true;
     o.print_level = p.solver.print_level;
     o.label = "trust region (NLopt)";
@@ -272,8 +273,8 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
       return s;
     };
     const TrustRegionResult tr = run_trust_region(
-        nlp, x, f, v, o, p.solver.trust_inner_iter, solve,
-        [&] { return p.solver.local_max_evals - ctx.gradient_evals; }, [] { return false; });
+        nlp, x, f, v, o, p.solver.trust.inner_iter, solve,
+        [&] { return p.solver.local.max_evals - ctx.gradient_evals; }, [] { return false; });
     r = tr.end == TrustRegionEnd::converged          ? nlopt::SUCCESS
         : tr.end == TrustRegionEnd::forced_stop      ? nlopt::FORCED_STOP
         : tr.end == TrustRegionEnd::radius_underflow ? nlopt::ROUNDOFF_LIMITED
@@ -304,7 +305,7 @@ PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& cont
   PolishOutcome out;
   const auto& best = tracker.best_feasible();
   if (!best) return out;
-  const nlopt::algorithm a = algorithm_of(p.solver.polish_algorithm, "solver.polish_algorithm");
+  const nlopt::algorithm a = algorithm_of(p.solver.polish.algorithm, "solver.polish_algorithm");
   const double before = best->objective;
   std::vector<double> u = p.design.unit_from_values(best->design.values);
   std::string note;
@@ -312,7 +313,7 @@ PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& cont
       run_smooth_stage(a, p, control, clock, tracker, u, out.gradient_evals, note);
   out.interrupted = r == nlopt::FORCED_STOP;
   std::ostringstream os;
-  os << " + polish " << p.solver.polish_algorithm << " on the smooth program ("
+  os << " + polish " << p.solver.polish.algorithm << " on the smooth program ("
      << out.gradient_evals << " derivative evaluations, NLopt result "
      << nlopt_result_to_string(nlopt_result(r)) << (note.empty() ? "" : " (" + note + ")")
      << "; from " << before;
@@ -331,9 +332,9 @@ PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& cont
 }  // namespace
 
 void check_nlopt_algorithms(const SolverOptions& o) {
-  const nlopt::algorithm g = algorithm_of(o.global_algorithm, "solver.global_algorithm");
-  const nlopt::algorithm l = algorithm_of(o.local_algorithm, "solver.local_algorithm");
-  const std::string gn = o.global_algorithm, ln = o.local_algorithm;
+  const nlopt::algorithm g = algorithm_of(o.global.algorithm, "solver.global_algorithm");
+  const nlopt::algorithm l = algorithm_of(o.local.algorithm, "solver.local_algorithm");
+  const std::string gn = o.global.algorithm, ln = o.local.algorithm;
   if (gn.rfind("GN_", 0) != 0)
     throw InputError("solver.global_algorithm = '" + gn +
                      "': need a derivative-free global "
@@ -343,10 +344,10 @@ void check_nlopt_algorithms(const SolverOptions& o) {
                      "': need a derivative-free local "
                      "algorithm (LN_COBYLA, LN_BOBYQA, ...) or a gradient-based one with "
                      "inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
-  if (o.polish_algorithm != "none" &&
-      !smooth_local(algorithm_of(o.polish_algorithm, "solver.polish_algorithm")))
+  if (o.polish.algorithm != "none" &&
+      !smooth_local(algorithm_of(o.polish.algorithm, "solver.polish_algorithm")))
     throw InputError(
-        "solver.polish_algorithm = '" + o.polish_algorithm +
+        "solver.polish_algorithm = '" + o.polish.algorithm +
         "': need none or a "
         "gradient-based algorithm with inequality constraints (LD_SLSQP, LD_MMA, LD_CCSAQ)");
   (void)g;
@@ -360,13 +361,13 @@ bool nlopt_global_stage(const TuneProblem& p, const SolverControl& control, Unit
   const int n = p.design.num_free();
   nlopt::srand(p.solver.seed);
   Context ctx{&eval, &control, &clock, &tracker, "global", 0, 1, 0};
-  ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
+  ctx.report_every = p.solver.global.population > 0 ? p.solver.global.population : 20L * (n + 1);
   std::vector<double> u =
       p.design.unit_from_values(p.initial_values ? *p.initial_values : p.design.center_values());
   std::string text;
-  const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
+  const nlopt::algorithm g = algorithm_of(p.solver.global.algorithm, "solver.global_algorithm");
   const nlopt::result r =
-      run_stage(g, p.solver.global_algorithm, ctx, p, u, p.solver.global_max_evals, false, text);
+      run_stage(g, p.solver.global.algorithm, ctx, p, u, p.solver.global.max_evals, false, text);
   iterations += ctx.iteration;
   description = text + " (" + std::to_string(ctx.stage_evals) + " evaluations)";
   return r != nlopt::FORCED_STOP;
@@ -390,22 +391,23 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
   if (n == 0) {
     eval(u.data(), 0);
   } else {
-    eval.set_archive(p.solver.local_starts > 1);
+    eval.set_archive(p.solver.local.starts > 1);
     // A given start (design.initial, e.g. the baseline design) is a candidate of the local
     // stage like the screening's points: evaluated first, kept if it is among the best.
     if (p.initial_values && !start) eval(u.data(), n);
-    if (p.solver.screen_points > 0 && p.solver.local_starts > 1) {
-      interrupted = !screen_unit_box(eval, n, p.solver.screen_points, p.solver.seed, control);
+    if (p.solver.screen.points > 0 && p.solver.local.starts > 1) {
+      interrupted = !screen_unit_box(eval, n, p.solver.screen.points, p.solver.seed, control);
       desc << "Halton screening (" << eval.evaluations() << " evaluations) + ";
     }
-    if (p.solver.global_max_evals > 0 && !interrupted) {
-      const nlopt::algorithm g = algorithm_of(p.solver.global_algorithm, "solver.global_algorithm");
+    if (p.solver.global.max_evals > 0 && !interrupted) {
+      const nlopt::algorithm g = algorithm_of(p.solver.global.algorithm, "solver.global_algorithm");
       ctx.stage = "global";
-      ctx.report_every = p.solver.population > 0 ? p.solver.population : 20L * (n + 1);
+      ctx.report_every =
+          p.solver.global.population > 0 ? p.solver.global.population : 20L * (n + 1);
       std::string text;
       std::vector<double> ug = u;
-      const nlopt::result r = run_stage(g, p.solver.global_algorithm, ctx, p, ug,
-                                        p.solver.global_max_evals, false, text);
+      const nlopt::result r = run_stage(g, p.solver.global.algorithm, ctx, p, ug,
+                                        p.solver.global.max_evals, false, text);
       interrupted = r == nlopt::FORCED_STOP;
       out.iterations += ctx.iteration;
       desc << text << " (" << ctx.stage_evals << " evaluations) + ";
@@ -417,19 +419,19 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       starts.push_back(p.design.unit_from_values(b->design.values));
     else
       starts.push_back(u);
-    if (p.solver.local_starts > 1) {
-      for (auto& s2 : best_distinct(eval.archive(), p.solver.local_starts, 0.1)) {
+    if (p.solver.local.starts > 1) {
+      for (auto& s2 : best_distinct(eval.archive(), p.solver.local.starts, 0.1)) {
         bool dup = false;
         for (const auto& q : starts) {
           double d2 = 0;
           for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - s2[j]) * (q[j] - s2[j]);
           dup |= d2 < 1e-2;
         }
-        if (!dup && int(starts.size()) < p.solver.local_starts) starts.push_back(std::move(s2));
+        if (!dup && int(starts.size()) < p.solver.local.starts) starts.push_back(std::move(s2));
       }
     }
     eval.set_archive(false);
-    const nlopt::algorithm l = algorithm_of(p.solver.local_algorithm, "solver.local_algorithm");
+    const nlopt::algorithm l = algorithm_of(p.solver.local.algorithm, "solver.local_algorithm");
     long local_evals = 0;
     int runs = 0;
     std::vector<std::string> smooth_results;  // NLopt's result per smooth run
@@ -463,16 +465,16 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
         ctx.stage_evals += grads;
         if (r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
         out.gradient_evaluations += grads;
-        text = p.solver.local_algorithm + " on the smooth program (forward-sensitivity gradients)";
+        text = p.solver.local.algorithm + " on the smooth program (forward-sensitivity gradients)";
         smooth_results.push_back(std::string(nlopt_result_to_string(nlopt_result(r))) +
                                  (note.empty() ? "" : " (" + note + ")"));
       }
       while (!smooth_local(l)) {
-        const long left = p.solver.local_max_evals - ctx.stage_evals;
+        const long left = p.solver.local.max_evals - ctx.stage_evals;
         if (left <= 0) break;
         const double before = own.best_objective();
         std::vector<double> uu = u;
-        r = run_stage(l, p.solver.local_algorithm, ctx, p, uu, left, true, text);
+        r = run_stage(l, p.solver.local.algorithm, ctx, p, uu, left, true, text);
         ++runs;
         // The stage's final point is its best (COBYLA returns the best feasible it saw).
         if (k > 0) own.offer(eval(uu.data(), n));
@@ -486,7 +488,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       local_evals += ctx.stage_evals;
       // Not converged when the start that holds the best design ran out of budget; another
       // start running out (from a poor point) does not make the best design less converged.
-      const bool this_budget_out = ctx.stage_evals >= p.solver.local_max_evals;
+      const bool this_budget_out = ctx.stage_evals >= p.solver.local.max_evals;
       const DesignEvaluation* ob = own.best();
       const double ob_value =
           ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
@@ -504,7 +506,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
     desc << ")";
     std::optional<nlopt::result> polish_kept;  // the polish's result, when its design is kept
-    if (!interrupted && p.solver.polish_algorithm != "none") {
+    if (!interrupted && p.solver.polish.algorithm != "none") {
       const PolishOutcome pol = polish_best_design(p, control, clock, tracker, eval);
       out.gradient_evaluations += pol.gradient_evals;
       interrupted = pol.interrupted;
@@ -523,7 +525,7 @@ SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, Be
       if (budget_out) {
         out.status = Status::not_converged;
         out.message = "the local run that found the best design used up its budget of " +
-                      std::to_string(p.solver.local_max_evals) +
+                      std::to_string(p.solver.local.max_evals) +
                       " evaluations (solver.local_max_evals)";
       } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
         out.status = Status::not_converged;

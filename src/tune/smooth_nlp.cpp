@@ -44,10 +44,12 @@ SmoothNlp::SmoothNlp(const TuneProblem& p, std::vector<double> refs)
                      " variables (free design variables + one per "
                      "objective term); the Ipopt adapter handles at most " +
                      std::to_string(kMaxVars));
-  sample_every_ = std::max(1L, long(std::llround(p.solver.sample_dt / p.solver.rk4_dt)));
-  const long nsteps = std::max(1L, long(std::llround(p.t_final / p.solver.rk4_dt)));
+  sample_every_ =
+      std::max(1L, long(std::llround(p.solver.smooth.sample_dt / p.solver.smooth.rk4_dt)));
+  const long nsteps = std::max(1L, long(std::llround(p.t_final / p.solver.smooth.rk4_dt)));
   for (long i = 0; i <= nsteps; ++i)
-    if (i % sample_every_ == 0 || i == nsteps) sample_t_.push_back(double(i) * p.solver.rk4_dt);
+    if (i % sample_every_ == 0 || i == nsteps)
+      sample_t_.push_back(double(i) * p.solver.smooth.rk4_dt);
   const int ns = int(sample_t_.size());
   const double ts = settling_limit(p);
   int n_settle = 0, n_tail = 0;
@@ -133,7 +135,7 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
   SampledRun<T> run;
   std::vector<RestPoint<T>> rest(static_cast<size_t>(nth));
   for (const Scenario& sc : p.scenarios) {
-    simulate_sampled<T>(sc.plant, p.plant, spec, c, sc.x0, r, p.t_final, p.solver.rk4_dt,
+    simulate_sampled<T>(sc.plant, p.plant, spec, c, sc.x0, r, p.t_final, p.solver.smooth.rk4_dt,
                         sample_every_, run);
     if (run.singular || !run.finite || run.t.size() != sample_t_.size()) return false;
     bool need_rest = false;
@@ -224,7 +226,7 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
           for (size_t i = 0; i < ns; ++i)
             if (run.t[i] >= ts) {
               // band × (1 - band_margin): room for the response between samples.
-              const T e = (run.y[i] - r) / (p.settling_band * (1.0 - p.solver.band_margin));
+              const T e = (run.y[i] - r) / (p.settling_band * (1.0 - p.solver.smooth.band_margin));
               g.push_back(e * e - 1.0);
             }
           break;

@@ -68,7 +68,7 @@ struct TrustSubproblem {
   std::string status;           // the solver's status, for the progress line
 };
 
-struct TrustRegionOptions {
+struct TrustLoopOptions {
   double radius = 0.05;  // Δ₀ (unit-box units)
   double vtol = 1e-4;    // largest row that counts as feasible
   // A subproblem that met its tolerances from a feasible x_k without lowering the objective
@@ -108,7 +108,7 @@ struct TrustRegionResult {
 // (results/tuning/README.md).
 template <class Nlp, class Solve, class Remaining, class Interrupted>
 TrustRegionResult run_trust_region(const Nlp& nlp, std::vector<double>& x, double f, double v,
-                                   const TrustRegionOptions& o, long inner, Solve&& solve,
+                                   const TrustLoopOptions& o, long inner, Solve&& solve,
                                    Remaining&& remaining, Interrupted&& interrupted) {
   const int nd = nlp.n_design();
   const std::vector<double> lo0 = nlp.lower(), hi0 = nlp.upper();

@@ -87,7 +87,7 @@ void validate(const TuneProblem& p, const std::string& where) {
   const bool ipopt = p.solver.solver == SolverKind::ipopt;
   // Ipopt, NLopt's gradient-based local stages and its polish run the smooth program.
   const bool smooth =
-      ipopt || p.solver.polish_algorithm != "none" || p.solver.local_algorithm.rfind("LD_", 0) == 0;
+      ipopt || p.solver.polish.algorithm != "none" || p.solver.local.algorithm.rfind("LD_", 0) == 0;
   for (const auto& t : p.objective) {
     if (!(t.weight > 0) || !std::isfinite(t.weight))
       fail(std::string("objective.") + to_string(t.metric) + ": weight must be > 0");
@@ -141,11 +141,11 @@ void validate(const TuneProblem& p, const std::string& where) {
   if (!(s.feasibility_tol >= 0 && s.feasibility_tol < 0.5))
     fail("solver.feasibility_tol must be in [0, 0.5)");
   if (s.theta_grid < 2) fail("solver.theta_grid must be ≥ 2");
-  if (s.global_max_evals < 0 || s.local_max_evals < 1)
+  if (s.global.max_evals < 0 || s.local.max_evals < 1)
     fail("solver: evaluation budgets must be ≥ 1");
-  if (s.multistart < 1) fail("solver.multistart must be ≥ 1");
-  if (s.max_iter < 1) fail("solver.max_iter must be ≥ 1");
-  if (!(s.rk4_dt > 0) || !(s.sample_dt >= s.rk4_dt))
+  if (s.ipopt.multistart < 1) fail("solver.multistart must be ≥ 1");
+  if (s.ipopt.max_iter < 1) fail("solver.max_iter must be ≥ 1");
+  if (!(s.smooth.rk4_dt > 0) || !(s.smooth.sample_dt >= s.smooth.rk4_dt))
     fail("solver.rk4_dt must be > 0 s and solver.sample_dt ≥ rk4_dt");
   if (p.pareto.enabled) {
     if (p.pareto.levels < 2) fail("pareto.levels must be ≥ 2");

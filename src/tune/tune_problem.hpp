@@ -87,57 +87,96 @@ struct Constraint {
 enum class SolverKind { nlopt, ipopt };
 const char* to_string(SolverKind s);
 
-struct SolverOptions {
-  SolverKind solver = SolverKind::nlopt;
-  unsigned long seed = 1;         // random seed (global stage, multistart points)
-  double feasibility_tol = 1e-3;  // a constraint counts as met within this fraction of its limit
-  int theta_grid = 41;            // equilibrium grid points over each scenario's gap
-  // NLopt: a global stage, then a local one from its best point.
-  std::string global_algorithm = "GN_ISRES";  // GN_ISRES, or GN_DIRECT_L/GN_CRS2_LM in AUGLAG
-  // LN_COBYLA, or LN_BOBYQA in AUGLAG; or LD_SLSQP / LD_MMA / LD_CCSAQ on the smooth
-  // program of the Ipopt adapter (tune/smooth_nlp.hpp, exact derivatives)
-  std::string local_algorithm = "LN_COBYLA";
-  long global_max_evals = 1500;
-  long local_max_evals = 1500;
-  long population = 0;     // ISRES/CRS population; 0: NLopt's default
-  double xtol_rel = 1e-7;  // local stage stopping tolerance on the unit-box variables
-  double ftol_rel = 1e-9;  // local stage stopping tolerance on the objective
-  // Ipopt: exact gradients by forward sensitivities (fixed-step RK4 on ceres::Jet), multistart.
+// The solver options, grouped by the stages of the pipeline screen → global → local → polish
+// (tune/solver_pipeline.hpp). The YAML keys (solver.*, io/tune_problem_file.cpp) are flat; each
+// field's comment names its key where the two differ.
+
+// Screen: quasi-random points of the design box evaluated with the adaptive simulation; the
+// best distinct ones start Ipopt (and, with local.starts > 1, NLopt's local runs).
+struct ScreenOptions {
+  long points = 0;  // solver.screen_points; 0: no screening
+};
+
+// Global: NLopt's global stage on the unit box (the NLopt pipeline's, and Ipopt's first start
+// with ipopt.from_global).
+struct GlobalStageOptions {
+  std::string algorithm = "GN_ISRES";  // solver.global_algorithm: GN_ISRES, or GN_DIRECT_L /
+                                       // GN_CRS2_LM in AUGLAG
+  long max_evals = 1500;               // solver.global_max_evals; 0: no global stage
+  long population = 0;  // solver.population: ISRES/CRS population (also set on a local
+                        // algorithm run inside AUGLAG); 0: NLopt's default
+};
+
+// Local (NLopt): runs from the best point so far and (starts > 1) the next best distinct ones.
+struct LocalStageOptions {
+  // solver.local_algorithm: LN_COBYLA, or LN_BOBYQA in AUGLAG; or LD_SLSQP / LD_MMA / LD_CCSAQ
+  // on the smooth program (tune/smooth_nlp.hpp, exact derivatives)
+  std::string algorithm = "LN_COBYLA";
+  long max_evals = 1500;   // solver.local_max_evals: budget of each start
+  double xtol_rel = 1e-7;  // stopping tolerance on the unit-box variables
+  double ftol_rel = 1e-9;  // stopping tolerance on the objective
+  int starts = 1;          // solver.local_starts: local runs from the best distinct points
+};
+
+// Local (Ipopt): exact gradients by forward sensitivities (fixed-step RK4 on ceres::Jet),
+// multistart.
+struct IpoptOptions {
   int multistart = 4;                    // number of starting points (first: the box centre)
   int max_iter = 150;                    // Ipopt iterations per start
   double tol = 1e-7;                     // Ipopt tol
-  double rk4_dt = 1e-3;                  // RK4 step of the sensitivity simulation         [s]
-  double sample_dt = 5e-3;               // spacing of the per-sample constraints           [s]
-  int print_level = 0;                   // Ipopt's own output on stdout (0: none, 5: per iteration)
   std::string mu_strategy = "monotone";  // Ipopt's barrier update: monotone | adaptive
   double mu_init = 1e-4;                 // Ipopt's initial barrier parameter (ipopt_solver.cpp)
   // Ipopt's Hessian of the Lagrangian: exact_fd (central differences of the exact
   // forward-sensitivity gradient, tune/lagrangian_hessian.hpp) | limited_memory (L-BFGS).
   std::string hessian = "limited_memory";
-  // Ipopt in a trust region (tune/ipopt_solver.hpp): each start is a sequence of Ipopt
-  // solves with the design boxed to ±radius (unit box) around the current point. 0: off
-  // (one Ipopt solve per start on the whole box).
-  double trust_radius = 0.0;
-  int trust_inner_iter = 30;  // Ipopt iterations per trust-region subproblem
-  // Ipopt's first start: the best point of NLopt's global stage (global_algorithm,
-  // global_max_evals, seed), i.e. the hybrid global + gradient-based local scheme.
-  bool ipopt_global = false;
-  // Global screening: quasi-random points of the design box evaluated with the adaptive
-  // simulation; the best distinct ones start Ipopt (and, with local_starts > 1, NLopt's
-  // local runs). 0: none.
-  long screen_points = 0;
-  int local_starts = 1;  // NLopt: local runs from the best distinct points seen
-  // NLopt: after the local stage, a gradient-based run (LD_SLSQP, LD_MMA, LD_CCSAQ) on the
-  // smooth program from the best feasible design; "none": no polish.
-  std::string polish_algorithm = "none";
-  // The smooth program's settling rows bound |y(t_i) - r| by band × (1 - band_margin): the
-  // rows see the samples, the adaptive check the continuous response, which between two
-  // samples can pass a sampled peak by about |ÿ| sample_dt²/8.
+  // solver.ipopt_global: Ipopt's first start is the best point of NLopt's global stage
+  // (global.*, seed), i.e. the hybrid global + gradient-based local scheme.
+  bool from_global = false;
+};
+
+// The trust region of the smooth-program runs (Ipopt's starts; NLopt's LD_* local stage and
+// polish): each is a sequence of solves with the design boxed to ±radius (unit box) around the
+// current point (tune/trust_region.hpp).
+struct TrustRegionOptions {
+  double radius = 0.0;  // solver.trust_radius; 0: off (one solve on the whole box)
+  int inner_iter = 30;  // solver.trust_inner_iter: iterations per subproblem
+};
+
+// Polish (NLopt): after the local stage, a gradient-based run on the smooth program from the
+// best feasible design.
+struct PolishOptions {
+  std::string algorithm = "none";  // solver.polish_algorithm: LD_SLSQP, LD_MMA, LD_CCSAQ; none
+};
+
+// The smooth program of the gradient-based runs (tune/smooth_nlp.hpp).
+struct SmoothProgramOptions {
+  double rk4_dt = 1e-3;     // RK4 step of the sensitivity simulation         [s]
+  double sample_dt = 5e-3;  // spacing of the per-sample constraints           [s]
+  // The settling rows bound |y(t_i) - r| by band × (1 - band_margin): the rows see the
+  // samples, the adaptive check the continuous response, which between two samples can pass
+  // a sampled peak by about |ÿ| sample_dt²/8.
   double band_margin = 1e-3;
+};
+
+struct SolverOptions {
+  SolverKind solver = SolverKind::nlopt;  // solver.name
+  unsigned long seed = 1;         // random seed (global stage, screening, multistart points)
+  double feasibility_tol = 1e-3;  // a constraint counts as met within this fraction of its limit
+  int theta_grid = 41;            // equilibrium grid points over each scenario's gap
   // Output grid of the DOPRI5 evaluations [s]; 0: simulation.output_dt. The window, settling
   // and rest metrics are exact on the dense output and need no grid; the torque peak is taken
   // at every step end and grid sample, so a coarse grid changes it only between step ends.
   double eval_output_dt = 0.0;
+  // Output on stdout: Ipopt's own (0: none, 5: per iteration) and, > 0, one line per
+  // trust-region subproblem.
+  int print_level = 0;
+  ScreenOptions screen;
+  GlobalStageOptions global;
+  LocalStageOptions local;
+  IpoptOptions ipopt;
+  TrustRegionOptions trust;
+  PolishOptions polish;
+  SmoothProgramOptions smooth;
 };
 
 // ε-constraint sweep on the torque peak. The range of the limits comes from the payoff

@@ -110,11 +110,11 @@ SolverControl tagged(const SolverControl& control, const std::string& tag) {
 // Local stage only, from `warm` (budget `max_evals`; 0: the problem's).
 TuneResult local_run(TuneProblem p, const SolverControl& c, const std::vector<double>& warm,
                      long max_evals = 0) {
-  if (max_evals > 0) p.solver.local_max_evals = max_evals;
-  p.solver.global_max_evals = 0;
-  p.solver.screen_points = 0;
-  p.solver.multistart = 1;
-  p.solver.local_starts = 1;
+  if (max_evals > 0) p.solver.local.max_evals = max_evals;
+  p.solver.global.max_evals = 0;
+  p.solver.screen.points = 0;
+  p.solver.ipopt.multistart = 1;
+  p.solver.local.starts = 1;
   return run_tune(p, c, &warm);
 }
 
@@ -137,8 +137,8 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   pt.objective = {{base.pareto.metric, 1.0}};
   if (smooth_program_lacks(base.pareto.metric)) {
     // Not in the smooth program: this payoff run stays derivative-free.
-    pt.solver.polish_algorithm = "none";
-    if (pt.solver.local_algorithm.rfind("LD_", 0) == 0) pt.solver.local_algorithm = "LN_COBYLA";
+    pt.solver.polish.algorithm = "none";
+    if (pt.solver.local.algorithm.rfind("LD_", 0) == 0) pt.solver.local.algorithm = "LN_COBYLA";
   }
   out.min_torque = run_tune(pt, tagged(control, "payoff: least torque peak, global "));
   out.evaluations = out.min_torque.solver.evaluations + out.min_objective.solver.evaluations;

@@ -27,7 +27,7 @@ inline tune::TuneProblem paper_like() {
   p.constraints = {Constraint::bound(TuneMetric::torque_peak, 0.15, true),
                    Constraint::bound(TuneMetric::settling_time, 4.0, true),
                    Constraint::bound(TuneMetric::rest_decay_rate, 0.01, false)};
-  p.solver.sample_dt = 0.02;
+  p.solver.smooth.sample_dt = 0.02;
   return p;
 }
 
