@@ -86,8 +86,8 @@ gts_layer(gts_tune
   SOURCES
     src/tune/design_space.cpp src/tune/evaluate.cpp src/tune/identified_scenarios.cpp
     src/tune/ipopt_solver.cpp src/tune/lagrangian_hessian.cpp src/tune/nlopt_solver.cpp
-    src/tune/smooth_nlp.cpp src/tune/solver_common.cpp src/tune/tune_problem.cpp
-    src/tune/tuner.cpp
+    src/tune/smooth_nlp.cpp src/tune/solver_common.cpp src/tune/solver_pipeline.cpp
+    src/tune/tune_problem.cpp src/tune/tuner.cpp
   PUBLIC gts_model gts_control gts_sim gts_analysis Eigen3::Eigen
   PRIVATE NLopt::nlopt PkgConfig::IPOPT Ceres::ceres)
 # identify: Ceres (public: its headers template the dynamics on ceres::Jet).

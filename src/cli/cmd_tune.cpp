@@ -21,7 +21,7 @@
 #include "io/tune_problem_file.hpp"
 #include "io/tune_report.hpp"
 #include "model/errors.hpp"
-#include "tune/nlopt_solver.hpp"
+#include "tune/solver_pipeline.hpp"
 #include "tune/tuner.hpp"
 
 namespace gts::cli {
@@ -104,7 +104,7 @@ int run_tune_cmd(const TuneArgs& a) {
   const TuneProblemFile f = load_tune_problem(a.problem, sets);
   tune::TuneProblem p = f.problem;
   tune::resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
-  if (p.solver.solver == tune::SolverKind::nlopt) tune::check_nlopt_algorithms(p.solver);
+  tune::check_solver_options(p.solver);
   if (p.solver.solver == tune::SolverKind::ipopt)
     for (const auto& c : p.constraints)
       if (c.metric == tune::TuneMetric::impacts)

@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include "tune/lagrangian_hessian.hpp"
-#include "tune/nlopt_solver.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
 
@@ -257,8 +256,8 @@ StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
 }
 
 // Trust region around Ipopt (tune/trust_region.hpp, run_trust_region): each subproblem is
-// solved by Ipopt from x_k with at most trust_inner_iter iterations and the objective scaled
-// to 1 at x_k; Ipopt's convergence is the subproblem's; at most solver.max_iter Ipopt
+// solved by Ipopt from x_k with at most solver.trust.inner_iter iterations and the objective scaled
+// to 1 at x_k; Ipopt's convergence is the subproblem's; at most solver.ipopt.max_iter Ipopt
 // iterations in all. Why a trust region: the comment of run_trust_region.
 StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
                             const std::vector<double>& x0, const TuneProblem& p,
@@ -303,141 +302,108 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
 
 }  // namespace
 
-SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
-                          const std::vector<double>* start) {
-  SolverOutcome out;
-  Stopwatch clock;
-  const SmoothNlp nlp(p, objective_references(p));
-  UnitEvaluator eval(p, tracker);
-  const int nd = p.design.num_free();
-  std::mt19937_64 rng(p.solver.seed);
-  std::uniform_real_distribution<double> uni(0.0, 1.0);
-  auto random_u = [&]() {
-    std::vector<double> u(static_cast<size_t>(nd));
+struct IpoptLocalStage::Impl {
+  const TuneProblem& p;
+  const SmoothNlp nlp;
+  std::mt19937_64 rng;
+  std::uniform_real_distribution<double> uni{0.0, 1.0};
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  bool initialised = false;
+
+  explicit Impl(const TuneProblem& problem)
+      : p(problem), nlp(problem, objective_references(problem)), rng(problem.solver.seed) {}
+  std::vector<double> random_u() {
+    std::vector<double> u(static_cast<size_t>(p.design.num_free()));
     for (auto& v : u) v = uni(rng);
     return u;
-  };
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  }
+};
+
+IpoptLocalStage::IpoptLocalStage(const TuneProblem& p) : impl_(std::make_unique<Impl>(p)) {
+  const IpoptOptions& o = p.solver.ipopt;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = impl_->app;
+  app = IpoptApplicationFactory();
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
-  const bool exact_hessian = p.solver.ipopt.hessian == "exact_fd";
   app->Options()->SetStringValue("hessian_approximation",
-                                 exact_hessian ? "exact" : "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", p.solver.ipopt.mu_strategy);
+                                 o.hessian == "exact_fd" ? "exact" : "limited-memory");
+  app->Options()->SetStringValue("mu_strategy", o.mu_strategy);
   // Hundreds of rows share each epigraph variable: with the default initial barrier
   // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
   // to large s first; start with a small one.
-  app->Options()->SetNumericValue("mu_init", p.solver.ipopt.mu_init);
-  app->Options()->SetNumericValue("tol", p.solver.ipopt.tol);
+  app->Options()->SetNumericValue("mu_init", o.mu_init);
+  app->Options()->SetNumericValue("tol", o.tol);
   app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
   app->Options()->SetNumericValue("acceptable_tol", 1e-5);
-  app->Options()->SetIntegerValue("max_iter", p.solver.ipopt.max_iter);
-  const bool trust = p.solver.trust.radius > 0;
-  if (trust) {
+  app->Options()->SetIntegerValue("max_iter", o.max_iter);
+  if (p.solver.trust.radius > 0) {
     // Each subproblem starts at the current point: do not move it into the box's interior
     // by more than a sliver (the default push, 1e-2, is larger than the epigraph variable).
     app->Options()->SetNumericValue("bound_push", 1e-8);
     app->Options()->SetNumericValue("bound_frac", 1e-8);
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) {
-    out.status = Status::not_converged;
-    out.message = "Ipopt could not be initialised";
-    return out;
-  }
-  // Starting points: the warm start (or design.initial) first; then the best distinct points
-  // of the screening of the box, or seeded random points without screening.
-  std::vector<std::vector<double>> starts;
-  const bool explicit_start = start || p.initial_values;
-  const bool use_global =
-      p.solver.ipopt.from_global && nd > 0 && !explicit_start && p.solver.global.max_evals > 0;
-  // Without screening the first start is the box centre, or the global stage's best point.
-  if (explicit_start || (p.solver.screen.points <= 0 && !use_global))
-    starts.push_back(p.design.unit_from_values(start              ? *start
-                                               : p.initial_values ? *p.initial_values
-                                                                  : p.design.center_values()));
-  // The global stage and the screening have their own tracker: the result is the best of
-  // Ipopt's final points only.
-  std::string global_text;
-  long global_evals = 0;
-  if (use_global) {
-    BestTracker global_tracker;
-    UnitEvaluator global(p, global_tracker);
-    long it = 0;
-    nlopt_global_stage(p, control, global, global_tracker, it, global_text);
-    global_evals = global.evaluations();
-    if (const DesignEvaluation* b = global_tracker.best())
-      starts.push_back(p.design.unit_from_values(b->design.values));
-  }
-  BestTracker screen_tracker;
-  UnitEvaluator screen(p, screen_tracker);
-  if (p.solver.screen.points > 0 && nd > 0) {
-    screen_unit_box(screen, nd, p.solver.screen.points, p.solver.seed, control);
-    for (auto& u : best_distinct(screen.archive(), p.solver.ipopt.multistart, 0.1)) {
-      bool near = false;  // the global stage's point may be among the screening's best
-      for (const auto& q : starts) {
-        double d2 = 0;
-        for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - u[j]) * (q[j] - u[j]);
-        near |= d2 < 1e-2;
-      }
-      if (!near && int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(std::move(u));
-    }
-  }
-  while (int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(random_u());
-  const long screen_evals = screen.evaluations() + global_evals;
+  impl_->initialised = app->Initialize() == Ipopt::Solve_Succeeded;
+}
+
+IpoptLocalStage::~IpoptLocalStage() = default;
+
+bool IpoptLocalStage::initialised() const { return impl_->initialised; }
+
+std::string IpoptLocalStage::settings() const {
+  const SolverOptions& s = impl_->p.solver;
   std::ostringstream desc;
-  desc << "ipopt (" << (exact_hessian ? "exact_fd" : "limited-memory") << " Hessian, mu_strategy "
-       << p.solver.ipopt.mu_strategy
-       << ", forward-sensitivity gradients, RK4 dt = " << p.solver.smooth.rk4_dt << " s";
-  if (trust)
-    desc << ", trust region from radius " << p.solver.trust.radius << ", "
-         << p.solver.trust.inner_iter << " iterations per subproblem";
-  desc << ") × " << starts.size() << " starts";
-  if (!global_text.empty()) desc << ", the first from the best point of " << global_text;
-  if (p.solver.screen.points > 0) {
-    long nf = 0;
-    for (const auto& a : screen.archive()) nf += a.feasible ? 1 : 0;
-    desc << " from a screening of " << screen.evaluations() << " designs (" << nf << " feasible";
-    if (screen_tracker.best_feasible())
-      desc << ", best " << screen_tracker.best_feasible()->objective;
-    desc << ")";
-  }
-  desc << "; status per start:";
+  desc << "ipopt (" << (s.ipopt.hessian == "exact_fd" ? "exact_fd" : "limited-memory")
+       << " Hessian, mu_strategy " << s.ipopt.mu_strategy
+       << ", forward-sensitivity gradients, RK4 dt = " << s.smooth.rk4_dt << " s";
+  if (s.trust.radius > 0)
+    desc << ", trust region from radius " << s.trust.radius << ", " << s.trust.inner_iter
+         << " iterations per subproblem";
+  desc << ")";
+  return desc.str();
+}
+
+StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<double>>& starts) {
+  Impl& m = *impl_;
+  const TuneProblem& p = m.p;
+  const int nd = p.design.num_free();
+  const bool trust = p.solver.trust.radius > 0;
+  const bool exact_hessian = p.solver.ipopt.hessian == "exact_fd";
+  while (int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(m.random_u());
+  StageResult out;
+  std::ostringstream desc;
   bool any_converged = false;
   long value_evals = 0;
-  for (size_t k = 0; k < starts.size() && !control.interrupted(); ++k) {
+  for (size_t k = 0; k < starts.size() && !c.control.interrupted(); ++k) {
     std::vector<double> u = starts[k];
     std::vector<double> x0;
     int tries = 0;
-    while (!nlp.start_point(u, x0) && ++tries < 20) u = random_u();
+    while (!m.nlp.start_point(u, x0) && ++tries < 20) u = m.random_u();
     if (tries >= 20) continue;
     std::ostringstream stage;
     stage << "ipopt start " << k + 1 << "/" << starts.size();
     const StartRun run =
-        trust ? trust_region_start(nlp, *app, x0, p, control, clock, stage.str(),
-                                   &out.gradient_evaluations, &value_evals, tracker)
-              : plain_start(nlp, *app, x0, control, clock, stage.str(), &out.gradient_evaluations,
-                            &value_evals, tracker, exact_hessian);
+        trust ? trust_region_start(m.nlp, *m.app, x0, p, c.control, c.clock, stage.str(),
+                                   &out.gradient_evaluations, &value_evals, c.tracker)
+              : plain_start(m.nlp, *m.app, x0, c.control, c.clock, stage.str(),
+                            &out.gradient_evaluations, &value_evals, c.tracker, exact_hessian);
     value_evals += run.value_evaluations;
     out.iterations += run.iterations;
     desc << (k ? ", " : " ") << status_name(run.status) << " (" << run.iterations << " it";
     if (!run.note.empty()) desc << ", " << run.note;
     if (!run.x.empty()) {
-      const DesignEvaluation& e = eval(run.x.data(), nd);
+      const DesignEvaluation& e = c.eval(run.x.data(), nd);
       any_converged |= converged(run.status);
       desc << ", " << (e.feasible ? "feasible " : "infeasible ") << e.objective;
     }
     desc << ")";
   }
-  out.solver = desc.str();
-  out.evaluations = screen_evals + eval.evaluations() + value_evals;
-  if (control.interrupted()) {
-    out.status = Status::interrupted;
-    out.message = "interrupted; the best design so far is kept";
-  } else if (!any_converged) {
+  out.text = desc.str();
+  out.evaluations = value_evals;
+  out.interrupted = c.control.interrupted();
+  if (!any_converged) {
     out.status = Status::not_converged;
     out.message = "no Ipopt start converged within solver.max_iter iterations";
   }
-  if (const DesignEvaluation* b = tracker.best()) out.values = b->design.values;
   return out;
 }
 

@@ -1,22 +1,47 @@
 #pragma once
-// Ipopt adapter (the only file that includes Ipopt headers is ipopt_solver.cpp).
+// Ipopt adapter: the local stage of the pipeline (tune/solver_pipeline.hpp) with solver ipopt
+// (the only file that includes Ipopt headers is ipopt_solver.cpp).
 //
 // Interior-point solution of the smooth program of tune/smooth_nlp.hpp with exact first
 // derivatives from forward sensitivities (RK4 on ceres::Jet over the closed-loop right-hand
-// side) and a limited-memory quasi-Newton Hessian, from `solver.multistart` starting points:
-// the problem's initial design (or the centre of the box), then points drawn uniformly in
-// the box by std::mt19937_64 seeded with `solver.seed`. Each start's result is re-evaluated
-// with the adaptive simulator (tune/evaluate.hpp), and the best feasible one is kept.
-// With solver.screen_points > 0 the starts after the first are the best distinct points of a
-// Halton screening of the box; with solver.ipopt_global the first start is the best point of
-// NLopt's global stage (the hybrid: the same global stage as the NLopt pipeline, Ipopt as
-// its local stage). With solver.trust_radius > 0 each start is a sequence of Ipopt solves in
-// a trust box around the current point (trust_region_start in ipopt_solver.cpp).
-#include "tune/solver_common.hpp"
+// side) and a limited-memory quasi-Newton Hessian (or solver.hessian exact_fd), from each of
+// the starts the pipeline gathers (the problem's initial design or the box centre, the global
+// stage's best point, the screening's best distinct points), completed by points drawn
+// uniformly in the box by std::mt19937_64 seeded with `solver.seed` up to solver.multistart.
+// Each start's result is re-evaluated with the adaptive simulator (tune/evaluate.hpp), and
+// the best feasible one is kept. With solver.trust_radius > 0 each start is a sequence of
+// Ipopt solves in a trust box around the current point (trust_region_start in
+// ipopt_solver.cpp, the loop of tune/trust_region.hpp).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tune/solver_stage.hpp"
 
 namespace gts::tune {
 
-SolverOutcome solve_ipopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
-                          const std::vector<double>* start = nullptr);
+class IpoptLocalStage {
+ public:
+  // Sets Ipopt up with the problem's options (solver.ipopt.*); `p` must outlive the stage.
+  explicit IpoptLocalStage(const TuneProblem& p);
+  ~IpoptLocalStage();
+  IpoptLocalStage(const IpoptLocalStage&) = delete;
+  IpoptLocalStage& operator=(const IpoptLocalStage&) = delete;
+
+  // False when Ipopt could not be initialised: the stage cannot run.
+  bool initialised() const;
+  // For the solver description: "ipopt (limited-memory Hessian, mu_strategy monotone,
+  // forward-sensitivity gradients, RK4 dt = 0.001 s[, trust region ...])".
+  std::string settings() const;
+  // Completes `starts` (unit box) with seeded random points up to solver.multistart, then
+  // runs Ipopt from each (stage "ipopt start k/K") until c.control is interrupted. Text: the
+  // status per start, " success (12 it, feasible 0.5), ..."; evaluations: the smooth
+  // program's value evaluations; verdict: not_converged when no start converged.
+  StageResult run(const StageContext& c, std::vector<std::vector<double>>& starts);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace gts::tune

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 #include <nlopt.hpp>
-#include <optional>
 #include <sstream>
 
 #include "model/errors.hpp"
@@ -132,7 +131,7 @@ nlopt::result run_stage(nlopt::algorithm alg, const std::string& sub, Context& c
   return optimize_to_result(opt, u);
 }
 
-// Gradient-based local stage (solver.local_algorithm LD_SLSQP, LD_MMA or LD_CCSAQ) on the
+// Gradient-based local stage (solver.local.algorithm LD_SLSQP, LD_MMA or LD_CCSAQ) on the
 // smooth program of the Ipopt adapter (tune/smooth_nlp.hpp): variables (u, s), the same
 // epigraph objective, per-sample and per-θ rows g ≤ 0 as one vector constraint, and the same
 // forward-sensitivity derivatives. NLopt asks for f and g at the same point in two calls:
@@ -220,15 +219,15 @@ nlopt::result smooth_solve(nlopt::algorithm alg, const TuneProblem& p, SmoothCon
 }
 
 // The gradient-based local stage from design u (unit box); u receives the final design.
-// solver.trust_radius = 0: one solve on the whole box. > 0: the trust region shared with the
+// solver.trust.radius = 0: one solve on the whole box. > 0: the trust region shared with the
 // Ipopt adapter (tune/trust_region.hpp, run_trust_region) around NLopt: each subproblem boxes
-// the design to x_k ± Δ with at most solver.trust_inner_iter derivative evaluations; its
+// the design to x_k ± Δ with at most solver.trust.inner_iter derivative evaluations; its
 // point is accepted when feasible (largest row ≤ 1e-4) and lower, or less violating from an
 // infeasible x_k; Δ doubles when the point lies on the box (up to 0.5), a rejection quarters
 // it. Converged: NLopt stopped on its tolerances off the trust box with < 0.1 % change of the
 // objective, or stopped on them from a feasible x_k without lowering the objective. Returns
 // NLopt's result (SUCCESS for the converged trust region, MAXEVAL_REACHED when the budget
-// solver.local_max_evals ran out); `gradient_evals` counts derivative evaluations, `note`
+// solver.local.max_evals ran out); `gradient_evals` counts derivative evaluations, `note`
 // summarises the trust region.
 nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
                                const SolverControl& control, const Stopwatch& clock,
@@ -286,49 +285,6 @@ nlopt::result run_smooth_stage(nlopt::algorithm alg, const TuneProblem& p,
   return r;
 }
 
-// Polish (solver.polish_algorithm): one gradient-based run on the smooth program from the best
-// feasible design. Where the rest, contact, torque and settling rows are active together the
-// optimum lies in a thin curved valley in which COBYLA's linear models stall short of it
-// (results/tuning/README.md, "NLopt and Ipopt"); exact derivatives follow the valley. The
-// polished design is checked by the adaptive simulation like every other and kept only if
-// feasible and not higher; `kept` then holds NLopt's result, which sets the status.
-struct PolishOutcome {
-  bool interrupted = false;
-  std::optional<nlopt::result> kept;
-  long gradient_evals = 0;
-  std::string text;  // for the solver description
-};
-
-PolishOutcome polish_best_design(const TuneProblem& p, const SolverControl& control,
-                                 const Stopwatch& clock, BestTracker& tracker,
-                                 UnitEvaluator& eval) {
-  PolishOutcome out;
-  const auto& best = tracker.best_feasible();
-  if (!best) return out;
-  const nlopt::algorithm a = algorithm_of(p.solver.polish.algorithm, "solver.polish_algorithm");
-  const double before = best->objective;
-  std::vector<double> u = p.design.unit_from_values(best->design.values);
-  std::string note;
-  const nlopt::result r =
-      run_smooth_stage(a, p, control, clock, tracker, u, out.gradient_evals, note);
-  out.interrupted = r == nlopt::FORCED_STOP;
-  std::ostringstream os;
-  os << " + polish " << p.solver.polish.algorithm << " on the smooth program ("
-     << out.gradient_evals << " derivative evaluations, NLopt result "
-     << nlopt_result_to_string(nlopt_result(r)) << (note.empty() ? "" : " (" + note + ")")
-     << "; from " << before;
-  if (!out.interrupted) {
-    const DesignEvaluation& e = eval(u.data(), p.design.num_free());
-    const bool kept = e.feasible && e.objective <= before;
-    os << ", its design " << (e.feasible ? "feasible" : "infeasible") << " at " << e.objective
-       << (kept ? ", kept" : ", not kept");
-    if (kept) out.kept = r;
-  }
-  os << ")";
-  out.text = os.str();
-  return out;
-}
-
 }  // namespace
 
 void check_nlopt_algorithms(const SolverOptions& o) {
@@ -354,193 +310,160 @@ void check_nlopt_algorithms(const SolverOptions& o) {
   (void)l;
 }
 
-bool nlopt_global_stage(const TuneProblem& p, const SolverControl& control, UnitEvaluator& eval,
-                        BestTracker& tracker, long& iterations, std::string& description) {
+void seed_nlopt(unsigned long seed) { nlopt::srand(seed); }
+
+StageResult nlopt_global_stage(const StageContext& c, std::vector<double> u) {
+  const TuneProblem& p = c.problem;
   check_nlopt_algorithms(p.solver);
-  Stopwatch clock;
+  const GlobalStageOptions& o = p.solver.global;
   const int n = p.design.num_free();
   nlopt::srand(p.solver.seed);
-  Context ctx{&eval, &control, &clock, &tracker, "global", 0, 1, 0};
-  ctx.report_every = p.solver.global.population > 0 ? p.solver.global.population : 20L * (n + 1);
-  std::vector<double> u =
-      p.design.unit_from_values(p.initial_values ? *p.initial_values : p.design.center_values());
+  Context ctx{&c.eval, &c.control, &c.clock, &c.tracker, "global", 0, 1, 0};
+  ctx.report_every = o.population > 0 ? o.population : 20L * (n + 1);
   std::string text;
-  const nlopt::algorithm g = algorithm_of(p.solver.global.algorithm, "solver.global_algorithm");
-  const nlopt::result r =
-      run_stage(g, p.solver.global.algorithm, ctx, p, u, p.solver.global.max_evals, false, text);
-  iterations += ctx.iteration;
-  description = text + " (" + std::to_string(ctx.stage_evals) + " evaluations)";
-  return r != nlopt::FORCED_STOP;
+  const nlopt::algorithm g = algorithm_of(o.algorithm, "solver.global_algorithm");
+  const nlopt::result r = run_stage(g, o.algorithm, ctx, p, u, o.max_evals, false, text);
+  StageResult out;
+  out.interrupted = r == nlopt::FORCED_STOP;
+  out.iterations = ctx.iteration;
+  out.evaluations = ctx.stage_evals;
+  out.text = text + " (" + std::to_string(ctx.stage_evals) + " evaluations)";
+  return out;
 }
 
-SolverOutcome solve_nlopt(const TuneProblem& p, const SolverControl& control, BestTracker& tracker,
-                          const std::vector<double>* start) {
-  check_nlopt_algorithms(p.solver);
-  SolverOutcome out;
-  Stopwatch clock;
-  UnitEvaluator eval(p, tracker);
+StageResult nlopt_local_stage(const StageContext& c, const std::vector<std::vector<double>>& starts,
+                              bool interrupted_before) {
+  const TuneProblem& p = c.problem;
+  const LocalStageOptions& o = p.solver.local;
   const int n = p.design.num_free();
-  nlopt::srand(p.solver.seed);
-  Context ctx{&eval, &control, &clock, &tracker, "", 0, 1, 0};
-  std::vector<double> u = p.design.unit_from_values(start              ? *start
-                                                    : p.initial_values ? *p.initial_values
-                                                                       : p.design.center_values());
+  UnitEvaluator& eval = c.eval;
+  StageResult out;
+  Context ctx{&eval, &c.control, &c.clock, &c.tracker, "", 0, 1, 0};
+  const nlopt::algorithm l = algorithm_of(o.algorithm, "solver.local_algorithm");
+  bool interrupted = interrupted_before;
+  long local_evals = 0;
+  int runs = 0;
+  std::vector<std::string> smooth_results;  // NLopt's result per smooth run
+  bool budget_out = false;                  // the start holding the best design used up its budget
+  double best_start_value = std::numeric_limits<double>::infinity();
+  nlopt::result r = nlopt::FAILURE;
+  std::string text;
+  for (size_t k = 0; k < starts.size() && !interrupted; ++k) {
+    // Restarted from its best point while a run still improves the objective by more than
+    // 1e-4 (relative) and budget remains: a fresh trust region crosses curved valleys along
+    // active constraints much faster than one long COBYLA run.
+    std::ostringstream st;
+    st << "local";
+    if (starts.size() > 1) st << " " << k + 1 << "/" << starts.size();
+    ctx.stage = st.str();
+    ctx.report_every = 1;
+    ctx.stage_evals = 0;
+    std::vector<double> u = starts[k];
+    // The best point of this start's runs (the first start: the best point so far).
+    BestTracker own_tracker;
+    BestTracker& own = k == 0 ? c.tracker : own_tracker;
+    if (smooth_local(l)) {
+      // One gradient-based run on the smooth program; its final design is offered to the
+      // record through the adaptive simulation like every other design.
+      long grads = 0;
+      std::string note;
+      std::vector<double> uu = u;
+      r = run_smooth_stage(l, p, c.control, c.clock, c.tracker, uu, grads, note);
+      ++runs;
+      ctx.stage_evals += grads;
+      if (r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
+      out.gradient_evaluations += grads;
+      text = o.algorithm + " on the smooth program (forward-sensitivity gradients)";
+      smooth_results.push_back(std::string(nlopt_result_to_string(nlopt_result(r))) +
+                               (note.empty() ? "" : " (" + note + ")"));
+    }
+    while (!smooth_local(l)) {
+      const long left = o.max_evals - ctx.stage_evals;
+      if (left <= 0) break;
+      const double before = own.best_objective();
+      std::vector<double> uu = u;
+      r = run_stage(l, o.algorithm, ctx, p, uu, left, true, text);
+      ++runs;
+      // The stage's final point is its best (COBYLA returns the best feasible it saw).
+      if (k > 0) own.offer(eval(uu.data(), n));
+      if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
+      if (r == nlopt::FORCED_STOP) break;
+      const double after = own.best_objective();
+      const bool improved =
+          std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
+      if (!improved) break;
+    }
+    local_evals += ctx.stage_evals;
+    // Not converged when the start that holds the best design ran out of budget; another
+    // start running out (from a poor point) does not make the best design less converged.
+    const bool this_budget_out = ctx.stage_evals >= o.max_evals;
+    const DesignEvaluation* ob = own.best();
+    const double ob_value =
+        ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
+    if (k == 0 || ob_value < best_start_value) {
+      best_start_value = ob_value;
+      budget_out = this_budget_out;
+    }
+    out.iterations += ctx.iteration;
+    interrupted = r == nlopt::FORCED_STOP;
+  }
   std::ostringstream desc;
-  desc << "nlopt ";
-  bool interrupted = false;
-  if (n == 0) {
-    eval(u.data(), 0);
-  } else {
-    eval.set_archive(p.solver.local.starts > 1);
-    // A given start (design.initial, e.g. the baseline design) is a candidate of the local
-    // stage like the screening's points: evaluated first, kept if it is among the best.
-    if (p.initial_values && !start) eval(u.data(), n);
-    if (p.solver.screen.points > 0 && p.solver.local.starts > 1) {
-      interrupted = !screen_unit_box(eval, n, p.solver.screen.points, p.solver.seed, control);
-      desc << "Halton screening (" << eval.evaluations() << " evaluations) + ";
-    }
-    if (p.solver.global.max_evals > 0 && !interrupted) {
-      const nlopt::algorithm g = algorithm_of(p.solver.global.algorithm, "solver.global_algorithm");
-      ctx.stage = "global";
-      ctx.report_every =
-          p.solver.global.population > 0 ? p.solver.global.population : 20L * (n + 1);
-      std::string text;
-      std::vector<double> ug = u;
-      const nlopt::result r = run_stage(g, p.solver.global.algorithm, ctx, p, ug,
-                                        p.solver.global.max_evals, false, text);
-      interrupted = r == nlopt::FORCED_STOP;
-      out.iterations += ctx.iteration;
-      desc << text << " (" << ctx.stage_evals << " evaluations) + ";
-    }
-    // Starting points of the local stage: the best point so far, then (local_starts > 1) the
-    // next best distinct points of the screening and the global stage.
-    std::vector<std::vector<double>> starts;
-    if (const DesignEvaluation* b = tracker.best())
-      starts.push_back(p.design.unit_from_values(b->design.values));
-    else
-      starts.push_back(u);
-    if (p.solver.local.starts > 1) {
-      for (auto& s2 : best_distinct(eval.archive(), p.solver.local.starts, 0.1)) {
-        bool dup = false;
-        for (const auto& q : starts) {
-          double d2 = 0;
-          for (size_t j = 0; j < q.size(); ++j) d2 += (q[j] - s2[j]) * (q[j] - s2[j]);
-          dup |= d2 < 1e-2;
-        }
-        if (!dup && int(starts.size()) < p.solver.local.starts) starts.push_back(std::move(s2));
-      }
-    }
-    eval.set_archive(false);
-    const nlopt::algorithm l = algorithm_of(p.solver.local.algorithm, "solver.local_algorithm");
-    long local_evals = 0;
-    int runs = 0;
-    std::vector<std::string> smooth_results;  // NLopt's result per smooth run
-    bool budget_out = false;  // the start holding the best design used up its budget
-    double best_start_value = std::numeric_limits<double>::infinity();
-    nlopt::result r = nlopt::FAILURE;
-    std::string text;
-    ctx.iteration = 0;
-    for (size_t k = 0; k < starts.size() && !interrupted; ++k) {
-      // Local stage, restarted from its best point while a run still improves the objective
-      // by more than 1e-4 (relative) and budget remains: a fresh trust region crosses curved
-      // valleys along active constraints much faster than one long COBYLA run.
-      std::ostringstream st;
-      st << "local";
-      if (starts.size() > 1) st << " " << k + 1 << "/" << starts.size();
-      ctx.stage = st.str();
-      ctx.report_every = 1;
-      ctx.stage_evals = 0;
-      u = starts[k];
-      // The best point of this start's runs (the first start: the best point so far).
-      BestTracker own_tracker;
-      BestTracker& own = k == 0 ? tracker : own_tracker;
-      if (smooth_local(l)) {
-        // One gradient-based run on the smooth program; its final design is offered to the
-        // record through the adaptive simulation like every other design.
-        long grads = 0;
-        std::string note;
-        std::vector<double> uu = u;
-        r = run_smooth_stage(l, p, control, clock, tracker, uu, grads, note);
-        ++runs;
-        ctx.stage_evals += grads;
-        if (r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
-        out.gradient_evaluations += grads;
-        text = p.solver.local.algorithm + " on the smooth program (forward-sensitivity gradients)";
-        smooth_results.push_back(std::string(nlopt_result_to_string(nlopt_result(r))) +
-                                 (note.empty() ? "" : " (" + note + ")"));
-      }
-      while (!smooth_local(l)) {
-        const long left = p.solver.local.max_evals - ctx.stage_evals;
-        if (left <= 0) break;
-        const double before = own.best_objective();
-        std::vector<double> uu = u;
-        r = run_stage(l, p.solver.local.algorithm, ctx, p, uu, left, true, text);
-        ++runs;
-        // The stage's final point is its best (COBYLA returns the best feasible it saw).
-        if (k > 0) own.offer(eval(uu.data(), n));
-        if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
-        if (r == nlopt::FORCED_STOP) break;
-        const double after = own.best_objective();
-        const bool improved =
-            std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
-        if (!improved) break;
-      }
-      local_evals += ctx.stage_evals;
-      // Not converged when the start that holds the best design ran out of budget; another
-      // start running out (from a poor point) does not make the best design less converged.
-      const bool this_budget_out = ctx.stage_evals >= p.solver.local.max_evals;
-      const DesignEvaluation* ob = own.best();
-      const double ob_value =
-          ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
-      if (k == 0 || ob_value < best_start_value) {
-        best_start_value = ob_value;
-        budget_out = this_budget_out;
-      }
-      out.iterations += ctx.iteration;
-      interrupted = r == nlopt::FORCED_STOP;
-    }
-    desc << text << " (" << starts.size() << " start" << (starts.size() > 1 ? "s" : "") << ", "
-         << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals
-         << (smooth_local(l) ? " derivative evaluations" : " evaluations");
-    for (size_t k = 0; k < smooth_results.size(); ++k)
-      desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
-    desc << ")";
-    std::optional<nlopt::result> polish_kept;  // the polish's result, when its design is kept
-    if (!interrupted && p.solver.polish.algorithm != "none") {
-      const PolishOutcome pol = polish_best_design(p, control, clock, tracker, eval);
-      out.gradient_evaluations += pol.gradient_evals;
-      interrupted = pol.interrupted;
-      polish_kept = pol.kept;
-      desc << pol.text;
-    }
-    if (!interrupted && polish_kept) {
-      // The final design is the polish's: a stationary point of the smooth program when NLopt
-      // met its tolerances (a local run out of budget before it no longer matters).
-      const nlopt::result rp = *polish_kept;
-      if (!(rp == nlopt::SUCCESS || rp == nlopt::FTOL_REACHED || rp == nlopt::XTOL_REACHED)) {
-        out.status = Status::not_converged;
-        out.message = std::string("polish stopped: ") + nlopt_result_to_string(nlopt_result(rp));
-      }
-    } else if (!interrupted) {
-      if (budget_out) {
-        out.status = Status::not_converged;
-        out.message = "the local run that found the best design used up its budget of " +
-                      std::to_string(p.solver.local.max_evals) +
-                      " evaluations (solver.local_max_evals)";
-      } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
-        out.status = Status::not_converged;
-        out.message =
-            std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));
-      }
+  desc << text << " (" << starts.size() << " start" << (starts.size() > 1 ? "s" : "") << ", "
+       << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals
+       << (smooth_local(l) ? " derivative evaluations" : " evaluations");
+  for (size_t k = 0; k < smooth_results.size(); ++k)
+    desc << (k ? ", " : "; NLopt result ") << smooth_results[k];
+  desc << ")";
+  out.text = desc.str();
+  out.evaluations = local_evals;
+  out.interrupted = interrupted;
+  if (budget_out) {
+    out.status = Status::not_converged;
+    out.message = "the local run that found the best design used up its budget of " +
+                  std::to_string(o.max_evals) + " evaluations (solver.local_max_evals)";
+  } else if (r == nlopt::FAILURE || r == nlopt::ROUNDOFF_LIMITED) {
+    out.status = Status::not_converged;
+    out.message = std::string("local stage stopped: ") + nlopt_result_to_string(nlopt_result(r));
+  }
+  return out;
+}
+
+// Where the rest, contact, torque and settling rows are active together the optimum lies in a
+// thin curved valley in which COBYLA's linear models stall short of it (results/tuning/README.md,
+// "NLopt and Ipopt"); exact derivatives follow the valley. The polished design is checked by
+// the adaptive simulation like every other.
+StageResult nlopt_polish_stage(const StageContext& c) {
+  const TuneProblem& p = c.problem;
+  StageResult out;
+  const auto& best = c.tracker.best_feasible();
+  if (!best) return out;
+  const std::string& name = p.solver.polish.algorithm;
+  const nlopt::algorithm a = algorithm_of(name, "solver.polish_algorithm");
+  const double before = best->objective;
+  std::vector<double> u = p.design.unit_from_values(best->design.values);
+  std::string note;
+  const nlopt::result r =
+      run_smooth_stage(a, p, c.control, c.clock, c.tracker, u, out.gradient_evaluations, note);
+  out.interrupted = r == nlopt::FORCED_STOP;
+  std::ostringstream os;
+  os << " + polish " << name << " on the smooth program (" << out.gradient_evaluations
+     << " derivative evaluations, NLopt result " << nlopt_result_to_string(nlopt_result(r))
+     << (note.empty() ? "" : " (" + note + ")") << "; from " << before;
+  if (!out.interrupted) {
+    const DesignEvaluation& e = c.eval(u.data(), p.design.num_free());
+    out.kept = e.feasible && e.objective <= before;
+    os << ", its design " << (e.feasible ? "feasible" : "infeasible") << " at " << e.objective
+       << (out.kept ? ", kept" : ", not kept");
+    // The final design is the polish's: a stationary point of the smooth program when NLopt
+    // met its tolerances (a local run out of budget before it no longer matters).
+    if (out.kept &&
+        !(r == nlopt::SUCCESS || r == nlopt::FTOL_REACHED || r == nlopt::XTOL_REACHED)) {
+      out.status = Status::not_converged;
+      out.message = std::string("polish stopped: ") + nlopt_result_to_string(nlopt_result(r));
     }
   }
-  if (interrupted) {
-    out.status = Status::interrupted;
-    out.message = "interrupted; the best design so far is kept";
-  }
-  out.solver = desc.str();
-  out.evaluations = eval.evaluations();
-  if (const DesignEvaluation* b = tracker.best()) out.values = b->design.values;
+  os << ")";
+  out.text = os.str();
   return out;
 }
 

@@ -4,8 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "tune/ipopt_solver.hpp"
-#include "tune/nlopt_solver.hpp"
+#include "tune/solver_pipeline.hpp"
 
 namespace gts::tune {
 
@@ -22,8 +21,7 @@ TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
   TuneResult res;
   BestTracker tracker;
   res.baseline = evaluate_design(fine, baseline_design(p));
-  res.solver = p.solver.solver == SolverKind::ipopt ? solve_ipopt(p, control, tracker, start)
-                                                    : solve_nlopt(p, control, tracker, start);
+  res.solver = run_solver_pipeline(p, control, tracker, start);
   if (const DesignEvaluation* b = tracker.best()) {
     // The solvers' evaluation, or the same design again on the output grid.
     res.best = p.solver.eval_output_dt > 0 ? evaluate_design(fine, b->design) : *b;
