@@ -120,7 +120,7 @@ add_custom_command(
   COMMENT "Embedding problems/*.yaml"
   VERBATIM)
 
-# io: problem files, CSV, JSON, plots. (Its tuning-problem parser builds tune:: types and
+# io: problem files, CSV, JSON, plots. (Its tuning-problem parser builds tune types and
 # its identify-problem parser identify:: ones, so io sits above tune and identify.)
 gts_layer(gts_io
   SOURCES

@@ -21,7 +21,6 @@
 #include "tune/tuner.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 namespace {
 

@@ -10,7 +10,6 @@
 #include "tune/smooth_nlp.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 TEST_CASE("settling rows use band x (1 - band_margin), the other rows do not move",
           "[tune][smooth]") {

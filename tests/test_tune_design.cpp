@@ -8,7 +8,6 @@
 #include "tune/design_space.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 namespace {
 PoleGroup real_group(int m, double lo, double hi) {

@@ -32,7 +32,6 @@ inline double value_of(long double x) { return double(x); }
 #include "tune/smooth_nlp.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 using gts::test::paper_like;
 
 namespace {

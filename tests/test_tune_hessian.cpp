@@ -13,7 +13,6 @@
 #include "tune/smooth_nlp.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 using gts::test::paper_like;
 
 namespace {

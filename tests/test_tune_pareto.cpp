@@ -18,7 +18,6 @@
 #include "tune/tuner.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 namespace fs = std::filesystem;
 
 namespace {

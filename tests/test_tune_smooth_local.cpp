@@ -12,7 +12,6 @@
 #include "tune/tuner.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 TEST_CASE("NLopt LD_SLSQP and Ipopt exact_fd reach COBYLA's optimum of the shortened paper tune",
           "[tune][solvers]") {

@@ -10,7 +10,6 @@
 #include "tune/tuner.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 TEST_CASE("NLopt and Ipopt reach the same optimum of the shortened paper tune", "[tune][solvers]") {
   TuneProblem pn = test::short_paper({"solver.name=nlopt"});

@@ -14,7 +14,6 @@
 #include "tune/evaluate.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 namespace {
 const Scenario& named(const TuneProblem& p, const std::string& n) {

@@ -13,7 +13,6 @@
 #include "tune/tuner.hpp"
 
 using namespace gts;
-using namespace gts::tune;
 
 TEST_CASE("Ipopt in a trust region reaches the optimum of the shortened paper tune",
           "[tune][solvers]") {

@@ -35,7 +35,7 @@ struct TuneArgs {
 };
 
 // One line when a stage starts and at most one every 2 s within it: a human reads these.
-void print_progress(const tune::Progress& pr) {
+void print_progress(const Progress& pr) {
   static std::string last_stage;
   static double last_time = -1e9;
   if (pr.stage == last_stage && pr.elapsed - last_time < 2.0) return;
@@ -61,12 +61,12 @@ int run_tune_cmd(const TuneArgs& a) {
   // --plant FILE: the nominal plant (the law's model) from identified.yaml of gts identify.
   if (!a.plant.empty()) sets.insert(sets.begin(), plant_override_from_file(a.plant));
   const TuneProblemFile f = load_tune_problem(a.problem, sets);
-  tune::TuneProblem p = f.problem;
-  tune::resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
-  tune::check_solver_options(p.solver);
-  if (p.solver.solver == tune::SolverKind::ipopt)
+  TuneProblem p = f.problem;
+  resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
+  check_solver_options(p.solver);
+  if (p.solver.solver == SolverKind::ipopt)
     for (const auto& c : p.constraints)
-      if (c.metric == tune::TuneMetric::impacts)
+      if (c.metric == TuneMetric::impacts)
         throw InputError("constraints.impacts: not differentiable; use --solver nlopt");
   const std::string out =
       a.out.empty() ? default_out_folder("tuning", p.name + (p.pareto.enabled ? "_pareto" : ""))
@@ -81,13 +81,13 @@ int run_tune_cmd(const TuneArgs& a) {
                     ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels"
                     : "")
             << " (Ctrl-C stops and keeps the best design)" << std::endl;
-  tune::SolverControl control;
+  SolverControl control;
   control.progress = print_progress;
   InterruptScope interrupt;
   control.interrupt = InterruptScope::flag();
   if (p.pareto.enabled) {
-    const tune::ParetoOutcome o = tune::pareto_outcome(p, tune::run_pareto(p, control));
-    const tune::ParetoResult& r = o.result;
+    const ParetoOutcome o = pareto_outcome(p, run_pareto(p, control));
+    const ParetoResult& r = o.result;
     write_pareto_outputs(folder.staging(), p, o, f.source, !a.no_plots);
     folder.commit();
     int kept = 0;
@@ -98,8 +98,8 @@ int run_tune_cmd(const TuneArgs& a) {
               << (a.no_plots ? "" : ",pareto.png") << "}" << std::endl;
     return r.status == Status::ok ? 0 : 3;
   }
-  const tune::TuneOutcome o = tune::tune_outcome(p, tune::run_tune(p, control));
-  const tune::TuneResult& r = o.result;
+  const TuneOutcome o = tune_outcome(p, run_tune(p, control));
+  const TuneResult& r = o.result;
   const std::vector<std::string> scenario_files =
       write_tune_outputs(folder.staging(), p, o, f.source, !a.no_plots);
   folder.commit();

@@ -16,8 +16,6 @@
 
 namespace gts {
 
-using namespace gts::tune;
-
 namespace {
 
 struct TuneKey {
@@ -302,7 +300,7 @@ std::vector<std::pair<std::string, PlantParams>> identified_scenarios(const YNod
   if (need(j, "status").get<std::string>() != "ok")
     fn.fail(file + ": the identification ended with status '" + j["status"].get<std::string>() +
             "': its covariance is no uncertainty to design against");
-  tune::IdentifiedUncertainty u;
+  IdentifiedUncertainty u;
   const nlohmann::json& pl = need(j, "plant");
   for (int i = 0; i < kNumPlantParams; ++i) {
     const std::string& nm = plant_param_names()[size_t(i)];
@@ -332,7 +330,7 @@ std::vector<std::pair<std::string, PlantParams>> identified_scenarios(const YNod
   std::vector<std::pair<std::string, PlantParams>> out{{"identified", u.plant}};
   try {
     int k = 0;
-    for (const PlantParams& p : tune::identified_plants(u, int(count), (unsigned long)seed, file))
+    for (const PlantParams& p : identified_plants(u, int(count), (unsigned long)seed, file))
       out.emplace_back("ci95_" + std::to_string(++k), p);
   } catch (const InputError& e) {
     fn.fail(e.what());

@@ -1,5 +1,5 @@
 #pragma once
-// Tuning problem files (problems/tune_*.yaml) → tune::TuneProblem. Read only by `gts tune`;
+// Tuning problem files (problems/tune_*.yaml) → TuneProblem. Read only by `gts tune`;
 // the blocks shared with simulation problems (plant, initial_state, reference, simulation)
 // go through the parsers of io/problem.hpp, the tuning blocks are checked as strictly
 // (unknown keys, wrong types, bad ranges: InputError naming file:line: key path and value).
@@ -18,7 +18,7 @@
 namespace gts {
 
 struct TuneProblemFile {
-  tune::TuneProblem problem;
+  TuneProblem problem;
   std::string source;  // path or "embedded:NAME"
 };
 
@@ -28,7 +28,7 @@ TuneProblemFile load_tune_problem(const std::string& path,
                                   const std::vector<std::string>& overrides = {});
 TuneProblemFile load_tune_problem_text(const std::string& text, const std::string& name,
                                        const std::vector<std::string>& overrides = {});
-tune::TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem);
+TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem);
 
 // The `plant:` block of a YAML file (gts identify's identified.yaml, or any problem file) as
 // the override "plant={J_m: ..., ...}" (doubles written to round-trip): `gts tune --plant`.

@@ -15,7 +15,6 @@
 
 namespace gts {
 
-using namespace gts::tune;
 namespace fs = std::filesystem;
 using nlohmann::json;
 

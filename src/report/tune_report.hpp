@@ -24,25 +24,25 @@
 namespace gts {
 
 // design.yaml text for design `d` of problem `p` (scenario 0's initial state).
-std::string design_yaml(const tune::TuneProblem& p, const tune::Design& d, const std::string& name,
+std::string design_yaml(const TuneProblem& p, const Design& d, const std::string& name,
                         const std::string& comment);
 
-nlohmann::json design_json(const tune::TuneProblem& p, const tune::Design& d);
-// `b`: the Theorem 4 bound of e.design (tune::design_bound).
-nlohmann::json evaluation_json(const tune::TuneProblem& p, const tune::DesignEvaluation& e,
+nlohmann::json design_json(const TuneProblem& p, const Design& d);
+// `b`: the Theorem 4 bound of e.design (design_bound).
+nlohmann::json evaluation_json(const TuneProblem& p, const DesignEvaluation& e,
                                const Theorem4Bound& b);
-nlohmann::json tune_report_json(const tune::TuneProblem& p, const tune::TuneOutcome& o,
+nlohmann::json tune_report_json(const TuneProblem& p, const TuneOutcome& o,
                                 const std::string& source);
 
 // Writes design.yaml, report.json, tuned.csv, baseline.csv and the response plot into `dir`
 // (created), with several scenarios also scenarios.csv/png and scenarios/<name>.yaml.
 // `plots`: draw PNGs (gnuplot) as well as the .gp scripts. Returns the scenario problems'
 // file names (relative to `dir`; none with one scenario).
-std::vector<std::string> write_tune_outputs(const std::string& dir, const tune::TuneProblem& p,
-                                            const tune::TuneOutcome& o, const std::string& source,
+std::vector<std::string> write_tune_outputs(const std::string& dir, const TuneProblem& p,
+                                            const TuneOutcome& o, const std::string& source,
                                             bool plots);
 
-void write_pareto_outputs(const std::string& dir, const tune::TuneProblem& p,
-                          const tune::ParetoOutcome& o, const std::string& source, bool plots);
+void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const ParetoOutcome& o,
+                          const std::string& source, bool plots);
 
 }  // namespace gts

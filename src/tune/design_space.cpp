@@ -6,7 +6,7 @@
 #include "control/pole_placement.hpp"
 #include "model/errors.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 void check_bounds(const Bounds& b, const std::string& name, bool positive) {
@@ -121,4 +121,4 @@ ControllerSpec controller_for(const Design& d, const ControllerSpec& base) {
   return c;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

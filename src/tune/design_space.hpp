@@ -23,7 +23,7 @@
 
 #include "control/controller.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 struct Bounds {
   double lo = 0.0, hi = 0.0;
@@ -140,4 +140,4 @@ void DesignSpace::gains_of_values(const std::vector<T>& v, Eigen::Matrix<T, 4, 1
   rho = exp(v[iv] * 2.30258509299404568402);  // 10^v
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -9,7 +9,7 @@
 #include "analysis/rest_analysis.hpp"
 #include "model/errors.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 constexpr double kFailed = 1e3;  // scaled constraint value of a failed simulation
@@ -324,4 +324,4 @@ double solver_objective(const DesignEvaluation& e) {
   return std::log(e.objective);
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -12,7 +12,7 @@
 #include "sim/simulate.hpp"
 #include "tune/tune_problem.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 struct ScenarioEvaluation {
   std::string name;
@@ -89,4 +89,4 @@ RestCheck rest_check(const TuneProblem& p, const Scenario& s, const Design& d, d
 // log of the objective, or a large finite value when the simulation failed (solvers).
 double solver_objective(const DesignEvaluation& e);
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -7,7 +7,7 @@
 
 #include "model/errors.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 double chi2_95(int n) {
   static const double q[9] = {3.841459,  5.991465,  7.814728,  9.487729, 11.070498,
@@ -50,4 +50,4 @@ std::vector<PlantParams> identified_plants(const IdentifiedUncertainty& u, int c
   return out;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -10,7 +10,7 @@
 
 #include "model/plant_params.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 struct IdentifiedUncertainty {
   PlantParams plant;                      // the identified plant (θ̂ and the fixed parameters)
@@ -27,4 +27,4 @@ double chi2_95(int n);
 std::vector<PlantParams> identified_plants(const IdentifiedUncertainty& u, int count,
                                            unsigned long seed, const std::string& where);
 
-}  // namespace gts::tune
+}  // namespace gts

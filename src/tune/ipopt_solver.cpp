@@ -11,7 +11,7 @@
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 
@@ -407,4 +407,4 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
   return out;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

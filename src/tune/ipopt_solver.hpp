@@ -18,7 +18,7 @@
 
 #include "tune/solver_stage.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 class IpoptLocalStage {
  public:
@@ -44,4 +44,4 @@ class IpoptLocalStage {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace gts::tune {
+namespace gts {
 
 bool lagrangian_value(const SmoothNlp& nlp, const double* x, double sigma, const double* lambda,
                       double& value) {
@@ -58,4 +58,4 @@ bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
   return true;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

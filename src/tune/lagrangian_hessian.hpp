@@ -23,7 +23,7 @@
 
 #include "tune/smooth_nlp.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // Lagrangian value σ f(x) + λᵀ g(x). False when the NLP cannot be evaluated at x.
 bool lagrangian_value(const SmoothNlp& nlp, const double* x, double sigma, const double* lambda,
@@ -38,4 +38,4 @@ bool lagrangian_gradient(const SmoothNlp& nlp, const double* x, double sigma, co
 bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
                            const double* lambda, double* hessian_lower, double rel_step = 1e-4);
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -11,7 +11,7 @@
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 
@@ -467,4 +467,4 @@ StageResult nlopt_polish_stage(const StageContext& c) {
   return out;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -18,7 +18,7 @@
 
 #include "tune/solver_stage.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // Throws InputError for an unknown or unsuitable algorithm name (solver.global_algorithm,
 // local_algorithm, polish_algorithm).
@@ -46,4 +46,4 @@ StageResult nlopt_local_stage(const StageContext& c, const std::vector<std::vect
 // then its verdict is the run's: not_converged unless NLopt met its tolerances.
 StageResult nlopt_polish_stage(const StageContext& c);
 
-}  // namespace gts::tune
+}  // namespace gts

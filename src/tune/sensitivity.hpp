@@ -26,7 +26,7 @@
 #include "sim/rk4.hpp"
 #include "sim/rk4_events.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 template <class T>
 struct SampledRun {
@@ -147,4 +147,4 @@ inline long sample_count(double t_final, double h, long sample_every) {
   return 1 + n / sample_every + (n % sample_every != 0 ? 1 : 0);
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -12,7 +12,7 @@
 #include "tune/evaluate.hpp"
 #include "tune/sensitivity.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 constexpr double kIaeEps = 1e-9;  // smoothing of |e| in the IAE [rad]
@@ -333,4 +333,4 @@ bool SmoothNlp::start_point(const std::vector<double>& u, std::vector<double>& x
 template bool SmoothNlp::assemble<double>(const double*, double&, std::vector<double>&,
                                           std::vector<double>*) const;
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -29,7 +29,7 @@
 
 #include "tune/tune_problem.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 class SmoothNlp {
  public:
@@ -69,4 +69,4 @@ class SmoothNlp {
 // that is zero or not finite).
 std::vector<double> objective_references(const TuneProblem& p);
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -5,7 +5,7 @@
 #include <limits>
 #include <random>
 
-namespace gts::tune {
+namespace gts {
 
 double BestTracker::best_objective() const {
   return feasible_ ? feasible_->objective : std::numeric_limits<double>::infinity();
@@ -82,4 +82,4 @@ bool screen_unit_box(UnitEvaluator& eval, int n, long count, unsigned long seed,
   return true;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -11,7 +11,7 @@
 
 #include "tune/evaluate.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 struct Progress {
   std::string stage;       // "global", "local", "ipopt start 2/4", "pareto 3/15 ..."
@@ -113,4 +113,4 @@ class Stopwatch {
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
 
-}  // namespace gts::tune
+}  // namespace gts

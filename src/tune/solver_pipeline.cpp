@@ -7,7 +7,7 @@
 #include "tune/nlopt_solver.hpp"
 #include "tune/solver_stage.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 
@@ -193,4 +193,4 @@ SolverOutcome run_solver_pipeline(const TuneProblem& p, const SolverControl& con
                                               : nlopt_pipeline(p, control, tracker, start);
 }
 
-}  // namespace gts::tune
+}  // namespace gts

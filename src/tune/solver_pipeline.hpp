@@ -11,7 +11,7 @@
 
 #include "tune/solver_common.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // Throws InputError for options the run's stages cannot take: with solver nlopt, an unknown
 // or unsuitable global, local or polish algorithm.
@@ -23,4 +23,4 @@ void check_solver_options(const SolverOptions& o);
 SolverOutcome run_solver_pipeline(const TuneProblem& p, const SolverControl& control,
                                   BestTracker& tracker, const std::vector<double>* start = nullptr);
 
-}  // namespace gts::tune
+}  // namespace gts

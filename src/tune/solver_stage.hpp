@@ -11,7 +11,7 @@
 
 #include "tune/solver_common.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // What a stage runs on.
 struct StageContext {
@@ -36,4 +36,4 @@ struct StageResult {
   bool kept = false;  // polish: its design was feasible and not higher, so it is the run's
 };
 
-}  // namespace gts::tune
+}  // namespace gts

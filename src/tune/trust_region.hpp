@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace gts::tune {
+namespace gts {
 
 struct TrustBox {
   std::vector<double> lo, hi;
@@ -164,4 +164,4 @@ TrustRegionResult run_trust_region(const Nlp& nlp, std::vector<double>& x, doubl
   return r;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

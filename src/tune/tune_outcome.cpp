@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace gts::tune {
+namespace gts {
 
 namespace {
 
@@ -73,4 +73,4 @@ ParetoOutcome pareto_outcome(const TuneProblem& p, ParetoResult r) {
   return o;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -9,7 +9,7 @@
 #include "sim/simulate.hpp"
 #include "tune/tuner.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // |r − y| of the tuned and the baseline design in one scenario at t_k = k·t_final/1000,
 // k = 0..1000 (NaN past the end of a run that stopped early).
@@ -47,4 +47,4 @@ Theorem4Bound design_bound(const TuneProblem& p, const Design& d);
 TuneOutcome tune_outcome(const TuneProblem& p, TuneResult r);
 ParetoOutcome pareto_outcome(const TuneProblem& p, ParetoResult r);
 
-}  // namespace gts::tune
+}  // namespace gts

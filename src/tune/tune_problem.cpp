@@ -5,7 +5,7 @@
 
 #include "model/errors.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 const char* to_string(TuneMetric m) {
   switch (m) {
@@ -163,4 +163,4 @@ void validate(const TuneProblem& p, const std::string& where) {
     fail("design.initial: one value per design variable needed");
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -16,7 +16,7 @@
 #include "sim/integrator_options.hpp"
 #include "tune/design_space.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 // Metrics usable in objectives and constraints (all in SI units):
 enum class TuneMetric {
@@ -231,4 +231,4 @@ std::array<double, 2> error_window(const TuneProblem& p);
 // The metrics only the adaptive (NLopt) path evaluates: not in Ipopt's smooth program.
 bool smooth_program_lacks(TuneMetric m);
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -6,7 +6,7 @@
 
 #include "tune/solver_pipeline.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
                     const std::vector<double>* start) {
@@ -246,4 +246,4 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
   return out;
 }
 
-}  // namespace gts::tune
+}  // namespace gts

@@ -14,7 +14,7 @@
 
 #include "tune/solver_common.hpp"
 
-namespace gts::tune {
+namespace gts {
 
 struct TuneResult {
   Status status = Status::ok;
@@ -69,4 +69,4 @@ ParetoResult run_pareto(const TuneProblem& p, const SolverControl& control);
 // Marks the dominated points (and duplicates) of `points` in place.
 void mark_dominated(std::vector<ParetoPoint>& points, TuneMetric metric = TuneMetric::torque_peak);
 
-}  // namespace gts::tune
+}  // namespace gts

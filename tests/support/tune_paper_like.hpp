@@ -7,16 +7,15 @@
 
 namespace gts::test {
 
-inline tune::PoleGroup paper_complex_group() {
-  tune::PoleGroup g;
-  g.kind = tune::PoleGroup::Kind::complex;
+inline PoleGroup paper_complex_group() {
+  PoleGroup g;
+  g.kind = PoleGroup::Kind::complex;
   g.omega_n = {0.5, 10};
   g.zeta = {0.2, 3};
   return g;
 }
 
-inline tune::TuneProblem paper_like() {
-  using namespace tune;
+inline TuneProblem paper_like() {
   TuneProblem p;
   Scenario s;
   s.name = "nominal";

@@ -19,7 +19,7 @@ inline std::vector<std::string> short_paper_overrides() {
           "solver.max_iter=150"};
 }
 
-inline tune::TuneProblem short_paper(std::vector<std::string> extra = {}) {
+inline TuneProblem short_paper(std::vector<std::string> extra = {}) {
   std::vector<std::string> o = short_paper_overrides();
   o.insert(o.end(), extra.begin(), extra.end());
   return load_tune_problem("embedded:tune_paper_margins", o).problem;
