@@ -98,46 +98,109 @@ struct Dopri5Dense {
   }
 };
 
-template <class Sys, class Obs>
-IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0, double t_final,
-                                 const IntegratorOptions& o, Obs& obs) {
-  using State = typename Sys::State;
-  constexpr int NE = Sys::kNumEvents;
-  IntegratorStats st;
-  State x = x0, k1, k2, k3, k4, k5, k6, k7, y1, xt, tmp, err;
-  Dopri5Dense<State> dense;
-  double t = t0;
-  int mode = sys.initial_mode(x);
+namespace detail_dp5 {
 
-  auto f = [&](double tt, const State& xx, State& dx) {
+// One run of integrate_dopri5: the current point (t, x, mode), the step size, the stage
+// buffers (sized at compile time, reused by every step: no allocation in the loop), the
+// position on the output grid and the statistics. integrate() is the step loop; each step
+// is plan_step → trial_step → check_stage_failure → check_error → accept_step.
+template <class Sys, class Obs>
+struct Dopri5Run {
+  using State = typename Sys::State;
+  static constexpr int NE = Sys::kNumEvents;
+
+  // Where a step ends relative to the time stops of the system.
+  struct StepPlan {
+    double t_stop;   // next time stop (or t_final)
+    bool hits_stop;  // the step is cut to end exactly on t_stop
+    double h_floor;  // smallest admissible step at t
+  };
+  // An event found inside the accepted step: surface `i` crossed at s·h (i < 0: none, s = 1).
+  struct Crossing {
+    int i = -1;
+    double s = 1.0;
+  };
+  // The accepted step [t0, t0 + h] as the output sampler sees it.
+  struct StepEnd {
+    double t0, h;
+    double t_new;          // where the step ends (earlier than t0 + h at an event)
+    bool stops_here;       // the step ends on a time stop before t_final
+    double at_stop_below;  // output times at or above this count as at the stop
+  };
+  enum class Verdict { accept, retry, stop };
+
+  Sys& sys;
+  Obs& obs;
+  const IntegratorOptions& o;
+  const double t0, t_final;
+  IntegratorStats st;
+  State x, k1, k2, k3, k4, k5, k6, k7, y1, xt, tmp, err;
+  Dopri5Dense<State> dense;
+  double t;
+  int mode;
+  double h = 0.0;
+  double log_err_prev = std::log(1e-4);  // PI step control memory: ln(previous error)
+  long attempts = 0;
+  long out_j = 0;  // index of the next output time t0 + out_j·output_dt
+  bool final_sampled = false;
+
+  Dopri5Run(Sys& s, Obs& ob, const IntegratorOptions& opt, double t_start, const State& x0,
+            double t_end)
+      : sys(s), obs(ob), o(opt), t0(t_start), t_final(t_end), x(x0), t(t_start) {
+    mode = sys.initial_mode(x);
+  }
+
+  void f(double tt, const State& xx, State& dx) {
     sys.rhs(tt, xx, mode, dx);
     ++st.rhs_evals;
-  };
-  auto scaled_norm = [&](const State& v, const State& a, const State& b) {
+  }
+  // RMS norm of v scaled by atol + rtol·max(|a_i|, |b_i|) (HNW I, §II.4).
+  double scaled_norm(const State& v, const State& a, const State& b) const {
     double s = 0;
     for (int i = 0; i < Sys::N; ++i) {
       const double sc = o.atol + o.rtol * std::max(std::abs(a[i]), std::abs(b[i]));
       s += (v[i] / sc) * (v[i] / sc);
     }
     return std::sqrt(s / Sys::N);
-  };
-
+  }
   // Output grid t0 + j·output_dt, and the end point.
-  long out_j = 0;
-  auto next_out_time = [&]() {
+  double next_out_time() const {
     const double to = t0 + double(out_j) * o.output_dt;
     return std::min(to, t_final);
-  };
-  bool final_sampled = false;
+  }
 
-  sys.on_time_stop(t, x, mode);
-  obs.sample(t, x, mode);
-  ++out_j;
-  f(t, x, k1);
+  IntegratorStats integrate() {
+    sys.on_time_stop(t, x, mode);
+    obs.sample(t, x, mode);
+    ++out_j;
+    f(t, x, k1);
+    h = o.h_init;
+    if (!(h > 0)) h = initial_step_size();
+    while (t < t_final) {
+      if (stop_requested()) break;
+      StepPlan plan;
+      if (!plan_step(plan)) break;
+      trial_step();
+      Verdict v = check_stage_failure(plan.h_floor);
+      double en = 0.0;
+      if (v == Verdict::accept) v = check_error(en);
+      if (v == Verdict::retry) continue;
+      if (v == Verdict::stop) break;
+      accept_step(plan, en);
+      if (!x.allFinite()) {
+        st.status = Status::non_finite_state;
+        st.message = "state became non-finite";
+        break;
+      }
+    }
+    if (st.status == Status::ok && sys.failure() != Status::ok) st.status = sys.failure();
+    st.t_end = t;
+    return std::move(st);
+  }
 
-  // Initial step (Hairer's heuristic).
-  double h = o.h_init;
-  if (!(h > 0)) {
+  // Hairer's starting step (HNW I, §II.4, "Starting Step Size"): h0 from ‖x‖/‖f‖, one
+  // explicit Euler probe to estimate ‖f'‖, then h1 with h1^5 · max(‖f‖, ‖f'‖) = 0.01.
+  double initial_step_size() {
     const double d0 = scaled_norm(x, x, x), d1n = scaled_norm(k1, x, x);
     double h0 = (d0 < 1e-5 || d1n < 1e-5) ? 1e-6 : 0.01 * d0 / d1n;
     h0 = std::min(h0, t_final - t0);
@@ -146,50 +209,63 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     const double d2 = scaled_norm(k2 - k1, x, x) / h0;
     const double m = std::max(d1n, d2);
     const double h1 = m <= 1e-15 ? std::max(1e-6, h0 * 1e-3) : std::pow(0.01 / m, 0.2);
-    h = std::min(100 * h0, h1);
+    const double h_start = std::min(100 * h0, h1);
     // The probe state x + h0 k1 is not on the trajectory: a failure there is not one.
-    if constexpr (detail_dp5::has_clear_failure<Sys>::value) {
+    if constexpr (has_clear_failure<Sys>::value) {
       if (sys.failure() != Status::ok) {
         sys.clear_failure();
         f(t, x, k1);  // re-raise it if it belongs to the initial state itself
       }
     }
+    return h_start;
   }
 
-  double log_err_prev = std::log(1e-4);  // PI step control memory: ln(previous error)
-  long attempts = 0;
-  while (t < t_final) {
+  // A failure of the system, an interrupt or the used-up step budget ends the run.
+  bool stop_requested() {
     if (sys.failure() != Status::ok) {
       st.status = sys.failure();
-      break;
+      return true;
     }
     if (o.interrupt && o.interrupt->load(std::memory_order_relaxed)) {
       st.status = Status::interrupted;
       st.message = "interrupted at t = " + std::to_string(t) + " s";
-      break;
+      return true;
     }
     if (++attempts > o.max_steps) {
       st.status = Status::max_steps_exceeded;
       std::ostringstream os;
       os << "step budget of " << o.max_steps << " attempted steps used up at t = " << t;
       st.message = os.str();
-      break;
+      return true;
     }
-    const double t_stop = std::min(t_final, sys.next_time_stop(t));
+    return false;
+  }
+
+  // Caps h at h_max and cuts it to end on the next time stop (also when it would overshoot
+  // the stop by less than 1 %, to avoid a sliver step). False: step-size underflow.
+  bool plan_step(StepPlan& p) {
+    p.t_stop = std::min(t_final, sys.next_time_stop(t));
     h = std::min(h, o.h_max);
-    bool hits_stop = false;
-    if (t + h >= t_stop || t + 1.01 * h >= t_stop) {
-      h = t_stop - t;
-      hits_stop = true;
+    p.hits_stop = false;
+    if (t + h >= p.t_stop || t + 1.01 * h >= p.t_stop) {
+      h = p.t_stop - t;
+      p.hits_stop = true;
     }
-    const double h_floor = std::max(o.h_min, 16 * 2.220446049250313e-16 * std::abs(t));
-    if (h < h_floor && !hits_stop) {
+    p.h_floor = std::max(o.h_min, 16 * 2.220446049250313e-16 * std::abs(t));
+    if (h < p.h_floor && !p.hits_stop) {
       st.status = Status::step_size_underflow;
       std::ostringstream os;
-      os << "step size " << h << " s below " << h_floor << " s at t = " << t;
+      os << "step size " << h << " s below " << p.h_floor << " s at t = " << t;
       st.message = os.str();
-      break;
+      return false;
     }
+    return true;
+  }
+
+  // Stages 2–7 of the Dormand–Prince tableau (HNW I, §II.5) from (t, x) with
+  // k1 = f(t, x) given; y1 is the 5th-order solution and k7 = f(t + h, y1) (FSAL: the
+  // next step's k1).
+  void trial_step() {
     using namespace dp5;
     tmp = x + h * a21 * k1;
     f(t + c2 * h, tmp, k2);
@@ -203,114 +279,58 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     f(t + h, tmp, k6);
     y1 = x + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
     f(t + h, y1, k7);
-    if (sys.failure() != Status::ok) {
-      if constexpr (detail_dp5::has_clear_failure<Sys>::value) {
-        // A trial stage failed: retry with half the step, until the step floor.
-        if (h * 0.5 >= h_floor) {
-          sys.clear_failure();
-          ++st.steps_rejected;
-          h *= 0.5;
-          continue;
-        }
+  }
+
+  // A failure raised by a stage (see the header): retry with half the step down to the
+  // floor when the system can forget it, else it ends the run.
+  Verdict check_stage_failure(double h_floor) {
+    if (sys.failure() == Status::ok) return Verdict::accept;
+    if constexpr (has_clear_failure<Sys>::value) {
+      // A trial stage failed: retry with half the step, until the step floor.
+      if (h * 0.5 >= h_floor) {
+        sys.clear_failure();
+        ++st.steps_rejected;
+        h *= 0.5;
+        return Verdict::retry;
       }
-      st.status = sys.failure();
-      break;
     }
+    st.status = sys.failure();
+    return Verdict::stop;
+  }
+
+  // Error estimate y1 − ŷ1 = h Σ (b_i − b̂_i) k_i, its scaled norm `en`; a non-finite trial
+  // shrinks h tenfold, en > 1 rejects with the standard factor max(0.2, 0.9 en^(-1/5)).
+  Verdict check_error(double& en) {
+    using namespace dp5;
     err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
-    double en = scaled_norm(err, x, y1);
+    en = scaled_norm(err, x, y1);
     if (!std::isfinite(en) || !y1.allFinite()) {
       ++st.steps_rejected;
       h *= 0.1;
       if (!x.allFinite()) {
         st.status = Status::non_finite_state;
-        break;
+        return Verdict::stop;
       }
-      continue;
+      return Verdict::retry;
     }
     if (en > 1.0) {
       ++st.steps_rejected;
       h *= std::max(0.2, 0.9 * std::pow(en, -0.2));
-      continue;
+      return Verdict::retry;
     }
-    // Accepted: dense output on [t, t + h].
-    ++st.steps_accepted;
-    dense.t0 = t;
-    dense.h = h;
-    dense.r1 = x;
-    dense.r2 = y1 - x;
-    dense.r3 = h * k1 - dense.r2;
-    dense.r4 = dense.r2 - h * k7 - dense.r3;
-    dense.r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+    return Verdict::accept;
+  }
 
-    // Events: earliest crossing among probes s_j = j/(P+1), j = 1..P+1.
-    int ev = -1;
-    double s_lo = 0.0, s_hi = 1.0;
-    if constexpr (NE > 0) {
-      double s_prev = 0.0;
-      const int P = std::max(0, o.event_probes);
-      for (int j = 1; j <= P + 1 && ev < 0; ++j) {
-        const double s = (j == P + 1) ? 1.0 : double(j) / (P + 1);
-        if (j == P + 1)
-          xt = y1;
-        else
-          dense.eval(s, xt);
-        for (int i = 0; i < NE && ev < 0; ++i) {
-          if (sys.event(i, xt) * sys.event_side(i, mode) < 0) {
-            ev = i;  // some surface was crossed in (s_prev, s]: located below
-            s_lo = s_prev;
-            s_hi = s;
-          }
-        }
-        s_prev = s;
-      }
-      if (ev >= 0) {
-        // Re-check every event on [s_lo, s_hi] and take the earliest root (Illinois method
-        // on the dense output), ending on the crossed side of the surface.
-        double best_s = s_hi;
-        int best_i = -1;
-        for (int i = 0; i < NE; ++i) {
-          const int side = sys.event_side(i, mode);
-          dense.eval(s_hi, xt);
-          if (sys.event(i, xt) * side >= 0) continue;
-          double a = s_lo, b = s_hi;
-          dense.eval(a, xt);
-          double ga = sys.event(i, xt) * side;  // ≥ 0 (not crossed)
-          dense.eval(b, xt);
-          double gb = sys.event(i, xt) * side;  // < 0 (crossed)
-          int last = 0;
-          // Stop at event_tol, or when [a, b] holds no double strictly inside (a long
-          // step: h·ulp(s) > event_tol), or after a generous iteration cap.
-          for (int iter = 0; (b - a) * h > o.event_tol && iter < 400; ++iter) {
-            double s = (ga * b - gb * a) / (ga - gb);
-            if (!(s > a && s < b)) s = 0.5 * (a + b);
-            if (!(s > a && s < b)) break;
-            dense.eval(s, xt);
-            const double gs = sys.event(i, xt) * side;
-            if (gs <= 0) {  // zero counts as reached: end on the surface
-              b = s;
-              gb = gs;
-              if (last == -1) ga *= 0.5;
-              last = -1;
-            } else {
-              a = s;
-              ga = gs;
-              if (last == 1) gb *= 0.5;
-              last = 1;
-            }
-          }
-          if (b < best_s || best_i < 0) {
-            best_s = b;
-            best_i = i;
-          }
-        }
-        ev = best_i;
-        s_hi = best_s;
-      }
-    }
+  // The accepted step: dense output, event location, output samples, step-size control,
+  // then the move to the step's end (at an event: the crossing, in the new mode).
+  void accept_step(const StepPlan& plan, double en) {
+    ++st.steps_accepted;
+    fit_dense_output();
+    const Crossing ev = locate_event();
     const double t_new =
-        (ev >= 0) ? (s_hi >= 1.0 ? t + h : t + s_hi * h) : (hits_stop ? t_stop : t + h);
-    if constexpr (detail_dp5::has_dense_hook<Obs, Dopri5Dense<State>>::value)
-      obs.dense(dense, ev >= 0 ? std::min(s_hi, 1.0) : 1.0);
+        (ev.i >= 0) ? (ev.s >= 1.0 ? t + h : t + ev.s * h) : (plan.hits_stop ? plan.t_stop : t + h);
+    if constexpr (has_dense_hook<Obs, Dopri5Dense<State>>::value)
+      obs.dense(dense, ev.i >= 0 ? std::min(ev.s, 1.0) : 1.0);
     // Output samples in (t, t_new]. At a time stop the system changes its input (a new ZOH
     // sample, a reference edge): the samples at the stop itself are taken after
     // on_time_stop below, so a recorded input is right-continuous, u(t_k) = u(t_k⁺).
@@ -318,70 +338,181 @@ IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State&
     // a stop (nothing is applied after it): the last sample holds the input in force up to
     // the end, u(t_final⁻). (An event located at the very end of a step that ends on a
     // stop: both happen.)
-    const bool stops_here = hits_stop && t_new < t_final && (ev < 0 || s_hi >= 1.0);
-    const double t_step0 = t;
-    const double at_stop_below =
-        stops_here ? t_new - 8 * 2.220446049250313e-16 * std::max(1.0, std::abs(t_new)) : t_new;
-    auto emit_samples = [&](bool strictly_before_stop) {
-      while (true) {
-        const double to = next_out_time();
-        if (final_sampled) break;
-        if (strictly_before_stop ? to >= at_stop_below : to > t_new) break;
-        if (strictly_before_stop || !stops_here) {
-          dense.eval(std::clamp((to - t_step0) / h, 0.0, 1.0), xt);
-        } else {
-          xt = x;  // at the stop: the state the stop's update was computed at
-        }
-        if (to >= t_final) final_sampled = true;
-        obs.sample(to, xt, mode);
-        ++out_j;
-      }
-    };
-    emit_samples(stops_here);
-    // PI step control with the defaults of Hairer & Wanner's DOPRI5 (β = 0.04,
-    // α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]).
-    // fac = 0.9 en^-0.17 err_prev^0.04, with ln(err_prev) kept from the previous step.
-    const double log_en = std::log(std::max(en, 1e-300));
-    double fac = 0.9 * std::exp(-0.17 * log_en + 0.04 * log_err_prev);
-    fac = std::clamp(std::isfinite(fac) ? fac : 10.0, 0.2, 10.0);
-    log_err_prev = std::max(log_en, std::log(1e-4));
-    const double h_next = h * fac;
-    if (ev >= 0) {
-      if (s_hi >= 1.0)
+    StepEnd e;
+    e.t0 = t;
+    e.h = h;
+    e.t_new = t_new;
+    e.stops_here = plan.hits_stop && t_new < t_final && (ev.i < 0 || ev.s >= 1.0);
+    e.at_stop_below =
+        e.stops_here ? t_new - 8 * 2.220446049250313e-16 * std::max(1.0, std::abs(t_new)) : t_new;
+    record_samples(e, e.stops_here);
+    const double h_next = h * pi_step_factor(en);
+    if (ev.i >= 0) {
+      if (ev.s >= 1.0)
         x = y1;
       else
-        dense.eval(s_hi, x);
+        dense.eval(ev.s, x);
       t = t_new;
       const int old_mode = mode;
-      mode = sys.mode_after(ev, mode);
+      mode = sys.mode_after(ev.i, mode);
       ++st.events;
-      if (stops_here) sys.on_time_stop(t, x, mode);
+      if (e.stops_here) sys.on_time_stop(t, x, mode);
       f(t, x, k1);
       obs.step(t, x, mode);
-      obs.event(t, x, ev, old_mode, mode);
-      if (stops_here) emit_samples(false);
+      obs.event(t, x, ev.i, old_mode, mode);
+      if (e.stops_here) record_samples(e, false);
+      // After an event the step does not grow: min(h_next, h) (fac ≤ 10, so the bound
+      // 1e-3·h_next never binds).
       h = std::min(h_next, std::max(h, 1e-3 * h_next));
     } else {
       x = y1;
       t = t_new;
-      k1 = k7;
-      if (stops_here) {
+      k1 = k7;  // FSAL
+      if (e.stops_here) {
         sys.on_time_stop(t, x, mode);
         f(t, x, k1);
       }
       obs.step(t, x, mode);
-      if (stops_here) emit_samples(false);
+      if (e.stops_here) record_samples(e, false);
       h = h_next;
     }
-    if (!x.allFinite()) {
-      st.status = Status::non_finite_state;
-      st.message = "state became non-finite";
-      break;
+  }
+
+  // Continuous extension of order 4 on [t, t + h] (HNW I, §II.6; the coefficients r1…r5
+  // of Hairer's DOPRI5 code): r2 = y1 − x, r3 = h k1 − r2, r4 = r2 − h k7 − r3, and r5 from
+  // the dense-output weights d_i.
+  void fit_dense_output() {
+    using namespace dp5;
+    dense.t0 = t;
+    dense.h = h;
+    dense.r1 = x;
+    dense.r2 = y1 - x;
+    dense.r3 = h * k1 - dense.r2;
+    dense.r4 = dense.r2 - h * k7 - dense.r3;
+    dense.r5 = h * (d1 * k1 + d3 * k3 + d4 * k4 + d5 * k5 + d6 * k6 + d7 * k7);
+  }
+
+  // The earliest event in the accepted step, located on the dense output.
+  Crossing locate_event() {
+    Crossing c;
+    if constexpr (NE > 0) {
+      double s_lo = 0.0;
+      if (!bracket_first_crossing(c, s_lo)) return c;
+      // Re-check every event on [s_lo, s_hi] and take the earliest root, ending on the
+      // crossed side of the surface.
+      const double s_hi = c.s;
+      double best_s = s_hi;
+      int best_i = -1;
+      for (int i = 0; i < NE; ++i) {
+        const int side = sys.event_side(i, mode);
+        dense.eval(s_hi, xt);
+        if (sys.event(i, xt) * side >= 0) continue;
+        const double b = locate_root(i, side, s_lo, s_hi);
+        if (b < best_s || best_i < 0) {
+          best_s = b;
+          best_i = i;
+        }
+      }
+      c.i = best_i;
+      c.s = best_s;
+    }
+    return c;
+  }
+
+  // Probes the event functions at s_j = j/(P+1), j = 1..P+1 (P = event_probes; s = 1 is
+  // y1 itself) and stops at the first probe on the crossed side of some surface: the
+  // crossing lies in (s_lo, c.s]. A pair of crossings between two probes is not seen.
+  bool bracket_first_crossing(Crossing& c, double& s_lo) {
+    double s_prev = 0.0;
+    const int P = std::max(0, o.event_probes);
+    for (int j = 1; j <= P + 1 && c.i < 0; ++j) {
+      const double s = (j == P + 1) ? 1.0 : double(j) / (P + 1);
+      if (j == P + 1)
+        xt = y1;
+      else
+        dense.eval(s, xt);
+      for (int i = 0; i < NE && c.i < 0; ++i) {
+        if (sys.event(i, xt) * sys.event_side(i, mode) < 0) {
+          c.i = i;  // some surface was crossed in (s_prev, s]: located below
+          s_lo = s_prev;
+          c.s = s;
+        }
+      }
+      s_prev = s;
+    }
+    return c.i >= 0;
+  }
+
+  // Root of g = side·event_i on the dense output in [a, b], g(a) ≥ 0 > g(b), by the
+  // Illinois method (regula falsi that halves the stale end's g when the same end moves
+  // twice in a row, which restores superlinear convergence). Returns the end on the
+  // crossed side (g ≤ 0).
+  double locate_root(int i, int side, double a, double b) {
+    dense.eval(a, xt);
+    double ga = sys.event(i, xt) * side;  // ≥ 0 (not crossed)
+    dense.eval(b, xt);
+    double gb = sys.event(i, xt) * side;  // < 0 (crossed)
+    int last = 0;
+    // Stop at event_tol, or when [a, b] holds no double strictly inside (a long
+    // step: h·ulp(s) > event_tol), or after a generous iteration cap.
+    for (int iter = 0; (b - a) * h > o.event_tol && iter < 400; ++iter) {
+      double s = (ga * b - gb * a) / (ga - gb);
+      if (!(s > a && s < b)) s = 0.5 * (a + b);
+      if (!(s > a && s < b)) break;
+      dense.eval(s, xt);
+      const double gs = sys.event(i, xt) * side;
+      if (gs <= 0) {  // zero counts as reached: end on the surface
+        b = s;
+        gb = gs;
+        if (last == -1) ga *= 0.5;
+        last = -1;
+      } else {
+        a = s;
+        ga = gs;
+        if (last == 1) gb *= 0.5;
+        last = 1;
+      }
+    }
+    return b;
+  }
+
+  // Output samples on the grid in (step start, t_new] (strictly_before_stop: only those
+  // below the stop), from the dense output; at the stop itself the state x.
+  void record_samples(const StepEnd& e, bool strictly_before_stop) {
+    while (true) {
+      const double to = next_out_time();
+      if (final_sampled) break;
+      if (strictly_before_stop ? to >= e.at_stop_below : to > e.t_new) break;
+      if (strictly_before_stop || !e.stops_here) {
+        dense.eval(std::clamp((to - e.t0) / e.h, 0.0, 1.0), xt);
+      } else {
+        xt = x;  // at the stop: the state the stop's update was computed at
+      }
+      if (to >= t_final) final_sampled = true;
+      obs.sample(to, xt, mode);
+      ++out_j;
     }
   }
-  if (st.status == Status::ok && sys.failure() != Status::ok) st.status = sys.failure();
-  st.t_end = t;
-  return st;
+
+  // PI step control (Gustafsson's) with the defaults of Hairer & Wanner's DOPRI5 code
+  // (β = 0.04, α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]):
+  // fac = 0.9 en^-0.17 err_prev^0.04, with ln(err_prev) kept from the previous accepted step.
+  double pi_step_factor(double en) {
+    const double log_en = std::log(std::max(en, 1e-300));
+    double fac = 0.9 * std::exp(-0.17 * log_en + 0.04 * log_err_prev);
+    fac = std::clamp(std::isfinite(fac) ? fac : 10.0, 0.2, 10.0);
+    log_err_prev = std::max(log_en, std::log(1e-4));
+    return fac;
+  }
+};
+
+}  // namespace detail_dp5
+
+template <class Sys, class Obs>
+IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0, double t_final,
+                                 const IntegratorOptions& o, Obs& obs) {
+  detail_dp5::Dopri5Run<Sys, Obs> run(sys, obs, o, t0, x0, t_final);
+  return run.integrate();
 }
 
 }  // namespace gts
