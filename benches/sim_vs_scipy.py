@@ -176,7 +176,7 @@ PROFILE_GROUPS = [
         r"Reference|plant_rhs|closed_loop_rhs")),
     ("integrator: step-size control (libm pow)", re.compile(r"pow")),
     ("integrator: stages, error norm, dense output, events", re.compile(
-        r"integrate_dopri5|Dopri5Dense")),
+        r"integrate_dopri5|Dopri5Dense|Dopri5Run")),
 ]
 
 
