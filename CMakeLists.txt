@@ -8,6 +8,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Position-independent code everywhere: the static layer libraries also go into the Python
+# extension module (python/), a shared object. (-fno-semantic-interposition keeps GCC
+# inlining as without -fPIC; floating-point results do not depend on it.)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
+
+# Python: Debian's interpreter, whose packages (numpy, pytest, pandas, pybind11) install-deps.sh
+# installs, unless one is given (-DPython3_EXECUTABLE=...); a pyenv or venv python3 earlier on
+# PATH would lack them.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 option(BUILD_TESTING "Build the Catch2 tests" ON)
 option(BUILD_BENCHMARKS "Build the Google Benchmark benches" ON)
@@ -48,10 +60,16 @@ endif()
 # tests/tree/check_link_graph.py). NLopt, Ipopt and Ceres are private to their adapters,
 # except Ceres in identify/, whose headers template on ceres::Jet.
 #   gts_layer(<target> SOURCES <.cpp ...> [PUBLIC <dep ...>] [PRIVATE <dep ...>])
+# Headers are reached as "sim/simulate.hpp" inside the project and as <gts/sim/simulate.hpp>
+# by users: the build tree's include/gts links to src/, the installed tree has include/gts/.
+set(GTS_BUILD_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${GTS_BUILD_INCLUDE_DIR})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src ${GTS_BUILD_INCLUDE_DIR}/gts SYMBOLIC)
 function(gts_layer target)
   cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   add_library(${target} STATIC ${L_SOURCES})
-  target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>
+                                              $<BUILD_INTERFACE:${GTS_BUILD_INCLUDE_DIR}>)
   target_link_libraries(${target} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
 endfunction()
 
@@ -128,7 +146,7 @@ gts_layer(gts_io
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
     src/io/output_folder.cpp src/io/plot.cpp src/io/problem.cpp src/io/problem_keys.cpp
     src/io/report.cpp src/io/sensor.cpp src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp
-    src/io/tune_problem_file.cpp src/io/yaml_util.cpp
+    src/io/tune_problem_file.cpp src/io/verify_inputs.cpp src/io/yaml_util.cpp
     ${GTS_EMBED_CPP}
   PUBLIC gts_model gts_sim gts_analysis gts_tune gts_identify yaml-cpp
          nlohmann_json::nlohmann_json)
@@ -153,6 +171,14 @@ add_executable(gts_cli
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
                                       gts_report CLI11::CLI11)
+
+include(cmake/gts_install.cmake)
+
+# Python bindings (python/README.md): the module gts, in the build tree and installed.
+option(GTS_PYTHON "Build the Python module (pybind11)" ON)
+if(GTS_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(BUILD_TESTING)
   enable_testing()
@@ -197,6 +223,13 @@ if(BUILD_TESTING)
   add_test(NAME link_graph
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/tests/tree/check_link_graph.py
                    ${CMAKE_CURRENT_SOURCE_DIR})
+  # The installed package: a downstream CMake project and the Python module from the prefix.
+  if(GTS_PYTHON)
+    add_test(NAME install_package
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/install/check_install.sh
+                     ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}
+                     ${Python3_EXECUTABLE})
+  endif()
   # Parser fuzz harnesses (tests/fuzz): ctests fuzz_replay_* replay their seed corpora.
   add_subdirectory(tests/fuzz)
 endif()

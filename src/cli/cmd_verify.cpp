@@ -16,9 +16,8 @@
 #include "analysis/verification_run.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
-#include "io/design_file.hpp"
 #include "io/output_folder.hpp"
-#include "io/problem.hpp"
+#include "io/verify_inputs.hpp"
 #include "model/errors.hpp"
 #include "report/verify_report.hpp"
 
@@ -40,29 +39,9 @@ struct VerifyArgs {
 
 int run_verify(const VerifyArgs& a) {
   // 1. Parse and check everything before writing anything.
-  const ProblemFile pf = load_problem(a.problem, a.sets);
-  VerifyInputs in;
-  in.plant = pf.sim.plant;
-  in.design = pf.sim.controller;
-  in.x0 = pf.sim.x0;
-  in.reference = pf.sim.reference;
-  in.t_final = pf.sim.t_final;
-  std::string design_source;
-  if (!a.design.empty()) {
-    const DesignFile d = load_design(a.design);
-    design_source = a.design;
-    if (d.plant) in.plant = *d.plant;
-    in.design = d.controller;
-    if (d.x0) in.x0 = *d.x0;
-    if (d.reference) in.reference = *d.reference;
-    if (d.t_final) in.t_final = *d.t_final;
-  }
-  const std::string where =
-      a.design.empty() ? pf.source + ": controller.type" : a.design + ": controller.type";
-  if (in.design.type != ControllerType::fl)
-    throw InputError(where + " = " + to_string(in.design.type) +
-                     ": gts verify checks the feedback-linearising law of Theorem 4; use type fl "
-                     "(the derived law; the printed (17) is compared inside the report)");
+  const LoadedVerifyInputs loaded = load_verify_inputs(a.problem, a.sets, a.design);
+  const VerifyInputs& in = loaded.inputs;
+  const std::string& design_source = loaded.design_source;
   if (a.scenarios < 0)
     throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
   if (a.workers < 1 || a.workers > 64)
@@ -76,7 +55,7 @@ int run_verify(const VerifyArgs& a) {
   o.workers = a.workers;
   o.interrupt = o.sim.interrupt = InterruptScope::flag();
   o.log = [](const std::string& s) { std::cerr << "gts verify: " << s << std::endl; };
-  std::cerr << "gts verify: problem " << pf.name
+  std::cerr << "gts verify: problem " << loaded.problem_name
             << (design_source.empty() ? "" : ", design " + design_source) << ", rho "
             << in.design.rho << std::endl;
   const VerificationReport rep = run_verification(in, o);
@@ -89,8 +68,8 @@ int run_verify(const VerifyArgs& a) {
 
   // 3. Write.
   VerifyReportInfo info;
-  info.problem_name = pf.name;
-  info.problem_source = pf.source;
+  info.problem_name = loaded.problem_name;
+  info.problem_source = loaded.problem_source;
   info.design_source = design_source;
   info.plots = !a.no_plots;
   std::ostringstream cmd;
