@@ -100,7 +100,7 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
     x["theta_l"] = json_number(f.fit_theta_l);
     x["theta_m"] = json_number(f.fit_theta_m);
     x["theta"] = json_number(f.fit_theta);
-    x["data"] = fit_files[i];
+    if (i < fit_files.size()) x["data"] = fit_files[i];  // none from the Python module
     if (!f.held_out) {
       x["rms_residual_theta_m"] = json_number(f.rms_theta_m);
       x["rms_residual_theta_l"] = json_number(f.rms_theta_l);
