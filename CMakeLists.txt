@@ -174,11 +174,9 @@ target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identi
 
 include(cmake/gts_install.cmake)
 
-# Python bindings (python/README.md): the module gts, in the build tree and installed.
+# Python bindings (python/README.md): the module gts, in the build tree and installed
+# (added after the tests are enabled, so its pytest suite registers with ctest).
 option(GTS_PYTHON "Build the Python module (pybind11)" ON)
-if(GTS_PYTHON)
-  add_subdirectory(python)
-endif()
 
 if(BUILD_TESTING)
   enable_testing()
@@ -232,6 +230,10 @@ if(BUILD_TESTING)
   endif()
   # Parser fuzz harnesses (tests/fuzz): ctests fuzz_replay_* replay their seed corpora.
   add_subdirectory(tests/fuzz)
+endif()
+
+if(GTS_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(BUILD_BENCHMARKS)
