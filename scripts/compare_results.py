@@ -4,15 +4,30 @@ every file present in either, byte for byte, except the fields that measure the 
 
     python3 scripts/compare_results.py DIR_A DIR_B [--show N]
 
-JSON files are compared as data with the keys wall_time, run_id, elapsed and *_wall_time (at
-any depth) removed; .gts-run manifests (run ids) are skipped; every other file byte for byte,
-text files showing their first differing lines. Exit 0 when equal, 1 otherwise.
+JSON files are compared as data with the keys wall_time, run_id, elapsed, seconds and
+*_wall_time (at any depth) removed; CSV files without their wall_time column; Markdown with
+durations "(12.3 s)" masked; .gts-run manifests (run ids) are skipped; every other file byte
+for byte, text files showing their first differing lines. Exit 0 when equal, 1 otherwise.
 """
+import csv
+import io
 import json
 import os
+import re
 import sys
 
-IGNORED_KEYS = {"wall_time", "run_id", "elapsed"}
+IGNORED_KEYS = {"wall_time", "run_id", "elapsed", "seconds"}
+DURATION = re.compile(r"\(\d+(?:\.\d+)? s\)")
+
+
+def csv_without_wall_time(data):
+    text = data.decode(errors="replace")
+    lines = [l for l in text.splitlines() if not l.startswith("#")]
+    rows = list(csv.reader(io.StringIO("\n".join(lines))))
+    if not rows or "wall_time" not in rows[0]:
+        return data
+    i = rows[0].index("wall_time")
+    return [r[:i] + r[i + 1:] for r in rows]
 
 
 def strip(v):
@@ -55,6 +70,11 @@ def main():
                 equal = strip(json.loads(da)) == strip(json.loads(db))
             except ValueError:
                 equal = da == db
+        elif f.endswith(".csv"):
+            equal = da == db or csv_without_wall_time(da) == csv_without_wall_time(db)
+        elif f.endswith(".md"):
+            equal = DURATION.sub("(T s)", da.decode(errors="replace")) == DURATION.sub(
+                "(T s)", db.decode(errors="replace"))
         else:
             equal = da == db
         if equal:
