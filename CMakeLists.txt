@@ -124,11 +124,12 @@ add_custom_command(
 # its identify-problem parser identify:: ones, so io sits above tune and identify.)
 gts_layer(gts_io
   SOURCES
-    src/io/bound_json.cpp src/io/csv.cpp src/io/design_file.cpp
+    src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
-    src/io/output_folder.cpp src/io/plot.cpp src/io/problem.cpp src/io/problem_keys.cpp
-    src/io/report.cpp src/io/sensor.cpp src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp
-    src/io/tune_problem_file.cpp src/io/yaml_util.cpp
+    src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
+    src/io/problem.cpp src/io/problem_keys.cpp src/io/report.cpp src/io/sensor.cpp
+    src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp src/io/tune_problem_file.cpp
+    src/io/yaml_util.cpp
     ${GTS_EMBED_CPP}
   PUBLIC gts_model gts_sim gts_analysis gts_tune gts_identify yaml-cpp
          nlohmann_json::nlohmann_json)
@@ -139,6 +140,7 @@ gts_layer(gts_report
   SOURCES
     src/report/identify_report.cpp src/report/reproduce_report.cpp
     src/report/simulate_report.cpp src/report/tune_report.cpp src/report/verify_report.cpp
+    src/report/verify_units.cpp
   PUBLIC gts_analysis gts_identify gts_io gts_tune nlohmann_json::nlohmann_json)
 
 # Every layer, for the tests, benches, fuzz harnesses and examples.

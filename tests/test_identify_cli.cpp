@@ -20,10 +20,13 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string log_csv(const ExperimentLog& e) {
-  return csv_text({{"t", e.t}, {"tau", e.tau}, {"theta_m", e.theta_m}, {"theta_l", e.theta_l}});
+  return csv_text({{"t", "s", e.t},
+                   {"tau", "N*m", e.tau},
+                   {"theta_m", "rad", e.theta_m},
+                   {"theta_l", "rad", e.theta_l}});
 }
 
-// Line `line` (1-based, header = 1) of a CSV text replaced.
+// Line `line` (1-based: the units line is 1, the header 2) of a CSV text replaced.
 std::string replace_line(const std::string& text, int line, const std::string& with) {
   std::stringstream in(text);
   std::string out, l;
@@ -54,12 +57,12 @@ TEST_CASE("gts identify: bad logs exit 2 naming row and column, nothing written"
   for (size_t k = 0; k < 50; ++k)
     constant += std::to_string(k * 1e-3) + ",0.25," + std::to_string(1e-4 * k) + ",0\n";
   const std::vector<Case> cases = {
-      {"missing column", replace_line(text, 1, "t,tau,theta_m,theta_x"), {"theta_l"}},
+      {"missing column", replace_line(text, 2, "t,tau,theta_m,theta_x"), {"theta_l"}},
       {"non-numeric cell",
-       replace_line(text, 10, "0.008,abc,0,0"),
-       {"bad.csv:10", "row 9", "'tau'"}},
-      {"NaN", replace_line(text, 12, "0.010,0.1,nan,0"), {"bad.csv:12", "row 11", "'theta_m'"}},
-      {"time not increasing", replace_line(text, 8, row7.str()), {"bad.csv:8", "row 7", "'t'"}},
+       replace_line(text, 11, "0.008,abc,0,0"),
+       {"bad.csv:11", "row 9", "'tau'"}},
+      {"NaN", replace_line(text, 13, "0.010,0.1,nan,0"), {"bad.csv:13", "row 11", "'theta_m'"}},
+      {"time not increasing", replace_line(text, 9, row7.str()), {"bad.csv:9", "row 7", "'t'"}},
       {"too short",
        "t,tau,theta_m,theta_l\n0,0.1,0,0\n0.001,0.2,0,0\n0.002,0.3,0,0\n",
        {"too short", "3 samples"}},

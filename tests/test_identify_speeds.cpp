@@ -166,13 +166,14 @@ TEST_CASE("gts identify: use_speeds with a log lacking a speed column exits 2 na
   gts::test::ScratchDir s("identify_speeds_missing");
   s.write("plant.yaml", kPlantYaml);
   const ExperimentLog e = speed_log(0.5, 1, 1e-3);
-  s.write("none.csv",
-          csv_text({{"t", e.t}, {"tau", e.tau}, {"theta_m", e.theta_m}, {"theta_l", e.theta_l}}));
-  s.write("motor.csv", csv_text({{"t", e.t},
-                                 {"tau", e.tau},
-                                 {"theta_m", e.theta_m},
-                                 {"theta_l", e.theta_l},
-                                 {"omega_m", e.omega_m}}));
+  const std::vector<CsvColumn> four = {{"t", "s", e.t},
+                                       {"tau", "N*m", e.tau},
+                                       {"theta_m", "rad", e.theta_m},
+                                       {"theta_l", "rad", e.theta_l}};
+  std::vector<CsvColumn> five = four;
+  five.emplace_back("omega_m", "rad/s", e.omega_m);
+  s.write("none.csv", csv_text(four));
+  s.write("motor.csv", csv_text(five));
   struct Case {
     const char* file;
     const char* column;

@@ -422,10 +422,10 @@ TEST_CASE("CSV reader errors name the row and the column", "[io]") {
   CHECK(l.metadata[0].second == "0.2");
 }
 
-TEST_CASE("CSV writer round-trips doubles exactly (%.17g)", "[io]") {
+TEST_CASE("CSV writer round-trips doubles exactly (shortest text)", "[io]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  CsvColumn a{"t", {}}, b{"x", {}};
+  CsvColumn a{"t", "s"}, b{"x", "rad"};
   for (int i = 0; i < 1000; ++i) {
     a.values.push_back(i * 0.001);
     b.values.push_back(u(rng) * std::pow(10.0, (i % 41) - 20));
@@ -439,5 +439,6 @@ TEST_CASE("CSV writer round-trips doubles exactly (%.17g)", "[io]") {
     CHECK(t.column("t")[i] == a.values[i]);
     CHECK(t.column("x")[i] == b.values[i]);
   }
-  CHECK_THROWS_AS(csv_text({a, CsvColumn{"short", {1.0}}}), std::invalid_argument);
+  CHECK(t.units == std::vector<std::string>{"s", "rad"});
+  CHECK_THROWS_AS(csv_text({a, CsvColumn{"short", "1", {1.0}}}), std::invalid_argument);
 }

@@ -24,11 +24,25 @@ std::string trim(const std::string& s) {
   return s.substr(a, b - a + 1);
 }
 
+// The cells of one line, split at every ',' outside double quotes: a quoted cell ("t",
+// pandas' quoting) loses its quotes ("" inside is one '"'), every cell its outer blanks.
 std::vector<std::string> split_cells(const std::string& line) {
   std::vector<std::string> cells;
   std::string cur;
-  for (char c : line) {
-    if (c == ',') {
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c != '"')
+        cur += c;
+      else if (i + 1 < line.size() && line[i + 1] == '"')
+        cur += line[++i];
+      else
+        quoted = false;
+    } else if (c == '"' && trim(cur).empty()) {
+      quoted = true;
+      cur.clear();
+    } else if (c == ',') {
       cells.push_back(trim(cur));
       cur.clear();
     } else {
@@ -39,6 +53,13 @@ std::vector<std::string> split_cells(const std::string& line) {
   return cells;
 }
 
+// The units of a "units: a,b,c" comment (text after '#'), or false when it is another comment.
+bool units_comment(const std::string& comment, std::vector<std::string>& units) {
+  if (comment.compare(0, 6, "units:") != 0) return false;
+  units = split_cells(comment.substr(6));
+  return true;
+}
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -46,44 +67,6 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 }  // namespace
-
-// ---- writing ----------------------------------------------------------------------------
-
-std::string format_shortest(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string csv_text(const std::vector<CsvColumn>& columns,
-                     const std::vector<std::string>& comments) {
-  const size_t n = columns.empty() ? 0 : columns.front().values.size();
-  for (const auto& c : columns)
-    if (c.values.size() != n)
-      throw std::invalid_argument("csv_text: column '" + c.name + "' has " +
-                                  std::to_string(c.values.size()) + " values, expected " +
-                                  std::to_string(n));
-  std::string out;
-  out.reserve((n + 1) * columns.size() * 24);
-  for (const auto& c : comments) out += "# " + c + "\n";
-  for (size_t j = 0; j < columns.size(); ++j) out += (j ? "," : "") + columns[j].name;
-  out += "\n";
-  char buf[40];
-  for (size_t i = 0; i < n; ++i) {
-    for (size_t j = 0; j < columns.size(); ++j) {
-      if (j) out += ',';
-      const int len = std::snprintf(buf, sizeof buf, "%.17g", columns[j].values[i]);
-      out.append(buf, size_t(len));
-    }
-    out += '\n';
-  }
-  return out;
-}
-
-void write_csv(const std::string& path, const std::vector<CsvColumn>& columns,
-               const std::vector<std::string>& comments) {
-  write_file_atomic(path, csv_text(columns, comments));
-}
 
 // ---- reading ----------------------------------------------------------------------------
 
@@ -96,6 +79,11 @@ const std::vector<double>& CsvTable::column(const std::string& name) const {
   if (it == names.end())
     throw InputError(source + ": no column '" + name + "' (columns: " + join(header) + ")");
   return columns[size_t(it - names.begin())];
+}
+
+size_t CsvTable::position(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? 0 : size_t(it - header.begin()) + size_t(first_column);
 }
 
 std::vector<std::pair<std::string, std::string>> CsvTable::metadata() const {
@@ -118,6 +106,7 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
   long line_no = 0;
   bool have_header = false;
   std::vector<int> read_index;  // header index of each column read
+  long units_line = 0;          // file line of the "# units:" comment (0: none)
   auto where = [&](long ln) { return source + ":" + std::to_string(ln) + ": "; };
 
   while (std::getline(in, line)) {
@@ -128,22 +117,28 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
     if (t.empty()) continue;
     if (t[0] == '#') {
       tab.comments.push_back(trim(t.substr(1)));
+      if (units_line == 0 && units_comment(tab.comments.back(), tab.units)) units_line = line_no;
       continue;
     }
-    const std::vector<std::string> cells = split_cells(t);
+    std::vector<std::string> cells = split_cells(t);
+    const size_t file_cells = cells.size();
     if (!have_header) {
       have_header = true;
-      tab.header = cells;
-      for (size_t j = 0; j < cells.size(); ++j) {
+      // pandas' DataFrame.to_csv: an unnamed first column holds the row index.
+      if (cells.size() > 1 && cells.front().empty()) tab.first_column = 2;
+      const size_t off = size_t(tab.first_column - 1);
+      for (size_t j = off; j < cells.size(); ++j) {
         if (cells[j].empty())
           throw InputError(where(line_no) + "header: column " + std::to_string(j + 1) +
                            " has no name");
-        for (size_t i = 0; i < j; ++i)
+        for (size_t i = off; i < j; ++i)
           if (cells[i] == cells[j])
             throw InputError(where(line_no) + "header: column '" + cells[j] +
                              "' appears twice (columns " + std::to_string(i + 1) + " and " +
                              std::to_string(j + 1) + ")");
       }
+      cells.erase(cells.begin(), cells.begin() + long(off));
+      tab.header = cells;
       for (const auto& r : opt.required)
         if (std::find(cells.begin(), cells.end(), r) == cells.end())
           throw InputError(where(line_no) + "missing required column '" + r + "' (header has: " +
@@ -164,12 +159,14 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
     const long row = long(tab.lines.size()) + 1;
     auto at = [&](size_t j) {
       return where(line_no) + "row " + std::to_string(row) + ", column '" + tab.header[j] + "' (" +
-             std::to_string(j + 1) + "): ";
+             std::to_string(j + size_t(tab.first_column)) + "): ";
     };
-    if (cells.size() != tab.header.size())
+    const size_t header_cells = tab.header.size() + size_t(tab.first_column - 1);
+    if (file_cells != header_cells)
       throw InputError(where(line_no) + "row " + std::to_string(row) + ": " +
-                       std::to_string(cells.size()) + " cells, but the header has " +
-                       std::to_string(tab.header.size()) + " columns");
+                       std::to_string(file_cells) + " cells, but the header has " +
+                       std::to_string(header_cells) + " columns");
+    cells.erase(cells.begin(), cells.begin() + (tab.first_column - 1));
     for (size_t c = 0; c < read_index.size(); ++c) {
       const size_t j = size_t(read_index[c]);
       const std::string& s = cells[j];
@@ -184,6 +181,17 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
     tab.lines.push_back(line_no);
   }
   if (!have_header) throw InputError(source + ": empty CSV (no header row)");
+  if (units_line != 0) {
+    if (tab.units.size() != tab.header.size())
+      throw InputError(where(units_line) + "units line has " + std::to_string(tab.units.size()) +
+                       " units, but the header has " + std::to_string(tab.header.size()) +
+                       " columns (" + join(tab.header) + ")");
+    for (size_t j = 0; j < tab.units.size(); ++j)
+      if (tab.units[j].empty())
+        throw InputError(where(units_line) + "units line: column '" + tab.header[j] + "' (" +
+                         std::to_string(j + size_t(tab.first_column)) +
+                         ") has no unit (\"1\" if dimensionless)");
+  }
   if (tab.rows() < opt.min_rows)
     throw InputError(source + ": " + std::to_string(tab.rows()) + " data rows, need at least " +
                      std::to_string(opt.min_rows));
@@ -191,12 +199,11 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
     const auto& t = tab.column(opt.increasing);
     for (size_t i = 1; i < t.size(); ++i)
       if (!(t[i] > t[i - 1])) {
-        const auto j = size_t(std::find(tab.header.begin(), tab.header.end(), opt.increasing) -
-                              tab.header.begin());
         throw InputError(where(tab.lines[i]) + "row " + std::to_string(i + 1) + ", column '" +
-                         opt.increasing + "' (" + std::to_string(j + 1) + "): " +
-                         format_shortest(t[i]) + " is not greater than the previous row's " +
-                         format_shortest(t[i - 1]) + " (must be strictly increasing)");
+                         opt.increasing + "' (" + std::to_string(tab.position(opt.increasing)) +
+                         "): " + format_shortest(t[i]) +
+                         " is not greater than the previous row's " + format_shortest(t[i - 1]) +
+                         " (must be strictly increasing)");
       }
   }
   return tab;
@@ -204,85 +211,6 @@ CsvTable parse_csv(const std::string& text, const std::string& source, const Csv
 
 CsvTable read_csv(const std::string& path, const CsvReadOptions& opt) {
   return parse_csv(read_text_file(path, "CSV file"), path, opt);
-}
-
-// ---- logs -------------------------------------------------------------------------------
-
-const std::vector<std::string>& log_required_columns() {
-  static const std::vector<std::string> v{"t", "tau", "theta_m", "theta_l"};
-  return v;
-}
-const std::vector<std::string>& log_optional_columns() {
-  static const std::vector<std::string> v{"omega_m", "omega_l"};
-  return v;
-}
-
-namespace {
-
-// Every value of `tab` within `lim`, and every angle step within max_speed · Δt.
-void check_plausible(const CsvTable& tab, const LogPlausibility& lim) {
-  auto fail = [&](size_t i, const std::string& col, const std::string& why) {
-    const auto j =
-        size_t(std::find(tab.header.begin(), tab.header.end(), col) - tab.header.begin());
-    throw InputError(tab.source + ":" + std::to_string(tab.lines[i]) + ": row " +
-                     std::to_string(i + 1) + ", column '" + col + "' (" + std::to_string(j + 1) +
-                     "): " + why + " (not physically plausible; a corrupt cell?)");
-  };
-  auto bound = [&](const std::string& col, double max, const char* unit) {
-    if (!tab.has(col)) return;
-    const auto& v = tab.column(col);
-    for (size_t i = 0; i < v.size(); ++i)
-      if (!(std::abs(v[i]) <= max))
-        fail(i, col,
-             format_shortest(v[i]) + " " + unit + " exceeds |" + col +
-                 "| <= " + format_shortest(max) + " " + unit);
-  };
-  bound("t", lim.max_abs_time, "s");
-  bound("tau", lim.max_abs_torque, "N·m");
-  bound("theta_m", lim.max_abs_angle, "rad");
-  bound("theta_l", lim.max_abs_angle, "rad");
-  bound("omega_m", lim.max_speed, "rad/s");
-  bound("omega_l", lim.max_speed, "rad/s");
-  const auto& t = tab.column("t");
-  for (const char* col : {"theta_m", "theta_l"}) {
-    const auto& th = tab.column(col);
-    for (size_t i = 1; i < th.size(); ++i) {
-      const double speed = std::abs(th[i] - th[i - 1]) / (t[i] - t[i - 1]);
-      if (!(speed <= lim.max_speed))
-        fail(i, col,
-             format_shortest(th[i]) + " rad after " + format_shortest(th[i - 1]) + " rad in " +
-                 format_shortest(t[i] - t[i - 1]) + " s is a speed of " + format_shortest(speed) +
-                 " rad/s, beyond " + format_shortest(lim.max_speed) + " rad/s");
-    }
-  }
-}
-
-}  // namespace
-
-SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows,
-                    const LogPlausibility& limits) {
-  CsvReadOptions opt;
-  opt.required = log_required_columns();
-  opt.optional = log_optional_columns();
-  opt.min_rows = std::max<size_t>(min_rows, 1);
-  opt.increasing = "t";
-  const CsvTable tab = parse_csv(text, source, opt);
-  check_plausible(tab, limits);
-  SensorLog log;
-  log.source = source;
-  log.t = tab.column("t");
-  log.tau = tab.column("tau");
-  log.theta_m = tab.column("theta_m");
-  log.theta_l = tab.column("theta_l");
-  if (tab.has("omega_m")) log.omega_m = tab.column("omega_m");
-  if (tab.has("omega_l")) log.omega_l = tab.column("omega_l");
-  log.lines = tab.lines;
-  log.metadata = tab.metadata();
-  return log;
-}
-
-SensorLog read_log(const std::string& path, size_t min_rows) {
-  return parse_log(read_text_file(path, "log"), path, min_rows);
 }
 
 }  // namespace gts

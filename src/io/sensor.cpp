@@ -98,9 +98,7 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
 
 std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   std::vector<std::string> md;
-  md.push_back(
-      "gts sensor log (gts simulate --log); SI units: t [s], tau [N·m], theta [rad], omega "
-      "[rad/s]");
+  md.push_back("gts sensor log (gts simulate --log); SI units (units line above the header)");
   md.push_back("problem = " + pf.name);
   md.push_back("source = " + pf.source);
   for (int i = 0; i < kNumPlantParams; ++i)
@@ -132,13 +130,12 @@ std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
 
 void write_sensor_log(const std::string& path, const SensorLog& log,
                       const std::vector<std::string>& metadata) {
+  auto col = [](const char* name, const std::vector<double>& v) {
+    return CsvColumn(name, log_column_unit(name), v);
+  };
   write_csv(path,
-            {{"t", log.t},
-             {"tau", log.tau},
-             {"theta_m", log.theta_m},
-             {"theta_l", log.theta_l},
-             {"omega_m", log.omega_m},
-             {"omega_l", log.omega_l}},
+            {col("t", log.t), col("tau", log.tau), col("theta_m", log.theta_m),
+             col("theta_l", log.theta_l), col("omega_m", log.omega_m), col("omega_l", log.omega_l)},
             metadata);
 }
 

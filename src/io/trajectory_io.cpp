@@ -2,20 +2,32 @@
 
 namespace gts {
 
-std::vector<std::string> trajectory_column_names(bool has_observer) {
-  std::vector<std::string> n{"t",       "ref",     "theta_l", "omega_l",
-                             "theta_m", "omega_m", "theta",   "tau"};
+namespace {
+
+// Name and unit of every column, in file order.
+std::vector<std::pair<std::string, std::string>> trajectory_column_units(bool has_observer) {
+  std::vector<std::pair<std::string, std::string>> n{
+      {"t", "s"},         {"ref", "rad"},       {"theta_l", "rad"}, {"omega_l", "rad/s"},
+      {"theta_m", "rad"}, {"omega_m", "rad/s"}, {"theta", "rad"},   {"tau", "N*m"}};
   if (has_observer) {
-    n.emplace_back("omega_m_hat");
-    n.emplace_back("T_dead_hat");
+    n.emplace_back("omega_m_hat", "rad/s");
+    n.emplace_back("T_dead_hat", "N*m");
   }
   return n;
 }
 
+}  // namespace
+
+std::vector<std::string> trajectory_column_names(bool has_observer) {
+  std::vector<std::string> n;
+  for (const auto& c : trajectory_column_units(has_observer)) n.push_back(c.first);
+  return n;
+}
+
 std::vector<CsvColumn> trajectory_columns(const Trajectory& tr, const PlantParams& p) {
-  const auto names = trajectory_column_names(tr.has_observer);
   std::vector<CsvColumn> cols;
-  for (const auto& n : names) cols.push_back({n, {}});
+  for (const auto& [name, unit] : trajectory_column_units(tr.has_observer))
+    cols.emplace_back(name, unit);
   const size_t n = tr.t.size();
   for (auto& c : cols) c.values.reserve(n);
   for (size_t i = 0; i < n; ++i) {

@@ -1,5 +1,5 @@
 #pragma once
-// trajectory.csv of `gts simulate` (DESIGN.md): columns
+// trajectory.csv of `gts simulate` (DESIGN.md): a units line (io/csv.hpp), then columns
 //   t [s], ref [rad], theta_l [rad], omega_l [rad/s], theta_m [rad], omega_m [rad/s],
 //   theta = theta_m - N0 theta_l [rad], tau [N·m],
 // then, for the PD + load observer (26), omega_m_hat [rad/s] and T_dead_hat [N·m].

@@ -719,11 +719,9 @@ std::string plant_override_from_file(const std::string& path) {
   const PlantParams pl = parse_plant(root.child("plant"));
   std::ostringstream os;
   os << "plant={";
-  for (int i = 0; i < kNumPlantParams; ++i) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", plant_param(pl, i));
-    os << (i ? ", " : "") << plant_param_names()[size_t(i)] << ": " << buf;
-  }
+  for (int i = 0; i < kNumPlantParams; ++i)
+    os << (i ? ", " : "") << plant_param_names()[size_t(i)] << ": "
+       << format_shortest(plant_param(pl, i));
   os << "}";
   return os.str();
 }

@@ -145,17 +145,20 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
 
 namespace {
 
+// The unit of a plant parameter (the problem files' units, ASCII as in the CSV units line).
+std::string plant_param_unit(const std::string& name) {
+  static const std::array<const char*, kNumPlantParams> u = {
+      "kg*m^2", "kg*m^2", "N*m*s/rad", "N*m*s/rad", "1", "N*m/rad", "N*m/rad", "rad", "rad"};
+  const int i = plant_param_index(name);
+  return i < 0 ? "" : u[size_t(i)];
+}
+
 void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogFit& f, double N0) {
-  std::vector<CsvColumn> c = {{"t", log.t},
-                              {"theta_l", log.theta_l},
-                              {"theta_l_sim", {}},
-                              {"theta_m", log.theta_m},
-                              {"theta_m_sim", {}},
-                              {"theta", {}},
-                              {"theta_sim", {}},
-                              {"tau", log.tau},
-                              {"seg_res_theta_l", {}},
-                              {"seg_res_theta_m", {}}};
+  std::vector<CsvColumn> c = {{"t", "s", log.t},          {"theta_l", "rad", log.theta_l},
+                              {"theta_l_sim", "rad"},     {"theta_m", "rad", log.theta_m},
+                              {"theta_m_sim", "rad"},     {"theta", "rad"},
+                              {"theta_sim", "rad"},       {"tau", "N*m", log.tau},
+                              {"seg_res_theta_l", "rad"}, {"seg_res_theta_m", "rad"}};
   for (size_t k = 0; k < log.size(); ++k) {
     const auto& x = f.simulated[k];
     c[2].values.push_back(x[0]);
@@ -168,21 +171,11 @@ void write_fit_csv(const std::string& path, const ExperimentLog& log, const LogF
   }
   // 10 significant digits (1e-10 rad at 1 rad: far below any encoder), half the size of the
   // round-trip format: these files feed the plots, the logs themselves keep full precision.
-  std::string text =
-      "# gts identify: " + log.name +
-      " measured vs free-run simulation (hard model); seg_res_*: multiple-shooting residuals\n";
-  for (size_t j = 0; j < c.size(); ++j) text += (j ? "," : "") + c[j].name;
-  text += "\n";
-  char buf[32];
-  for (size_t k = 0; k < log.size(); ++k) {
-    for (size_t j = 0; j < c.size(); ++j) {
-      std::snprintf(buf, sizeof buf, "%.10g", c[j].values[k]);
-      text += (j ? "," : "");
-      text += buf;
-    }
-    text += "\n";
-  }
-  write_file_atomic(path, text);
+  write_csv(path, c,
+            {"gts identify: " + log.name +
+             " measured vs free-run simulation (hard model); seg_res_*: multiple-shooting "
+             "residuals"},
+            10);
 }
 
 // Time window around the first full crossing of the gap by the measured θ (from one
@@ -315,9 +308,11 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   const auto& first = runs.front().result.estimates;
   const size_t P = first.size();
   // One row per seed: status, then per parameter value, std, std_model, z.
-  std::vector<CsvColumn> cols = {{"seed", {}}, {"ok", {}}, {"iterations", {}}, {"wall_time", {}}};
+  std::vector<CsvColumn> cols = {
+      {"seed", "1"}, {"ok", "1"}, {"iterations", "1"}, {"wall_time", "s"}};
   for (const auto& e : first)
-    for (const char* k : {"", "_std", "_std_model", "_z"}) cols.push_back({e.name + k, {}});
+    for (const char* k : {"", "_std", "_std_model", "_z"})
+      cols.emplace_back(e.name + k, *k == '\0' || k[1] == 's' ? plant_param_unit(e.name) : "1");
   int n_ok = 0;
   for (const auto& run : runs) {
     const IdentifyResult& r = run.result;

@@ -105,9 +105,9 @@ class ReproductionWriter {
   // Fig. 1: Dead and T_s for several soft degrees, k_l = 1, k_r = 2, α_l = 0.5, α_r = 1.5.
   void fig1() {
     const DeadzoneCurves& c = rep_.fig1;
-    std::vector<CsvColumn> cols{{"theta", c.theta}, {"dead", c.dead}};
+    std::vector<CsvColumn> cols{{"theta", "rad", c.theta}, {"dead", "N*m", c.dead}};
     for (size_t j = 0; j < c.rhos.size(); ++j)
-      cols.push_back({"ts_rho" + fmt(c.rhos[j]), c.smooth[j]});
+      cols.push_back({"ts_rho" + fmt(c.rhos[j]), "N*m", c.smooth[j]});
     write_csv(out_ + "/fig1_deadzone.csv", cols);
     PlotSpec s;
     s.name = "fig1_deadzone";
@@ -130,16 +130,16 @@ class ReproductionWriter {
     const PaperRun& a = run("paper_fl_step_rho2");
     const PaperRun& b = run("paper_fl_step_rho20");
     const PaperRun& pr = run("paper_fl_printed_step_rho20");
-    std::vector<CsvColumn> cols{{"t", column(a, "t", kEvery)},
-                                {"ref", column(a, "ref", kEvery)},
-                                {"y_rho2", column(a, "theta_l", kEvery)},
-                                {"y_rho20", column(b, "theta_l", kEvery)},
-                                {"y_printed_rho20", column(pr, "theta_l", kEvery)},
-                                {"w_rho2", column(a, "omega_l", kEvery)},
-                                {"w_rho20", column(b, "omega_l", kEvery)},
-                                {"tau_rho2", column(a, "tau", kEvery)},
-                                {"tau_rho20", column(b, "tau", kEvery)},
-                                {"tau_printed_rho20", column(pr, "tau", kEvery)}};
+    std::vector<CsvColumn> cols{{"t", "s", column(a, "t", kEvery)},
+                                {"ref", "rad", column(a, "ref", kEvery)},
+                                {"y_rho2", "rad", column(a, "theta_l", kEvery)},
+                                {"y_rho20", "rad", column(b, "theta_l", kEvery)},
+                                {"y_printed_rho20", "rad", column(pr, "theta_l", kEvery)},
+                                {"w_rho2", "rad/s", column(a, "omega_l", kEvery)},
+                                {"w_rho20", "rad/s", column(b, "omega_l", kEvery)},
+                                {"tau_rho2", "N*m", column(a, "tau", kEvery)},
+                                {"tau_rho20", "N*m", column(b, "tau", kEvery)},
+                                {"tau_printed_rho20", "N*m", column(pr, "tau", kEvery)}};
     write_csv(out_ + "/fig2_4_step.csv", cols);
 
     PlotSpec f2 =
@@ -179,11 +179,11 @@ class ReproductionWriter {
 
     // PD, Figs 5–6.
     const PaperRun& pd = run("paper_pd_step");
-    write_csv(out_ + "/fig5_6_pd_step.csv", {{"t", column(pd, "t", kEvery)},
-                                             {"ref", column(pd, "ref", kEvery)},
-                                             {"y", column(pd, "theta_l", kEvery)},
-                                             {"w", column(pd, "omega_l", kEvery)},
-                                             {"theta", column(pd, "theta", kEvery)}});
+    write_csv(out_ + "/fig5_6_pd_step.csv", {{"t", "s", column(pd, "t", kEvery)},
+                                             {"ref", "rad", column(pd, "ref", kEvery)},
+                                             {"y", "rad", column(pd, "theta_l", kEvery)},
+                                             {"w", "rad/s", column(pd, "omega_l", kEvery)},
+                                             {"theta", "rad", column(pd, "theta", kEvery)}});
     PlotSpec f5 = figure("fig5_pd_output_step",
                          "Fig. 5: system output, PD (25) kp = 0.5, kd = 0.05, step r = 2 rad",
                          "fig5_6_pd_step.csv", {});
@@ -212,14 +212,15 @@ class ReproductionWriter {
     const PaperRun& b = run("paper_fl_square_rho20");
     const PaperRun& pd = run("paper_pd_square");
     const PaperRun& po = run("paper_pd_observer_square");
-    write_csv(out_ + "/fig7_9_square.csv", {{"t", column(a, "t", kEvery)},
-                                            {"ref", column(a, "ref", kEvery)},
-                                            {"y_rho2", column(a, "theta_l", kEvery)},
-                                            {"y_rho20", column(b, "theta_l", kEvery)},
-                                            {"tau_rho2", column(a, "tau", kEvery)},
-                                            {"tau_rho20", column(b, "tau", kEvery)},
-                                            {"y_pd", column(pd, "theta_l", kEvery)},
-                                            {"y_pd_observer", column(po, "theta_l", kEvery)}});
+    write_csv(out_ + "/fig7_9_square.csv",
+              {{"t", "s", column(a, "t", kEvery)},
+               {"ref", "rad", column(a, "ref", kEvery)},
+               {"y_rho2", "rad", column(a, "theta_l", kEvery)},
+               {"y_rho20", "rad", column(b, "theta_l", kEvery)},
+               {"tau_rho2", "N*m", column(a, "tau", kEvery)},
+               {"tau_rho20", "N*m", column(b, "tau", kEvery)},
+               {"y_pd", "rad", column(pd, "theta_l", kEvery)},
+               {"y_pd_observer", "rad", column(po, "theta_l", kEvery)}});
     const Reference& ref = a.problem.sim.reference;
     const std::string sq =
         "square wave ±" + fmt(ref.amplitude) + " rad, period " + fmt(ref.period) + " s";
@@ -260,7 +261,7 @@ class ReproductionWriter {
           "| torque peak [N·m] | status |\n"
        << "|---|---|---|---|---|---|---|\n";
     std::vector<CsvColumn> cols{
-        {"rho", {}}, {"sse_worst", {}}, {"final_error", {}}, {"torque_peak", {}}};
+        {"rho", "1/(N*m)"}, {"sse_worst", "rad"}, {"final_error", "rad"}, {"torque_peak", "N*m"}};
     for (const RhoSweepRow& row : rep_.rho_sweep) {
       const double rho = row.rho, k = row.gap_stiffness;
       const Metrics& m = row.m;

@@ -279,11 +279,39 @@ void write_response(const std::string& dir, const TuneProblem& p, const TuneOutc
   write_plot(dir, spec);
 }
 
+// The unit of a metric's column in pareto*.csv (tune/tune_problem.hpp, ASCII).
+const char* tune_metric_unit(TuneMetric m) {
+  switch (m) {
+    case TuneMetric::torque_peak:
+      return "N*m";
+    case TuneMetric::settling_time:
+    case TuneMetric::time_to_rest:
+    case TuneMetric::rest_time_constant:
+      return "s";
+    case TuneMetric::overshoot:
+      return "%";
+    case TuneMetric::iae:
+      return "rad*s";
+    case TuneMetric::impacts:
+      return "1";
+    case TuneMetric::rest_decay_rate:
+    case TuneMetric::contact_decay_rate:
+      return "1/s";
+    case TuneMetric::steady_state_error_worst:
+    case TuneMetric::final_error:
+    case TuneMetric::tail_motion:
+    case TuneMetric::window_error:
+    case TuneMetric::error_at:
+      return "rad";
+  }
+  return "1";
+}
+
 // With several scenarios: |r - y| of both designs in every scenario (scenarios.csv, 1000 samples).
 void write_scenario_errors(const std::string& dir, const TuneProblem& p, const TuneOutcome& o,
                            bool plots) {
   if (p.scenarios.size() < 2) return;
-  std::vector<CsvColumn> cols{{"t", o.error_times}};
+  std::vector<CsvColumn> cols{{"t", "s", o.error_times}};
   PlotPanel pt, pb;
   pt.title = "tuned design";
   pb.title = "baseline design";
@@ -298,7 +326,7 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const T
   for (size_t i = 0; i < o.scenario_errors.size(); ++i) {
     const ScenarioErrorCurves& s = o.scenario_errors[i];
     for (int which = 0; which < 2; ++which) {
-      CsvColumn c{(which == 0 ? "err_tuned_" : "err_baseline_") + s.name,
+      CsvColumn c{(which == 0 ? "err_tuned_" : "err_baseline_") + s.name, "rad",
                   which == 0 ? s.tuned : s.baseline};
       (which == 0 ? pt : pb)
           .series.push_back(
@@ -306,8 +334,8 @@ void write_scenario_errors(const std::string& dir, const TuneProblem& p, const T
       cols.push_back(std::move(c));
     }
   }
-  cols.push_back({"worst_tuned", o.worst_tuned});
-  cols.push_back({"worst_baseline", o.worst_baseline});
+  cols.push_back({"worst_tuned", "rad", o.worst_tuned});
+  cols.push_back({"worst_baseline", "rad", o.worst_baseline});
   write_csv(
       (fs::path(dir) / "scenarios.csv").string(), cols,
       {"|r - y| of the tuned and the baseline design in every scenario (law on the nominal plant);",
@@ -389,17 +417,18 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   const TuneMetric em = p.pareto.metric;
   const std::string en = to_string(em);
   const std::string lim = em == TuneMetric::torque_peak ? "torque_limit" : en + "_limit";
-  std::vector<CsvColumn> cols = {{lim, {}},
-                                 {en, {}},
-                                 {"objective", {}},
-                                 {"steady_state_error_worst", {}},
-                                 {"settling_time", {}},
-                                 {"feasible", {}},
-                                 {"dominated", {}},
-                                 {"rho", {}}};
+  const std::string eu = tune_metric_unit(em);
+  std::vector<CsvColumn> cols = {{lim, eu},
+                                 {en, eu},
+                                 {"objective", "1"},
+                                 {"steady_state_error_worst", "rad"},
+                                 {"settling_time", "s"},
+                                 {"feasible", "1"},
+                                 {"dominated", "1"},
+                                 {"rho", "1/(N*m)"}};
   for (int i = 0; i < 4; ++i) {
-    cols.push_back({"pole" + std::to_string(i + 1) + "_re", {}});
-    cols.push_back({"pole" + std::to_string(i + 1) + "_im", {}});
+    cols.push_back({"pole" + std::to_string(i + 1) + "_re", "1/s"});
+    cols.push_back({"pole" + std::to_string(i + 1) + "_im", "1/s"});
   }
   json pts = json::array();
   for (size_t i = 0; i < r.points.size(); ++i) {
@@ -469,7 +498,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   write_json((fs::path(dir) / "report.json").string(), j);
   if (!plots) return;
   // The kept points as their own data file, so the front line joins only them.
-  std::vector<CsvColumn> front = {{en, {}}, {"objective", {}}};
+  std::vector<CsvColumn> front = {{en, eu}, {"objective", "1"}};
   for (size_t i = 0; i < r.points.size(); ++i)
     if (!r.points[i].dominated) {
       front[0].values.push_back(r.points[i].result.best.metric(em));
@@ -479,7 +508,7 @@ void write_pareto_outputs(const std::string& dir, const TuneProblem& p, const Pa
   if (!r.points.empty()) {
     const DesignEvaluation& b = r.points.front().result.baseline;
     write_csv((fs::path(dir) / "pareto_baseline.csv").string(),
-              {{en, {b.metric(em)}}, {"objective", {b.objective}}});
+              {{en, eu, {b.metric(em)}}, {"objective", "1", {b.objective}}});
   }
   std::ostringstream cons;
   for (const auto& c : p.constraints)

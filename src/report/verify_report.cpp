@@ -14,6 +14,7 @@
 #include "io/files.hpp"
 #include "io/plot.hpp"
 #include "io/report.hpp"
+#include "report/verify_units.hpp"
 
 namespace gts {
 
@@ -47,7 +48,7 @@ DataTable with_column(
 void write_table(const std::string& dir, const DataTable& t, const std::string& what) {
   std::vector<CsvColumn> cols;
   for (size_t j = 0; j < t.columns.size(); ++j) {
-    CsvColumn c{t.columns[j], {}};
+    CsvColumn c{t.columns[j], verify_column_unit(t.columns[j])};
     for (const auto& r : t.rows) c.values.push_back(r[j]);
     cols.push_back(c);
   }
