@@ -62,9 +62,10 @@ nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s,
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
-  if (j.is_object() && !j.contains("run_id")) {
+  if (j.is_object() && !(j.contains("run_id") && j.contains("schema_version"))) {
     nlohmann::json k = j;
-    k["run_id"] = run_id();  // every report names its run (io/output_folder.hpp)
+    if (!k.contains("run_id")) k["run_id"] = run_id();  // every report names its run
+    if (!k.contains("schema_version")) k["schema_version"] = kReportSchemaVersion;
     write_file_atomic(path, k.dump(2) + "\n");
     return;
   }

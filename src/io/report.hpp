@@ -24,7 +24,14 @@ nlohmann::json integrator_stats_json(const IntegratorStats& s);
 nlohmann::json limit_cycle_json(const LimitCycle& lc);
 nlohmann::json metrics_json(const Metrics& m, const IntegratorStats& s, const std::string& problem);
 
-// Writes `j` (2-space indented, trailing newline) atomically.
+// The version of the JSON reports' layout (report.json, metrics.json, verification.json,
+// runs.json, monte_carlo.json, ...): every report gts writes carries it as "schema_version".
+// Raise it when a key is renamed, removed or changes meaning (new keys need no raise).
+constexpr int kReportSchemaVersion = 1;
+
+// Writes `j` (2-space indented, trailing newline) atomically. An object gets the run's
+// "run_id" (io/output_folder.hpp) and "schema_version" (kReportSchemaVersion) unless it has
+// them.
 void write_json(const std::string& path, const nlohmann::json& j);
 
 }  // namespace gts
