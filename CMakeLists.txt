@@ -163,9 +163,10 @@ if(BUILD_TESTING)
   add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp
     tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
-    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_finite_time_metrics.cpp
-    tests/test_fl_law.cpp tests/test_hunting_check.cpp tests/test_identify_cli.cpp
-    tests/test_identify_covariance.cpp tests/test_identify_drive_params.cpp
+    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp
+    tests/test_finite_time_metrics.cpp tests/test_fl_law.cpp tests/test_hunting_check.cpp
+    tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
+    tests/test_identify_drive_params.cpp
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
     tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp

@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev libnlopt-dev libceres-dev
       catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev
-      gnuplot-nox python3 python3-numpy python3-scipy clang-format git)
+      gnuplot-nox python3 python3-numpy python3-scipy python3-pandas clang-format git)
 # --sanitize (make sanitize, make fuzz): Clang and its sanitizer/libFuzzer runtimes.
 if [ "${1:-}" = --sanitize ]; then PKGS=(clang libclang-rt-14-dev); fi
 missing=()

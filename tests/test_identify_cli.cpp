@@ -9,6 +9,7 @@
 
 #include "io/csv.hpp"
 #include "support/cli_run.hpp"
+#include "support/file_formats.hpp"
 #include "support/identify_cases.hpp"
 #include "support/paper_cases.hpp"
 
@@ -222,6 +223,8 @@ TEST_CASE("gts identify: the built-in synthetic study (truth, held-out log, Mont
   CHECK(fs::exists(s.dir / "out" / "logs" / "train.csv"));
   CHECK(fs::exists(s.dir / "out" / "logs" / "validate.csv"));
   CHECK(fs::exists(s.dir / "out" / "monte_carlo.csv"));
+  // fit_*.csv, logs/*.csv, monte_carlo.csv, report.json, monte_carlo.json
+  CHECK(gts::test::check_file_formats(s.dir / "out") >= 7);
   // The written training log refits to the same estimates through the shorthand.
   const auto r2 = run_cli(
       "identify --log out/logs/train.csv --plant out/problem.yaml --free k_l,k_r,alpha_l,alpha_r "

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "support/file_formats.hpp"
 #include "support/tune_support.hpp"
 
 namespace fs = std::filesystem;
@@ -111,6 +112,7 @@ TEST_CASE("gts tune: gts simulate of design.yaml confirms every reported metric"
     CHECK(rep.contains(k));
   CHECK(rep["seed"] == 1);
   for (const auto& c : rep["constraints"]) CHECK(c["met"] == true);
+  CHECK(gts::test::check_file_formats(out) >= 3);  // tuned.csv, baseline.csv, report.json
   check_design_reruns(out, rep, s.dir);
   const json& t = rep["tuned"]["scenarios"][0]["metrics"];
   // gts verify reads the same design.yaml (simulation: and metrics: blocks included); its

@@ -14,6 +14,7 @@
 #include "analysis/metrics.hpp"
 #include "io/problem.hpp"
 #include "report/tune_report.hpp"
+#include "support/file_formats.hpp"
 #include "support/tune_support.hpp"
 #include "tune/tuner.hpp"
 
@@ -89,6 +90,7 @@ TEST_CASE("Pareto front: non-dominated, monotone, every point reruns", "[tune][p
   write_pareto_outputs(dir.string(), p, pareto_outcome(p, r), "test", false);
   CHECK(fs::exists(dir / "pareto.csv"));
   CHECK(fs::exists(dir / "report.json"));
+  CHECK(test::check_file_formats(dir) == 2);  // pareto.csv, report.json
   for (size_t i = 0; i < r.points.size(); ++i) {
     std::ostringstream nm;
     nm << "point_" << std::setw(2) << std::setfill('0') << i << ".yaml";

@@ -8,6 +8,7 @@
 #include "analysis/theorem4_bounds.hpp"
 #include "control/pole_placement.hpp"
 #include "support/cli_run.hpp"
+#include "support/file_formats.hpp"
 #include "support/paper_cases.hpp"
 
 using namespace gts;
@@ -48,6 +49,7 @@ TEST_CASE("gts verify: a short run writes the verdict table and a consistent JSO
   // The CSV behind each plot is there (plots were skipped).
   CHECK(fs::exists(s.dir / "out" / "scenario_bounds.csv"));
   CHECK_FALSE(fs::exists(s.dir / "out" / "scenario_bounds.gp"));
+  CHECK(test::check_file_formats(s.dir / "out") >= 10);  // units lines, schema_version
 }
 
 TEST_CASE("gts verify --design verifies a design.yaml with its own plant and gains",
