@@ -53,7 +53,10 @@ def run(label, rho, poles, name, x0):
         f.write("simulation: {t_final: %r, rtol: 1.0e-8, atol: 1.0e-10, output_dt: 0.05}\n" % T)
         f.write("metrics: {windows: [[4, 100], [4, 1000]], error_times: [10, 100, 1000], rest_tol: 1.0e-6}\n")
     subprocess.run([gts, "simulate", y, "--no-plots", "--out", d], check=True, capture_output=True)
-    a = np.genfromtxt(os.path.join(d, "trajectory.csv"), delimiter=",", names=True)
+    # '#' lines (the units line above the header) skipped: genfromtxt would take a commented
+    # first line for the names.
+    with open(os.path.join(d, "trajectory.csv")) as f:
+        a = np.genfromtxt([l for l in f if not l.startswith("#")], delimiter=",", names=True)
     return a["t"], np.abs(a["ref"] - a["theta_l"]), json.load(open(os.path.join(d, "metrics.json")))
 
 
@@ -102,7 +105,8 @@ for b in np.unique(idx[keep]):
     for n in names[1:]:
         binned[n].append(cols[n][sel].max())
 np.savetxt(os.path.join(out, "error_vs_time.csv"), np.column_stack([binned[n] for n in names]), delimiter=",",
-           header=",".join(names), comments="", fmt="%.9g")
+           header="# units: " + ",".join(["s"] + ["rad"] * (len(names) - 1)) + "\n" + ",".join(names),
+           comments="", fmt="%.9g")
 colors = ["#ff7f0e", "#1f77b4", "#2ca02c", "#d62728", "#9467bd"]
 plots = []
 for i, (label, _) in enumerate(designs):
