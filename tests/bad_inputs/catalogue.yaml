@@ -1397,6 +1397,55 @@
   names:
   - b.csv
   - column 2
+- id: identify_csv_quoted_missing_theta_l
+  cmd: identify --log b.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r
+  copy: *id003
+  files:
+    b.csv: '"t","tau","theta_m"
+
+      0,0,0
+
+      0.001,0,0
+
+      '
+  exit: 2
+  names:
+  - b.csv
+  - theta_l
+- id: identify_csv_pandas_index_nan
+  cmd: identify --log b.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r
+  copy: *id003
+  files:
+    b.csv: ',t,tau,theta_m,theta_l
+
+      0,0,0,0,0
+
+      1,0.001,nan,0,0
+
+      '
+  exit: 2
+  names:
+  - b.csv
+  - row 2
+  - tau
+- id: identify_csv_units_not_si
+  cmd: identify --log b.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r
+  copy: *id003
+  files:
+    b.csv: '# units: s,N*m,deg,rad
+
+      t,tau,theta_m,theta_l
+
+      0,0,0,0
+
+      0.001,0,0,0
+
+      '
+  exit: 2
+  names:
+  - b.csv
+  - theta_m
+  - deg
 - id: identify_csv_comments_only
   cmd: identify --log b.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r
   copy: *id003
