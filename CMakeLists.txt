@@ -142,11 +142,12 @@ add_custom_command(
 # its identify-problem parser identify:: ones, so io sits above tune and identify.)
 gts_layer(gts_io
   SOURCES
-    src/io/bound_json.cpp src/io/csv.cpp src/io/design_file.cpp
+    src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
-    src/io/output_folder.cpp src/io/plot.cpp src/io/problem.cpp src/io/problem_keys.cpp
-    src/io/report.cpp src/io/sensor.cpp src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp
-    src/io/tune_problem_file.cpp src/io/verify_inputs.cpp src/io/yaml_util.cpp
+    src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
+    src/io/problem.cpp src/io/problem_keys.cpp src/io/report.cpp src/io/sensor.cpp
+    src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp src/io/tune_problem_file.cpp
+    src/io/verify_inputs.cpp src/io/yaml_util.cpp
     ${GTS_EMBED_CPP}
   PUBLIC gts_model gts_sim gts_analysis gts_tune gts_identify yaml-cpp
          nlohmann_json::nlohmann_json)
@@ -157,6 +158,7 @@ gts_layer(gts_report
   SOURCES
     src/report/identify_report.cpp src/report/reproduce_report.cpp
     src/report/simulate_report.cpp src/report/tune_report.cpp src/report/verify_report.cpp
+    src/report/verify_units.cpp
   PUBLIC gts_analysis gts_identify gts_io gts_tune nlohmann_json::nlohmann_json)
 
 # Every layer, for the tests, benches, fuzz harnesses and examples.
@@ -185,9 +187,10 @@ if(BUILD_TESTING)
   add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp
     tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
-    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_finite_time_metrics.cpp
-    tests/test_fl_law.cpp tests/test_hunting_check.cpp tests/test_identify_cli.cpp
-    tests/test_identify_covariance.cpp tests/test_identify_drive_params.cpp
+    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp
+    tests/test_finite_time_metrics.cpp tests/test_fl_law.cpp tests/test_hunting_check.cpp
+    tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
+    tests/test_identify_drive_params.cpp
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
     tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
