@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "io/report.hpp"
-#include "support/cli_run.hpp"
+#include "cli_run.hpp"
 
 namespace gts::test {
 
