@@ -149,7 +149,8 @@ add_library(gts::gts ALIAS gts)
 # --- command line -----------------------------------------------------------------------
 add_executable(gts_cli
   src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp src/cli/cmd_simulate.cpp
-  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp)
+  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp
+  src/cli/progress.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
                                       gts_report CLI11::CLI11)

@@ -13,6 +13,7 @@
 
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "identify/identify.hpp"
 #include "identify/monte_carlo.hpp"
 #include "io/experiment_log.hpp"
@@ -141,12 +142,13 @@ int run_identify(const IdentifyArgs& a) {
 
   // 2. Identify (and the Monte Carlo of a synthetic study). Ctrl-C: the estimates so far and
   // the finished Monte Carlo seeds are written, status interrupted.
-  std::cerr << "gts identify: " << pb.name << ": " << logs.size() << " log(s), "
-            << pb.options.free.size() << " free parameter(s), input " << to_string(pb.options.hold)
-            << " (Ctrl-C stops and keeps the estimates so far) ..." << std::endl;
+  ProgressLog plog;  // cli/progress.hpp
+  plog.note("gts identify: " + pb.name + ": " + std::to_string(logs.size()) + " log(s), " +
+            std::to_string(pb.options.free.size()) + " free parameter(s), input " +
+            to_string(pb.options.hold) + " (Ctrl-C stops and keeps the estimates so far) ...");
   InterruptScope interrupt;
   IdentifyOptions opt = pb.options;
-  opt.progress = [](const std::string& line) { std::cerr << line << std::endl; };
+  opt.progress = [&plog](const std::string& line) { plog.update(line); };
   opt.interrupt = InterruptScope::flag();
   IdentifyResult r = identify(logs, opt, held);
   std::vector<MonteCarloRun> mc;
@@ -160,12 +162,12 @@ int run_identify(const IdentifyArgs& a) {
                          pb.use_omega_l);
     };
     const int n = pb.synthetic->monte_carlo;
-    mc = identify_monte_carlo(n, log_of_seed, quiet, [n](const MonteCarloRun& run) {
+    mc = identify_monte_carlo(n, log_of_seed, quiet, [n, &plog](const MonteCarloRun& run) {
       std::ostringstream os;
       os << "gts identify: monte carlo seed " << run.seed << "/" << n << ": "
          << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
       for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
-      std::cerr << os.str() << std::endl;
+      plog.update(os.str());
     });
     if (InterruptScope::raised() && r.status == Status::ok) {
       r.status = Status::interrupted;
@@ -175,6 +177,7 @@ int run_identify(const IdentifyArgs& a) {
   }
 
   // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
+  plog.clear();
   YAML::Emitter em;
   em << tree.node;
   const std::vector<std::string> written = write_identify_outputs(
@@ -192,10 +195,10 @@ int run_identify(const IdentifyArgs& a) {
   done << " wrote " << out << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
-  std::cerr << done.str() << std::endl;
+  plog.summary(done.str());
   if (r.status != Status::ok) {
-    std::cerr << "gts identify: " << pb.name << ": did not succeed: " << to_string(r.status) << ": "
-              << r.message << std::endl;
+    plog.error("gts identify: " + pb.name + ": did not succeed: " + to_string(r.status) + ": " +
+               r.message);
     return 3;
   }
   return 0;
@@ -253,10 +256,10 @@ const RegisterCommand reg{Command{
           "logs,\n"
           "DIR/problem.yaml (the problem as run); synthetic studies also DIR/logs/*.csv and\n"
           "DIR/monte_carlo.{csv,json,png} (spread of the estimates vs their standard errors).\n"
-          "Progress on stderr. Exit codes: 0 ok, 2 bad input (nothing written; a bad log names "
-          "its\n"
-          "row and column), 3 not ok (e.g. not_identifiable: results written, the parameters "
-          "named).\n\n" +
+          "Progress on stderr (throttled; --quiet, --verbose: gts --help).\n"
+          "Exit codes (the table: gts --help, README.md \"Exit codes\"): 2 names a bad log's row\n"
+          "and column; 3 here is a status not ok (e.g. not_identifiable: results written, the\n"
+          "parameters named).\n\n" +
           identify_keys_help());
       return [args]() { return run_identify(*args); };
     }}};

@@ -9,6 +9,7 @@
 #include "analysis/paper_reproduction.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "io/embedded_problems.hpp"
 #include "io/output_folder.hpp"
 #include "io/problem.hpp"
@@ -33,20 +34,23 @@ std::vector<PaperCase> paper_cases() {
 int run_reproduce(const std::string& out) {
   OutputFolder folder(out, "reproduce");  // checked (and recovered) before computing
   InterruptScope interrupt;  // Ctrl-C: stop; the verdicts need every run, so no writing
-  const PaperReproduction rep =
-      reproduce_paper(paper_cases(), InterruptScope::flag(),
-                      [](const std::string& line) { std::cerr << line << "\n"; });
+  ProgressLog log;           // cli/progress.hpp
+  const PaperReproduction rep = reproduce_paper(
+      paper_cases(), InterruptScope::flag(), [&log](const std::string& line) { log.update(line); });
+  const std::string interrupted =
+      "reproduce: status interrupted: nothing written; " + out + " is unchanged";
   if (rep.interrupted || InterruptScope::raised()) {
-    std::cerr << "reproduce: status interrupted: nothing written; " << out << " is unchanged\n";
+    log.error(interrupted);
     return 3;
   }
+  log.clear();
   write_reproduction(folder.staging(), rep);
   if (InterruptScope::raised()) {  // while writing: the staging folder is dropped
-    std::cerr << "reproduce: status interrupted: nothing written; " << out << " is unchanged\n";
+    log.error(interrupted);
     return 3;
   }
   folder.commit();
-  std::cerr << "reproduce: wrote " << out << "/README.md\n";
+  log.summary("reproduce: wrote " + out + "/README.md");
   return rep.all_ok ? 0 : 3;
 }
 
@@ -55,6 +59,11 @@ const RegisterCommand kReproduce{Command{
     [](CLI::App& sub) -> std::function<int()> {
       auto out = std::make_shared<std::string>("results/paper");
       sub.add_option("--out", *out, "output folder (default results/paper)");
+      sub.footer(
+          "Writes DIR/README.md (each run's metrics; per figure, whether the paper's statement\n"
+          "holds here) and the figures (PNG, CSV, .gp). Exit codes (the table: gts --help,\n"
+          "README.md \"Exit codes\"): 3 here is a run that did not succeed, or an interrupted run\n"
+          "(nothing written).");
       return [out]() { return run_reproduce(*out); };
     }}};
 

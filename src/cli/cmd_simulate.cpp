@@ -12,6 +12,7 @@
 #include "analysis/simulation_run.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "io/output_folder.hpp"
 #include "io/problem.hpp"
 #include "io/sensor.hpp"
@@ -72,17 +73,20 @@ int run_simulate(const SimulateArgs& a) {
   OutputFolder folder(out, "simulate");  // checked (and recovered) before computing
 
   // 2. Simulate (Ctrl-C: stops with the trajectory so far, status interrupted).
-  std::cerr << "gts simulate: " << pf.name << ": " << describe(pf) << " ..." << std::endl;
+  ProgressLog plog;  // cli/progress.hpp
+  plog.note("gts simulate: " + pf.name + ": " + describe(pf) + " ...");
   InterruptScope interrupt;
   pf.sim.integrator.interrupt = InterruptScope::flag();
   const SimulationRun run = run_simulation(pf.sim, pf.metrics);
   const SimulationResult& res = run.result;
-  if (run.rest && run.rest->contact_decay_rate < 0)
-    std::cerr << "gts simulate: " << pf.name << ": note: contact_decay_rate "
-              << run.rest->contact_decay_rate
-              << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can "
-                 "hunt (a limit cycle) from other initial states or after a disturbance"
-              << std::endl;
+  if (run.rest && run.rest->contact_decay_rate < 0) {
+    std::ostringstream os;
+    os << "gts simulate: " << pf.name << ": note: contact_decay_rate "
+       << run.rest->contact_decay_rate
+       << " 1/s < 0: at rest the loop is unstable against a soft flank contact, so it can "
+          "hunt (a limit cycle) from other initial states or after a disturbance";
+    plog.note(os.str());
+  }
 
   // 3. Write: into the staging folder, moved into place as one unit (io/output_folder.hpp).
   const std::string stage = folder.staging();
@@ -92,8 +96,10 @@ int run_simulate(const SimulateArgs& a) {
     const std::string path =
         log_in_out ? (fs::path(stage) / fs::path(a.log).filename()).string() : a.log;
     write_sensor_log(path, log, sensor_log_metadata(pf));
-    std::cerr << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
-              << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")" << std::endl;
+    std::ostringstream os;
+    os << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
+       << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")";
+    plog.note(os.str());
   }
   if (!a.no_plots)
     for (const std::string& f : write_simulation_plots(stage, pf)) written.push_back(f);
@@ -109,10 +115,10 @@ int run_simulate(const SimulateArgs& a) {
        << run.wall_time << " s; wrote " << out << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
-  std::cerr << done.str() << std::endl;
+  plog.summary(done.str());
   if (res.stats.status != Status::ok) {
-    std::cerr << "gts simulate: " << pf.name << ": did not succeed: " << to_string(res.stats.status)
-              << (res.stats.message.empty() ? "" : ": " + res.stats.message) << std::endl;
+    plog.error("gts simulate: " + pf.name + ": did not succeed: " + to_string(res.stats.status) +
+               (res.stats.message.empty() ? "" : ": " + res.stats.message));
     return 3;
   }
   return 0;
@@ -140,9 +146,9 @@ const RegisterCommand reg{Command{
       sub.footer(
           "Writes DIR/trajectory.csv (t,ref,theta_l,omega_l,theta_m,omega_m,theta,tau and,\n"
           "for pd_observer, omega_m_hat,T_dead_hat), DIR/metrics.json and\n"
-          "DIR/{output,torque,theta,phase}.png with their .gp scripts. Exit codes: 0 ok, 2 bad "
-          "input (nothing written), 3 the\n"
-          "simulation did not succeed (partial trajectory and metrics with its status).\n"
+          "DIR/{output,torque,theta,phase}.png with their .gp scripts.\n"
+          "Exit codes (the table: gts --help, README.md \"Exit codes\"): 3 here is a simulation\n"
+          "that did not succeed (partial trajectory and metrics with its status).\n"
           "tau and ref are recorded right-continuous: with controller.sample_time = Ts > 0, tau "
           "at\n"
           "t_k = k·Ts is the law at x(t_k), the torque held on [t_k, t_k+Ts) (so a --log of it is\n"
@@ -150,12 +156,6 @@ const RegisterCommand reg{Command{
           "law_plant: gives the control law a plant model other than the simulated plant (model\n"
           "mismatch; e.g. the scenarios/*.yaml files of a robust gts tune).\n\n" +
           problem_keys_help());
-      // `gts --help` documents the problem keys too.
-      if (CLI::App* parent = sub.get_parent()) {
-        const std::string f = parent->get_footer();
-        if (f.find("Problem-file keys") == std::string::npos)
-          parent->footer((f.empty() ? "" : f + "\n\n") + problem_keys_help());
-      }
       return [args]() { return run_simulate(*args); };
     }}};
 

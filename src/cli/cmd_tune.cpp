@@ -13,6 +13,7 @@
 
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "io/output_folder.hpp"
 #include "io/tune_problem_file.hpp"
 #include "model/errors.hpp"
@@ -34,19 +35,13 @@ struct TuneArgs {
   bool no_plots = false;
 };
 
-// One line when a stage starts and at most one every 2 s within it: a human reads these.
-void print_progress(const Progress& pr) {
-  static std::string last_stage;
-  static double last_time = -1e9;
-  if (pr.stage == last_stage && pr.elapsed - last_time < 2.0) return;
-  last_stage = pr.stage;
-  last_time = pr.elapsed;
+std::string progress_line(const Progress& pr) {
   std::ostringstream os;
   os << "gts tune: " << pr.stage << " it " << pr.iteration << ", " << pr.evaluations
      << " evaluations, best " << std::setprecision(6) << pr.objective << ", current " << pr.current
      << ", violation " << std::setprecision(3) << pr.violation << ", " << std::fixed
      << std::setprecision(1) << pr.elapsed << " s";
-  std::cerr << os.str() << "\n";
+  return os.str();
 }
 
 int run_tune_cmd(const TuneArgs& a) {
@@ -73,49 +68,56 @@ int run_tune_cmd(const TuneArgs& a) {
                     : a.out;
   OutputFolder folder(out, "tune");  // checked (and recovered) before computing
 
-  // 2. Tune.
-  std::cerr << "gts tune: " << p.name << ": " << p.design.num_free() << " design variables, "
-            << p.scenarios.size() << " scenario(s), " << p.constraints.size()
-            << " constraint(s), solver " << to_string(p.solver.solver) << ", seed " << p.solver.seed
-            << (p.pareto.enabled
-                    ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels"
-                    : "")
-            << " (Ctrl-C stops and keeps the best design)" << std::endl;
+  // 2. Tune (progress: cli/progress.hpp).
+  ProgressLog log;
+  std::ostringstream head;
+  head << "gts tune: " << p.name << ": " << p.design.num_free() << " design variables, "
+       << p.scenarios.size() << " scenario(s), " << p.constraints.size()
+       << " constraint(s), solver " << to_string(p.solver.solver) << ", seed " << p.solver.seed
+       << (p.pareto.enabled ? ", Pareto sweep of " + std::to_string(p.pareto.levels) + " levels"
+                            : "")
+       << " (Ctrl-C stops and keeps the best design)";
+  log.note(head.str());
   SolverControl control;
-  control.progress = print_progress;
+  control.progress = [&log](const Progress& pr) { log.update(progress_line(pr)); };
   InterruptScope interrupt;
   control.interrupt = InterruptScope::flag();
   if (p.pareto.enabled) {
     const ParetoOutcome o = pareto_outcome(p, run_pareto(p, control));
     const ParetoResult& r = o.result;
+    log.clear();
     write_pareto_outputs(folder.staging(), p, o, f.source, !a.no_plots);
     folder.commit();
     int kept = 0;
     for (const auto& q : r.points) kept += q.dominated ? 0 : 1;
-    std::cerr << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept
-              << " of " << r.points.size() << " points on the front, " << r.wall_time
-              << " s; wrote " << out << "/{pareto.csv,report.json,pareto/point_NN.yaml"
-              << (a.no_plots ? "" : ",pareto.png") << "}" << std::endl;
+    std::ostringstream done;
+    done << "gts tune: " << p.name << ": Pareto status " << to_string(r.status) << ", " << kept
+         << " of " << r.points.size() << " points on the front, " << r.wall_time << " s; wrote "
+         << out << "/{pareto.csv,report.json,pareto/point_NN.yaml"
+         << (a.no_plots ? "" : ",pareto.png") << "}";
+    log.summary(done.str());
     return r.status == Status::ok ? 0 : 3;
   }
   const TuneOutcome o = tune_outcome(p, run_tune(p, control));
   const TuneResult& r = o.result;
+  log.clear();
   const std::vector<std::string> scenario_files =
       write_tune_outputs(folder.staging(), p, o, f.source, !a.no_plots);
   folder.commit();
-  std::cerr << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
-            << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
-            << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations
-            << " evaluations, " << r.wall_time << " s; wrote " << out
-            << "/{design.yaml,report.json,tuned.csv,baseline.csv"
-            << (a.no_plots ? "" : ",response.png")
-            << (scenario_files.empty()
-                    ? ""
-                    : ",scenarios/*.yaml (" + std::to_string(scenario_files.size()) + ")")
-            << "}" << std::endl;
+  std::ostringstream done;
+  done << "gts tune: " << p.name << ": status " << to_string(r.status) << ", objective "
+       << r.best.objective << " (baseline " << r.baseline.objective << ", ×"
+       << r.baseline.objective / r.best.objective << "), " << r.solver.evaluations
+       << " evaluations, " << r.wall_time << " s; wrote " << out
+       << "/{design.yaml,report.json,tuned.csv,baseline.csv" << (a.no_plots ? "" : ",response.png")
+       << (scenario_files.empty()
+               ? ""
+               : ",scenarios/*.yaml (" + std::to_string(scenario_files.size()) + ")")
+       << "}";
+  log.summary(done.str());
   if (r.status != Status::ok) {
-    std::cerr << "gts tune: " << p.name << ": did not succeed: " << to_string(r.status)
-              << (r.message.empty() ? "" : ": " + r.message) << std::endl;
+    log.error("gts tune: " + p.name + ": did not succeed: " + to_string(r.status) +
+              (r.message.empty() ? "" : ": " + r.message));
     return 3;
   }
   return 0;
@@ -154,10 +156,9 @@ const RegisterCommand reg{Command{
           "its\n"
           "initial state) that reproduces that scenario's metrics in report.json; with\n"
           "--pareto DIR/pareto.csv, DIR/pareto.png, DIR/pareto/point_NN.yaml, DIR/report.json.\n"
-          "Progress goes to stderr, one line per stage and at most one per 2 s. Exit codes: 0 ok, "
-          "2 bad input (nothing\n"
-          "written), 3 infeasible / not converged / interrupted (results written with that "
-          "status).\n\n" +
+          "Progress goes to stderr (throttled; --quiet, --verbose: gts --help).\n"
+          "Exit codes (the table: gts --help, README.md \"Exit codes\"): 3 here is infeasible,\n"
+          "not converged or interrupted (results written with that status).\n\n" +
           tune_problem_keys_help());
       return [args]() { return run_tune_cmd(*args); };
     }}};

@@ -16,6 +16,7 @@
 #include "analysis/verification_run.hpp"
 #include "cli/command.hpp"
 #include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
 #include "io/design_file.hpp"
 #include "io/output_folder.hpp"
 #include "io/problem.hpp"
@@ -71,21 +72,25 @@ int run_verify(const VerifyArgs& a) {
 
   // 2. Verify (Ctrl-C: stops; a verification needs every scenario, so nothing is written).
   InterruptScope interrupt;
+  ProgressLog log;  // cli/progress.hpp
   VerifyOptions o;
   o.max_scenarios = a.scenarios;
   o.workers = a.workers;
   o.interrupt = o.sim.interrupt = InterruptScope::flag();
-  o.log = [](const std::string& s) { std::cerr << "gts verify: " << s << std::endl; };
-  std::cerr << "gts verify: problem " << pf.name
-            << (design_source.empty() ? "" : ", design " + design_source) << ", rho "
-            << in.design.rho << std::endl;
+  o.log = [&log](const std::string& s) { log.update("gts verify: " + s); };
+  std::ostringstream head;
+  head << "gts verify: problem " << pf.name
+       << (design_source.empty() ? "" : ", design " + design_source) << ", rho " << in.design.rho;
+  log.note(head.str());
   const VerificationReport rep = run_verification(in, o);
   if (rep.interrupted || InterruptScope::raised()) {
-    std::cerr << "gts verify: status interrupted: nothing written (the claims need every "
-                 "scenario); "
-              << a.out << " is unchanged" << std::endl;
+    log.error(
+        "gts verify: status interrupted: nothing written (the claims need every "
+        "scenario); " +
+        a.out + " is unchanged");
     return 3;
   }
+  log.clear();
 
   // 3. Write.
   VerifyReportInfo info;
@@ -103,15 +108,15 @@ int run_verify(const VerifyArgs& a) {
   info.command = cmd.str();
   const auto files = write_verification_report(folder.staging(), rep, in, info);
   folder.commit();
-  std::cerr << "gts verify: " << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
-            << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; "
-            << rep.seconds << " s; wrote " << a.out << " (" << files.size() << " files)"
-            << std::endl;
+  std::ostringstream done;
+  done << "gts verify: " << rep.must_hold - rep.must_hold_failed << "/" << rep.must_hold
+       << " toolkit checks pass; " << rep.scenarios.outcomes.size() << " scenarios; " << rep.seconds
+       << " s; wrote " << a.out << " (" << files.size() << " files)";
+  log.summary(done.str());
   if (!rep.passed()) {
     for (const auto& r : rep.rows)
       if (r.must_hold && !r.passed)
-        std::cerr << "gts verify: FAILED check " << r.id << ": " << r.claim << " — " << r.toolkit
-                  << std::endl;
+        log.error("gts verify: FAILED check " + r.id + ": " + r.claim + " — " + r.toolkit);
     return 3;
   }
   return 0;
@@ -151,9 +156,9 @@ const RegisterCommand reg{Command{
           "claim\n"
           "8.6) and DIR/{eta_vs_theta, eta_sup_vs_rho, iota_range, sigma_bound, scenario_bounds,\n"
           "steady_state_vs_rho, contact_rate_vs_stiffness}.png with their .gp scripts.\n"
-          "Exit codes: 0 every toolkit check passes (whatever the verdicts on the paper's "
-          "claims),\n"
-          "2 bad input (nothing written), 3 a toolkit check failed (the report says which).\n\n"
+          "Exit codes (the table: gts --help, README.md \"Exit codes\"): 0 here is every toolkit\n"
+          "check passing (whatever the verdicts on the paper's claims), 3 a toolkit check failed\n"
+          "(the report says which) or an interrupted run (nothing written).\n\n"
           "Problem keys used: plant.*, controller.{type, rho, poles | k, k_g, torque_limit, "
           "sample_time,\n"
           "iota_min}, initial_state.*, reference.*, simulation.t_final (see gts simulate --help).");
