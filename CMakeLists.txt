@@ -152,6 +152,7 @@ add_executable(gts_cli
   src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp
   src/cli/progress.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
+target_compile_definitions(gts_cli PRIVATE GTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
                                       gts_report CLI11::CLI11)
 

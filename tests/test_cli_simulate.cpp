@@ -304,7 +304,9 @@ TEST_CASE("gts simulate: observer columns, exit 3 with partial results, no gnupl
   CHECK_FALSE(fs::exists(s.dir / "nogp" / "output.png"));
 }
 
-TEST_CASE("gts --help and gts simulate --help document every problem key", "[cli]") {
+// The keys are in `gts simulate --help`; the top-level help (at most 40 lines,
+// tests/test_cli_output.cpp) points there instead of repeating the table.
+TEST_CASE("gts simulate --help documents every problem key; gts --help points there", "[cli]") {
   Scratch s("help");
   const Run top = run_gts("--help", s);
   const Run sim = run_gts("simulate --help", s);
@@ -316,11 +318,11 @@ TEST_CASE("gts --help and gts simulate --help document every problem key", "[cli
     const std::string key = dot == std::string::npos ? p : p.substr(dot + 1);
     INFO(p);
     CHECK(sim.out.find("  " + key + " ") != std::string::npos);
-    CHECK(top.out.find("  " + key + " ") != std::string::npos);
     CHECK(squash(sim.out).find(squash(k.meaning)) != std::string::npos);  // wrapped text
   }
   for (const char* opt : {"--set", "--out", "--log", "--no-plots"})
     CHECK(sim.out.find(opt) != std::string::npos);
+  CHECK(top.out.find("gts <command> --help") != std::string::npos);
 }
 
 TEST_CASE("gts simulate without --out writes results/simulation/<name> (the default-folder scheme)",
