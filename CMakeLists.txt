@@ -159,9 +159,11 @@ target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identi
 if(BUILD_TESTING)
   enable_testing()
   find_package(Catch2 2 REQUIRED)
-  # (src/cli/interrupt.cpp too: its signal handling is tested in-process, in a child.)
-  add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp
-    tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_simulate.cpp
+  # (src/cli/interrupt.cpp too: its signal handling is tested in-process, in a child; and
+  # src/cli/progress.cpp: its throttling gap.)
+  add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp src/cli/progress.cpp
+    tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_output.cpp
+    tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
     tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_finite_time_metrics.cpp
     tests/test_fl_law.cpp tests/test_hunting_check.cpp tests/test_identify_cli.cpp
@@ -181,7 +183,8 @@ if(BUILD_TESTING)
     tests/test_verify_sigma.cpp)
   target_link_libraries(gts_tests PRIVATE gts::gts Catch2::Catch2 Ceres::ceres)
   target_compile_definitions(gts_tests PRIVATE
-    GTS_CLI="$<TARGET_FILE:gts_cli>" GTS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    GTS_CLI="$<TARGET_FILE:gts_cli>" GTS_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    GTS_VERSION="${PROJECT_VERSION}")
   add_dependencies(gts_tests gts_cli)
   include(Catch)
   catch_discover_tests(gts_tests)

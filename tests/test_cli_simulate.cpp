@@ -306,7 +306,7 @@ TEST_CASE("gts simulate: observer columns, exit 3 with partial results, no gnupl
 
 // The keys are in `gts simulate --help`; the top-level help (at most 40 lines,
 // tests/test_cli_output.cpp) points there instead of repeating the table.
-TEST_CASE("gts simulate --help documents every problem key; gts --help points there", "[cli]") {
+TEST_CASE("gts simulate --help documents every problem key, gts --help points there", "[cli]") {
   Scratch s("help");
   const Run top = run_gts("--help", s);
   const Run sim = run_gts("simulate --help", s);
