@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "io/report.hpp"
 #include "cli_run.hpp"
+#include "io/report.hpp"
 
 namespace gts::test {
 
