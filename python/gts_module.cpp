@@ -32,8 +32,8 @@
 #include "report/simulate_report.hpp"
 #include "report/tune_report.hpp"
 #include "report/verify_report.hpp"
-#include "tune/solver_pipeline.hpp"
 #include "tune/tune_outcome.hpp"
+#include "tune/tuner.hpp"
 
 namespace py = pybind11;
 
@@ -196,12 +196,7 @@ py::dict tune(const std::string& problem, bool is_text, const std::vector<std::s
                                            : gts::load_tune_problem(problem, sets);
         p = f.problem;
         source = f.source;
-        gts::resolve_baseline_limits(p);
-        gts::check_solver_options(p.solver);
-        if (p.solver.solver == gts::SolverKind::ipopt)
-          for (const auto& c : p.constraints)
-            if (c.metric == gts::TuneMetric::impacts)
-              throw gts::InputError("constraints.impacts: not differentiable; use solver nlopt");
+        gts::prepare_tune_problem(p);
         gts::SolverControl control;
         control.interrupt = flag;
         return gts::tune_outcome(p, gts::run_tune(p, control));

@@ -12,6 +12,7 @@
 #include "analysis/metrics.hpp"
 #include "io/tune_problem_file.hpp"
 #include "tune/evaluate.hpp"
+#include "tune/tuner.hpp"
 
 using namespace gts;
 
@@ -74,6 +75,38 @@ TEST_CASE("vs_baseline limits are f x the baseline's own metric from each start,
   CHECK(rel->scenario_limits[2] == 0.15);
   // The far starts need more than 0.15 N·m: their own limit is above the spec's.
   CHECK(rel->scenario_limits[1] > 0.15);
+}
+
+TEST_CASE(
+    "prepare_tune_problem fills vs_baseline limits; Ipopt refuses the impact count at "
+    "parse time",
+    "[tune][starts]") {
+  // gts tune and the Python module both call prepare_tune_problem after parsing.
+  // tune_paper_equilibrium: the formulation Ipopt takes (tune_paper's window is not smooth).
+  for (const char* c :
+       {"constraints.impacts={max: 5}", "constraints.impacts={vs_baseline: 2, at_least: 3}"}) {
+    INFO(c);
+    CHECK_THROWS_WITH(
+        load_tune_problem("embedded:tune_paper_equilibrium", {c, "solver.name=ipopt"}),
+        Catch::Contains("constraints.impacts") && Catch::Contains("use solver nlopt"));
+  }
+  TuneProblem p = load_tune_problem("embedded:tune_paper",
+                                    {"simulation.t_final=12", "window=[4, 12]",
+                                     "constraints.impacts={vs_baseline: 2, at_least: 3}"})
+                      .problem;
+  prepare_tune_problem(p);
+  const Constraint* imp = nullptr;
+  for (const auto& c : p.constraints)
+    if (c.metric == TuneMetric::impacts) imp = &c;
+  REQUIRE(imp);
+  REQUIRE(imp->scenario_limits.size() == p.scenarios.size());
+  // Independently: 2 × the baseline's own impact count from each start, at least 3.
+  const Design b = baseline_design(p);
+  for (size_t i = 0; i < p.scenarios.size(); ++i) {
+    const SimulationProblem pb = scenario_problem(p, p.scenarios[i], b);
+    const Metrics m = compute_metrics(pb, simulate(pb));
+    CHECK(imp->scenario_limits[i] == Approx(std::max(3.0, 2.0 * double(m.contact_switches))));
+  }
 }
 
 TEST_CASE("a limit scoped to some starts ignores the others", "[tune][starts]") {

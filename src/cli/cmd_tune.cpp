@@ -18,8 +18,8 @@
 #include "io/tune_problem_file.hpp"
 #include "model/errors.hpp"
 #include "report/tune_report.hpp"
-#include "tune/solver_pipeline.hpp"
 #include "tune/tune_outcome.hpp"
+#include "tune/tuner.hpp"
 
 namespace gts::cli {
 
@@ -57,12 +57,7 @@ int run_tune_cmd(const TuneArgs& a) {
   if (!a.plant.empty()) sets.insert(sets.begin(), plant_override_from_file(a.plant));
   const TuneProblemFile f = load_tune_problem(a.problem, sets);
   TuneProblem p = f.problem;
-  resolve_baseline_limits(p);  // vs_baseline limits (the baseline's metrics per start)
-  check_solver_options(p.solver);
-  if (p.solver.solver == SolverKind::ipopt)
-    for (const auto& c : p.constraints)
-      if (c.metric == TuneMetric::impacts)
-        throw InputError("constraints.impacts: not differentiable; use --solver nlopt");
+  prepare_tune_problem(p);  // solver checks and the vs_baseline limits
   const std::string out =
       a.out.empty() ? default_out_folder("tuning", p.name + (p.pareto.enabled ? "_pareto" : ""))
                     : a.out;

@@ -8,6 +8,11 @@
 
 namespace gts {
 
+void prepare_tune_problem(TuneProblem& p) {
+  check_solver_options(p.solver);
+  resolve_baseline_limits(p);
+}
+
 TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
                     const std::vector<double>* start) {
   Stopwatch clock;

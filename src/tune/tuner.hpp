@@ -25,6 +25,13 @@ struct TuneResult {
   double wall_time = 0.0;     // [s]
 };
 
+// What every caller (gts tune, the Python module) does to a parsed problem before run_tune or
+// run_pareto: checks the solver options (check_solver_options), then fills the vs_baseline
+// limits (resolve_baseline_limits, the baseline's metrics per start). What Ipopt cannot take
+// (the impact count, per-start and vs_baseline limits) the parser refuses
+// (tune/tune_problem.cpp validate). Throws InputError.
+void prepare_tune_problem(TuneProblem& p);
+
 // `start`: optional starting values (all variables); used for warm starts.
 TuneResult run_tune(const TuneProblem& p, const SolverControl& control,
                     const std::vector<double>* start = nullptr);
