@@ -3,6 +3,7 @@
 // report.json and an identified.yaml that `gts simulate` accepts; a log that never engages
 // one flank → exit 3, status not_identifiable, the parameters named.
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -115,7 +116,7 @@ TEST_CASE("gts identify: a run writes report.json and an identified.yaml gts sim
       "identify --log a.csv --validate a.csv --plant plant.yaml --free k_l,k_r,alpha_l,alpha_r "
       "--set identify.free.k_l.initial=0.4 --set identify.free.k_r.initial=0.15 "
       "--set identify.free.alpha_l.initial=0.001 --set identify.free.alpha_r.initial=0.002 "
-      "--out out --no-plots",
+      "--out out",
       s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
@@ -138,6 +139,20 @@ TEST_CASE("gts identify: a run writes report.json and an identified.yaml gts sim
   CHECK(j["iterations"].get<int>() > 0);
   CHECK(j["wall_time"].get<double>() > 0);
   CHECK(fs::exists(s.dir / "out" / "fit_1.csv"));
+  // The fit plot's legend gives report.json's fit % of each channel, and sits below the
+  // panels (not on the data).
+  const std::string gp = gts::test::slurp(s.dir / "out" / "fit_1.gp");
+  for (const auto& [ch, name] :
+       std::vector<std::pair<std::string, std::string>>{{"theta_l", "θ_l"}, {"theta", "θ"}}) {
+    char want[96];
+    std::snprintf(want, sizeof want, "simulated %s (fit %.2f %%)", name.c_str(),
+                  j["fit_percent"][0][ch].get<double>());
+    INFO(want);
+    CHECK(gp.find(want) != std::string::npos);
+  }
+  CHECK(gp.find("set key below horizontal") != std::string::npos);
+  CHECK(gp.find("set key top right") == std::string::npos);
+  CHECK(gp.find("zoom on the first crossing of the gap") != std::string::npos);
   // identified.yaml is a problem `gts simulate` accepts, with the identified plant.
   r = run_cli("simulate out/identified.yaml --out sim --no-plots", s);
   INFO(r.err);

@@ -57,10 +57,14 @@ void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel&
     os << "set yrange [" << num(p.yrange->first) << ":" << num(p.yrange->second) << "]\n";
   else
     os << "set autoscale y\n";
+  // A key below the panel gets a bottom margin of its own (one row of entries), or it would
+  // sit on the x label; the margin is reset after the plot for the next panel.
+  const bool key_below = p.key.rfind("below", 0) == 0;
   if (p.key == "off")
     os << "unset key\n";
   else
     os << "set key " << p.key << " box opaque\n";
+  if (key_below) os << "set bmargin 5\nset xlabel offset 0,0.3\n";
   os << "unset object 1\n";
   if (p.band) {
     os << "set object 1 rectangle from graph 0, first " << num(p.band->first)
@@ -93,6 +97,7 @@ void panel_script(std::ostringstream& os, const PlotSpec& spec, const PlotPanel&
   os << "plot ";
   for (size_t i = 0; i < items.size(); ++i) os << (i ? ", \\\n     " : "") << items[i];
   os << "\n";
+  if (key_below) os << "set bmargin -1\nset xlabel offset 0,0\n";
 }
 
 }  // namespace

@@ -39,7 +39,8 @@ struct PlotPanel {
   std::string band_title;                         // legend text of the band ("" = none)
   std::optional<std::pair<double, double>> xrange, yrange;
   bool logx = false, logy = false;
-  std::string key = "top right";  // gnuplot key position; "off" hides the legend
+  std::string key = "top right";  // gnuplot key position; "off" hides the legend; "below …":
+                                  // under the panel, with a bottom margin for one row
 };
 
 struct PlotSpec {

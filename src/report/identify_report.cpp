@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <optional>
 #include <sstream>
 
@@ -200,38 +201,53 @@ std::optional<std::pair<double, double>> crossing_window(const ExperimentLog& lo
   return std::nullopt;
 }
 
+// The legend of every fit panel sits below it (on the data it hid the peaks), and the free
+// run's fit % (identify.hpp LogFit, as MATLAB's compare) is in its entry.
 std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& label,
-                                const PlantParams& p, bool has_segments,
+                                const PlantParams& p, const LogFit& fit,
                                 const std::optional<std::pair<double, double>>& zoom) {
   const std::string data = stem + ".csv";
   const std::string who = plot_literal(label);
+  const bool has_segments = !fit.held_out;
+  auto fit_entry = [](const std::string& what, double pct) {
+    std::ostringstream os;
+    os << "simulated " << what << " (fit " << std::fixed << std::setprecision(2) << pct << " %)";
+    return os.str();
+  };
+  const std::string below = "below horizontal";
   std::vector<PlotSpec> plots;
   {
     PlotSpec s{stem, "Measured vs simulated (identified plant, hard deadzone) — " + who,
                data, {},
-               900,  1050};
+               900,  1150};
     PlotPanel l;
     l.xlabel = "t [s]";
     l.ylabel = "θ_l [rad]";
     l.series.push_back({"t", "theta_l", "measured θ_l", "lines", 2.5, "#999999", "", ""});
-    l.series.push_back({"t", "theta_l_sim", "simulated θ_l", "lines", 1.2, "#1f77b4", "", ""});
+    l.series.push_back(
+        {"t", "theta_l_sim", fit_entry("θ_l", fit.fit_theta_l), "lines", 1.2, "#1f77b4", "", ""});
+    l.key = below;
     PlotPanel m;
     m.xlabel = "t [s]";
     m.ylabel = "θ_m [rad]";
     m.series.push_back({"t", "theta_m", "measured θ_m", "lines", 2.5, "#999999", "", ""});
-    m.series.push_back({"t", "theta_m_sim", "simulated θ_m", "lines", 1.2, "#2ca02c", "", ""});
+    m.series.push_back(
+        {"t", "theta_m_sim", fit_entry("θ_m", fit.fit_theta_m), "lines", 1.2, "#2ca02c", "", ""});
+    m.key = below;
     PlotPanel th;
     th.title = "θ = θ_m − N_0 θ_l";
     th.xlabel = "t [s]";
     th.ylabel = "θ [rad]";
     th.series.push_back({"t", "theta", "measured θ", "lines", 2.5, "#999999", "", ""});
-    th.series.push_back({"t", "theta_sim", "simulated θ", "lines", 1.2, "#9467bd", "", ""});
+    th.series.push_back(
+        {"t", "theta_sim", fit_entry("θ", fit.fit_theta), "lines", 1.2, "#9467bd", "", ""});
+    th.key = below;
     th.band = std::make_pair(-p.alpha_l, p.alpha_r);
     th.band_title = "identified gap (−α_l, α_r)";
     s.panels = {l, m, th};
     if (zoom) {
       PlotPanel z = th;
-      z.title = "zoom on the first crossing of the gap";
+      z.title = "zoom on the first crossing of the gap (a reversal: contact changes flank)";
       z.series[0].style = "linespoints";
       z.xrange = zoom;
       const double w = std::max(p.alpha_l + p.alpha_r, 1e-12);
@@ -239,13 +255,14 @@ std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& labe
       z.hlines.push_back({p.alpha_r, "α_r = " + g6(p.alpha_r) + " rad", "#d62728", "2"});
       z.hlines.push_back({-p.alpha_l, "−α_l = −" + g6(p.alpha_l) + " rad", "#ff7f0e", "2"});
       z.band_title.clear();
+      z.key = "outside right top vertical";  // four entries: beside the zoom, not below it
       s.panels.push_back(z);
-      s.height = 1350;
+      s.height = 1500;
     }
     plots.push_back(s);
   }
   {
-    PlotSpec s{stem + "_residuals", "Residuals — " + who, data, {}, 900, 800};
+    PlotSpec s{stem + "_residuals", "Residuals — " + who, data, {}, 900, 860};
     if (has_segments) {
       PlotPanel r;
       r.title = "multiple-shooting residuals (what the fit minimises)";
@@ -253,6 +270,7 @@ std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& labe
       r.ylabel = "measured − model [rad]";
       r.series.push_back({"t", "seg_res_theta_m", "θ_m", "lines", 1.0, "#2ca02c", "", ""});
       r.series.push_back({"t", "seg_res_theta_l", "θ_l", "lines", 1.0, "#1f77b4", "", ""});
+      r.key = below;
       s.panels.push_back(r);
     }
     PlotPanel f;
@@ -265,6 +283,7 @@ std::vector<PlotSpec> fit_plots(const std::string& stem, const std::string& labe
                         "#1f77b4", "", ""});
     f.series.push_back(
         {"t", "(column(\"theta\") - column(\"theta_sim\"))", "θ", "lines", 1.0, "#9467bd", "", ""});
+    f.key = below;
     s.panels.push_back(f);
     plots.push_back(s);
   }
@@ -287,7 +306,7 @@ std::vector<std::string> write_fit_outputs(const std::string& out,
     files.push_back(stem + ".csv");
     written.push_back(stem + ".csv");
     for (const auto& spec :
-         fit_plots(stem, log.name, r.plant, !r.fits[i].held_out, crossing_window(log, r.plant))) {
+         fit_plots(stem, log.name, r.plant, r.fits[i], crossing_window(log, r.plant))) {
       if (no_plots) {
         for (const char* ext : {".png", ".gp"}) fs::remove(fs::path(out) / (spec.name + ext));
         continue;
