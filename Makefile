@@ -25,11 +25,11 @@ configure: $(BUILD)/CMakeCache.txt
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: every command on its embedded default problem.
+# The main job: each command once on its embedded default problem (about 1.5 min).
 results: build
 	bash scripts/main-job.sh $(GTS)
 
-# Every study behind results/ the main job does not run (~45 min; STIFF_MONTE_CARLO=1: +3 h).
+# Every study behind results/ the main job does not run (~50 min; STIFF_MONTE_CARLO=1: +3 h).
 studies: build
 	bash studies/run_all.sh $(GTS)
 

@@ -5,6 +5,7 @@
 #   bash studies/run_all.sh [build/gts]
 set -euo pipefail
 GTS=${1:-build/gts}
+bash studies/tuning_fronts.sh "$GTS"
 bash studies/tuning_equilibrium.sh "$GTS"
 bash studies/tuning_nlopt_ipopt.sh "$GTS"
 bash studies/tuning_second_order.sh "$GTS"

@@ -81,4 +81,4 @@ run verify --design $OUT/margins/design.yaml --scenarios 1 --out $OUT/margins/ve
 bash studies/tuning_hunting_plot.sh "$GTS"
 /usr/bin/python3 studies/tuning_summary.py $OUT > $OUT/summary.md
 echo "wrote $OUT/summary.md, $OUT/hunting.md, $OUT/hunting.png" >&2
-bash scripts/tuning_headlines.sh "$GTS"
+bash studies/tuning_headlines.sh "$GTS"
