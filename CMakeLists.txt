@@ -219,6 +219,11 @@ if(BUILD_TESTING)
   add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
+  # The README's tutorial (a drive's export in ms, A and counts → log.csv → gts identify),
+  # checked against the stand-in drive's truth.
+  add_test(NAME tutorial_own_drive_log
+           COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> PLOTS=0
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/own_drive/run.sh ${CMAKE_CURRENT_BINARY_DIR}/own_drive_example)
   # The tree itself: results/ as committed (size, ignore rules, README links) and the link
   # graph against the #includes (tests/tree).
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
