@@ -198,7 +198,8 @@ if(BUILD_TESTING)
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
     tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
-    tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_metrics.cpp
+    tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_local_derivatives.cpp
+    tests/test_metrics.cpp
     tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_plant.cpp
     tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
     tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp

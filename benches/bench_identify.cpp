@@ -5,15 +5,22 @@
 //  * Jacobian/AutoDiff vs Jacobian/NumericDiff: one evaluation of the full multiple-shooting
 //    Jacobian (all segments, 444 blocks of 45 samples) with ceres::Jet (the method) and, as
 //    the peer, with central differences of the same residual functor
-//    (ceres::NumericDiffCostFunction); Residuals: the residuals alone (the floor).
+//    (ceres::NumericDiffCostFunction); Residuals: the residuals alone (the floor);
+//  * LocalDerivatives/even vs LocalDerivatives/jittered: the equation-error start's local
+//    quadratic fits (identify/signal_estimates.hpp) of one 20 s log at the six window sizes
+//    it tries (5 … 160 samples): on the evenly spaced log by Savitzky–Golay weights, on the
+//    same log with its times jittered by 0.1 % of a step by the normal equations (the peer:
+//    the method used for every log before issue 15).
 //
 //   build/bench_identify --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 
 #include "identify/identify.hpp"
 #include "identify/multiple_shooting.hpp"
+#include "identify/signal_estimates.hpp"
 #include "io/experiment_log.hpp"
 #include "io/sensor.hpp"
 
@@ -180,5 +187,23 @@ BENCHMARK_CAPTURE(BM_Jacobian, NumericDiff, true)->Unit(benchmark::kMillisecond)
 BENCHMARK(BM_Residuals)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The six window sizes of the equation-error start on a 20 s, 1 kHz signal.
+void BM_LocalDerivatives(benchmark::State& st, bool jittered) {
+  std::vector<double> t, y;
+  for (int k = 0; k <= 20000; ++k) {
+    t.push_back(1e-3 * k + (jittered && k % 2 ? 1e-6 : 0.0));
+    y.push_back(std::sin(1.5 * t.back()) + 1e-5 * std::cos(977.0 * k));
+  }
+  std::vector<double> dy, d2y;
+  for (auto _ : st) {
+    for (int w : {5, 10, 20, 40, 80, 160}) {
+      local_derivatives(t, y, w, &dy, &d2y);
+      benchmark::DoNotOptimize(dy.data());
+    }
+  }
+}
+BENCHMARK_CAPTURE(BM_LocalDerivatives, even, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_LocalDerivatives, jittered, true)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

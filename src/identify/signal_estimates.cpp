@@ -66,14 +66,49 @@ TorqueNoise torque_noise_model(const std::vector<double>& tau) {
   return tn;
 }
 
+namespace {
+
+// Whether t is evenly spaced (every step within 1e-9 of the mean step): then a full window's
+// least-squares quadratic has fixed (Savitzky–Golay) weights.
+bool evenly_spaced(const std::vector<double>& t, double& h) {
+  const size_t n = t.size();
+  if (n < 3) return false;
+  h = (t[n - 1] - t[0]) / double(n - 1);
+  for (size_t j = 1; j < n; ++j)
+    if (std::abs((t[j] - t[j - 1]) - h) > 1e-9 * h) return false;
+  return h > 0;
+}
+
+}  // namespace
+
 void local_derivatives(const std::vector<double>& t, const std::vector<double>& y, int w,
                        std::vector<double>* dy, std::vector<double>* d2y) {
   const int n = int(t.size());
   if (dy) dy->assign(n, 0.0);
   if (d2y) d2y->assign(n, 0.0);
+  double h = 0.0;
+  const bool even = w >= 1 && evenly_spaced(t, h);
+  // The symmetric window's moments S_m = Σ_{j=-w..w} j^m (odd ones vanish): the fit
+  // y ≈ c0 + c1 u + c2 u², u = j h, decouples into c1 = Σ j y / (h S2) and, from the even
+  // equations [S0 S2; S2 S4] (c0, c2 h²) = (Σ y, Σ j² y), c2 = (S0 Σj²y − S2 Σy)/(h²(S0 S4 − S2²)).
+  double S0 = 0, S2 = 0, S4 = 0;
+  for (int j = -w; j <= w; ++j) S0 += 1, S2 += double(j) * j, S4 += double(j) * j * j * j;
+  const double det = S0 * S4 - S2 * S2;
   for (int k = 0; k < n; ++k) {
     int a = std::max(0, k - w), b = std::min(n - 1, k + w);
     if (b - a < 2) continue;
+    if (even && a == k - w && b == k + w) {
+      double m0 = 0, m1 = 0, m2 = 0;
+      for (int j = -w; j <= w; ++j) {
+        const double v = y[size_t(k + j)];
+        m0 += v;
+        m1 += double(j) * v;
+        m2 += double(j) * j * v;
+      }
+      if (dy) (*dy)[k] = m1 / (h * S2);
+      if (d2y) (*d2y)[k] = 2.0 * (S0 * m2 - S2 * m0) / (h * h * det);
+      continue;
+    }
     // Fit y ≈ c0 + c1 (t − t_k) + c2 (t − t_k)² by normal equations (scaled time).
     const double sc = std::max(t[b] - t[a], 1e-300);
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
