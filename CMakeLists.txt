@@ -117,6 +117,15 @@ gts_layer(gts_identify
     src/identify/multiple_shooting.cpp src/identify/signal_estimates.cpp
     src/identify/uncertainty.cpp
   PUBLIC gts_model gts_sim Ceres::ceres Eigen3::Eigen)
+# The Jet-heavy files of the fit (RK4 on ceres::Jet<double, 12> in every segment residual):
+# GCC's default inlining limits leave Eigen's unrolled 12-wide Jet assignments as calls (a
+# third of the fit's samples); raised for these two files only, the 20 s paper identify takes
+# 0.56 s of CPU instead of 0.92 s with bit-identical estimates (issue 15, goal 4).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/identify/multiple_shooting.cpp src/identify/identify.cpp
+    PROPERTIES COMPILE_OPTIONS
+      "--param=max-inline-insns-single=2000;--param=inline-unit-growth=400;--param=large-function-growth=800")
+endif()
 
 # --- embedded default problems (problems/*.yaml compiled into the binary) ------------
 set(GTS_PROBLEM_FILES
