@@ -501,7 +501,10 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   so.max_num_iterations = o_.max_iterations;
-  so.function_tolerance = o_.function_tolerance;
+  // The states-only start needs a trajectory near the data, not the last digits: the stages
+  // after it move the states again with the parameters.
+  so.function_tolerance =
+      states_only ? std::max(o_.function_tolerance, 1e-6) : o_.function_tolerance;
   so.parameter_tolerance = o_.parameter_tolerance;
   so.gradient_tolerance = 1e-14;
   so.num_threads = o_.threads;
