@@ -142,7 +142,7 @@ add_custom_command(
 # its identify-problem parser identify:: ones, so io sits above tune and identify.)
 gts_layer(gts_io
   SOURCES
-    src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
+    src/io/batch_manifest.cpp src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
     src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
     src/io/problem.cpp src/io/problem_keys.cpp src/io/report.cpp src/io/sensor.cpp
@@ -168,13 +168,25 @@ add_library(gts::gts ALIAS gts)
 
 # --- command line -----------------------------------------------------------------------
 add_executable(gts_cli
-  src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp src/cli/cmd_simulate.cpp
-  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp
-  src/cli/progress.cpp)
+  src/cli/cmd_batch.cpp src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp
+  src/cli/cmd_simulate.cpp src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp
+  src/cli/job_runner.cpp src/cli/main.cpp src/cli/progress.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
 target_compile_definitions(gts_cli PRIVATE GTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
-                                      gts_report CLI11::CLI11)
+                                      gts_report CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI ranks for `mpirun -np N gts batch` (Open MPI from Debian, scripts/install-deps.sh);
+# without it gts batch runs as one rank (--workers) and says so when started by mpirun.
+option(GTS_MPI "MPI ranks for gts batch, when CMake finds MPI" ON)
+if(GTS_MPI)
+  find_package(MPI COMPONENTS C)
+endif()
+if(MPI_C_FOUND)
+  target_sources(gts_cli PRIVATE src/cli/batch_ranks_mpi.cpp)
+  target_link_libraries(gts_cli PRIVATE MPI::MPI_C)
+else()
+  target_sources(gts_cli PRIVATE src/cli/batch_ranks_serial.cpp)
+endif()
 
 include(cmake/gts_install.cmake)
 

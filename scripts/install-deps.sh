@@ -8,6 +8,8 @@ PKGS=(build-essential cmake pkg-config
       gnuplot-nox python3 python3-numpy python3-scipy clang-format git)
 # The Python module (python/), its pytest suite and its example (pandas, matplotlib).
 PKGS+=(python3-dev pybind11-dev python3-pybind11 python3-pytest python3-pandas python3-matplotlib)
+# gts batch on MPI ranks (mpirun -np N gts batch; the build works without it).
+PKGS+=(libopenmpi-dev openmpi-bin)
 # --sanitize (make sanitize, make fuzz): Clang and its sanitizer/libFuzzer runtimes.
 if [ "${1:-}" = --sanitize ]; then PKGS=(clang libclang-rt-14-dev); fi
 missing=()

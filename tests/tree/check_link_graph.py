@@ -20,7 +20,8 @@ import sys
 # Include prefix -> the CMake target that provides it.
 LIBRARIES = {"ceres/": "Ceres::ceres", "nlopt": "NLopt::nlopt", "Ip": "PkgConfig::IPOPT",
              "yaml-cpp/": "yaml-cpp", "nlohmann/": "nlohmann_json::nlohmann_json",
-             "CLI/": "CLI11::CLI11", "Eigen/": "Eigen3::Eigen", "unsupported/Eigen": "Eigen3::Eigen"}
+             "CLI/": "CLI11::CLI11", "Eigen/": "Eigen3::Eigen", "unsupported/Eigen": "Eigen3::Eigen",
+             "mpi.h": "MPI::MPI_C"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.M)
 
 
@@ -53,9 +54,13 @@ def declared(repo):
             elif key:
                 sets[key].add(w)
         out[name] = (sets["PUBLIC"], sets["PRIVATE"])
-    m = re.search(r"target_link_libraries\(\s*gts_cli\s+PRIVATE(.*?)\)", text, re.S)
-    if m:
-        out["gts_cli"] = (set(), set(m.group(1).split()))
+    # Every target_link_libraries(gts_cli PRIVATE ...): the executable's optional parts (MPI)
+    # link in their own if() blocks.
+    cli = set()
+    for body in re.findall(r"target_link_libraries\(\s*gts_cli\s+PRIVATE(.*?)\)", text, re.S):
+        cli |= set(body.split())
+    if cli:
+        out["gts_cli"] = (set(), cli)
     return out
 
 
