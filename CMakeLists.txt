@@ -179,11 +179,12 @@ target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identi
 # without it gts batch runs as one rank (--workers) and says so when started by mpirun.
 option(GTS_MPI "MPI ranks for gts batch, when CMake finds MPI" ON)
 if(GTS_MPI)
-  find_package(MPI COMPONENTS C)
+  set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API from C++ (no deprecated C++ bindings)
+  find_package(MPI COMPONENTS CXX)
 endif()
-if(MPI_C_FOUND)
+if(MPI_CXX_FOUND)
   target_sources(gts_cli PRIVATE src/cli/batch_ranks_mpi.cpp)
-  target_link_libraries(gts_cli PRIVATE MPI::MPI_C)
+  target_link_libraries(gts_cli PRIVATE MPI::MPI_CXX)
 else()
   target_sources(gts_cli PRIVATE src/cli/batch_ranks_serial.cpp)
 endif()
@@ -200,7 +201,8 @@ if(BUILD_TESTING)
   # (src/cli/interrupt.cpp too: its signal handling is tested in-process, in a child; and
   # src/cli/progress.cpp: its throttling gap.)
   add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp src/cli/progress.cpp
-    tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_output.cpp
+    tests/test_bad_input_catalogue.cpp tests/test_batch.cpp tests/test_bounds.cpp
+    tests/test_cli_output.cpp
     tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
     tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp
@@ -231,6 +233,17 @@ if(BUILD_TESTING)
   add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
+  # gts batch on a fleet of eight worn axes: serial against --workers 2, and under
+  # `mpirun -np 2` when the build has MPI (tests/batch/fleet.sh).
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME batch_fleet_mpi
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/batch/fleet.sh $<TARGET_FILE:gts_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/batch_fleet_mpi 1)
+  else()
+    add_test(NAME batch_fleet
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/batch/fleet.sh $<TARGET_FILE:gts_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/batch_fleet 0)
+  endif()
   # The README's tutorial (a drive's export in ms, A and counts → log.csv → gts identify),
   # checked against the stand-in drive's truth.
   add_test(NAME tutorial_own_drive_log

@@ -1,4 +1,10 @@
 // BatchRanks on MPI (cli/batch_ranks.hpp): the only file that includes mpi.h.
+//
+// Every call goes through MPI's profiling names (PMPI_*, which the standard requires of every
+// implementation): Ipopt's sequential MUMPS (libdmumps_seq, libmumps_common_seq) carries
+// stub MPI_Init, MPI_Comm_rank, MPI_Finalize and MPI_Wtime, and being linked first they win
+// the dynamic lookup of the MPI_* names — MPI_Init would silently do nothing and the first
+// real call abort ("MPI_Comm_size() called before MPI_INIT").
 #include <mpi.h>
 
 #include "cli/batch_ranks.hpp"
@@ -8,17 +14,17 @@ namespace gts::cli {
 BatchRanks::BatchRanks() {
   if (launcher_world_size() <= 1) return;  // not under mpirun: one rank, no MPI_Init
   int done = 0;
-  MPI_Initialized(&done);
+  PMPI_Initialized(&done);
   if (!done) {
-    MPI_Init(nullptr, nullptr);
+    PMPI_Init(nullptr, nullptr);
     initialised_ = true;
   }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  PMPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  PMPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
 BatchRanks::~BatchRanks() {
-  if (initialised_) MPI_Finalize();
+  if (initialised_) PMPI_Finalize();
 }
 
 std::vector<std::string> BatchRanks::gather(const std::string& mine) const {
@@ -26,11 +32,11 @@ std::vector<std::string> BatchRanks::gather(const std::string& mine) const {
   int n = int(mine.size());
   const size_t ranks = static_cast<size_t>(size_);
   std::vector<int> sizes(ranks), offsets(ranks);
-  MPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+  PMPI_Gather(&n, 1, MPI_INT, sizes.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
   int total = 0;
   for (int r = 0; r < size_; ++r) offsets[size_t(r)] = total, total += sizes[size_t(r)];
   std::string all(size_t(rank_ == 0 ? total : 0), '\0');
-  MPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
+  PMPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
               MPI_COMM_WORLD);
   if (rank_ != 0) return {};
   std::vector<std::string> out;
@@ -42,7 +48,7 @@ std::vector<std::string> BatchRanks::gather(const std::string& mine) const {
 double BatchRanks::max(double v) const {
   if (size_ == 1) return v;
   double m = v;
-  MPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  PMPI_Allreduce(&v, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return m;
 }
 

@@ -83,7 +83,8 @@ std::string summary_csv(const BatchManifest& m, const std::vector<JobOutcome>& a
 int run_batch(const BatchArgs& a) {
   const BatchManifest m = load_batch_manifest(a.manifest);  // exit 2 before anything else
   if (a.workers < 0 || a.workers > 256)
-    throw InputError("--workers " + std::to_string(a.workers) + ": must be in [1, 256]");
+    throw InputError("--workers " + std::to_string(a.workers) +
+                     ": must be in [1, 256] (0 or none: the default)");
   BatchRanks ranks;
   const fs::path out = fs::absolute(a.out.empty() ? fs::path(m.folder) / m.out : fs::path(a.out));
   std::error_code ec;

@@ -21,7 +21,7 @@ import sys
 LIBRARIES = {"ceres/": "Ceres::ceres", "nlopt": "NLopt::nlopt", "Ip": "PkgConfig::IPOPT",
              "yaml-cpp/": "yaml-cpp", "nlohmann/": "nlohmann_json::nlohmann_json",
              "CLI/": "CLI11::CLI11", "Eigen/": "Eigen3::Eigen", "unsupported/Eigen": "Eigen3::Eigen",
-             "mpi.h": "MPI::MPI_C"}
+             "mpi.h": "MPI::MPI_CXX"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]', re.M)
 
 

@@ -1,0 +1,116 @@
+// gts batch (issue 15 goal 7): the manifest is strict (every error names the file, line and
+// key, exit 2 and nothing created), and a batch records each job's own exit code and status —
+// a failing job does not stop the others, and a rerun does not mistake an earlier report for
+// the job's. The fleet itself, serial against --workers and mpirun: tests/batch/fleet.sh.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+#include "io/batch_manifest.hpp"
+#include "model/errors.hpp"
+#include "support/cli_run.hpp"
+
+using namespace gts;
+using gts::test::run_cli;
+using gts::test::ScratchDir;
+namespace fs = std::filesystem;
+
+namespace {
+std::string parse_error(const std::string& yaml) {
+  try {
+    parse_batch_manifest(yaml, "dir/m.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST_CASE("batch manifest: defaults then args, names, folder and out", "[batch]") {
+  const BatchManifest m = parse_batch_manifest(
+      "defaults: {identify: [--plant, k.yaml]}\n"
+      "jobs:\n"
+      "  - {name: a1, command: identify, args: [--log, a.csv, --set, x=1]}\n"
+      "  - {name: b, command: simulate, args: [embedded:paper_pd_step, 3]}\n",
+      "dir/m.yaml");
+  CHECK(m.name == "m");
+  CHECK(m.folder == "dir");
+  CHECK(m.out == "results/batch/m");
+  REQUIRE(m.jobs.size() == 2);
+  CHECK(m.jobs[0].args ==
+        std::vector<std::string>{"--plant", "k.yaml", "--log", "a.csv", "--set", "x=1"});
+  CHECK(m.jobs[1].args == std::vector<std::string>{"embedded:paper_pd_step", "3"});
+}
+
+TEST_CASE("batch manifest: each error names the file, line and key", "[batch]") {
+  struct Case {
+    const char* yaml;
+    const char* want;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"jobs: [{name: a, command: simulate}]\nparallel: 3\n", "parallel"},
+           {"jobs: [{name: a, command: simulate, argz: []}]\n", "argz"},
+           {"jobs: [{name: a, command: simulate}, {name: a, command: tune}]\n",
+            "'a' names two jobs"},
+           {"jobs: [{name: a, command: batch}]\n", "'batch': unknown command"},
+           {"jobs: [{name: a, command: tune, args: [--out, x]}]\n", "the batch sets each job"},
+           {"jobs: [{name: a, command: tune, args: [--out=x]}]\n", "the batch sets each job"},
+           {"jobs: [{name: a, command: tune, args: --log}]\n", "list of command-line"},
+           {"jobs: [{name: ../up, command: tune}]\n", "not usable as a folder name"},
+           {"jobs: [{command: tune}]\n", "name: missing"},
+           {"jobs: []\n", "non-empty list"},
+           {"name: x\n", "jobs: missing"},
+           {"defaults: {fly: [a]}\njobs: [{name: a, command: tune}]\n", "unknown command"},
+       }) {
+    INFO(c.yaml);
+    const std::string e = parse_error(c.yaml);
+    CHECK(e.find("dir/m.yaml") != std::string::npos);
+    CHECK(e.find(c.want) != std::string::npos);
+  }
+}
+
+TEST_CASE("gts batch: a failing job is recorded, the others run; a bad manifest runs nothing",
+          "[batch][cli]") {
+  ScratchDir s("batch_cli");
+  s.write("m.yaml",
+          "defaults: {simulate: [--no-plots, --set, simulation.t_final=1]}\n"
+          "jobs:\n"
+          "  - {name: pd, command: simulate, args: [embedded:paper_pd_step]}\n"
+          "  - {name: missing, command: simulate, args: [nope.yaml]}\n"
+          "  - {name: fl, command: simulate, args: [embedded:paper_fl_step_rho2]}\n");
+  for (int pass = 0; pass < 2; ++pass) {  // the second: earlier reports must not count
+    INFO("pass " << pass);
+    const auto r = run_cli("batch m.yaml --workers 2 --out out", s);
+    INFO(r.err);
+    CHECK(r.rc == 3);
+    CHECK(r.err.find("1 of 3") == std::string::npos);
+    CHECK(r.err.find("2 of 3 job(s) ok") != std::string::npos);
+    CHECK(r.err.find("missing (simulate): exit 2") != std::string::npos);
+    const std::string csv = gts::test::slurp(s.dir / "out" / "summary.csv");
+    CHECK(csv.find("# units: 1,-,-,1,-,s,1\n") != std::string::npos);
+    CHECK(csv.find("\n0,pd,simulate,0,ok,") != std::string::npos);
+    CHECK(csv.find("\n1,missing,simulate,2,exit 2,") != std::string::npos);
+    CHECK(csv.find("\n2,fl,simulate,0,ok,") != std::string::npos);
+    CHECK(fs::exists(s.dir / "out" / "pd" / "metrics.json"));
+    CHECK_FALSE(fs::exists(s.dir / "out" / "missing"));
+    CHECK(gts::test::slurp(s.dir / "out" / "logs" / "missing.log").find("nope.yaml") !=
+          std::string::npos);
+  }
+  // The same job alone gives the same trajectory (the batch adds nothing to a job).
+  const auto one = run_cli(
+      "simulate embedded:paper_pd_step --no-plots --set simulation.t_final=1 --out alone", s);
+  REQUIRE(one.rc == 0);
+  CHECK(gts::test::slurp(s.dir / "alone" / "trajectory.csv") ==
+        gts::test::slurp(s.dir / "out" / "pd" / "trajectory.csv"));
+  // A bad manifest: exit 2, the message names the key, nothing created.
+  s.write("bad.yaml", "jobs: [{name: a, command: simulate, args: [x]}]\nworkers: 2\n");
+  const auto bad = run_cli("batch bad.yaml --out bad_out", s);
+  CHECK(bad.rc == 2);
+  CHECK(bad.err.find("bad.yaml") != std::string::npos);
+  CHECK(bad.err.find("workers") != std::string::npos);
+  CHECK_FALSE(fs::exists(s.dir / "bad_out"));
+  const auto w = run_cli("batch m.yaml --workers -1 --out w", s);
+  CHECK(w.rc == 2);
+  CHECK(w.err.find("--workers -1") != std::string::npos);
+  CHECK_FALSE(fs::exists(s.dir / "w"));
+}
