@@ -151,7 +151,7 @@ add_custom_command(
 # its identify-problem parser identify:: ones, so io sits above tune and identify.)
 gts_layer(gts_io
   SOURCES
-    src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
+    src/io/batch_manifest.cpp src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
     src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
     src/io/problem.cpp src/io/problem_keys.cpp src/io/report.cpp src/io/sensor.cpp
@@ -177,13 +177,26 @@ add_library(gts::gts ALIAS gts)
 
 # --- command line -----------------------------------------------------------------------
 add_executable(gts_cli
-  src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp src/cli/cmd_simulate.cpp
-  src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp src/cli/main.cpp
-  src/cli/progress.cpp)
+  src/cli/cmd_batch.cpp src/cli/cmd_identify.cpp src/cli/cmd_reproduce.cpp
+  src/cli/cmd_simulate.cpp src/cli/cmd_tune.cpp src/cli/cmd_verify.cpp src/cli/interrupt.cpp
+  src/cli/job_runner.cpp src/cli/main.cpp src/cli/progress.cpp)
 set_target_properties(gts_cli PROPERTIES OUTPUT_NAME gts)
 target_compile_definitions(gts_cli PRIVATE GTS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(gts_cli PRIVATE gts_model gts_analysis gts_tune gts_identify gts_io
-                                      gts_report CLI11::CLI11)
+                                      gts_report CLI11::CLI11 nlohmann_json::nlohmann_json)
+# MPI ranks for `mpirun -np N gts batch` (Open MPI from Debian, scripts/install-deps.sh);
+# without it gts batch runs as one rank (--workers) and says so when started by mpirun.
+option(GTS_MPI "MPI ranks for gts batch, when CMake finds MPI" ON)
+if(GTS_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API from C++ (no deprecated C++ bindings)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  target_sources(gts_cli PRIVATE src/cli/batch_ranks_mpi.cpp)
+  target_link_libraries(gts_cli PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(gts_cli PRIVATE src/cli/batch_ranks_serial.cpp)
+endif()
 
 include(cmake/gts_install.cmake)
 
@@ -197,7 +210,8 @@ if(BUILD_TESTING)
   # (src/cli/interrupt.cpp too: its signal handling is tested in-process, in a child; and
   # src/cli/progress.cpp: its throttling gap.)
   add_executable(gts_tests tests/main.cpp src/cli/interrupt.cpp src/cli/progress.cpp
-    tests/test_bad_input_catalogue.cpp tests/test_bounds.cpp tests/test_cli_output.cpp
+    tests/test_bad_input_catalogue.cpp tests/test_batch.cpp tests/test_bounds.cpp
+    tests/test_cli_output.cpp
     tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
     tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp
@@ -229,6 +243,17 @@ if(BUILD_TESTING)
   add_test(NAME workflow_log_identify_tune_verify
            COMMAND ${CMAKE_COMMAND} -E env GTS=$<TARGET_FILE:gts_cli> QUICK=1
                    bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/workflow/run.sh ${CMAKE_CURRENT_BINARY_DIR}/workflow_example)
+  # gts batch on a fleet of eight worn axes: serial against --workers 2, and under
+  # `mpirun -np 2` when the build has MPI (tests/batch/fleet.sh).
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME batch_fleet_mpi
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/batch/fleet.sh $<TARGET_FILE:gts_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/batch_fleet_mpi 1)
+  else()
+    add_test(NAME batch_fleet
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/batch/fleet.sh $<TARGET_FILE:gts_cli>
+                     ${CMAKE_CURRENT_BINARY_DIR}/batch_fleet 0)
+  endif()
   # The README's tutorial (a drive's export in ms, A and counts → log.csv → gts identify),
   # checked against the stand-in drive's truth.
   add_test(NAME tutorial_own_drive_log
