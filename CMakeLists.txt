@@ -121,10 +121,14 @@ gts_layer(gts_identify
 # GCC's default inlining limits leave Eigen's unrolled 12-wide Jet assignments as calls (a
 # third of the fit's samples); raised for these two files only, the 20 s paper identify takes
 # 0.56 s of CPU instead of 0.92 s with bit-identical estimates (issue 15, goal 4).
+# (The templates are instantiated again in every file that uses them and the linker keeps one
+# copy: bench_identify.cpp, which instantiates them too, gets the same options below.)
+set(GTS_JET_INLINE_OPTIONS "")
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(src/identify/multiple_shooting.cpp src/identify/identify.cpp
-    PROPERTIES COMPILE_OPTIONS
+  set(GTS_JET_INLINE_OPTIONS
       "--param=max-inline-insns-single=2000;--param=inline-unit-growth=400;--param=large-function-growth=800")
+  set_source_files_properties(src/identify/multiple_shooting.cpp src/identify/identify.cpp
+    PROPERTIES COMPILE_OPTIONS "${GTS_JET_INLINE_OPTIONS}")
 endif()
 
 # --- embedded default problems (problems/*.yaml compiled into the binary) ------------
@@ -290,4 +294,6 @@ if(BUILD_BENCHMARKS)
     add_executable(${name} benches/${name}.cpp)
     target_link_libraries(${name} PRIVATE gts::gts benchmark::benchmark)
   endforeach()
+  set_source_files_properties(benches/bench_identify.cpp
+    PROPERTIES COMPILE_OPTIONS "${GTS_JET_INLINE_OPTIONS}")
 endif()

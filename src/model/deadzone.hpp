@@ -54,11 +54,16 @@ namespace detail {
 // |x| term), so a dual number (ceres::Jet) gets the right derivative S(x) everywhere,
 // including x = 0 where d|x|/dx has no meaning: x/ϱ + ln(1+e^{-x})/ϱ for x > 0,
 // ln(1+e^{x})/ϱ for x ≤ 0.
+// Past |x| = 746 the exponential is 0 in double (e^{-745.2} is half the least subnormal) and
+// log1p(0) = 0, so it is not taken: the same numbers (for Jets, up to the sign of a zero),
+// without libm's slow underflow path (a tenth of a stiff-gear fit's samples at large ϱ).
 template <class T>
 T softplus_over_rho(const T& x, const T& lin_over_rho, const T& rho) {
   using std::exp;
   using std::log1p;
-  if (x > T(0.0)) return lin_over_rho + log1p(exp(-x)) / rho;
+  constexpr double kExpIsZero = 746.0;
+  if (x > T(0.0)) return x > T(kExpIsZero) ? lin_over_rho : lin_over_rho + log1p(exp(-x)) / rho;
+  if (x < T(-kExpIsZero)) return T(0.0);
   return log1p(exp(x)) / rho;
 }
 template <class T>
