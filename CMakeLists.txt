@@ -224,6 +224,7 @@ if(BUILD_TESTING)
     tests/test_identify_drive_params.cpp
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
+    tests/test_identify_segment_cost.cpp
     tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
     tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_local_derivatives.cpp
     tests/test_metrics.cpp

@@ -5,7 +5,9 @@
 //  * Jacobian/AutoDiff vs Jacobian/NumericDiff: one evaluation of the full multiple-shooting
 //    Jacobian (all segments, 444 blocks of 45 samples) with ceres::Jet (the method) and, as
 //    the peer, with central differences of the same residual functor
-//    (ceres::NumericDiffCostFunction); Residuals: the residuals alone (the floor);
+//    (ceres::NumericDiffCostFunction); Jacobian/AutoDiffContinued: the fit's own cost
+//    (identify/segment_cost_function.hpp: Jets over x_s and θ, the continuity rows'
+//    derivative in x_{s+1} written out); Residuals: the residuals alone (the floor);
 //  * LocalDerivatives/even vs LocalDerivatives/jittered: the equation-error start's local
 //    quadratic fits (identify/signal_estimates.hpp) of one 20 s log at the six window sizes
 //    it tries (5 … 160 samples): on the evenly spaced log by Savitzky–Golay weights, on the
@@ -20,6 +22,7 @@
 
 #include "identify/identify.hpp"
 #include "identify/multiple_shooting.hpp"
+#include "identify/segment_cost_function.hpp"
 #include "identify/signal_estimates.hpp"
 #include "io/experiment_log.hpp"
 #include "io/sensor.hpp"
@@ -106,7 +109,10 @@ struct JacobianProblem {
   std::unique_ptr<ceres::Problem> problem;
   std::vector<double*> blocks;
 
-  explicit JacobianProblem(bool numeric) {
+  // mode: 0 AutoDiffCostFunction<SegmentCost> (Jets over x_s, x_{s+1}, θ), 1 central
+  // differences, 2 ContinuedSegmentCost (what the fit uses: Jets over x_s and θ).
+  explicit JacobianProblem(int mode) {
+    const bool numeric = mode == 1;
     const Fixture& fx = fixture();
     const PlantParams truth;
     ctx.fixed = truth;
@@ -136,7 +142,10 @@ struct JacobianProblem {
       ceres::CostFunction* c;
       if (segs[s].has_next) {
         auto* f = new SegmentCost{&ctx, segs[s]};
-        if (numeric)
+        if (mode == 2) {
+          delete f;
+          c = new ContinuedSegmentCost<4>(&ctx, segs[s]);
+        } else if (numeric)
           c = new ceres::NumericDiffCostFunction<SegmentCost, ceres::CENTRAL, ceres::DYNAMIC, 4, 4,
                                                  4>(f, ceres::TAKE_OWNERSHIP,
                                                     segs[s].num_residuals());
@@ -170,20 +179,21 @@ struct JacobianProblem {
   }
 };
 
-void BM_Jacobian(benchmark::State& st, bool numeric) {
-  JacobianProblem p(numeric);
+void BM_Jacobian(benchmark::State& st, int mode) {
+  JacobianProblem p(mode);
   for (auto _ : st) p.evaluate(true);
   st.counters["jacobians_per_s"] =
       benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
 void BM_Residuals(benchmark::State& st) {
-  JacobianProblem p(false);
+  JacobianProblem p(2);
   for (auto _ : st) p.evaluate(false);
   st.counters["evaluations_per_s"] =
       benchmark::Counter(double(st.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_Jacobian, AutoDiff, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Jacobian, NumericDiff, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Jacobian, AutoDiff, 0)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Jacobian, NumericDiff, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Jacobian, AutoDiffContinued, 2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Residuals)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -2,15 +2,15 @@
 
 #include <cmath>
 
+#include "identify/segment_cost_function.hpp"
+
 namespace gts {
 
 namespace {
 
 template <int P>
 ceres::CostFunction* make_cost(const SegmentContext* ctx, const SegmentSpec& s) {
-  if (s.has_next)
-    return new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, 4, 4, P>(
-        new SegmentCost{ctx, s}, s.num_residuals());
+  if (s.has_next) return new ContinuedSegmentCost<P>(ctx, s);
   return new ceres::AutoDiffCostFunction<LastSegmentCost, ceres::DYNAMIC, 4, P>(
       new LastSegmentCost{ctx, s}, s.num_residuals());
 }
