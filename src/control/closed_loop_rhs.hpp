@@ -9,6 +9,7 @@
 #include "control/controller.hpp"
 #include "control/fl_law.hpp"
 #include "control/pd.hpp"
+#include "model/inline.hpp"
 #include "model/plant.hpp"
 #include "model/scalar.hpp"
 
@@ -38,17 +39,19 @@ ControllerParamsT<T> controller_params(const ControllerSpec& s) {
   return c;
 }
 
-// Commanded torque of the controller (before saturation).
+// Commanded torque of the controller (before saturation); `f`: the FL law's invariants for
+// p and c.rho (fl_constants; unused by the other laws).
 template <class T, class P>
-T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
-                    const ControllerSpec& spec, const ControllerParamsT<T>& c, bool* singular) {
+GTS_ALWAYS_INLINE T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
+                                      const ControllerSpec& spec, const ControllerParamsT<T>& c,
+                                      const FlConstants<T>& f, bool* singular) {
   const PlantState<T> x = X.template head<4>();
   switch (spec.type) {
     case ControllerType::fl:
     case ControllerType::fl_printed:
-      return fl_torque(x, r, p, c.rho, c.k, c.k_g,
+      return fl_torque(x, r, p, f, c.k, c.k_g,
                        spec.type == ControllerType::fl ? FlVariant::derived : FlVariant::printed,
-                       spec.iota_min, singular);
+                       singular);
     case ControllerType::pd:
       return c.kp * (r - x[0]) - c.kd * x[1];
     case ControllerType::pd_observer:
@@ -59,8 +62,18 @@ T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
   return T(0.0);
 }
 
+// The same, the invariants formed on the spot (callers that evaluate the law once).
+template <class T, class P>
+GTS_ALWAYS_INLINE T controller_torque(const LoopState<T>& X, const T& r, const PlantParamsT<P>& p,
+                                      const ControllerSpec& spec, const ControllerParamsT<T>& c,
+                                      bool* singular) {
+  return controller_torque(
+      X, r, p, spec, c, spec.is_fl() ? fl_constants<T>(p, c.rho, spec.iota_min) : FlConstants<T>{},
+      singular);
+}
+
 template <class T>
-T saturate(const T& tau, double limit) {
+GTS_ALWAYS_INLINE T saturate(const T& tau, double limit) {
   if (tau > T(limit)) return T(limit);
   if (tau < T(-limit)) return T(-limit);
   return tau;
@@ -68,8 +81,9 @@ T saturate(const T& tau, double limit) {
 
 // Closed-loop derivative for applied torque `tau` and transmission torque D.
 template <class T, class P>
-LoopState<T> closed_loop_rhs_given(const LoopState<T>& X, const T& tau, const T& D,
-                                   const PlantParamsT<P>& p, const ControllerSpec& spec) {
+GTS_ALWAYS_INLINE LoopState<T> closed_loop_rhs_given(const LoopState<T>& X, const T& tau,
+                                                     const T& D, const PlantParamsT<P>& p,
+                                                     const ControllerSpec& spec) {
   LoopState<T> dX;
   const PlantState<T> x = X.template head<4>();
   dX.template head<4>() = plant_rhs_given_torque(x, tau, D, p);

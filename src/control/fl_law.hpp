@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/inline.hpp"
 #include "model/plant.hpp"
 #include "model/scalar.hpp"
 
@@ -31,34 +32,58 @@ struct FlCoordinates {
   T theta_dot, Ts, iota, lambda;
 };
 
-// The coordinate change (15) (and the quantities the law needs).
+// Invariants of the law for one plant and ϱ (T_s's SoftDegree, 1/J_l, the singularity bound
+// iota_min·min(k_l, k_r)): computed once per run by ClosedLoop instead of at every right-hand
+// side. The law forms the same operations from them, so the numbers are the same (double and
+// ceres::Jet alike).
+template <class T>
+struct FlConstants {
+  SoftDegree<T> sd;
+  T inv_Jl;
+  double iota_min_abs = 0.0;
+};
+
 template <class T, class P, class R>
-FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p, const R& rho) {
+FlConstants<T> fl_constants(const PlantParamsT<P>& p, const R& rho, double iota_min_rel) {
+  FlConstants<T> f;
+  f.sd = soft_degree<T>(p, rho);
+  f.inv_Jl = T(1.0) / p.J_l;
+  f.iota_min_abs = iota_min_rel * std::min(value_of(p.k_l), value_of(p.k_r));
+  return f;
+}
+
+// The coordinate change (15) (and the quantities the law needs).
+template <class T, class P>
+GTS_ALWAYS_INLINE FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p,
+                                                  const FlConstants<T>& f) {
   FlCoordinates<T> c;
   const T theta = x[2] - p.N0 * x[0];
   c.theta_dot = x[3] - p.N0 * x[1];
-  const SmoothDeadzone<T> sd = smooth_deadzone(theta, p, rho);
+  const SmoothDeadzone<T> sd = smooth_deadzone(theta, p, f.sd);
   c.Ts = sd.Ts;
   c.iota = sd.iota;
   c.lambda = sd.lambda;
   c.z[0] = x[0];
   c.z[1] = x[1];
-  const T inv_Jl = T(1.0) / p.J_l;
-  c.z[2] = (p.N0 * c.Ts - p.c_l * x[1]) * inv_Jl;
-  c.z[3] = (p.N0 * c.iota * c.theta_dot - p.c_l * c.z[2]) * inv_Jl;
+  c.z[2] = (p.N0 * c.Ts - p.c_l * x[1]) * f.inv_Jl;
+  c.z[3] = (p.N0 * c.iota * c.theta_dot - p.c_l * c.z[2]) * f.inv_Jl;
   return c;
 }
 
-// Torque of the FL law for the virtual input u. `singular` is set when N0 ι is below
-// `iota_min` (relative to min(k_l,k_r)) or the result is not finite: the law cannot be
-// evaluated and the caller must report Status::controller_singular.
+template <class T, class P, class R>
+GTS_ALWAYS_INLINE FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const PlantParamsT<P>& p,
+                                                  const R& rho) {
+  return fl_coordinates(x, p, fl_constants<T>(p, rho, 0.0));
+}
+
+namespace detail {
+// The law (17) for the virtual input u, with the singularity bound iota_min_abs on ι.
 template <class T, class P>
-T fl_torque_from_u(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u,
-                   const PlantParamsT<P>& p, FlVariant variant, double iota_min_rel,
-                   bool* singular) {
-  const double kmin = std::min(value_of(p.k_l), value_of(p.k_r));
+GTS_ALWAYS_INLINE T fl_torque_given(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u,
+                                    const PlantParamsT<P>& p, FlVariant variant,
+                                    double iota_min_abs, bool* singular) {
   const T N0i = p.N0 * c.iota;
-  if (!(value_of(c.iota) > iota_min_rel * kmin)) {
+  if (!(value_of(c.iota) > iota_min_abs)) {
     if (singular) *singular = true;
     return T(0.0);
   }
@@ -76,15 +101,34 @@ T fl_torque_from_u(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u
   if (singular && !std::isfinite(value_of(tau))) *singular = true;
   return tau;
 }
+}  // namespace detail
 
-// (21) u = -kᵀz + k_g r and the law (derived or printed).
-template <class T, class P, class R>
-T fl_torque(const PlantState<T>& x, const T& r, const PlantParamsT<P>& p, const R& rho,
-            const Eigen::Matrix<T, 4, 1>& k, const T& k_g, FlVariant variant, double iota_min_rel,
-            bool* singular) {
-  const FlCoordinates<T> c = fl_coordinates(x, p, rho);
+// Torque of the FL law for the virtual input u. `singular` is set when N0 ι is below
+// `iota_min` (relative to min(k_l,k_r)) or the result is not finite: the law cannot be
+// evaluated and the caller must report Status::controller_singular.
+template <class T, class P>
+GTS_ALWAYS_INLINE T fl_torque_from_u(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u,
+                                     const PlantParamsT<P>& p, FlVariant variant,
+                                     double iota_min_rel, bool* singular) {
+  const double kmin = std::min(value_of(p.k_l), value_of(p.k_r));
+  return detail::fl_torque_given(c, x, u, p, variant, iota_min_rel * kmin, singular);
+}
+
+// (21) u = -kᵀz + k_g r and the law (derived or printed), from the law's invariants.
+template <class T, class P>
+GTS_ALWAYS_INLINE T fl_torque(const PlantState<T>& x, const T& r, const PlantParamsT<P>& p,
+                              const FlConstants<T>& f, const Eigen::Matrix<T, 4, 1>& k,
+                              const T& k_g, FlVariant variant, bool* singular) {
+  const FlCoordinates<T> c = fl_coordinates(x, p, f);
   const T u = -k.dot(c.z) + k_g * r;
-  return fl_torque_from_u(c, x, u, p, variant, iota_min_rel, singular);
+  return detail::fl_torque_given(c, x, u, p, variant, f.iota_min_abs, singular);
+}
+
+template <class T, class P, class R>
+GTS_ALWAYS_INLINE T fl_torque(const PlantState<T>& x, const T& r, const PlantParamsT<P>& p,
+                              const R& rho, const Eigen::Matrix<T, 4, 1>& k, const T& k_g,
+                              FlVariant variant, double iota_min_rel, bool* singular) {
+  return fl_torque(x, r, p, fl_constants<T>(p, rho, iota_min_rel), k, k_g, variant, singular);
 }
 
 }  // namespace gts

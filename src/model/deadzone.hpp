@@ -12,6 +12,7 @@
 // so no NaN or inf arises for any finite θ and ϱ in [1e-3, 1e8].
 #include <cmath>
 
+#include "model/inline.hpp"
 #include "model/plant_params.hpp"
 
 namespace gts {
@@ -37,7 +38,7 @@ T dead_hard(const T& theta, const PlantParamsT<P>& p) {
 
 // The linear piece `mode` of (2), extended to every θ (mode-locked right-hand sides).
 template <class T, class P>
-T dead_piece(const T& theta, const PlantParamsT<P>& p, Contact mode) {
+GTS_ALWAYS_INLINE T dead_piece(const T& theta, const PlantParamsT<P>& p, Contact mode) {
   switch (mode) {
     case Contact::right:
       return p.k_r * (theta - p.alpha_r);
@@ -88,7 +89,7 @@ T log_cosh(const T& x) {
 
 // Smooth asymmetric deadzone T_s (3).
 template <class T, class P, class R>
-T dead_smooth(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
+GTS_ALWAYS_INLINE T dead_smooth(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
   const T rho(rho_in);
   const T dr = theta - p.alpha_r;     // θ - α_r
   const T dl = -(theta + p.alpha_l);  // -(θ + α_l)
@@ -124,27 +125,52 @@ struct SmoothDeadzone {
   T Ts, iota, lambda;
 };
 
+// The invariants of T_s, ι and λ for one plant and ϱ: ϱ, 1/ϱ, ϱk_r, ϱk_l, ϱk_r², ϱk_l². Callers
+// that evaluate the law at every right-hand side compute them once (sim/closed_loop.hpp);
+// smooth_deadzone forms the same products in the same order, so the numbers do not change.
+template <class T>
+struct SoftDegree {
+  T rho, inv_rho, rho_kr, rho_kl, rho_kr2, rho_kl2;
+};
+
 template <class T, class P, class R>
-SmoothDeadzone<T> smooth_deadzone(const T& theta, const PlantParamsT<P>& p, const R& rho_in) {
+SoftDegree<T> soft_degree(const PlantParamsT<P>& p, const R& rho_in) {
+  SoftDegree<T> s;
+  s.rho = T(rho_in);
+  s.inv_rho = T(1.0) / s.rho;
+  s.rho_kr = s.rho * p.k_r;
+  s.rho_kl = s.rho * p.k_l;
+  s.rho_kr2 = s.rho_kr * p.k_r;
+  s.rho_kl2 = s.rho_kl * p.k_l;
+  return s;
+}
+
+template <class T, class P>
+GTS_ALWAYS_INLINE SmoothDeadzone<T> smooth_deadzone(const T& theta, const PlantParamsT<P>& p,
+                                                    const SoftDegree<T>& sd) {
   using std::exp;
   using std::log1p;
-  const T rho(rho_in);
   const T dr = theta - p.alpha_r;     // θ - α_r
   const T dl = -(theta + p.alpha_l);  // -(θ + α_l)
-  const T a = rho * p.k_r * dr;
-  const T b = rho * p.k_l * dl;
+  const T a = sd.rho_kr * dr;
+  const T b = sd.rho_kl * dl;
   const bool a_pos = a > T(0.0), b_pos = b > T(0.0);
   const T ea = a_pos ? exp(-a) : exp(a);
   const T eb = b_pos ? exp(-b) : exp(b);
   const T one(1.0);
   const T ia = one / (one + ea), ib = one / (one + eb);
   SmoothDeadzone<T> s;
-  const T inv_rho = one / rho;
-  const T spa = log1p(ea) * inv_rho, spb = log1p(eb) * inv_rho;
+  const T spa = log1p(ea) * sd.inv_rho, spb = log1p(eb) * sd.inv_rho;
   s.Ts = (a_pos ? p.k_r * dr + spa : spa) - (b_pos ? p.k_l * dl + spb : spb);
   s.iota = p.k_r * (a_pos ? ia : ea * ia) + p.k_l * (b_pos ? ib : eb * ib);
-  s.lambda = rho * p.k_r * p.k_r * ea * ia * ia - rho * p.k_l * p.k_l * eb * ib * ib;
+  s.lambda = sd.rho_kr2 * ea * ia * ia - sd.rho_kl2 * eb * ib * ib;
   return s;
+}
+
+template <class T, class P, class R>
+GTS_ALWAYS_INLINE SmoothDeadzone<T> smooth_deadzone(const T& theta, const PlantParamsT<P>& p,
+                                                    const R& rho) {
+  return smooth_deadzone(theta, p, soft_degree<T>(p, rho));
 }
 
 // Softening error η = Dead - T_s (6).

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "model/deadzone.hpp"
+#include "model/inline.hpp"
 
 namespace gts {
 
@@ -28,8 +29,8 @@ T relative_displacement(const PlantState<T>& x, const T& N0) {
 
 // Right-hand side of (14) for a given transmission torque D.
 template <class T, class P>
-PlantState<T> plant_rhs_given_torque(const PlantState<T>& x, const T& tau, const T& D,
-                                     const PlantParamsT<P>& p) {
+GTS_ALWAYS_INLINE PlantState<T> plant_rhs_given_torque(const PlantState<T>& x, const T& tau,
+                                                       const T& D, const PlantParamsT<P>& p) {
   PlantState<T> dx;
   dx[0] = x[1];
   dx[1] = (p.N0 * D - p.c_l * x[1]) / p.J_l;

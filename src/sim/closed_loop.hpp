@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "control/closed_loop_rhs.hpp"
+#include "model/inline.hpp"
 #include "sim/reference.hpp"
 
 namespace gts {
@@ -32,7 +33,9 @@ class ClosedLoop {
         pm_(pm),
         spec_(spec),
         ref_(ref),
-        c_(controller_params<double>(spec)) {}
+        c_(controller_params<double>(spec)),
+        fl_(spec.is_fl() ? fl_constants<double>(law_p, c_.rho, spec.iota_min)
+                         : FlConstants<double>{}) {}
 
   int initial_mode(const State& x) const {
     return int(contact_of(theta(x), p_.alpha_l, p_.alpha_r));
@@ -54,8 +57,8 @@ class ClosedLoop {
   // that ends on a jump never sees the new level.
   double reference(double t) const { return t >= seg_end_ ? ref_.left_limit(t) : ref_(t); }
 
-  double commanded_torque(double t, const State& x, bool* singular) const {
-    return controller_torque(x, reference(t), law_p_, spec_, c_, singular);
+  GTS_ALWAYS_INLINE double commanded_torque(double t, const State& x, bool* singular) const {
+    return controller_torque(x, reference(t), law_p_, spec_, c_, fl_, singular);
   }
   // Applied torque: held sample (ZOH) or live law, saturated.
   double torque(double t, const State& x) const {
@@ -64,7 +67,7 @@ class ClosedLoop {
     return saturate(commanded_torque(t, x, &sing), spec_.torque_limit);
   }
 
-  void rhs(double t, const State& x, int mode, State& dx) {
+  GTS_ALWAYS_INLINE void rhs(double t, const State& x, int mode, State& dx) {
     double tau;
     if (sampled()) {
       tau = held_tau_;
@@ -100,8 +103,8 @@ class ClosedLoop {
       const double k = std::round(t / Ts);
       if (std::abs(t - k * Ts) <= 1e-9 * Ts || t == 0.0) {
         bool sing = false;
-        held_tau_ =
-            saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, &sing), spec_.torque_limit);
+        held_tau_ = saturate(controller_torque(x, ref_(t), law_p_, spec_, c_, fl_, &sing),
+                             spec_.torque_limit);
         if (sing) failure_ = Status::controller_singular;
       }
     }
@@ -121,6 +124,7 @@ class ClosedLoop {
   ControllerSpec spec_;
   Reference ref_;
   ControllerParamsT<double> c_;
+  FlConstants<double> fl_;  // the law's invariants (once per run, not per right-hand side)
   double held_tau_ = 0.0;
   double last_tau_ = 0.0;
   double seg_end_ = std::numeric_limits<double>::infinity();

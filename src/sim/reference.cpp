@@ -29,7 +29,7 @@ const char* to_string(Reference::Type t) {
   return "?";
 }
 
-double Reference::operator()(double t) const {
+double Reference::evaluate(double t) const {
   switch (type) {
     case Type::step:
       return t < time ? initial : value;
@@ -55,7 +55,7 @@ double Reference::operator()(double t) const {
   return 0.0;
 }
 
-double Reference::left_limit(double t) const {
+double Reference::evaluate_left_limit(double t) const {
   switch (type) {
     case Type::step:
       return t <= time ? initial : value;

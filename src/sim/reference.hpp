@@ -26,13 +26,21 @@ struct Reference {
   std::vector<double> pwl_t, pwl_r;
   std::string source;  // file the pwl came from (for messages)
 
-  double operator()(double t) const;
+  // The step inline (the closed loop's right-hand side asks at every stage), the rest in
+  // reference.cpp.
+  double operator()(double t) const {
+    return type == Type::step ? (t < time ? initial : value) : evaluate(t);
+  }
   // Left limit r(t⁻): differs from r(t) only at a jump (step, square-wave edges).
-  double left_limit(double t) const;
+  double left_limit(double t) const {
+    return type == Type::step ? (t <= time ? initial : value) : evaluate_left_limit(t);
+  }
   // First time > t at which r or its derivative jumps (integrators stop there), or +inf.
   double next_breakpoint(double t) const;
   // True when r is constant for all t ≥ t0 (step metrics are defined then).
   bool constant_after(double t0) const;
+  double evaluate(double t) const;             // r(t), any type
+  double evaluate_left_limit(double t) const;  // r(t⁻), any type
   // Throws InputError naming `where` for non-finite or non-physical settings.
   void validate(const std::string& where) const;
 };
