@@ -9,7 +9,8 @@
 //    outside, null when still outside at t_final); peak_deviation = max |y - r_f|.
 //  - iae = ∫|r - y| dt (trapezoid on the output grid, r(t_i⁻) at each interval's end:
 //    exact at reference edges on the grid, whichever side the row records).
-//  - torque_peak = max |τ| over output samples and every accepted step end.
+//  - torque_peak = max |τ| over output samples, every accepted step end and (DOPRI5) the
+//    extremum of τ inside each step on its dense output (sim/torque_peak.hpp): grid-free.
 //  - contact_switches = number of gap→flank transitions (gear impacts) whose relative
 //    speed θ̇ points into the flank (θ̇ > 0 onto the right flank, < 0 onto the left) with
 //    |θ̇| > impact_speed_tol; impact_speed_max = max |θ̇| at those impacts. Transitions

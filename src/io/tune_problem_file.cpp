@@ -159,9 +159,10 @@ const std::vector<TuneKey>& tune_keys() {
       {"solver.local_starts", "1", "-",
        "NLopt: local runs, each from one of the best distinct points of the global stage and "
        "screening"},
-      {"solver.eval_output_dt", "0 (simulation.output_dt)", "s",
+      {"solver.eval_output_dt", "0 (none, or simulation.output_dt for iae, overshoot, tail_motion)",
+       "s",
        "output grid of the DOPRI5 evaluations while tuning; the window, settling and rest metrics "
-       "are exact on the dense output, the torque peak is taken at every step end and sample"},
+       "and the torque peak are exact on the dense output and need none"},
       {"pareto", "disabled", "", "ε-constraint sweep on the torque peak"},
       {"pareto.enabled", "false", "",
        "run the ε-constraint sweep on the torque peak (also: --pareto)"},

@@ -9,6 +9,7 @@
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
 #include "sim/rk4.hpp"
+#include "sim/torque_peak.hpp"
 
 namespace gts {
 
@@ -22,11 +23,25 @@ LoopState<double> initial_loop_state(const SimulationProblem& pb) {
 
 namespace {
 
-// Records the output grid, step-end torque peaks and contact events.
+// Records the output grid, the torque peak and contact events. The torque peak is max |τ|
+// over the samples, every step end and, inside each step, the extremum of τ on the step's
+// dense output (sim/torque_peak.hpp): it does not depend on the output grid. (A sampled law
+// holds τ between step ends: there the step ends and samples hold every value.)
 struct Recorder {
   const ClosedLoop& loop;
   Trajectory& tr;
-  ClosedLoop::State mid{};  // the dense output at a step's midpoint (scratch, no allocation)
+  ClosedLoop::State mid{};                // the dense output inside a step (scratch, no allocation)
+  Dopri5Dense<ClosedLoop::State> last{};  // the latest accepted step's dense output
+  double last_s_end = 1.0;
+  double tau_start = 0.0, tau_mid = 0.0;  // τ at that step's start and midpoint
+  // max |τ| over step ends, midpoints and located extrema only (not the samples): the bar a
+  // step's parabola must come near to be refined, the same whatever the output grid.
+  double step_peak = 0.0;
+  bool first = true;
+  void peak(double tau) {
+    step_peak = std::max(step_peak, std::abs(tau));
+    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, step_peak);
+  }
   void sample(double t, const ClosedLoop::State& x, int) {
     tr.t.push_back(t);
     tr.ref.push_back(loop.reference(t));
@@ -34,18 +49,34 @@ struct Recorder {
     tr.tau.push_back(tau);
     tr.x.push_back(x);
     tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(tau));
-  }
-  void step(double, const ClosedLoop::State&, int) {
-    tr.torque_peak_all_steps = std::max(tr.torque_peak_all_steps, std::abs(loop.last_torque()));
+    if (first) tau_start = tau;  // τ(0): the first step's start
+    first = false;
   }
   void dense(const Dopri5Dense<ClosedLoop::State>& d, double s_end) {
     tr.y_segments.push_back(
         LoadSegment::from_dopri5(d.t0, d.h, s_end, d.r1[0], d.r2[0], d.r3[0], d.r4[0], d.r5[0]));
-    // The torque at the step's midpoint too: the peak between step ends then depends little
-    // on the output grid (a tune's coarse grid and gts simulate's 1 ms grid agree).
+    last = d;
+    last_s_end = s_end;
     d.eval(0.5 * s_end, mid);
-    tr.torque_peak_all_steps =
-        std::max(tr.torque_peak_all_steps, std::abs(loop.torque(d.t0 + 0.5 * s_end * d.h, mid)));
+    tau_mid = loop.torque(d.t0 + 0.5 * s_end * d.h, mid);
+    peak(tau_mid);
+  }
+  // The step's end: τ there is the latest right-hand side's (no second law evaluation).
+  void step(double, const ClosedLoop::State&, int) {
+    const double tau_end = loop.last_torque();
+    peak(tau_end);
+    if (!loop.sampled()) {
+      // Refined when the parabola comes within 1 % of the steps' peak (its own error is far
+      // smaller on an accurate step).
+      const double p =
+          step_torque_peak(tau_start, tau_mid, tau_end, 0.99 * step_peak, [&](double u) {
+            const double s = u * last_s_end;
+            last.eval(s, mid);
+            return loop.torque(last.t0 + s * last.h, mid);
+          });
+      peak(p);
+    }
+    tau_start = tau_end;
   }
   void event(double t, const ClosedLoop::State& x, int, int from, int to) {
     const auto& p = loop.params();

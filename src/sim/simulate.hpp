@@ -51,7 +51,8 @@ struct ContactEvent {
 //    to the end, r(t_final⁻) and the torque held on [t_{N-1}, t_final) (a sample instant or
 //    an edge falling on t_final is not taken).
 // torque_peak_all_steps (and the torque_peak metric) is the max of |tau| over these
-// samples, the integrator's step ends and (DOPRI5) step midpoints, with the same convention.
+// samples, the integrator's step ends and (DOPRI5) the extremum of τ inside each step on its
+// dense output (sim/torque_peak.hpp), with the same convention: it does not depend on the grid.
 struct Trajectory {
   std::vector<double> t, ref, tau;  // samples on the output grid
   std::vector<LoopState<double>> x;
@@ -60,7 +61,7 @@ struct Trajectory {
   // finite-time metrics (window errors, settling, time to rest) need no output grid.
   std::vector<LoadSegment> y_segments;
   bool has_observer = false;
-  double torque_peak_all_steps = 0.0;  // max |τ| over samples, step ends and midpoints
+  double torque_peak_all_steps = 0.0;  // max |τ| over samples, step ends, in-step extrema
   double theta(size_t i, double N0) const { return x[i][2] - N0 * x[i][0]; }
 };
 

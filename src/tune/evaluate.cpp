@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "analysis/contact_stability.hpp"
 #include "analysis/finite_time_metrics.hpp"
@@ -68,14 +69,12 @@ double decay_limit(const TuneProblem& p) {
 }
 
 ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, const Design& d,
-                                     const ControllerParamsT<double>& cp, Status& status,
-                                     std::string& message) {
+                                     const ControllerParamsT<double>& cp, EvaluationGrid grid,
+                                     Status& status, std::string& message) {
   ScenarioEvaluation se;
   se.name = s.name;
   SimulationProblem pb = scenario_problem(p, s, d);
-  if (p.solver.eval_output_dt > 0)
-    pb.integrator.output_dt =
-        std::max(pb.integrator.output_dt, std::min(p.solver.eval_output_dt, p.t_final));
+  if (grid == EvaluationGrid::solver) pb.integrator.output_dt = solver_output_dt(p);
   const SimulationResult res = simulate(pb);
   MetricsOptions mo;
   mo.settling_band = p.settling_band;
@@ -92,13 +91,23 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
   const double ts = settling_limit(p);
   const Trajectory& tr = res.traj;
   const auto& segs = tr.y_segments;
-  se.settle_excess = window_error(segs, p.reference, ts, p.t_final).value_or(0.0) - p.settling_band;
-  // Finite-time accuracy (analysis/finite_time_metrics.hpp).
-  se.window_error = window_error(segs, p.reference, w[0], w[1]).value_or(kInf);
+  // Finite-time accuracy (analysis/finite_time_metrics.hpp). A complete run's metrics hold the
+  // window and the time to rest already, from the same calls on the same polynomials (r_f = r,
+  // the window's end t_final on the run): taken from there, not computed again.
+  const bool complete = res.stats.status == Status::ok && !segs.empty();
+  const std::optional<double> win = complete && se.metrics.window_error.size() == 1
+                                        ? std::optional<double>(se.metrics.window_error[0].value)
+                                        : window_error(segs, p.reference, w[0], w[1]);
+  const bool same_window = ts == w[0] && p.t_final == w[1];
+  se.settle_excess =
+      (same_window ? win : window_error(segs, p.reference, ts, p.t_final)).value_or(0.0) -
+      p.settling_band;
+  se.window_error = win.value_or(kInf);
   const auto y_at = load_at(segs, p.error_time.value_or(p.t_final));
   se.error_at = y_at ? std::abs(p.reference - *y_at) : kInf;
-  const auto t_rest =
-      tr.x.empty() ? std::nullopt : last_time_outside(segs, tr.x.back()[0], p.rest_tol);
+  const auto t_rest = tr.x.empty() ? std::nullopt
+                      : complete   ? se.metrics.time_to_rest
+                                   : last_time_outside(segs, tr.x.back()[0], p.rest_tol);
   se.time_to_rest = t_rest ? *t_rest : 2.0 * p.t_final;
   if (res.stats.status != Status::ok) se.window_error = se.error_at = kInf;
   se.tail_motion = 0.0;
@@ -148,6 +157,24 @@ ScenarioEvaluation evaluate_scenario(const TuneProblem& p, const Scenario& s, co
 
 }  // namespace
 
+bool uses_grid_metric(const TuneProblem& p) {
+  auto on_grid = [](TuneMetric m) {
+    return m == TuneMetric::iae || m == TuneMetric::overshoot || m == TuneMetric::tail_motion;
+  };
+  for (const auto& t : p.objective)
+    if (on_grid(t.metric)) return true;
+  for (const auto& c : p.constraints)
+    if (on_grid(c.metric)) return true;
+  return false;
+}
+
+double solver_output_dt(const TuneProblem& p) {
+  const double dt = p.integrator.output_dt;
+  if (p.solver.eval_output_dt > 0)
+    return std::max(dt, std::min(p.solver.eval_output_dt, p.t_final));
+  return uses_grid_metric(p) ? dt : std::max(dt, p.t_final);
+}
+
 double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_final) {
   const Metrics& mt = se.metrics;
   switch (m) {
@@ -184,14 +211,14 @@ double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_fina
   return kInf;
 }
 
-DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
+DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d, EvaluationGrid grid) {
   DesignEvaluation ev;
   ev.design = d;
   const ControllerParamsT<double> cp = controller_params<double>(design_controller(p, d));
   for (int m = 0; m < kNumTuneMetrics; ++m)
     ev.worst[size_t(m)] = larger_is_better(TuneMetric(m)) ? kInf : 0.0;
   for (const Scenario& s : p.scenarios) {
-    ev.scenarios.push_back(evaluate_scenario(p, s, d, cp, ev.status, ev.message));
+    ev.scenarios.push_back(evaluate_scenario(p, s, d, cp, grid, ev.status, ev.message));
     const ScenarioEvaluation& se = ev.scenarios.back();
     if (!se.metrics.settling_time) ev.settled = false;
     for (int m = 0; m < kNumTuneMetrics; ++m) {
@@ -265,9 +292,8 @@ void resolve_baseline_limits(TuneProblem& p) {
   bool any = false;
   for (const auto& c : p.constraints) any |= c.vs_baseline > 0 && c.scenario_limits.empty();
   if (!any) return;
-  TuneProblem fine = p;  // on simulation.output_dt: the limits gts simulate would give
-  fine.solver.eval_output_dt = 0.0;
-  const DesignEvaluation b = evaluate_design(fine, baseline_design(p));
+  // On simulation.output_dt: the limits gts simulate would give.
+  const DesignEvaluation b = evaluate_design(p, baseline_design(p), EvaluationGrid::output);
   if (b.status != Status::ok)
     throw InputError("baseline: the baseline design cannot be simulated (" + b.message +
                      "), so vs_baseline limits have nothing to refer to");

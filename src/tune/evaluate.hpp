@@ -57,7 +57,22 @@ Design baseline_design(const TuneProblem& p);
 // Number of scaled constraint functions of the problem (rest_decay_rate counts twice).
 int num_constraint_functions(const TuneProblem& p);
 
-DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d);
+// Which output grid a design's runs are recorded on.
+//  * solver: what the solvers need. solver.eval_output_dt when set; otherwise, when no metric of
+//    the objective or constraints depends on the grid (iae, overshoot and tail_motion do),
+//    none at all: the window, settling, error_at and time-to-rest rows are exact on the
+//    per-step polynomials of y, the torque peak on each step's dense output
+//    (sim/torque_peak.hpp), impacts on the located events, the rest rows on the θ grid.
+//  * output: simulation.output_dt, what gts simulate of design.yaml records (reports).
+enum class EvaluationGrid { solver, output };
+
+DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d,
+                                 EvaluationGrid grid = EvaluationGrid::solver);
+
+// The output_dt of the solvers' runs (EvaluationGrid::solver): t_final records no grid.
+double solver_output_dt(const TuneProblem& p);
+// True when a metric of the objective or the constraints is read off the output grid.
+bool uses_grid_metric(const TuneProblem& p);
 
 // The value of metric `m` in one scenario (what ev.worst takes the worst case of).
 double scenario_metric(const ScenarioEvaluation& se, TuneMetric m, double t_final);

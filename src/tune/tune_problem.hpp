@@ -163,9 +163,10 @@ struct SolverOptions {
   unsigned long seed = 1;         // random seed (global stage, screening, multistart points)
   double feasibility_tol = 1e-3;  // a constraint counts as met within this fraction of its limit
   int theta_grid = 41;            // equilibrium grid points over each scenario's gap
-  // Output grid of the DOPRI5 evaluations [s]; 0: simulation.output_dt. The window, settling
-  // and rest metrics are exact on the dense output and need no grid; the torque peak is taken
-  // at every step end and grid sample, so a coarse grid changes it only between step ends.
+  // Output grid of the solvers' DOPRI5 evaluations [s]; 0: none when no metric in use needs
+  // one (iae, overshoot and tail_motion do; then simulation.output_dt). The window, settling,
+  // error_at, time-to-rest and rest rows are exact on the dense output, the torque peak on
+  // each step's dense output (tune/evaluate.hpp, EvaluationGrid).
   double eval_output_dt = 0.0;
   // Output on stdout: Ipopt's own (0: none, 5: per iteration) and, > 0, one line per
   // trust-region subproblem.

@@ -19,23 +19,22 @@ TuneResult run_tune(const TuneProblem& problem, const SolverControl& control,
   TuneProblem p = problem;
   resolve_baseline_limits(p);  // vs_baseline limits: the baseline's metrics per start
   // The report holds designs as gts simulate of design.yaml sees them: on simulation.output_dt
-  // (the evaluations of the solvers may run on solver.eval_output_dt; the torque peak and iae
-  // use the grid).
-  TuneProblem fine = p;
-  fine.solver.eval_output_dt = 0.0;
+  // (the solvers' evaluations record a coarser grid, or none: evaluate.hpp, EvaluationGrid).
+  const EvaluationGrid out = EvaluationGrid::output;
   TuneResult res;
   BestTracker tracker;
-  res.baseline = evaluate_design(fine, baseline_design(p));
+  res.baseline = evaluate_design(p, baseline_design(p), out);
   res.solver = run_solver_pipeline(p, control, tracker, start);
   if (const DesignEvaluation* b = tracker.best()) {
     // The solvers' evaluation, or the same design again on the output grid.
-    res.best = p.solver.eval_output_dt > 0 ? evaluate_design(fine, b->design) : *b;
+    res.best =
+        solver_output_dt(p) != p.integrator.output_dt ? evaluate_design(p, b->design, out) : *b;
   } else {
     // Nothing could be evaluated (e.g. interrupted at once): report the starting design.
     const std::vector<double> v = start              ? *start
                                   : p.initial_values ? *p.initial_values
                                                      : p.design.center_values();
-    res.best = evaluate_design(fine, p.design.decode(v));
+    res.best = evaluate_design(p, p.design.decode(v), out);
   }
   res.status = res.solver.status;
   res.message = res.solver.message;
