@@ -140,3 +140,43 @@ TEST_CASE(
   CHECK(*mc.time_to_rest >
         10.0);  // the paper design from the move takes ~24 s to come within 1 µrad
 }
+
+TEST_CASE("load_range: Newton-located extremes equal a bisection reference on random quartics",
+          "[finite_time]") {
+  // The extremes of y(s) = Σ c_i s^i on [0, 1] by an independent route: a 4001-point scan,
+  // each interior local extremum of the scan refined by bisection of y' to 1e-16.
+  unsigned long long state = 12345;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return double(state >> 11) / double(1ULL << 53) * 2.0 - 1.0;
+  };
+  for (int k = 0; k < 300; ++k) {
+    LoadSegment g;
+    g.t0 = 0.0;
+    g.h = 1.0;
+    g.s_end = 1.0;
+    for (double& c : g.c) c = uniform() * std::pow(10.0, 3.0 * uniform());
+    double lo = std::min(g.y(0.0), g.y(1.0)), hi = std::max(g.y(0.0), g.y(1.0));
+    const int n = 4000;
+    for (int i = 1; i < n; ++i) {
+      const double a = double(i - 1) / n, b = double(i + 1) / n;
+      if ((g.dy_ds(a) < 0) == (g.dy_ds(b) < 0)) continue;
+      double l = a, r = b;
+      for (int it = 0; it < 200 && r - l > 1e-16; ++it) {
+        const double m = 0.5 * (l + r);
+        if ((g.dy_ds(m) < 0) == (g.dy_ds(l) < 0))
+          l = m;
+        else
+          r = m;
+      }
+      lo = std::min(lo, g.y(0.5 * (l + r)));
+      hi = std::max(hi, g.y(0.5 * (l + r)));
+    }
+    const LoadRange lr = load_range({g}, 0.0, 1.0);
+    const double scale = std::abs(g.c[0]) + std::abs(g.c[1]) + std::abs(g.c[2]) + std::abs(g.c[3]) +
+                         std::abs(g.c[4]);
+    INFO("segment " << k);
+    CHECK(lr.lo == Approx(lo).margin(1e-14 * scale));
+    CHECK(lr.hi == Approx(hi).margin(1e-14 * scale));
+  }
+}

@@ -39,22 +39,46 @@ int monotone_breaks(const LoadSegment& g, double a, double b, std::array<double,
     double lo = q[i], hi = q[i + 1];
     double flo = g.dy_ds(lo), fhi = g.dy_ds(hi);
     if (flo != 0.0 && fhi != 0.0 && (flo < 0) != (fhi < 0)) {
+      // Newton on y' (y'' is exact), kept inside the bracket [lo, hi] of the sign change
+      // (bisection when a step leaves it): converges in a few steps where plain bisection to
+      // 1e-15 took ~50 evaluations (half of a tune's time went here). The extremum's value
+      // y(s) is flat in s, so the last digits of s do not reach it.
+      double s = 0.5 * (lo + hi);
       for (int it = 0; it < 100 && hi - lo > 1e-15; ++it) {
-        const double m = 0.5 * (lo + hi), fm = g.dy_ds(m);
-        if ((fm < 0) == (flo < 0)) {
-          lo = m;
-          flo = fm;
-        } else {
-          hi = m;
+        const double fs = g.dy_ds(s);
+        if (fs == 0.0) break;
+        if ((fs < 0) == (flo < 0))
+          lo = s;
+        else
+          hi = s;
+        const double d2 = g.d2y_ds2(s);
+        double next = d2 != 0.0 ? s - fs / d2 : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - s) <= 1e-16 * std::max(1.0, std::abs(s))) {
+          s = next;
+          break;
         }
+        s = next;
       }
-      const double s = 0.5 * (lo + hi);
       if (s > p[np - 1] && s < b) p[np++] = s;
     }
     if (i + 2 < nq && q[i + 1] > p[np - 1]) p[np++] = q[i + 1];
   }
   p[np++] = b;
   return np;
+}
+
+// A bound on y over the whole segment (s ∈ [0, s_end] ⊂ [0, 1]): |y(s) - c0| ≤ Σ_{i≥1} |c_i|,
+// widened by 1e-12 of its size so that rounding in y(s) cannot reach past it. A segment whose
+// bound cannot change a result is skipped without locating its extrema (exact: skipping it
+// gives the same numbers).
+struct Bound {
+  double lo, hi;
+};
+Bound coarse_bound(const LoadSegment& g) {
+  const double S = std::abs(g.c[1]) + std::abs(g.c[2]) + std::abs(g.c[3]) + std::abs(g.c[4]);
+  const double slack = 1e-12 * (std::abs(g.c[0]) + S);
+  return {g.c[0] - S - slack, g.c[0] + S + slack};
 }
 
 // The segment's parameter range inside [t_a, t_b]; false when they do not overlap.
@@ -78,6 +102,10 @@ LoadRange load_range(const std::vector<LoadSegment>& segs, double t_a, double t_
   for (; it != segs.end() && it->t0 <= t_b; ++it) {
     double a, b;
     if (!clip(*it, t_a, t_b, a, b)) continue;
+    if (!r.empty) {
+      const Bound bd = coarse_bound(*it);
+      if (bd.lo >= r.lo && bd.hi <= r.hi) continue;  // inside the range so far
+    }
     const int np = monotone_breaks(*it, a, b, p);
     for (int i = 0; i < np; ++i) {
       const double y = it->y(p[i]);
@@ -109,6 +137,8 @@ std::optional<double> last_time_outside(const std::vector<LoadSegment>& segs, do
   std::array<double, 8> p{};
   for (auto it = segs.rbegin(); it != segs.rend(); ++it) {
     const LoadSegment& g = *it;
+    const Bound bd = coarse_bound(g);
+    if (bd.lo >= c - w && bd.hi <= c + w) continue;  // inside the band over the whole step
     const int np = monotone_breaks(g, 0.0, g.s_end, p);
     for (int i = np - 1; i >= 1; --i) {
       // Monotone piece [p[i-1], p[i]]: |y - c| is largest at one of its ends.
