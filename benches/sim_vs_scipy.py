@@ -367,7 +367,7 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
              (rows[0]["ratio_wall"], rows[1]["ratio_wall"], rows[3]["ratio_wall"],
               rows[2]["ratio_wall"], "met" if rows[0]["ratio_wall"] >= 100 else "not met"))
     L.append("")
-    L.append("Why FL and PD differ: the FL right-hand side (the law's T_s, ι, λ, with 6 `exp` "
+    L.append("Why FL and PD differ: the FL right-hand side (the law's T_s, ι, λ, with 2 `exp` "
              "and 2 `log1p` per call) is %s of gts' FL kernel time, while SciPy's cost is "
              "mostly interpreter overhead that the law's transcendentals hardly change: "
              "time per RHS evaluation (run time / evaluations) is %.1f µs (PD) vs %.1f µs "
@@ -468,7 +468,7 @@ def write_report(path, m, context, command, gb_cmd, gb, rows, finals, alloc_tabl
             L.append("| %s | %.0f %% |" % (name, pct))
         L.append("")
         rhs = sum(v for k, v in profile[1].items() if k.startswith("RHS"))
-        L.append("The right-hand side (the FL law's T_s, ι, λ: 6 `exp` and 2 `log1p` per "
+        L.append("The right-hand side (the FL law's T_s, ι, λ: 2 `exp` and 2 `log1p` per "
                  "call, and the plant) takes %.0f %% of the kernel; even a free integrator "
                  "would make the FL run only %.2f× faster. (`BM_fl_rhs`, one isolated RHS "
                  "call, is cheaper than an in-loop call: it cycles 8 fixed states.)" %
