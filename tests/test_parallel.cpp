@@ -1,0 +1,344 @@
+// Every core (issue 15, goal 6): parallel_for (model/parallel.hpp) and each site that uses
+// it give results bit-identical to the serial run whatever the thread count. The reference
+// is each site run on one thread; the same call on 2-4 threads must equal it exactly (every
+// double compared by its bits, every count and text by ==).
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "analysis/hunting_check.hpp"
+#include "analysis/theorem4_bounds.hpp"
+#include "analysis/verification_run.hpp"
+#include "analysis/verification_scenarios.hpp"
+#include "identify/monte_carlo.hpp"
+#include "io/verify_inputs.hpp"
+#include "model/parallel.hpp"
+#include "report/tune_report.hpp"
+#include "support/fl_designs.hpp"
+#include "support/identify_cases.hpp"
+#include "support/tune_support.hpp"
+#include "tune/evaluate.hpp"
+#include "tune/tuner.hpp"
+
+using namespace gts;
+
+namespace {
+
+// Sets the process-wide worker count for a scope (and restores it).
+class Workers {
+ public:
+  explicit Workers(int n) : was_(default_workers()) { set_default_workers(n); }
+  ~Workers() { set_default_workers(was_); }
+
+ private:
+  int was_;
+};
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void check_same(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    INFO("index " << i << ": " << a[i] << " vs " << b[i]);
+    CHECK(same_bits(a[i], b[i]));
+  }
+}
+
+// Every field of an evaluation: the report's JSON of it (doubles written to round-trip
+// exactly) and the solver-facing vectors bit by bit.
+void check_same(const TuneProblem& p, const DesignEvaluation& a, const DesignEvaluation& b) {
+  const Theorem4Bound none{};
+  CHECK(evaluation_json(p, a, none).dump() == evaluation_json(p, b, none).dump());
+  CHECK(same_bits(a.objective, b.objective));
+  CHECK(same_bits(a.violation, b.violation));
+  CHECK(a.feasible == b.feasible);
+  CHECK(a.status == b.status);
+  CHECK(a.message == b.message);
+  check_same(a.g, b.g);
+  check_same(a.margins, b.margins);
+  check_same(a.constraint_values, b.constraint_values);
+  check_same(std::vector<double>(a.worst.begin(), a.worst.end()),
+             std::vector<double>(b.worst.begin(), b.worst.end()));
+  check_same(a.design.values, b.design.values);
+  REQUIRE(a.scenarios.size() == b.scenarios.size());
+  for (size_t i = 0; i < a.scenarios.size(); ++i) {
+    const ScenarioEvaluation &x = a.scenarios[i], &y = b.scenarios[i];
+    INFO("scenario " << x.name);
+    check_same({x.settle_excess, x.window_error, x.error_at, x.time_to_rest, x.tail_motion,
+                x.ss_error_grid, x.rest_decay_rate, x.routh_d, x.routh_q, x.contact_decay_rate,
+                x.metrics.iae, x.metrics.torque_peak, x.metrics.final_error},
+               {y.settle_excess, y.window_error, y.error_at, y.time_to_rest, y.tail_motion,
+                y.ss_error_grid, y.rest_decay_rate, y.routh_d, y.routh_q, y.contact_decay_rate,
+                y.metrics.iae, y.metrics.torque_peak, y.metrics.final_error});
+  }
+}
+
+void check_same(const TuneProblem& p, const TuneResult& a, const TuneResult& b) {
+  check_same(p, a.best, b.best);
+  check_same(p, a.baseline, b.baseline);
+  CHECK(a.status == b.status);
+  CHECK(a.message == b.message);
+  CHECK(a.solver.status == b.solver.status);
+  CHECK(a.solver.message == b.solver.message);
+  CHECK(a.solver.solver == b.solver.solver);
+  check_same(a.solver.values, b.solver.values);
+  CHECK(a.solver.iterations == b.solver.iterations);
+  CHECK(a.solver.evaluations == b.solver.evaluations);
+  CHECK(a.solver.gradient_evaluations == b.solver.gradient_evaluations);
+}
+
+}  // namespace
+
+TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's exception",
+          "[parallel]") {
+  for (int w : {1, 2, 4}) {
+    INFO(w << " workers");
+    std::vector<int> hits(100, 0);
+    parallel_for(
+        hits.size(), [&](size_t i) { ++hits[i]; }, w);
+    for (int h : hits) CHECK(h == 1);
+    // A parallel_for inside a task runs on the task's thread.
+    std::mutex mu;
+    bool nested_elsewhere = false, outer_marked = true;
+    parallel_for(
+        4,
+        [&](size_t) {
+          const auto me = std::this_thread::get_id();
+          const bool marked = in_parallel_region();
+          parallel_for(8, [&](size_t) {
+            std::lock_guard<std::mutex> lock(mu);
+            nested_elsewhere |= std::this_thread::get_id() != me;
+          });
+          std::lock_guard<std::mutex> lock(mu);
+          outer_marked &= marked || w == 1;
+        },
+        w);
+    CHECK_FALSE(nested_elsewhere);
+    CHECK(outer_marked);
+    CHECK_FALSE(in_parallel_region());
+    // Tasks 3 and 7 throw: the serial loop's exception (index 3) is the one rethrown.
+    try {
+      parallel_for(
+          10,
+          [&](size_t i) {
+            if (i == 3 || i == 7) throw std::runtime_error("task " + std::to_string(i));
+          },
+          w);
+      FAIL("no exception");
+    } catch (const std::runtime_error& e) {
+      CHECK(std::string(e.what()) == "task 3");
+    }
+  }
+  CHECK_THROWS_WITH(set_default_workers(0), Catch::Contains("workers = 0"));
+  CHECK(hardware_threads() >= 1);
+}
+
+TEST_CASE("evaluate_design: the scenarios on 1 and 4 threads, bit-identical", "[parallel][tune]") {
+  // tune_paper: eight starts (scenarios); the baseline and a design off the centre.
+  const TuneProblem p = load_tune_problem("embedded:tune_paper").problem;
+  REQUIRE(p.scenarios.size() == 8);
+  for (const Design& d :
+       {baseline_design(p), p.design.decode_unit(std::vector<double>(p.design.num_free(), 0.3))}) {
+    DesignEvaluation serial, par;
+    {
+      Workers w(1);
+      serial = evaluate_design(p, d);
+    }
+    {
+      Workers w(4);
+      par = evaluate_design(p, d);
+    }
+    check_same(p, serial, par);
+  }
+}
+
+TEST_CASE("tune: the local stage's multistarts on 1 and 3 threads, bit-identical",
+          "[parallel][tune]") {
+  // Three local starts from a screening, over two plants (each start's designs evaluated
+  // over both scenarios: a parallel_for nested in a start's task, so serial there).
+  const TuneProblem p = test::short_paper(
+      {"scenarios=[{name: nominal}, {name: worn, plant_scale: {alpha_l: 2, alpha_r: 2}}]",
+       "solver.local_starts=3", "solver.screen_points=24", "solver.global_max_evals=0",
+       "solver.local_max_evals=120", "solver.polish_algorithm=none"});
+  TuneResult serial, par;
+  {
+    Workers w(1);
+    serial = run_tune(p, {});
+  }
+  {
+    Workers w(3);
+    par = run_tune(p, {});
+  }
+  INFO(serial.solver.solver);
+  CHECK(serial.solver.solver.find("3 starts") != std::string::npos);
+  check_same(p, serial, par);
+}
+
+TEST_CASE("tune: Pareto payoff runs and sweeps side by side, bit-identical", "[parallel][tune]") {
+  const TuneProblem p =
+      test::short_paper({"pareto.enabled=true", "pareto.levels=3", "solver.global_max_evals=150",
+                         "solver.local_max_evals=150", "pareto.local_max_evals=80"});
+  ParetoResult serial, par;
+  {
+    Workers w(1);
+    serial = run_pareto(p, {});
+  }
+  {
+    Workers w(2);
+    par = run_pareto(p, {});
+  }
+  CHECK(serial.status == par.status);
+  CHECK(serial.evaluations == par.evaluations);
+  CHECK(same_bits(serial.torque_lo, par.torque_lo));
+  CHECK(same_bits(serial.torque_hi, par.torque_hi));
+  check_same(p, serial.min_torque, par.min_torque);
+  check_same(p, serial.min_objective, par.min_objective);
+  REQUIRE(serial.points.size() == par.points.size());
+  REQUIRE(serial.points.size() == 3);
+  for (size_t i = 0; i < serial.points.size(); ++i) {
+    INFO("point " << i);
+    CHECK(same_bits(serial.points[i].torque_limit, par.points[i].torque_limit));
+    CHECK(serial.points[i].dominated == par.points[i].dominated);
+    check_same(p, serial.points[i].result, par.points[i].result);
+  }
+}
+
+TEST_CASE("identify: Monte Carlo seeds on 1 and 3 threads, bit-identical", "[parallel][identify]") {
+  const PlantParams truth;
+  const SimulationProblem pb = test::paper_pd_sine(4.0);
+  const auto log_of_seed = [&](int s) {
+    return test::experiment(pb, test::acceptance_sensors(std::uint64_t(s)),
+                            "seed " + std::to_string(s));
+  };
+  const IdentifyOptions o =
+      test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"}, {2.0, 0.5, 0.5, 2.0});
+  std::vector<MonteCarloRun> serial, par;
+  {
+    Workers w(1);
+    serial = identify_monte_carlo(3, log_of_seed, o, {});
+  }
+  std::set<unsigned long> seen;
+  {
+    Workers w(3);
+    par = identify_monte_carlo(3, log_of_seed, o,
+                               [&](const MonteCarloRun& r) { seen.insert(r.seed); });
+  }
+  CHECK(seen == std::set<unsigned long>{1, 2, 3});
+  REQUIRE(serial.size() == 3);
+  REQUIRE(par.size() == 3);
+  for (size_t i = 0; i < 3; ++i) {
+    const IdentifyResult &a = serial[i].result, &b = par[i].result;
+    INFO("seed " << serial[i].seed);
+    CHECK(serial[i].seed == par[i].seed);
+    CHECK(a.status == b.status);
+    CHECK(a.iterations == b.iterations);
+    check_same({a.sigma2, a.rms_smooth, a.rms_hard}, {b.sigma2, b.rms_smooth, b.rms_hard});
+    REQUIRE(a.estimates.size() == b.estimates.size());
+    for (size_t k = 0; k < a.estimates.size(); ++k) {
+      check_same({a.estimates[k].value, a.estimates[k].initial},
+                 {b.estimates[k].value, b.estimates[k].initial});
+      // The standard errors come from ceres::Covariance (SuiteSparseQR on the ATLAS BLAS),
+      // whose last bits depend on where its work arrays land in memory: the same fit on two
+      // threads of one process (no parallel_for involved) differed by up to 5e-15 relative,
+      // measured. So they agree to 1e-13 here, not bit for bit; the fit itself is exact.
+      CHECK(a.estimates[k].std == Approx(b.estimates[k].std).epsilon(1e-13).margin(0));
+      CHECK(a.estimates[k].std_model == Approx(b.estimates[k].std_model).epsilon(1e-13).margin(0));
+    }
+  }
+}
+
+TEST_CASE("verify: a scenario set on 1 and 3 threads, bit-identical", "[parallel][verify]") {
+  const auto sub = scenario_subset(default_scenario_set(), 9, 5);
+  REQUIRE(sub.size() == 9);
+  const ScenarioSetResult a = run_scenario_set(sub, ScenarioSimOptions{}, 1);
+  const ScenarioSetResult b = run_scenario_set(sub, ScenarioSimOptions{}, 3);
+  REQUIRE(a.outcomes.size() == b.outcomes.size());
+  for (size_t i = 0; i < a.outcomes.size(); ++i) {
+    const ScenarioOutcome &x = a.outcomes[i], &y = b.outcomes[i];
+    INFO("scenario " << x.id);
+    CHECK(x.id == y.id);
+    CHECK(x.status == y.status);
+    CHECK(x.samples == y.samples);
+    CHECK(x.steps == y.steps);
+    check_same({x.t_reached, x.y_inf, x.deviation_inf, x.y_lin_inf, x.bound_deviation,
+                x.bound_deviation_posterior, x.sigma_measured_norm_sup, x.sigma_mismatch_derived,
+                x.torque_peak, x.theta_min, x.theta_max},
+               {y.t_reached, y.y_inf, y.deviation_inf, y.y_lin_inf, y.bound_deviation,
+                y.bound_deviation_posterior, y.sigma_measured_norm_sup, y.sigma_mismatch_derived,
+                y.torque_peak, y.theta_min, y.theta_max});
+  }
+}
+
+TEST_CASE("verify: the whole run (scenario sets, claims side by side) on 1 and 2 threads",
+          "[parallel][verify]") {
+  const VerifyInputs in = load_verify_inputs("embedded:paper_fl_step_rho20", {}, "").inputs;
+  VerifyOptions o;
+  o.max_scenarios = 40;
+  o.workers = 1;
+  const VerificationReport a = run_verification(in, o);
+  o.workers = 2;
+  const VerificationReport b = run_verification(in, o);
+  CHECK(a.must_hold == b.must_hold);
+  CHECK(a.must_hold_failed == b.must_hold_failed);
+  REQUIRE(a.rows.size() == b.rows.size());
+  for (size_t i = 0; i < a.rows.size(); ++i) {
+    const ClaimRow &x = a.rows[i], &y = b.rows[i];
+    INFO("row " << x.id);
+    CHECK(x.id == y.id);
+    CHECK(x.toolkit == y.toolkit);
+    CHECK(x.verdict == y.verdict);
+    CHECK(x.evidence == y.evidence);
+    CHECK(x.passed == y.passed);
+    REQUIRE(x.numbers.size() == y.numbers.size());
+    for (size_t k = 0; k < x.numbers.size(); ++k) {
+      CHECK(x.numbers[k].first == y.numbers[k].first);
+      CHECK(same_bits(x.numbers[k].second, y.numbers[k].second));
+    }
+  }
+  REQUIRE(a.tables.size() == b.tables.size());
+  for (size_t i = 0; i < a.tables.size(); ++i) {
+    INFO("table " << a.tables[i].name);
+    CHECK(a.tables[i].name == b.tables[i].name);
+    REQUIRE(a.tables[i].rows.size() == b.tables[i].rows.size());
+    for (size_t r = 0; r < a.tables[i].rows.size(); ++r)
+      check_same(a.tables[i].rows[r], b.tables[i].rows[r]);
+  }
+  REQUIRE(a.design_set.outcomes.size() == b.design_set.outcomes.size());
+  for (size_t i = 0; i < a.design_set.outcomes.size(); ++i)
+    CHECK(
+        same_bits(a.design_set.outcomes[i].deviation_inf, b.design_set.outcomes[i].deviation_inf));
+}
+
+TEST_CASE("hunting check: the long runs on 1 and 3 threads, bit-identical", "[parallel][verify]") {
+  for (const ControllerSpec& spec : {test::fl_design(20, {-3, -3, -3, -3}), test::tail_design()}) {
+    SimulationProblem pb;
+    pb.controller = spec;
+    pb.reference.type = Reference::Type::step;
+    pb.reference.value = 2.0;
+    pb.x0 = PlantState<double>(2.0, 0.5, 10.0, 1.0);
+    pb.integrator.max_steps = 5'000'000;
+    const auto starts = hunting_starts(pb, 2);
+    HuntingCheck a, b;
+    {
+      Workers w(1);
+      a = hunting_check(pb, starts);
+    }
+    {
+      Workers w(3);
+      b = hunting_check(pb, starts);
+    }
+    REQUIRE(a.runs.size() == starts.size());
+    REQUIRE(b.runs.size() == starts.size());
+    for (size_t i = 0; i < a.runs.size(); ++i) {
+      INFO(a.runs[i].start.label);
+      CHECK(a.runs[i].status == b.runs[i].status);
+      CHECK(a.runs[i].limit_cycle == b.runs[i].limit_cycle);
+      CHECK(a.runs[i].at_rest == b.runs[i].at_rest);
+      check_same({a.runs[i].tail_motion, a.runs[i].final_error},
+                 {b.runs[i].tail_motion, b.runs[i].final_error});
+    }
+  }
+}
