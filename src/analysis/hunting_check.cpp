@@ -4,6 +4,7 @@
 #include <random>
 
 #include "analysis/metrics.hpp"
+#include "model/parallel.hpp"
 
 namespace gts {
 
@@ -46,7 +47,10 @@ HuntingCheck hunting_check(const SimulationProblem& pb, const std::vector<Huntin
                            const HuntingCheckOptions& o) {
   HuntingCheck hc;
   hc.options = o;
-  for (const HuntingStart& st : starts) {
+  // The long runs on the cores (model/parallel.hpp), each into its own slot.
+  hc.runs.resize(starts.size());
+  parallel_for(starts.size(), [&](size_t k) {
+    const HuntingStart& st = starts[k];
     SimulationProblem q = pb;
     q.x0 = st.x0;
     q.t_final = o.t_final;
@@ -68,8 +72,8 @@ HuntingCheck hunting_check(const SimulationProblem& pb, const std::vector<Huntin
       run.limit_cycle = detect_limit_cycle(tr, q.plant.N0, o.tail / o.t_final, o.tol).detected;
     }
     run.at_rest = run.status == Status::ok && run.tail_motion <= o.tol && !run.limit_cycle;
-    hc.runs.push_back(run);
-  }
+    hc.runs[k] = run;
+  });
   return hc;
 }
 

@@ -1,7 +1,10 @@
 #include "analysis/linear_response.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "analysis/l1_norm.hpp"
 #include "control/pole_placement.hpp"
@@ -39,12 +42,30 @@ std::vector<double> linear_response(const Eigen::Vector4d& k, double k_g, const 
   double rv = r(0.0);
   double cached_dt = -1.0;
   Eigen::Matrix4d Phi = Eigen::Matrix4d::Identity();
+  // The steps seen, exactly: the rounding of t (2e-15 s at t ≈ 10 s) exceeds 1e-13·dt of a
+  // 2 ms grid, so the steps of a grid take a few dozen distinct values, and with one cached
+  // step e^{A_c dt} was recomputed at almost every sample (a quarter of gts verify).
+  std::vector<std::pair<double, Eigen::Matrix4d>> seen;
+  size_t next_slot = 0;
   auto propagate = [&](double dt) {
     if (dt <= 0) return;
     // Output grids repeat one step up to rounding of t: reuse e^{A_c dt} then (the time
     // error, ≤ 1e-13·dt, is far below the integrator's).
     if (std::abs(dt - cached_dt) > 1e-13 * dt) {
-      Phi = expm(Eigen::MatrixXd(Ac * dt));
+      // A step seen before exactly has the same e^{A_c dt}; else computed.
+      auto it =
+          std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == dt; });
+      if (it != seen.end()) {
+        Phi = it->second;
+      } else {
+        Phi = expm(Eigen::MatrixXd(Ac * dt));
+        if (seen.size() < 64) {
+          seen.emplace_back(dt, Phi);
+        } else {
+          seen[next_slot] = {dt, Phi};
+          next_slot = (next_slot + 1) % seen.size();
+        }
+      }
       cached_dt = dt;
     }
     const Eigen::Vector4d ze = z_eq(rv);

@@ -9,6 +9,7 @@
 
 #include "analysis/linear_response.hpp"
 #include "analysis/theorem4_bounds.hpp"
+#include "model/parallel.hpp"
 
 namespace gts {
 
@@ -102,7 +103,7 @@ VerificationReport run_verification(const VerifyInputs& in, const VerifyOptions&
   const auto all = default_scenario_set(o.set);
   const auto chosen = scenario_subset(all, o.max_scenarios, o.subset_seed);
   log("scenario set: " + std::to_string(chosen.size()) + " of " + std::to_string(all.size()) +
-      " scenarios, " + std::to_string(o.workers) + " workers");
+      " scenarios, " + std::to_string(o.workers > 0 ? o.workers : default_workers()) + " workers");
   auto interrupted = [&] { return o.interrupt && o.interrupt->load(); };
   rep.scenarios = run_set(chosen, o, "scenario set");
   if (interrupted()) {
@@ -119,16 +120,26 @@ VerificationReport run_verification(const VerifyInputs& in, const VerifyOptions&
     return rep;
   }
   ClaimContext ctx{in, rep.scenarios, rep.design_set, grid};
-  log("claims 1-3: softening error, iota range, Theorem 3");
-  claims_deadzone(ctx, rep.rows, rep.tables);
-  log("claims 4-6: linearisation, sigma of (18), Lemma 1");
-  claims_linearisation(ctx, rep.rows, rep.tables);
-  log("claim 7: Theorem 4");
-  claims_theorem4(ctx, rep.rows, rep.tables);
-  log("claim 8: steady state against rho");
-  claims_steady_state(ctx, rep.rows, rep.tables);
-  log("claim 8.6: the design at rest, hunting runs");
-  claims_at_rest(ctx, rep.rows, rep.tables);
+  // The five groups of claims side by side (model/parallel.hpp), each into its own rows and
+  // tables, appended in this order.
+  using ClaimGroup = void (*)(const ClaimContext&, std::vector<ClaimRow>&, std::vector<DataTable>&);
+  const std::vector<std::pair<const char*, ClaimGroup>> groups{
+      {"claims 1-3: softening error, iota range, Theorem 3", claims_deadzone},
+      {"claims 4-6: linearisation, sigma of (18), Lemma 1", claims_linearisation},
+      {"claim 7: Theorem 4", claims_theorem4},
+      {"claim 8: steady state against rho", claims_steady_state},
+      {"claim 8.6: the design at rest, hunting runs", claims_at_rest}};
+  std::string names;
+  for (const auto& g : groups) names += std::string(names.empty() ? "" : "; ") + g.first;
+  log(names);
+  std::vector<std::vector<ClaimRow>> rows(groups.size());
+  std::vector<std::vector<DataTable>> tables(groups.size());
+  parallel_for(
+      groups.size(), [&](size_t k) { groups[k].second(ctx, rows[k], tables[k]); }, o.workers);
+  for (size_t k = 0; k < groups.size(); ++k) {
+    rep.rows.insert(rep.rows.end(), rows[k].begin(), rows[k].end());
+    rep.tables.insert(rep.tables.end(), tables[k].begin(), tables[k].end());
+  }
   for (const auto& r : rep.rows)
     if (r.must_hold) {
       ++rep.must_hold;

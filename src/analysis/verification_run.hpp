@@ -15,7 +15,7 @@ struct VerifyOptions {
   int max_scenarios = 0;          // > 0: a seeded subset of that many scenarios    [-]
   std::uint64_t subset_seed = 1;  // seed of the subset choice
   int design_random_states = 10;  // random initial states of the design's own set  [-]
-  int workers = 2;                // threads for the scenario sets                  [-]
+  int workers = 0;                // threads (0: default_workers(), model/parallel.hpp) [-]
   std::function<void(const std::string&)> log;   // progress lines (stderr in the CLI)
   const std::atomic<bool>* interrupt = nullptr;  // Ctrl-C: stop (report.interrupted)
 };

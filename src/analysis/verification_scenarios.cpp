@@ -7,10 +7,10 @@
 #include <map>
 #include <mutex>
 #include <random>
-#include <thread>
 
 #include "analysis/linear_response.hpp"
 #include "control/pole_placement.hpp"
+#include "model/parallel.hpp"
 
 namespace gts {
 
@@ -199,47 +199,55 @@ ScenarioSetResult run_scenario_set(const std::vector<VerificationScenario>& scen
   const size_t n = scenarios.size();
   R.bounds.resize(n);
   R.outcomes.resize(n);
-  // Ingredients once per (plant, ϱ) and per pole set.
+  // Ingredients once per (plant, ϱ) and per pole set, each into its own slot; then each
+  // scenario's bound and run into its own (model/parallel.hpp); progress one call at a time.
   std::map<std::pair<std::string, double>, SofteningIngredients> soft;
   std::map<std::string, ClosedLoopNorms> norms;
+  std::vector<const VerificationScenario*> soft_of, norms_of;  // the first with each key
   for (const auto& sc : scenarios) {
     const auto key = std::make_pair(sc.plant_name, sc.rho);
-    if (!soft.count(key)) soft[key] = softening_ingredients(sc.plant, sc.rho);
-    if (!norms.count(sc.pole_set)) norms[sc.pole_set] = closed_loop_norms(sc.gains.k);
+    if (soft.emplace(key, SofteningIngredients{}).second) soft_of.push_back(&sc);
+    if (norms.emplace(sc.pole_set, ClosedLoopNorms{}).second) norms_of.push_back(&sc);
   }
-  for (size_t i = 0; i < n; ++i) {
-    const auto& sc = scenarios[i];
-    ControllerSpec spec;
-    spec.type = ControllerType::fl;
-    spec.rho = sc.rho;
-    spec.poles = sc.poles;
-    spec.gains = sc.gains;
-    const double r_inf = reference_sup_norm(sc.reference, sc.t_final);
-    R.bounds[i] = combine_bound(sc.plant, spec, soft.at({sc.plant_name, sc.rho}),
-                                norms.at(sc.pole_set), sc.x0, r_inf);
-  }
-  std::atomic<size_t> next{0};
+  parallel_for(
+      soft_of.size() + norms_of.size(),
+      [&](size_t j) {
+        if (j < soft_of.size()) {
+          const VerificationScenario& sc = *soft_of[j];
+          soft.at({sc.plant_name, sc.rho}) = softening_ingredients(sc.plant, sc.rho);
+        } else {
+          const VerificationScenario& sc = *norms_of[j - soft_of.size()];
+          norms.at(sc.pole_set) = closed_loop_norms(sc.gains.k);
+        }
+      },
+      workers);
   std::atomic<int> done{0};
   std::mutex mu;
-  auto work = [&]() {
-    for (size_t i = next++; i < n; i = next++) {
-      if (o.interrupt && o.interrupt->load()) {
-        R.outcomes[i].id = scenarios[i].id;
-        R.outcomes[i].status = Status::interrupted;
-        continue;
-      }
-      R.outcomes[i] = run_scenario(scenarios[i], R.bounds[i], o);
-      const int d = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(mu);
-        progress(d, int(n));
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 1; w < std::max(1, workers); ++w) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  parallel_for(
+      n,
+      [&](size_t i) {
+        const auto& sc = scenarios[i];
+        ControllerSpec spec;
+        spec.type = ControllerType::fl;
+        spec.rho = sc.rho;
+        spec.poles = sc.poles;
+        spec.gains = sc.gains;
+        const double r_inf = reference_sup_norm(sc.reference, sc.t_final);
+        R.bounds[i] = combine_bound(sc.plant, spec, soft.at({sc.plant_name, sc.rho}),
+                                    norms.at(sc.pole_set), sc.x0, r_inf);
+        if (o.interrupt && o.interrupt->load()) {
+          R.outcomes[i].id = scenarios[i].id;
+          R.outcomes[i].status = Status::interrupted;
+          return;
+        }
+        R.outcomes[i] = run_scenario(scenarios[i], R.bounds[i], o);
+        const int d = ++done;
+        if (progress) {
+          std::lock_guard<std::mutex> lock(mu);
+          progress(d, int(n));
+        }
+      },
+      workers);
   R.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return R;
 }

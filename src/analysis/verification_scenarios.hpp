@@ -102,7 +102,8 @@ struct ScenarioOutcome {
 ScenarioOutcome run_scenario(const VerificationScenario& sc, const Theorem4Bound& bound,
                              const ScenarioSimOptions& o = {});
 
-// All scenarios, `workers` threads; bounds computed once per (plant, ϱ) and per pole set.
+// All scenarios on `workers` threads (0: default_workers(), model/parallel.hpp; the outcomes
+// do not depend on it); bounds computed once per (plant, ϱ) and per pole set.
 // `progress(done, total)` is called from the workers (serialised) after each scenario.
 struct ScenarioSetResult {
   std::vector<VerificationScenario> scenarios;
