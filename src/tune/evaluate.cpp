@@ -8,6 +8,7 @@
 #include "analysis/finite_time_metrics.hpp"
 #include "analysis/rest_analysis.hpp"
 #include "model/errors.hpp"
+#include "model/parallel.hpp"
 
 namespace gts {
 
@@ -190,9 +191,22 @@ DesignEvaluation evaluate_design(const TuneProblem& p, const Design& d) {
   const ControllerParamsT<double> cp = controller_params<double>(design_controller(p, d));
   for (int m = 0; m < kNumTuneMetrics; ++m)
     ev.worst[size_t(m)] = larger_is_better(TuneMetric(m)) ? kInf : 0.0;
-  for (const Scenario& s : p.scenarios) {
-    ev.scenarios.push_back(evaluate_scenario(p, s, d, cp, ev.status, ev.message));
-    const ScenarioEvaluation& se = ev.scenarios.back();
+  // The scenarios on the cores (model/parallel.hpp), each into its own slot with its own
+  // status; then, in scenario order, the first failure is the design's (as a serial loop
+  // would keep it) and the worst cases are taken.
+  const size_t ns = p.scenarios.size();
+  ev.scenarios.resize(ns);
+  std::vector<Status> st(ns, Status::ok);
+  std::vector<std::string> msg(ns);
+  parallel_for(ns, [&](size_t i) {
+    ev.scenarios[i] = evaluate_scenario(p, p.scenarios[i], d, cp, st[i], msg[i]);
+  });
+  for (size_t i = 0; i < ns; ++i) {
+    if (st[i] != Status::ok && ev.status == Status::ok) {
+      ev.status = st[i];
+      ev.message = msg[i];
+    }
+    const ScenarioEvaluation& se = ev.scenarios[i];
     if (!se.metrics.settling_time) ev.settled = false;
     for (int m = 0; m < kNumTuneMetrics; ++m) {
       const double v = scenario_metric(se, TuneMetric(m), p.t_final);

@@ -4,6 +4,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -17,6 +18,14 @@ namespace {
 
 using Ipopt::Index;
 using Ipopt::Number;
+
+// Ipopt 3.11's MUMPS interface is not thread-safe (MUMPS keeps Fortran globals; Ipopt 3.14
+// put a mutex around it): the solves of runs on several threads (a Pareto front's sweeps side
+// by side, model/parallel.hpp) take turns here. So the Ipopt multistart stays sequential.
+std::mutex& ipopt_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 class TuneTnlp : public Ipopt::TNLP {
  public:
@@ -247,7 +256,10 @@ StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
   StartRun r;
   Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals,
                                                 value_evals, tracker, exact_hessian);
-  app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  }
   r.status = tnlp->status();
   r.x = tnlp->x_final();
   r.iterations = tnlp->iterations();
@@ -278,7 +290,10 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
     tnlp->set_box(box.lo, box.hi);
     tnlp->set_objective_scale(1.0 / std::max(std::abs(fk), 1e-12));
     app.Options()->SetIntegerValue("max_iter", int(budget));
-    app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    {
+      std::lock_guard<std::mutex> lock(ipopt_mutex());
+      app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    }
     r.iterations += std::max(1L, tnlp->iterations());
     r.value_evaluations += tnlp->value_evaluations();
     TrustSubproblem s;
@@ -342,6 +357,7 @@ IpoptLocalStage::IpoptLocalStage(const TuneProblem& p) : impl_(std::make_unique<
     app->Options()->SetNumericValue("bound_push", 1e-8);
     app->Options()->SetNumericValue("bound_frac", 1e-8);
   }
+  std::lock_guard<std::mutex> lock(ipopt_mutex());
   impl_->initialised = app->Initialize() == Ipopt::Solve_Succeeded;
 }
 

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <mutex>
 #include <nlopt.hpp>
 #include <sstream>
 
 #include "model/errors.hpp"
+#include "model/parallel.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
 
@@ -331,85 +333,140 @@ StageResult nlopt_global_stage(const StageContext& c, std::vector<double> u) {
   return out;
 }
 
+namespace {
+
+// What one start of the local stage did (its slot of the parallel part).
+struct LocalStart {
+  long stage_evals = 0;     // its evaluations (ctx.stage_evals)
+  long iteration = 0;       // its progress iterations
+  long gradient_evals = 0;  // smooth: derivative evaluations
+  int runs = 0;             // NLopt runs (restarts from its best point)
+  nlopt::result r = nlopt::FAILURE;
+  std::string text;           // the stage's description (the same for every start)
+  std::string smooth_result;  // smooth: NLopt's result
+  double best_value = std::numeric_limits<double>::infinity();  // its best feasible objective
+};
+
+// Start k of the local stage from u on `eval` (feeding `tracker`; `own` is the record of
+// this start's runs).
+LocalStart local_start(const StageContext& c, nlopt::algorithm l, size_t k, size_t num_starts,
+                       std::vector<double> u, UnitEvaluator& eval, BestTracker& tracker,
+                       BestTracker& own) {
+  const TuneProblem& p = c.problem;
+  const LocalStageOptions& o = p.solver.local;
+  const int n = p.design.num_free();
+  LocalStart out;
+  // Restarted from its best point while a run still improves the objective by more than
+  // 1e-4 (relative) and budget remains: a fresh trust region crosses curved valleys along
+  // active constraints much faster than one long COBYLA run.
+  std::ostringstream st;
+  st << "local";
+  if (num_starts > 1) st << " " << k + 1 << "/" << num_starts;
+  Context ctx{&eval, &c.control, &c.clock, &tracker, st.str(), 0, 1, 0};
+  if (smooth_local(l)) {
+    // One gradient-based run on the smooth program; its final design is offered to the
+    // record through the adaptive simulation like every other design.
+    std::string note;
+    std::vector<double> uu = u;
+    out.r = run_smooth_stage(l, p, c.control, c.clock, tracker, uu, out.gradient_evals, note);
+    ++out.runs;
+    ctx.stage_evals += out.gradient_evals;
+    if (out.r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
+    out.text = o.algorithm + " on the smooth program (forward-sensitivity gradients)";
+    out.smooth_result = std::string(nlopt_result_to_string(nlopt_result(out.r))) +
+                        (note.empty() ? "" : " (" + note + ")");
+  }
+  while (!smooth_local(l)) {
+    const long left = o.max_evals - ctx.stage_evals;
+    if (left <= 0) break;
+    const double before = own.best_objective();
+    std::vector<double> uu = u;
+    out.r = run_stage(l, o.algorithm, ctx, p, uu, left, true, out.text);
+    ++out.runs;
+    // The stage's final point is its best (COBYLA returns the best feasible it saw).
+    if (k > 0) own.offer(eval(uu.data(), n));
+    if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
+    if (out.r == nlopt::FORCED_STOP) break;
+    const double after = own.best_objective();
+    const bool improved =
+        std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
+    if (!improved) break;
+  }
+  out.stage_evals = ctx.stage_evals;
+  out.iteration = ctx.iteration;
+  const DesignEvaluation* ob = own.best();
+  out.best_value = ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
+  return out;
+}
+
+}  // namespace
+
 StageResult nlopt_local_stage(const StageContext& c, const std::vector<std::vector<double>>& starts,
                               bool interrupted_before) {
   const TuneProblem& p = c.problem;
   const LocalStageOptions& o = p.solver.local;
-  const int n = p.design.num_free();
-  UnitEvaluator& eval = c.eval;
   StageResult out;
-  Context ctx{&eval, &c.control, &c.clock, &c.tracker, "", 0, 1, 0};
   const nlopt::algorithm l = algorithm_of(o.algorithm, "solver.local_algorithm");
+  // The starts on the cores (model/parallel.hpp). The first runs on the run's evaluator and
+  // record (its restarts see the best point so far); every other on an evaluator and record
+  // of its own, merged after the parallel part in start order, as a serial loop would have
+  // offered them (the record keeps the first of equals; model/parallel.hpp).
+  const size_t ns = interrupted_before ? 0 : starts.size();
+  // Progress from the starts' threads, one call at a time.
+  std::mutex mu;
+  SolverControl control = c.control;
+  if (control.progress)
+    control.progress = [&mu, inner = c.control.progress](const Progress& pr) {
+      std::lock_guard<std::mutex> lock(mu);
+      inner(pr);
+    };
+  const StageContext cc{c.problem, control, c.clock, c.eval, c.tracker};
+  std::vector<LocalStart> runs(ns);
+  std::vector<BestTracker> trackers(ns), owns(ns);
+  std::vector<UnitEvaluator> evals;
+  evals.reserve(ns);
+  for (size_t k = 0; k < ns; ++k) evals.emplace_back(p, trackers[k]);
+  parallel_for(ns, [&](size_t k) {
+    if (k == 0)
+      runs[0] = local_start(cc, l, 0, ns, starts[0], c.eval, c.tracker, c.tracker);
+    else
+      runs[k] = local_start(cc, l, k, ns, starts[k], evals[k], trackers[k], owns[k]);
+  });
+  // In start order; a start stopped by the interrupt ends the stage (the later ones are
+  // dropped, as a serial loop would not have run them).
   bool interrupted = interrupted_before;
-  long local_evals = 0;
-  int runs = 0;
+  long local_evals = 0, iteration = 0;
+  int num_runs = 0;
   std::vector<std::string> smooth_results;  // NLopt's result per smooth run
   bool budget_out = false;                  // the start holding the best design used up its budget
   double best_start_value = std::numeric_limits<double>::infinity();
   nlopt::result r = nlopt::FAILURE;
   std::string text;
-  for (size_t k = 0; k < starts.size() && !interrupted; ++k) {
-    // Restarted from its best point while a run still improves the objective by more than
-    // 1e-4 (relative) and budget remains: a fresh trust region crosses curved valleys along
-    // active constraints much faster than one long COBYLA run.
-    std::ostringstream st;
-    st << "local";
-    if (starts.size() > 1) st << " " << k + 1 << "/" << starts.size();
-    ctx.stage = st.str();
-    ctx.report_every = 1;
-    ctx.stage_evals = 0;
-    std::vector<double> u = starts[k];
-    // The best point of this start's runs (the first start: the best point so far).
-    BestTracker own_tracker;
-    BestTracker& own = k == 0 ? c.tracker : own_tracker;
-    if (smooth_local(l)) {
-      // One gradient-based run on the smooth program; its final design is offered to the
-      // record through the adaptive simulation like every other design.
-      long grads = 0;
-      std::string note;
-      std::vector<double> uu = u;
-      r = run_smooth_stage(l, p, c.control, c.clock, c.tracker, uu, grads, note);
-      ++runs;
-      ctx.stage_evals += grads;
-      if (r != nlopt::FORCED_STOP) own.offer(eval(uu.data(), n));
-      out.gradient_evaluations += grads;
-      text = o.algorithm + " on the smooth program (forward-sensitivity gradients)";
-      smooth_results.push_back(std::string(nlopt_result_to_string(nlopt_result(r))) +
-                               (note.empty() ? "" : " (" + note + ")"));
+  for (size_t k = 0; k < ns && !interrupted; ++k) {
+    const LocalStart& s = runs[k];
+    if (k > 0) {
+      c.tracker.merge(trackers[k]);
+      c.eval.absorb(evals[k]);
     }
-    while (!smooth_local(l)) {
-      const long left = o.max_evals - ctx.stage_evals;
-      if (left <= 0) break;
-      const double before = own.best_objective();
-      std::vector<double> uu = u;
-      r = run_stage(l, o.algorithm, ctx, p, uu, left, true, text);
-      ++runs;
-      // The stage's final point is its best (COBYLA returns the best feasible it saw).
-      if (k > 0) own.offer(eval(uu.data(), n));
-      if (const DesignEvaluation* b = own.best()) u = p.design.unit_from_values(b->design.values);
-      if (r == nlopt::FORCED_STOP) break;
-      const double after = own.best_objective();
-      const bool improved =
-          std::isfinite(after) && (!std::isfinite(before) || after < before * (1.0 - 1e-4));
-      if (!improved) break;
-    }
-    local_evals += ctx.stage_evals;
+    r = s.r;
+    text = s.text;
+    num_runs += s.runs;
+    out.gradient_evaluations += s.gradient_evals;
+    if (!s.smooth_result.empty()) smooth_results.push_back(s.smooth_result);
+    local_evals += s.stage_evals;
     // Not converged when the start that holds the best design ran out of budget; another
     // start running out (from a poor point) does not make the best design less converged.
-    const bool this_budget_out = ctx.stage_evals >= o.max_evals;
-    const DesignEvaluation* ob = own.best();
-    const double ob_value =
-        ob && ob->feasible ? ob->objective : std::numeric_limits<double>::infinity();
-    if (k == 0 || ob_value < best_start_value) {
-      best_start_value = ob_value;
-      budget_out = this_budget_out;
+    if (k == 0 || s.best_value < best_start_value) {
+      best_start_value = s.best_value;
+      budget_out = s.stage_evals >= o.max_evals;
     }
-    out.iterations += ctx.iteration;
+    iteration += s.iteration;  // (the progress iterations run on over the starts)
+    out.iterations += iteration;
     interrupted = r == nlopt::FORCED_STOP;
   }
   std::ostringstream desc;
   desc << text << " (" << starts.size() << " start" << (starts.size() > 1 ? "s" : "") << ", "
-       << runs << " run" << (runs > 1 ? "s" : "") << ", " << local_evals
+       << num_runs << " run" << (num_runs > 1 ? "s" : "") << ", " << local_evals
        << (smooth_local(l) ? " derivative evaluations" : " evaluations");
   for (size_t k = 0; k < smooth_results.size(); ++k)
     desc << (k ? ", " : "; NLopt result ") << smooth_results[k];

@@ -55,6 +55,17 @@ class BestTracker {
     return feasible_ ? &*feasible_ : least_ ? &*least_ : nullptr;
   }
   double best_objective() const;
+  // As if every evaluation offered to `later` had been offered here after the ones already
+  // seen (the record keeps the first of equals, so merging in index order after a parallel
+  // part is the serial record).
+  void merge(const BestTracker& later) {
+    if (later.feasible_ && (!feasible_ || later.feasible_->objective < feasible_->objective))
+      feasible_ = later.feasible_;
+    const auto& l = later.least_;
+    if (l && (!least_ || l->violation < least_->violation ||
+              (l->violation == least_->violation && l->objective < least_->objective)))
+      least_ = l;
+  }
 
  private:
   std::optional<DesignEvaluation> feasible_, least_;
@@ -78,6 +89,15 @@ class UnitEvaluator {
   const TuneProblem& problem() const { return p_; }
   void set_archive(bool on) { archive_on_ = on; }
   const std::vector<ArchivedPoint>& archive() const { return archive_; }
+  // Takes over the evaluations of `later` (an evaluator of the same problem that ran after
+  // this one, e.g. one multistart's): their count, archive and last point (the cache).
+  void absorb(const UnitEvaluator& later) {
+    if (later.evals_ == 0) return;
+    evals_ += later.evals_;
+    last_u_ = later.last_u_;
+    last_ = later.last_;
+    archive_.insert(archive_.end(), later.archive_.begin(), later.archive_.end());
+  }
 
  private:
   const TuneProblem& p_;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <sstream>
 
+#include "model/parallel.hpp"
 #include "tune/solver_pipeline.hpp"
 
 namespace gts {
@@ -128,12 +130,21 @@ bool better(const DesignEvaluation& a, const DesignEvaluation& b) {
 
 }  // namespace
 
-ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
+ParetoResult run_pareto(const TuneProblem& base, const SolverControl& caller) {
   Stopwatch clock;
   ParetoResult out;
+  // Independent runs go to the cores (model/parallel.hpp): the two payoff runs, and the
+  // backward sweep beside the forward one (each sweep warm-starts level to level, so each
+  // stays sequential). Their progress, one call at a time.
+  std::mutex mu;
+  SolverControl control = caller;
+  if (control.progress)
+    control.progress = [&mu, inner = caller.progress](const Progress& pr) {
+      std::lock_guard<std::mutex> lock(mu);
+      inner(pr);
+    };
   // 1. Payoff table. Right end: the optimum of the objective under the problem's own torque
   // limit (its spec; none: unconstrained — without any limit ϱ grows without bound).
-  out.min_objective = run_tune(base, tagged(control, "payoff: optimum of the objective "));
   // Left end: the least torque peak under the other constraints — a global run, and a local
   // one from the right end's design; the better of the two.
   TuneProblem pt = with_torque_limit(base, std::nullopt);
@@ -143,7 +154,12 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
     pt.solver.polish.algorithm = "none";
     if (pt.solver.local.algorithm.rfind("LD_", 0) == 0) pt.solver.local.algorithm = "LN_COBYLA";
   }
-  out.min_torque = run_tune(pt, tagged(control, "payoff: least torque peak, global "));
+  parallel_for(2, [&](size_t k) {
+    if (k == 0)
+      out.min_objective = run_tune(base, tagged(control, "payoff: optimum of the objective "));
+    else
+      out.min_torque = run_tune(pt, tagged(control, "payoff: least torque peak, global "));
+  });
   out.evaluations = out.min_torque.solver.evaluations + out.min_objective.solver.evaluations;
   if (out.min_objective.best.feasible) {
     TuneResult lt = local_run(pt, tagged(control, "payoff: least torque peak, local "),
@@ -170,14 +186,35 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
           << " ≤ " << levels[i] << ") ";
       return tag.str();
     };
-    // 2. Forward sweep from the least-torque design, backward from the right end's design.
-    std::vector<double> warm = out.min_torque.best.design.values;
-    for (size_t i = 0; i < n && !control.interrupted(); ++i) {
-      fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")),
-                         warm, base.pareto.local_max_evals);
-      out.evaluations += fwd[i]->solver.evaluations;
-      if (fwd[i]->best.feasible) warm = fwd[i]->best.design.values;
-    }
+    // 2. Forward sweep from the least-torque design, backward from the right end's design,
+    // side by side; the backward one is kept only when the forward one moves no end (below).
+    long fwd_evals = 0, bwd_evals = 0;
+    auto sweep_up = [&] {
+      std::vector<double> warm = out.min_torque.best.design.values;
+      for (size_t i = 0; i < n && !control.interrupted(); ++i) {
+        fwd[i] = local_run(with_torque_limit(base, levels[i]), tagged(control, level_tag(i, "up")),
+                           warm, base.pareto.local_max_evals);
+        fwd_evals += fwd[i]->solver.evaluations;
+        if (fwd[i]->best.feasible) warm = fwd[i]->best.design.values;
+      }
+    };
+    auto sweep_down = [&] {
+      std::vector<double> warm = out.min_objective.best.design.values;
+      for (size_t k = n; k-- > 0 && !control.interrupted();) {
+        bwd[k] =
+            local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")),
+                      warm, base.pareto.local_max_evals);
+        bwd_evals += bwd[k]->solver.evaluations;
+        warm = bwd[k]->best.design.values;
+      }
+    };
+    // (On one core the backward sweep waits for the verdict, as it may not be needed.)
+    const bool side_by_side = default_workers() > 1 && !in_parallel_region();
+    if (side_by_side)
+      parallel_for(2, [&](size_t k) { k == 0 ? sweep_up() : sweep_down(); });
+    else
+      sweep_up();
+    out.evaluations += fwd_evals;
     // The forward sweep may find a better optimum than the payoff run, or a smaller torque
     // peak than the least-torque run (the problem is multimodal; every feasible design of a
     // level meets the other constraints): those designs then become the ends, and the
@@ -202,14 +239,12 @@ ParetoResult run_pareto(const TuneProblem& base, const SolverControl& control) {
         moved = true;
       }
     }
-    if (moved) continue;
-    warm = out.min_objective.best.design.values;
-    for (size_t k = n; k-- > 0 && !control.interrupted();) {
-      bwd[k] = local_run(with_torque_limit(base, levels[k]), tagged(control, level_tag(k, "down")),
-                         warm, base.pareto.local_max_evals);
-      out.evaluations += bwd[k]->solver.evaluations;
-      warm = bwd[k]->best.design.values;
+    if (moved) {
+      bwd.assign(n, std::nullopt);  // from the old right end: not a result
+      continue;
     }
+    if (!side_by_side) sweep_down();
+    out.evaluations += bwd_evals;
     break;
   }
   // 3. The best of both sweeps per level, and of the smaller levels (feasible here too).
