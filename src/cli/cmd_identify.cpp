@@ -60,6 +60,7 @@ struct IdentifyArgs {
   std::vector<std::string> logs, validate;
   std::string plant;
   std::string free;
+  int workers = hardware_threads();
   bool no_plots = false;
 };
 
@@ -101,6 +102,7 @@ ExperimentLog read_named_log(const IdentifyProblem& pb, const std::string& key, 
 
 int run_identify(const IdentifyArgs& a) {
   // 1. Parse and read everything; nothing is written before this block completes.
+  use_workers(a.workers);
   YNode tree;
   std::string stem = "identify", base = ".", source;
   if (!a.problem.empty()) {
@@ -225,6 +227,7 @@ const RegisterCommand reg{Command{
                      "comma-separated parameters to identify, e.g. k_l,k_r,alpha_l,alpha_r");
       sub.add_option("--validate", args->validate, "held-out log CSV (repeatable): fit % only")
           ->allow_extra_args(false);
+      sub.add_option("--workers", args->workers, kWorkersHelp);
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
       sub.footer(
           "Method: output error with multiple shooting (each log cut into segments whose initial\n"

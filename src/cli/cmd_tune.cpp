@@ -32,6 +32,7 @@ struct TuneArgs {
   bool pareto = false;
   std::vector<std::string> sets;
   std::string out;
+  int workers = hardware_threads();
   bool no_plots = false;
 };
 
@@ -46,6 +47,7 @@ std::string progress_line(const Progress& pr) {
 
 int run_tune_cmd(const TuneArgs& a) {
   // 1. Parse and check.
+  use_workers(a.workers);
   std::vector<std::string> sets = a.sets;
   if (!a.solver.empty()) {
     if (a.solver != "nlopt" && a.solver != "ipopt")
@@ -139,6 +141,7 @@ const RegisterCommand reg{Command{
           ->allow_extra_args(false);
       sub.add_option("--out", args->out,
                      "output folder (default results/tuning/<name>, results/tuning/<name>_pareto)");
+      sub.add_option("--workers", args->workers, kWorkersHelp);
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
       sub.footer(
           "Writes DIR/design.yaml (a gts simulate problem with the tuned controller block),\n"

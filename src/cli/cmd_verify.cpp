@@ -34,7 +34,7 @@ struct VerifyArgs {
   std::vector<std::string> sets;
   std::string out = "results/verification";
   int scenarios = 0;
-  int workers = 2;
+  int workers = hardware_threads();
   bool no_plots = false;
 };
 
@@ -45,8 +45,7 @@ int run_verify(const VerifyArgs& a) {
   const std::string& design_source = loaded.design_source;
   if (a.scenarios < 0)
     throw InputError("--scenarios " + std::to_string(a.scenarios) + ": must be ≥ 0");
-  if (a.workers < 1 || a.workers > 64)
-    throw InputError("--workers " + std::to_string(a.workers) + ": must be in [1, 64]");
+  use_workers(a.workers);
   OutputFolder folder(a.out, "verify");  // checked (and recovered) before computing
 
   // 2. Verify (Ctrl-C: stops; a verification needs every scenario, so nothing is written).
@@ -124,7 +123,7 @@ const RegisterCommand reg{Command{
       sub.add_option("--out", args->out, "output folder (default results/verification)");
       sub.add_option("--scenarios", args->scenarios,
                      "run a seeded subset of N scenarios of the scenario set (default 0: all)");
-      sub.add_option("--workers", args->workers, "threads for the scenario sets (default 2)");
+      sub.add_option("--workers", args->workers, kWorkersHelp);
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
       sub.footer(
           "Writes DIR/README.md (one row per claim: claim, paper's number, toolkit's number, "

@@ -6,6 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "model/errors.hpp"
+#include "model/parallel.hpp"
+
 namespace gts::cli {
 
 struct Command {
@@ -24,6 +27,19 @@ std::vector<Command>& registry();
 // identification; verify and reproduce write results/verification and results/paper).
 inline std::string default_out_folder(const std::string& area, const std::string& name) {
   return "results/" + area + "/" + name;
+}
+
+// --workers N of tune, identify and verify: the threads of the command's parallel parts
+// (model/parallel.hpp; results are the same for every N). Default: the hardware threads.
+inline const char* kWorkersHelp =
+    "threads for the independent runs (default: the hardware threads; results are the same "
+    "for any number)";
+// Checks --workers (1..1024, else InputError naming it: exit 2) and makes it the process's.
+inline int use_workers(int n) {
+  if (n < 1 || n > 1024)
+    throw InputError("--workers " + std::to_string(n) + ": must be in [1, 1024]");
+  set_default_workers(n);
+  return n;
 }
 
 // Levenshtein distance (for "did you mean" on a mistyped command).

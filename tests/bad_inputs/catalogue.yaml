@@ -1942,6 +1942,17 @@
   exit: 2
   names:
   - --workers
+- id: tune_workers_zero
+  cmd: tune --workers 0
+  exit: 2
+  names:
+  - --workers
+- id: identify_workers_too_many
+  cmd: identify --workers 2000
+  exit: 2
+  names:
+  - --workers
+  - '2000'
 - id: verify_out_is_file
   cmd: verify --out f.txt
   files:
