@@ -252,7 +252,7 @@ endif()
 
 if(BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  foreach(name bench_identify bench_simulate bench_tune)
+  foreach(name bench_identify bench_parallel bench_simulate bench_tune)
     add_executable(${name} benches/${name}.cpp)
     target_link_libraries(${name} PRIVATE gts::gts benchmark::benchmark)
   endforeach()

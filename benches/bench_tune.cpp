@@ -16,6 +16,7 @@
 #include <benchmark/benchmark.h>
 
 #include "io/tune_problem_file.hpp"
+#include "model/parallel.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "tune/tuner.hpp"
@@ -23,6 +24,10 @@
 using namespace gts;
 
 namespace {
+
+// One core: these benches measure the serial cost (benches/bench_parallel.cpp compares
+// thread counts; a design's scenarios would otherwise run on every core).
+const bool kOneCore = (set_default_workers(1), true);
 
 const TuneProblem& paper() {
   static const TuneProblem p = load_tune_problem("embedded:tune_paper_equilibrium").problem;
