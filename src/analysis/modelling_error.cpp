@@ -12,20 +12,26 @@ double sigma4_factor(double iota_value, const PlantParams& p) {
   return p.c_l * p.c_l / (p.J_l * p.J_l) - iota_value * (1.0 / p.J_m + p.N0 * p.N0 / p.J_l);
 }
 
-Eigen::Vector4d sigma_derived(double theta, const PlantParams& p, double rho) {
-  const double eta = softening_error_stable(theta, p, rho);
-  const double io = iota(theta, p, rho);
+namespace {
+// σ of (18) as derived and as printed, from η(θ) and ι(θ).
+Eigen::Vector4d sigma_derived_of(double eta, double io, const PlantParams& p) {
   const double e2 = p.N0 * eta / p.J_l;
   return {0.0, e2, -p.c_l * e2 / p.J_l, e2 * sigma4_factor(io, p)};
 }
-
-Eigen::Vector4d sigma_paper(double theta, const PlantParams& p, double rho) {
-  const double eta = softening_error_stable(theta, p, rho);
-  const double io = iota(theta, p, rho);
+Eigen::Vector4d sigma_paper_of(double eta, double io, const PlantParams& p) {
   const double e2 = p.N0 * eta / p.J_l;
   return {0.0, e2, -p.c_l * p.N0 * eta / (p.J_l * p.J_l),
           -p.N0 * io * eta / (p.J_l * p.J_m) +
               (p.c_l * p.c_l / (p.J_l * p.J_l) - p.N0 * io / p.J_l) * e2};
+}
+}  // namespace
+
+Eigen::Vector4d sigma_derived(double theta, const PlantParams& p, double rho) {
+  return sigma_derived_of(softening_error_stable(theta, p, rho), iota(theta, p, rho), p);
+}
+
+Eigen::Vector4d sigma_paper(double theta, const PlantParams& p, double rho) {
+  return sigma_paper_of(softening_error_stable(theta, p, rho), iota(theta, p, rho), p);
 }
 
 Eigen::Matrix4d fl_jacobian(const PlantState<double>& x, const PlantParams& p, double rho) {
@@ -108,20 +114,23 @@ SigmaAlongTrajectory sigma_along_trajectory(const SimulationProblem& pb, const T
     // Where the law is singular the recorded τ is not the law's (it is 0): skip.
     if (!(c.iota > iota_floor)) continue;
     const double u = -k.dot(c.z) + kg * tr.ref[i];
-    const Eigen::Vector4d sm = linearisation_residual(x, tr.tau[i], u, p, rho, hard);
+    // linearisation_residual(x, τ, u) and σ of (18) both ways, each ingredient computed
+    // once per sample (they were twice: half of gts verify's scenario time).
     const PlantState<double> xd = plant_rhs(x, tr.tau[i], p, hard);
     const Eigen::Vector4d zd = fl_jacobian(x, p, rho) * xd;
+    const Eigen::Vector4d sm = zd - chain_A() * c.z - chain_b() * u;
     const double th = x[2] - p.N0 * x[0];
     s.theta_min = std::min(s.theta_min, th);
     s.theta_max = std::max(s.theta_max, th);
-    const Eigen::Vector4d sd = sigma_derived(th, p, rho);
+    const double eta = softening_error_stable(th, p, rho), io = iota(th, p, rho);
+    const Eigen::Vector4d sd = sigma_derived_of(eta, io, p);
     s.zdot_scale = std::max(s.zdot_scale, zd.cwiseAbs().maxCoeff());
     s.sigma_scale = std::max(s.sigma_scale, sd.cwiseAbs().maxCoeff());
     for (int j = 0; j < 4; ++j) s.sup_abs[j] = std::max(s.sup_abs[j], std::abs(sm[j]));
     s.sup_norm = std::max(s.sup_norm, sm.norm());
     s.mismatch_derived = std::max(s.mismatch_derived, (sm - sd).cwiseAbs().maxCoeff());
     s.mismatch_paper =
-        std::max(s.mismatch_paper, (sm - sigma_paper(th, p, rho)).cwiseAbs().maxCoeff());
+        std::max(s.mismatch_paper, (sm - sigma_paper_of(eta, io, p)).cwiseAbs().maxCoeff());
     ++s.samples;
   }
   return s;
