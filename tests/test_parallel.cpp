@@ -21,6 +21,7 @@
 #include "support/identify_cases.hpp"
 #include "support/tune_support.hpp"
 #include "tune/evaluate.hpp"
+#include "tune/tune_outcome.hpp"
 #include "tune/tuner.hpp"
 
 using namespace gts;
@@ -341,4 +342,42 @@ TEST_CASE("hunting check: the long runs on 1 and 3 threads, bit-identical", "[pa
                  {b.runs[i].tail_motion, b.runs[i].final_error});
     }
   }
+}
+
+TEST_CASE("tune outcome: rest check, responses and error curves side by side, bit-identical",
+          "[parallel][tune]") {
+  const TuneProblem p =
+      load_tune_problem("embedded:tune_paper", {"simulation.t_final=12", "window=[4, 12]"}).problem;
+  REQUIRE(p.scenarios.size() == 8);
+  TuneResult r;
+  r.baseline = evaluate_design(p, baseline_design(p));
+  r.best = evaluate_design(p, p.design.decode_unit(std::vector<double>(p.design.num_free(), 0.4)));
+  TuneOutcome a, b;
+  {
+    Workers w(1);
+    a = tune_outcome(p, r);
+  }
+  {
+    Workers w(3);
+    b = tune_outcome(p, r);
+  }
+  CHECK(a.rest.status == b.rest.status);
+  CHECK(a.rest.inside == b.rest.inside);
+  check_same({a.rest.final_error, a.rest.tail_motion, a.rest.steady_state_error_worst},
+             {b.rest.final_error, b.rest.tail_motion, b.rest.steady_state_error_worst});
+  check_same(a.worst_tuned, b.worst_tuned);
+  check_same(a.worst_baseline, b.worst_baseline);
+  REQUIRE(a.scenario_errors.size() == 8);
+  REQUIRE(b.scenario_errors.size() == 8);
+  for (size_t i = 0; i < 8; ++i) {
+    CHECK(a.scenario_errors[i].name == b.scenario_errors[i].name);
+    check_same(a.scenario_errors[i].tuned, b.scenario_errors[i].tuned);
+    check_same(a.scenario_errors[i].baseline, b.scenario_errors[i].baseline);
+  }
+  check_same(a.tuned_response.t, b.tuned_response.t);
+  REQUIRE(a.tuned_response.x.size() == b.tuned_response.x.size());
+  for (size_t i = 0; i < a.tuned_response.x.size(); ++i)
+    CHECK(std::memcmp(a.tuned_response.x[i].data(), b.tuned_response.x[i].data(),
+                      sizeof(double) * 4) == 0);
+  check_same(a.baseline_response.tau, b.baseline_response.tau);
 }

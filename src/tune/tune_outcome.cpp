@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/parallel.hpp"
+
 namespace gts {
 
 namespace {
@@ -30,14 +32,14 @@ std::vector<double> error_curve(const TuneProblem& p, const Scenario& s, const D
   return e;
 }
 
-void scenario_error_curves(const TuneProblem& p, TuneOutcome& o) {
+// The curves of every scenario (curves[i], computed before) and their worst case at each time.
+void scenario_error_curves(const TuneProblem& p, std::vector<ScenarioErrorCurves> curves,
+                           TuneOutcome& o) {
   if (p.scenarios.size() < 2) return;
   for (size_t k = 0; k < 1001; ++k) o.error_times.push_back(double(k) * p.t_final / 1000.0);
   o.worst_tuned.assign(1001, 0.0);
   o.worst_baseline.assign(1001, 0.0);
-  for (const Scenario& s : p.scenarios) {
-    ScenarioErrorCurves c{s.name, error_curve(p, s, o.result.best.design),
-                          error_curve(p, s, o.result.baseline.design)};
+  for (ScenarioErrorCurves& c : curves) {
     // The worst case over the scenarios at each time: what the acceptance compares.
     for (size_t k = 0; k < 1001; ++k) {
       o.worst_tuned[k] = std::max(o.worst_tuned[k], c.tuned[k]);
@@ -57,11 +59,24 @@ Theorem4Bound design_bound(const TuneProblem& p, const Design& d) {
 TuneOutcome tune_outcome(const TuneProblem& p, TuneResult r) {
   TuneOutcome o;
   o.result = std::move(r);
-  o.rest = rest_check(p, p.scenarios.front(), o.result.best.design, 100.0 * p.t_final);
+  // The long rest check, the first scenario's responses and every scenario's error curves
+  // side by side (model/parallel.hpp), each into its own slot; the worst case after.
+  const size_t n = p.scenarios.size() < 2 ? 0 : p.scenarios.size();
+  std::vector<ScenarioErrorCurves> curves(n);
+  parallel_for(2 + n, [&](size_t j) {
+    if (j == 0) {
+      o.rest = rest_check(p, p.scenarios.front(), o.result.best.design, 100.0 * p.t_final);
+    } else if (j == 1) {
+      first_scenario_responses(p, o);
+    } else {
+      const Scenario& s = p.scenarios[j - 2];
+      curves[j - 2] = {s.name, error_curve(p, s, o.result.best.design),
+                       error_curve(p, s, o.result.baseline.design)};
+    }
+  });
   o.tuned_bound = design_bound(p, o.result.best.design);
   o.baseline_bound = design_bound(p, o.result.baseline.design);
-  first_scenario_responses(p, o);
-  scenario_error_curves(p, o);
+  scenario_error_curves(p, std::move(curves), o);
   return o;
 }
 
