@@ -101,7 +101,7 @@ TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's ex
     parallel_for(
         hits.size(), [&](size_t i) { ++hits[i]; }, w);
     for (int h : hits) CHECK(h == 1);
-    // A parallel_for inside a task runs on the task's thread.
+    // A parallel_for inside a task of a parallel one runs on the task's thread.
     std::mutex mu;
     bool nested_elsewhere = false, outer_marked = true;
     parallel_for(
@@ -117,7 +117,8 @@ TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's ex
           outer_marked &= marked || w == 1;
         },
         w);
-    CHECK_FALSE(nested_elsewhere);
+    // (On one worker the outer loop is serial and leaves the cores to the inner one.)
+    if (w > 1) CHECK_FALSE(nested_elsewhere);
     CHECK(outer_marked);
     CHECK_FALSE(in_parallel_region());
     // Tasks 3 and 7 throw: the serial loop's exception (index 3) is the one rethrown.
