@@ -28,6 +28,7 @@
 #include "io/tune_problem_file.hpp"
 #include "io/verify_inputs.hpp"
 #include "model/errors.hpp"
+#include "model/parallel.hpp"
 #include "report/identify_report.hpp"
 #include "report/simulate_report.hpp"
 #include "report/tune_report.hpp"
@@ -216,8 +217,10 @@ py::dict verify(const std::string& problem, const std::vector<std::string>& sets
                 const std::string& design, int scenarios, int workers, const std::string& out) {
   if (scenarios < 0)
     throw gts::InputError("scenarios " + std::to_string(scenarios) + ": must be ≥ 0");
-  if (workers < 1 || workers > 64)
-    throw gts::InputError("workers " + std::to_string(workers) + ": must be in [1, 64]");
+  if (workers < 0 || workers > 1024)
+    throw gts::InputError("workers " + std::to_string(workers) +
+                          ": must be in [1, 1024] (0: the hardware threads)");
+  if (workers == 0) workers = gts::default_workers();
   bool interrupted = false;
   gts::LoadedVerifyInputs loaded;
   const gts::VerificationReport rep = run_interruptible(

@@ -149,10 +149,12 @@ def tune(problem, sets=None, **overrides):
     return _finish(_gts.tune(text, is_text, _sets(sets, overrides)))
 
 
-def verify(problem="embedded:paper_fl_step_rho20", design=None, scenarios=0, workers=2,
+def verify(problem="embedded:paper_fl_step_rho20", design=None, scenarios=0, workers=0,
            sets=None, **overrides):
     """Checks the paper's claims and a design against the Theorem-4 bounds (``gts verify``).
     design: a design.yaml of gts tune (or any problem whose controller is the design).
+    workers: threads (0: the hardware threads, as gts verify's default; results do not depend
+    on it).
     Returns report (verification.json as a dict), passed and readme (README.md's text)."""
     text, is_text = _problem(problem)
     if is_text:
