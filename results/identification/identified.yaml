@@ -1,5 +1,5 @@
 # gts identify: identify_paper — status ok
-# ok: 4 stages, 13 iterations
+# ok: 4 stages, 12 iterations
 # free parameters (value ± std, 95 % interval, robust covariance):
 #   k_l = 0.2000019246 ± 1.61098e-06  [0.199999, 0.200005]
 #   k_r = 0.3000027191 ± 3.85358e-06  [0.299995, 0.30001]

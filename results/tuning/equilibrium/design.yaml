@@ -1,4 +1,4 @@
-# gts tune tune_paper_equilibrium: status ok, objective 4.572551985493334e-06 (baseline 0.0007676463861376881)
+# gts tune tune_paper_equilibrium: status ok, objective 4.572551814963077e-06 (baseline 0.0007676463861376881)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.8228037334592518, im: 4.5547512512131485}, -0.2736072468482371, -9.579501601790088]
-  k: [56.149518070326444, 215.39400666058668, 40.25813549734629, 11.498716315556829]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.149518070326444   # = k1, unit DC gain
+  rho: 0.10000000000608164
+  poles: [{re: -0.8228037334243394, im: 4.5547512495787394}, -0.27360724683991045, -9.57950160988378]
+  k: [56.14951807688421, 215.3940066898619, 40.25813549715227, 11.498716323572369]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951807688421   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

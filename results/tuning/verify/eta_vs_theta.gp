@@ -6,7 +6,7 @@ set datafile commentschars "#"
 set datafile columnheaders
 set grid xtics ytics linecolor rgb "#cccccc"
 set samples 2
-set multiplot layout 2,1 title "Softening error η = Dead − T_s at ϱ = 24.08 against the bounds" font ",12"
+set multiplot layout 2,1 title "Softening error η = Dead − T_s at ϱ = 25.18 against the bounds" font ",12"
 set title "wide view (η peaks far from the gap when k_l ≠ k_r)"
 set xlabel "θ [rad]"
 set ylabel "η [N·m]"

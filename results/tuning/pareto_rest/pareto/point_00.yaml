@@ -1,4 +1,4 @@
-# Pareto point 0 of tune_paper_equilibrium: rest_time_constant ≤ 0.12109497861075466, status ok
+# Pareto point 0 of tune_paper_equilibrium: rest_time_constant ≤ 0.12111816591520858, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_00
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000048175
-  poles: [-1.3613842962498834, -10.454234398115503, -1.361024044907233, -10.454873379063145]
-  k: [202.5151626911217, 336.2949616350031, 168.07370308764348, 23.631516118335764]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 202.5151626911217   # = k1, unit DC gain
+  rho: 0.20898699268750326
+  poles: [-1.3605870492040033, -10.464582461522946, -1.3602584486853395, -10.449427896325808]
+  k: [202.37747963896683, 336.22806725665987, 168.10344085065512, 23.634855855738095]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 202.37747963896683   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

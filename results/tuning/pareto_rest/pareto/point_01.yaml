@@ -1,4 +1,4 @@
-# Pareto point 1 of tune_paper_equilibrium: rest_time_constant ≤ 0.2055778930378069, status ok
+# Pareto point 1 of tune_paper_equilibrium: rest_time_constant ≤ 0.20561444546644692, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_01
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000053450367
-  poles: [{re: -4.372991789237199, im: 4.465509218033905}, {re: -0.6113445462572697, im: 3.6558491082311777}]
-  k: [536.6969749368823, 167.92376704469785, 63.49642334618686, 9.968672670988937]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 536.6969749368823   # = k1, unit DC gain
+  rho: 0.10000000007151241
+  poles: [{re: -4.37211119239206, im: 4.465685639568549}, {re: -0.6113603380803878, im: 3.655733735979823}]
+  k: [536.5806270935446, 167.88610696924232, 63.487596628270865, 9.966943060944896]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 536.5806270935446   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

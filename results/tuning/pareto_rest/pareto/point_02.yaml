@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper_equilibrium: rest_time_constant ≤ 0.34900101218656643, status ok
+# Pareto point 2 of tune_paper_equilibrium: rest_time_constant ≤ 0.34905829249488163, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000001648954
-  poles: [{re: -1.2700344840856854, im: 5.28951647922294}, {re: -1.7152867196197246, im: 2.416013439202725}]
-  k: [259.79767335689905, 123.81753610270421, 47.085194779694866, 5.9706424074108195]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 259.79767335689905   # = k1, unit DC gain
+  rho: 0.10000000000000114
+  poles: [{re: -1.2696535803542455, im: 5.289896767297753}, {re: -1.71519742443741, im: 2.4154747682956117}]
+  k: [259.7384124444969, 123.80865925774131, 47.08227478764839, 5.969702009583311]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 259.7384124444969   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

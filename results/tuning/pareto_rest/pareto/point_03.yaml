@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper_equilibrium: rest_time_constant ≤ 0.592484457873337, status ok
+# Pareto point 3 of tune_paper_equilibrium: rest_time_constant ≤ 0.5925735970692049, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000000002
-  poles: [{re: -0.45468223459509216, im: 5.915721814461955}, {re: -1.353125752099011, im: 1.2900387033062368}]
-  k: [123.03799001947704, 98.44518444320563, 41.15861864018916, 3.6156159733882065]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 123.03799001947704   # = k1, unit DC gain
+  rho: 0.10000000000013393
+  poles: [{re: -0.45463786900517095, im: 5.915777252104225}, {re: -1.3529162254562026, im: 1.2898812318516704}]
+  k: [123.00588003075352, 98.43090326046517, 41.157639792568936, 3.615108188922747]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 123.00588003075352   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

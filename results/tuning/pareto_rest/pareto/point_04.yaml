@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper_equilibrium: rest_time_constant ≤ 1.0058361453513687, status ok
+# Pareto point 4 of tune_paper_equilibrium: rest_time_constant ≤ 1.0059737169793361, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000133900791
-  poles: [{re: -0.3024971009600278, im: 6.04237484998932}, {re: -0.811700621727782, im: 0.8500673326093883}]
-  k: [50.564373050495576, 60.25518768521361, 38.965419032836024, 2.22839544537562]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 50.564373050495576   # = k1, unit DC gain
+  rho: 0.10000000000000064
+  poles: [{re: -0.3024977986122437, im: 6.042388794834055}, {re: -0.8115639577954645, im: 0.8499969720759293}]
+  k: [50.55210836281156, 60.245252954974426, 38.96508341889696, 2.2281235128154164]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 50.55210836281156   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

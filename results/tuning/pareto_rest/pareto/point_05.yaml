@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper_equilibrium: rest_time_constant ≤ 1.707566059921162, status ok
+# Pareto point 5 of tune_paper_equilibrium: rest_time_constant ≤ 1.7077762564150074, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_05
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000001447
-  poles: [{re: -0.3037792488797552, im: 6.067985679818935}, {re: -0.5574672662127654, im: 0.6927575674134157}]
-  k: [29.186262331003626, 41.63566569463305, 38.380802792265555, 1.7224930301850412]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 29.186262331003626   # = k1, unit DC gain
+  rho: 0.10000000000000026
+  poles: [{re: -0.3037792560886718, im: 6.0679858878778665}, {re: -0.5574646015083771, im: 0.692740909740393}]
+  k: [29.18530274887109, 41.635455976084266, 38.3807760496455, 1.7224877151940978]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 29.18530274887109   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper_equilibrium: rest_time_constant ≤ 2.8988636593250585, status ok
+# Pareto point 6 of tune_paper_equilibrium: rest_time_constant ≤ 2.8991808560687917, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_06
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000342264997
-  poles: [{re: -0.30178917555798757, im: 6.028234060411386}, {re: -0.9464228581722884, im: 0.48206875846445485}]
-  k: [41.09769035635206, 69.63856216060152, 38.701269804334586, 2.496424067460552]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 41.09769035635206   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.30247129309278725, im: 6.041859347497581}, {re: -0.8122307151215318, im: 0.5536028292701854}]
+  k: [35.358434255126056, 60.03255718367464, 38.544453984021864, 2.229404016428638]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 35.358434255126056   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper_equilibrium: rest_time_constant ≤ 4.921279892236472, status ok
+# Pareto point 7 of tune_paper_equilibrium: rest_time_constant ≤ 4.921751081046305, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.11556648778318455
-  poles: [{re: -0.4206940962774911, im: 5.895885438308668}, -0.5910432227618411, -2.5789588907285625]
-  k: [53.25584479966697, 112.03746395623594, 39.129927147114614, 4.011390306045386]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 53.25584479966697   # = k1, unit DC gain
+  rho: 0.1
+  poles: [{re: -0.4208455952692361, im: 5.8956821059019076}, -0.5909418659991854, -2.5806924081217115]
+  k: [53.279041277987915, 112.08839321477672, 39.13075432427228, 4.01332546465937]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 53.279041277987915   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

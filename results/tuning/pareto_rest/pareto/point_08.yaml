@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper_equilibrium: rest_time_constant ≤ 8.354651554523235, status ok
+# Pareto point 8 of tune_paper_equilibrium: rest_time_constant ≤ 8.355337216398095, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_08
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.8236339523157605, im: 5.33422662935129}, -0.4512654818475128, -4.760789686638875]
-  k: [62.58735234538102, 155.37835528096377, 39.86637786881993, 6.859323073117909]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 62.58735234538102   # = k1, unit DC gain
+  rho: 0.10005707337704785
+  poles: [{re: -0.4362488509294525, im: 5.873504140662431}, -0.5758419301824835, -2.771010593382384]
+  k: [55.350976649520376, 117.48905167573703, 39.20414917423643, 4.2193502254237725]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 55.350976649520376   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

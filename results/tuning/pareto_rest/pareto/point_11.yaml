@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper_equilibrium: rest_time_constant ≤ 40.87701450374354, status ok
+# Pareto point 11 of tune_paper_equilibrium: rest_time_constant ≤ 40.87869223939025, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_11
@@ -18,8 +18,8 @@ reference: {type: step, value: 2}
 controller:
   type: fl
   rho: 0.1
-  poles: [{re: -0.8288931830995314, im: 4.735186906316671}, -0.30094456306458817, -8.467233934879633]
-  k: [58.88576490869784, 206.84867196174432, 40.19299373393143, 10.425964864143285]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.88576490869784   # = k1, unit DC gain
+  poles: [{re: -0.8288922632639372, im: 4.735179009305731}, -0.3009431056380727, -8.467290684652623]
+  k: [58.88567994394142, 206.84928375715842, 40.19299769177086, 10.42601831681857]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.88567994394142   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 12 of tune_paper_equilibrium: rest_time_constant ≤ 69.39520211128844, status ok
+# Pareto point 12 of tune_paper_equilibrium: rest_time_constant ≤ 69.39710135703385, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_12
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.10000000000666891
-  poles: [{re: -0.8266963026869031, im: 4.645265305763168}, -0.28676472563939104, -9.014432480619291]
-  k: [57.547527473998585, 211.3365309386014, 40.225468476854395, 10.954589811632488]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.547527473998585   # = k1, unit DC gain
+  rho: 0.10000000000094474
+  poles: [{re: -0.8266962414914347, im: 4.6452616578761505}, -0.28676417471072835, -9.014454203256445]
+  k: [57.54746772000217, 211.33668786643995, 40.22546961460789, 10.954610860950043]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 57.54746772000217   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

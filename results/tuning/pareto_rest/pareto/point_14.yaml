@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper_equilibrium: rest_time_constant ≤ 200.00000045897934, status ok
+# Pareto point 14 of tune_paper_equilibrium: rest_time_constant ≤ 200.0000042994274, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_equilibrium_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 0.1
-  poles: [{re: -0.8228037333267886, im: 4.554751251424487}, -0.27360724684922033, -9.579501600424942]
-  k: [56.14951806700113, 215.39400664689035, 40.25813549383418, 11.49871631392774]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.14951806700113   # = k1, unit DC gain
+  rho: 0.10000000000608164
+  poles: [{re: -0.8228037334243394, im: 4.5547512495787394}, -0.27360724683991045, -9.57950160988378]
+  k: [56.14951807688421, 215.3940066898619, 40.25813549715227, 11.498716323572369]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 56.14951807688421   # = k1, unit DC gain
 simulation: {t_final: 10, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 10]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper: torque_peak ≤ 0.15500871772159927, status not_converged
+# Pareto point 6 of tune_paper: torque_peak ≤ 0.1618093358779742, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_06
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.2980095726114167
-  poles: [{re: -1.3462391010411208, im: 0.284134511471162}, {re: -1.8252618327725625, im: 5.0406380044855865}]
-  k: [54.406733994182666, 84.29155717063414, 40.46165978388727, 6.3430018676273665]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 54.406733994182666   # = k1, unit DC gain
+  rho: 2.143472676782644
+  poles: [-1.1797848133083255, -2.0797294109754025, {re: -2.0663509840852057, im: 4.5711976108532015}]
+  k: [61.747283489291625, 92.16794178461268, 41.089888011736186, 7.392216192454139]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 61.747283489291625   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.1614387886422101, status not_converged
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.1678722166969261, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.3428628139276966
-  poles: [{re: -1.4196760789272533, im: 0.3304375223870598}, {re: -1.9101085225228382, im: 4.915118167067845}]
-  k: [59.080464372967384, 87.07028203088113, 40.77851179965732, 6.659569202900183]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 59.080464372967384   # = k1, unit DC gain
+  rho: 2.3182332236088685
+  poles: [{re: -1.3198041317195792, im: 0.5508747616533466}, {re: -1.8926510934775742, im: 5.010454894358201}]
+  k: [58.67440237735284, 83.4641309537798, 40.72384729147174, 6.424910450394307]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 58.67440237735284   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper: torque_peak ≤ 0.17511019158388474, status not_converged
+# Pareto point 9 of tune_paper: torque_peak ≤ 0.18068800580841415, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.5138896730494864
-  poles: [{re: -1.3382612652342505, im: 0.6441037843040075}, {re: -1.908161845178771, im: 4.986987053519706}]
-  k: [62.89019956772655, 84.72875508486446, 40.931410739152994, 6.492846220826043]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 62.89019956772655   # = k1, unit DC gain
+  rho: 2.621602492201812
+  poles: [{re: -1.3719527812840338, im: 0.6765352430280757}, {re: -2.0800678237221693, im: 4.807355145099203}]
+  k: [64.20213681331094, 85.02001291469266, 41.19231935558834, 6.904041210012406]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 64.20213681331094   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper: torque_peak ≤ 0.18237411175144852, status not_converged
+# Pareto point 10 of tune_paper: torque_peak ≤ 0.1874582569727638, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.562018271624476
-  poles: [{re: -1.4081216682822923, im: 0.6726174212267615}, {re: -2.0500178917523852, im: 4.861901291259536}]
-  k: [67.79814906456369, 88.39055876882738, 41.822576805451554, 6.916279120069355]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 67.79814906456369   # = k1, unit DC gain
+  rho: 2.636548716257328
+  poles: [{re: -1.4755514683449693, im: 0.678664756696429}, {re: -2.195987011507082, im: 4.664594849848995}]
+  k: [70.11585471448456, 90.02800486346626, 42.179809492845415, 7.343076959704103]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 70.11585471448456   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}
