@@ -25,7 +25,7 @@ configure: $(BUILD)/CMakeCache.txt
 build: deps configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: each command once on its embedded default problem (about 1.5 min).
+# The main job: each command once on its embedded default problem (about 30 s).
 results: build
 	bash scripts/main-job.sh $(GTS)
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job (make): each gts command once on its embedded default problem, writing
-# results/ — about 1.5 minutes on 2 cores after the build. The studies behind the rest of
+# results/ — about 30 s on 2 cores after the build. The studies behind the rest of
 # results/ (the tuning fronts and headlines, the earlier tuning formulations, the
 # identification studies) are make studies (studies/README.md). Commands not built into this
 # binary are skipped with a note.

@@ -4,7 +4,10 @@
 // the job's. The fleet itself, serial against --workers and mpirun: tests/batch/fleet.sh.
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "io/batch_manifest.hpp"
 #include "model/errors.hpp"
@@ -113,4 +116,61 @@ TEST_CASE("gts batch: a failing job is recorded, the others run; a bad manifest 
   CHECK(w.rc == 2);
   CHECK(w.err.find("--workers -1") != std::string::npos);
   CHECK_FALSE(fs::exists(s.dir / "w"));
+}
+
+namespace {
+// monte_carlo.csv's rows by seed, without the wall_time column.
+std::map<std::string, std::string> monte_carlo_rows(const fs::path& csv) {
+  std::istringstream in(gts::test::slurp(csv));
+  std::map<std::string, std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("seed,", 0) == 0) continue;
+    std::vector<std::string> cells;
+    std::istringstream f(line);
+    for (std::string c; std::getline(f, c, ',');) cells.push_back(c);
+    std::string key = cells[0], rest;
+    for (size_t i = 1; i < cells.size(); ++i)
+      if (i != 3) rest += cells[i] + ",";  // 3: wall_time
+    rows[key] = rest;
+  }
+  return rows;
+}
+}  // namespace
+
+TEST_CASE("gts batch: one Monte Carlo split into jobs by monte_carlo_first_seed", "[batch][cli]") {
+  ScratchDir s("batch_mc");
+  s.write("mc.yaml",
+          "defaults: {identify: [--no-plots, --workers, 1]}\n"
+          "jobs:\n"
+          "  - {name: all, command: identify, args: [--set, identify.synthetic.monte_carlo=4]}\n"
+          "  - {name: first, command: identify, args: [--set, identify.synthetic.monte_carlo=2]}\n"
+          "  - {name: second, command: identify, args: [--set, identify.synthetic.monte_carlo=2,\n"
+          "      --set, identify.synthetic.monte_carlo_first_seed=3]}\n");
+  const auto r = run_cli("batch mc.yaml --workers 2 --out out", s);
+  INFO(r.err);
+  REQUIRE(r.rc == 0);
+  const auto all = monte_carlo_rows(s.dir / "out" / "all" / "monte_carlo.csv");
+  const auto a = monte_carlo_rows(s.dir / "out" / "first" / "monte_carlo.csv");
+  const auto b = monte_carlo_rows(s.dir / "out" / "second" / "monte_carlo.csv");
+  REQUIRE(all.size() == 4);
+  REQUIRE(a.size() == 2);
+  REQUIRE(b.size() == 2);
+  CHECK(a.count("1") == 1);
+  CHECK(b.count("3") == 1);
+  CHECK(b.count("4") == 1);
+  for (const auto& part : {a, b})
+    for (const auto& [seed, row] : part) {
+      INFO("seed " << seed);
+      REQUIRE(all.count(seed) == 1);
+      CHECK(row == all.at(seed));  // the same fit of the same seed, whichever job ran it
+    }
+  // A first seed out of range is the job's bad input (exit 2), named.
+  s.write("bad.yaml",
+          "jobs: [{name: x, command: identify, args: [--set, "
+          "identify.synthetic.monte_carlo_first_seed=0]}]\n");
+  const auto bad = run_cli("batch bad.yaml --out bad", s);
+  CHECK(bad.rc == 3);
+  CHECK(gts::test::slurp(s.dir / "bad" / "logs" / "x.log").find("monte_carlo_first_seed") !=
+        std::string::npos);
 }

@@ -157,20 +157,24 @@ int run_identify(const IdentifyArgs& a) {
   if (pb.synthetic && pb.synthetic->monte_carlo > 0) {
     IdentifyOptions quiet = pb.options;
     quiet.interrupt = InterruptScope::flag();
-    const auto log_of_seed = [&](int s) {
+    // Run k = 1..n fits sensor seed first + k - 1.
+    const long first = pb.synthetic->monte_carlo_first_seed;
+    const auto log_of_seed = [&](int k) {
       SensorOptions sensor = train->pf.sensor;
-      sensor.seed = std::uint64_t(s);
-      return sampled_log(*train, sensor, "seed " + std::to_string(s), pb.use_omega_m,
+      sensor.seed = std::uint64_t(first + k - 1);
+      return sampled_log(*train, sensor, "seed " + std::to_string(sensor.seed), pb.use_omega_m,
                          pb.use_omega_l);
     };
     const int n = pb.synthetic->monte_carlo;
-    mc = identify_monte_carlo(n, log_of_seed, quiet, [n, &plog](const MonteCarloRun& run) {
+    mc = identify_monte_carlo(n, log_of_seed, quiet, [n, first, &plog](const MonteCarloRun& run) {
       std::ostringstream os;
-      os << "gts identify: monte carlo seed " << run.seed << "/" << n << ": "
-         << to_string(run.result.status) << ", " << g6(run.result.wall_time) << " s;";
+      os << "gts identify: monte carlo seed " << first + long(run.seed) - 1 << " (" << run.seed
+         << "/" << n << "): " << to_string(run.result.status) << ", " << g6(run.result.wall_time)
+         << " s;";
       for (const auto& e : run.result.estimates) os << " " << e.name << " " << g6(e.value);
       plog.update(os.str());
     });
+    for (auto& run : mc) run.seed = (unsigned long)(first - 1) + run.seed;  // the sensor seed
     if (InterruptScope::raised() && r.status == Status::ok) {
       r.status = Status::interrupted;
       r.message = "interrupted in the Monte Carlo study: " + std::to_string(mc.size()) + " of " +

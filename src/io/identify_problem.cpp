@@ -39,6 +39,8 @@ const std::vector<IdKey>& id_keys() {
        "--set overrides (list) of the same problem for a held-out log, e.g. [sensor.seed=1001]"},
       {"synthetic.monte_carlo", "0", "-",
        "refit the log for sensor seeds 1..N: spread of the estimates vs their std"},
+      {"synthetic.monte_carlo_first_seed", "1", "-",
+       "the Monte Carlo's seeds are first..first+N-1 (a large study split into gts batch jobs)"},
       {"validate", "[]", "", "held-out logs: only their fit % is computed"},
       {"free", "required", "",
        "parameters to identify: a list of names, or name: {initial, lower, upper}"},
@@ -185,7 +187,7 @@ void parse_log_sources(const YNode& id, const std::string& base_dir, IdentifyPro
     for (const auto& f : string_list(logs)) pb.logs.push_back(resolve_path(base_dir, f));
     if (pb.logs.empty()) logs.fail("no log given");
   } else {
-    check(syn, {"problem", "validate", "monte_carlo"});
+    check(syn, {"problem", "validate", "monte_carlo", "monte_carlo_first_seed"});
     SyntheticExperiment se;
     if (!syn.has("problem")) syn.fail("missing key 'problem' (a gts simulate problem file)");
     se.problem = syn.child("problem").as_string();
@@ -198,6 +200,11 @@ void parse_log_sources(const YNode& id, const std::string& base_dir, IdentifyPro
       const long v = syn.child("monte_carlo").as_long();
       if (v < 0 || v > 10000) syn.child("monte_carlo").fail("must be in 0..10000");
       se.monte_carlo = int(v);
+    }
+    if (syn.has("monte_carlo_first_seed")) {
+      const long v = syn.child("monte_carlo_first_seed").as_long();
+      if (v < 1 || v > 1000000000L) syn.child("monte_carlo_first_seed").fail("must be in 1..1e9");
+      se.monte_carlo_first_seed = v;
     }
     pb.synthetic = se;
   }

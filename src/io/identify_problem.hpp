@@ -14,6 +14,7 @@
 //       problem: embedded:identify_paper_pd_sine   # its plant is the truth, its sensor: the logger
 //       validate: [reference.frequency=0.4, sensor.seed=1001]  # --set overrides of a held-out log
 //       monte_carlo: 30                 # refit over sensor seeds 1..N (spread vs std errors)
+//       monte_carlo_first_seed: 1       # ... or first .. first + N - 1
 //     validate: [heldout.csv]           # optional held-out logs (fit % only)
 //     free:                             # a list of names, or a mapping name → settings
 //       k_l: {initial: 0.4, lower: 0.01, upper: 10}   # initial: number | auto | plant
@@ -33,7 +34,9 @@ struct SyntheticExperiment {
   std::string problem;                    // path (resolved) or embedded:NAME
   bool has_validate = false;              // also a held-out log
   std::vector<std::string> validate_set;  // its --set overrides (may be empty)
-  int monte_carlo = 0;                    // sensor seeds 1..N refitted (0: none)
+  int monte_carlo = 0;                    // sensor seeds refitted (0: none) ...
+  long monte_carlo_first_seed = 1;        // ... first .. first + N - 1 (a large study split
+                                          // into gts batch jobs)
 };
 
 struct IdentifyProblem {

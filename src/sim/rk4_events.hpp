@@ -152,7 +152,7 @@ void rk4_events_step(const Sys& sys, double t, Eigen::Matrix<T, N, 1>& x, double
     int best_which = -1;
     double best_s = remv;
     T best_sT(0.0);
-    State best_x;
+    State best_x = trial;  // overwritten by the earliest exit (read only when one is found)
     for (int i = 0; i < num_exits(mode); ++i) {
       const int which = exit_which(mode, i);
       double eb = value_of(exit_function<T>(sys, trial, mode, which));
