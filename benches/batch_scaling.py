@@ -8,9 +8,10 @@ goal 7).
      `mpirun -np 2 gts batch --workers 1` (two ranks), interleaved so every set-up samples
      the same stretch of a shared machine; wall and CPU (the children's rusage) medians;
   3. speed-up S = T1/Tp, efficiency E = S/p, and the Karp–Flatt serial fraction
-     e = (1/S − 1/p)/(1 − 1/p) of the MPI run; Amdahl's projection to P nodes,
-     S(P) = 1/(e + (1 − e)/P), and the wall time of a fleet of 1000 axes on 100 nodes of two
-     ranks, ceil(1000/200) × the per-job time / E;
+     e = (1/S − 1/p)/(1 − 1/p) of the MPI run, with Amdahl's S(P) = 1/(e + (1 − e)/P) for this
+     batch on P ranks; and, as the fixed cost of a run does not grow with the fleet, the
+     model T(J, P) = t0 + ceil(J/P) · t_job with t0 = T_mpi(2) − T1/2 (mpirun's start-up and the
+     summary) and t_job = T1/8, for 1000 axes on 100 nodes of two ranks;
   4. writes results/bench_batch.md (or --out).
 
 Usage: /usr/bin/python3 benches/batch_scaling.py [BUILD_DIR] [--reps N] [--out FILE]
@@ -80,7 +81,9 @@ def main():
     e = max(0.0, (1 / s2 - 1 / p) / (1 - 1 / p)) if p > 1 else 0.0
     per_job = t1 / jobs
     proj = {P: 1 / (e + (1 - e) / P) for P in (10, 100, 200)}
-    fleet_1000 = math.ceil(1000 / 200) * per_job / best[5]
+    t0 = max(0.0, best[2] - t1 / p)
+    fleet_1000 = t0 + math.ceil(1000 / 200) * per_job
+    fleet_speedup = 1000 * per_job / fleet_1000
     now = datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")
     out = [
         "# gts batch: parallel efficiency and a projection to 100 nodes",
@@ -103,19 +106,22 @@ def main():
         f"Per job (serial): {per_job:.2f} s. Karp–Flatt serial fraction of `{best[0]}`: "
         f"e = {e:.3f}.",
         "",
-        "Projection (Amdahl with that e; the jobs are independent, so e is the batch's own "
-        "start-up, the summary and the machine's contention):",
+        "Projections:",
         "",
-        "| nodes (ranks) | projected speed-up |",
+        "| this batch (8 jobs) on P ranks, Amdahl with that e | projected speed-up |",
         "|---|---|",
     ] + [f"| {P} | {v:.1f}× |" for P, v in proj.items()] + [
         "",
-        f"A fleet of 1000 axes on 100 nodes of two ranks: ceil(1000/200) = 5 jobs per rank, "
-        f"≈ {fleet_1000:.0f} s at the measured per-job time and efficiency (serially on one "
-        f"core: {1000 * per_job / 60:.0f} min). The projection assumes a shared file system for "
-        "the logs and the job folders and one job per rank at a time; the jobs' run times "
-        "differ little here (one log length), a fleet with mixed log lengths balances worse "
-        "under the static deal (job i on rank i mod N).",
+        f"Amdahl's fraction here is mostly the run's fixed cost: t0 = T(mpirun -np 2) − T1/2 = "
+        f"{t0:.2f} s (mpirun's start-up, the manifest, the summary) against {per_job:.2f} s per "
+        f"job. It does not grow with the fleet, so for a fleet the model "
+        f"T(J, P) = t0 + ceil(J/P) · t_job is the better guide: **1000 axes on 100 nodes of two "
+        f"ranks: 5 jobs per rank, ≈ {fleet_1000:.1f} s, {fleet_speedup:.0f}× the serial "
+        f"{1000 * per_job / 60:.1f} min ({100 * fleet_speedup / 200:.0f} % of 200 ranks)** — "
+        "assuming a shared file system for the logs and job folders that keeps up, and jobs of "
+        "equal length (the deal is static, job i on rank i mod N; a fleet of mixed log lengths "
+        "balances worse). The jobs here are short (20 s logs fit in "
+        f"{per_job:.2f} s); longer logs make t0 smaller still in proportion.",
         "",
         "## Machine",
         "",
