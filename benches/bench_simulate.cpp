@@ -703,8 +703,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
 int main(int argc, char** argv) {
   if (has_flag(argc, argv, "--print-final")) return print_final(argc, argv);
   if (has_flag(argc, argv, "--check-alloc")) return check_alloc();
+  // The ratio reporter is a console one: with --benchmark_format=json (benches/sim_vs_scipy.py)
+  // the library's own reporter keeps stdout pure JSON.
+  bool console = true;
+  for (int i = 1; i < argc; ++i)
+    console = console && std::string(argv[i]).rfind("--benchmark_format=", 0) != 0;
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (!console) {
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+  }
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.print_ratio();
