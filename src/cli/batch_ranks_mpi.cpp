@@ -37,7 +37,7 @@ std::vector<std::string> BatchRanks::gather(const std::string& mine) const {
   for (int r = 0; r < size_; ++r) offsets[size_t(r)] = total, total += sizes[size_t(r)];
   std::string all(size_t(rank_ == 0 ? total : 0), '\0');
   PMPI_Gatherv(mine.data(), n, MPI_CHAR, all.data(), sizes.data(), offsets.data(), MPI_CHAR, 0,
-              MPI_COMM_WORLD);
+               MPI_COMM_WORLD);
   if (rank_ != 0) return {};
   std::vector<std::string> out;
   for (int r = 0; r < size_; ++r)
