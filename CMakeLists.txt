@@ -296,6 +296,7 @@ if(BUILD_BENCHMARKS)
   foreach(name bench_identify bench_parallel bench_simulate bench_tune)
     add_executable(${name} benches/${name}.cpp)
     target_link_libraries(${name} PRIVATE gts::gts benchmark::benchmark)
+    target_include_directories(${name} PRIVATE tests)  # tests/support: shared experiments
   endforeach()
   set_source_files_properties(benches/bench_identify.cpp
     PROPERTIES COMPILE_OPTIONS "${GTS_JET_INLINE_OPTIONS}")

@@ -26,42 +26,22 @@
 #include "identify/signal_estimates.hpp"
 #include "io/experiment_log.hpp"
 #include "io/sensor.hpp"
+#include "support/identify_cases.hpp"
 
 using namespace gts;
 
 namespace {
 
-SimulationProblem acceptance_problem() {
-  SimulationProblem pb;
-  pb.controller.type = ControllerType::pd;
-  pb.controller.kp = 0.5;
-  pb.controller.kd = 0.05;
-  pb.reference.type = Reference::Type::sine;
-  pb.reference.amplitude = 0.5;
-  pb.reference.frequency = 0.25;
-  pb.reference.offset = 0.0;
-  pb.x0 = PlantState<double>::Zero();
-  pb.t_final = 20.0;
-  pb.integrator.rtol = 1e-10;
-  pb.integrator.atol = 1e-12;
-  pb.integrator.output_dt = 1e-3;
-  return pb;
-}
-
 struct Fixture {
   SimulationResult sim;
   ExperimentLog log;
   Fixture() {
-    const SimulationProblem pb = acceptance_problem();
+    // tests/support/identify_cases.hpp: the acceptance experiment of issue 5.
+    SimulationProblem pb = gts::test::paper_pd_sine(20.0);
+    pb.integrator.output_dt = 1e-3;
     sim = simulate(pb);
-    SensorOptions s;
-    s.rate = 1000;
-    s.counts_motor = 65536;
-    s.counts_load = 262144;
-    s.noise_theta_m = s.noise_theta_l = 1e-5;
-    s.noise_tau_relative = 0.01;
-    s.seed = 1;
-    log = experiment_from_sensor_log(sample_sensor(sim.traj, s), false);
+    log = experiment_from_sensor_log(sample_sensor(sim.traj, gts::test::acceptance_sensors(1)),
+                                     false);
     log.name = "acceptance";
   }
 };

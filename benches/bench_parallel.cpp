@@ -24,6 +24,7 @@
 #include "io/verify_inputs.hpp"
 #include "model/parallel.hpp"
 #include "sim/simulate.hpp"
+#include "support/identify_cases.hpp"
 #include "tune/evaluate.hpp"
 
 using namespace gts;
@@ -37,30 +38,14 @@ void BM_verify_default(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run_verification(in, o).must_hold);
 }
 
-// The paper plant under PD following a sine, logged by the acceptance sensors (as
-// tests/support/identify_cases.hpp), seeds 1..8.
+// The paper plant under PD following a sine, logged by the acceptance sensors
+// (tests/support/identify_cases.hpp), seeds 1..8.
 void BM_identify_monte_carlo_8_seeds(benchmark::State& state) {
-  SimulationProblem pb;
-  pb.controller.type = ControllerType::pd;
-  pb.controller.kp = 0.5;
-  pb.controller.kd = 0.05;
-  pb.reference.type = Reference::Type::sine;
-  pb.reference.amplitude = 0.5;
-  pb.reference.frequency = 0.25;
-  pb.x0 = PlantState<double>::Zero();
-  pb.t_final = 5.0;
-  pb.integrator.rtol = 1e-10;
-  pb.integrator.atol = 1e-12;
+  SimulationProblem pb = gts::test::paper_pd_sine(5.0);
   pb.integrator.output_dt = 1e-3;
   const SimulationResult res = simulate(pb);
   const auto log_of_seed = [&](int s) {
-    SensorOptions so;
-    so.rate = 1000.0;
-    so.counts_motor = 65536;
-    so.counts_load = 262144;
-    so.noise_theta_m = so.noise_theta_l = 1e-5;
-    so.noise_tau_relative = 0.01;
-    so.seed = std::uint64_t(s);
+    const SensorOptions so = gts::test::acceptance_sensors(std::uint64_t(s));
     ExperimentLog e = experiment_from_sensor_log(sample_sensor(res.traj, so), false);
     e.name = "seed " + std::to_string(s);
     return e;
