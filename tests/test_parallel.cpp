@@ -38,6 +38,13 @@ class Workers {
   int was_;
 };
 
+// f() with the default worker count set to n (restored after).
+template <class F>
+auto on_workers(int n, F&& f) {
+  Workers w(n);
+  return f();
+}
+
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 void check_same(const std::vector<double>& a, const std::vector<double>& b) {
@@ -145,14 +152,8 @@ TEST_CASE("evaluate_design: the scenarios on 1 and 4 threads, bit-identical", "[
   for (const Design& d :
        {baseline_design(p), p.design.decode_unit(std::vector<double>(p.design.num_free(), 0.3))}) {
     DesignEvaluation serial, par;
-    {
-      Workers w(1);
-      serial = evaluate_design(p, d);
-    }
-    {
-      Workers w(4);
-      par = evaluate_design(p, d);
-    }
+    serial = on_workers(1, [&] { return evaluate_design(p, d); });
+    par = on_workers(4, [&] { return evaluate_design(p, d); });
     check_same(p, serial, par);
   }
 }
@@ -166,14 +167,8 @@ TEST_CASE("tune: the local stage's multistarts on 1 and 3 threads, bit-identical
        "solver.local_starts=3", "solver.screen_points=24", "solver.global_max_evals=0",
        "solver.local_max_evals=120", "solver.polish_algorithm=none"});
   TuneResult serial, par;
-  {
-    Workers w(1);
-    serial = run_tune(p, {});
-  }
-  {
-    Workers w(3);
-    par = run_tune(p, {});
-  }
+  serial = on_workers(1, [&] { return run_tune(p, {}); });
+  par = on_workers(3, [&] { return run_tune(p, {}); });
   INFO(serial.solver.solver);
   CHECK(serial.solver.solver.find("3 starts") != std::string::npos);
   check_same(p, serial, par);
@@ -184,14 +179,8 @@ TEST_CASE("tune: Pareto payoff runs and sweeps side by side, bit-identical", "[p
       test::short_paper({"pareto.enabled=true", "pareto.levels=3", "solver.global_max_evals=150",
                          "solver.local_max_evals=150", "pareto.local_max_evals=80"});
   ParetoResult serial, par;
-  {
-    Workers w(1);
-    serial = run_pareto(p, {});
-  }
-  {
-    Workers w(2);
-    par = run_pareto(p, {});
-  }
+  serial = on_workers(1, [&] { return run_pareto(p, {}); });
+  par = on_workers(2, [&] { return run_pareto(p, {}); });
   CHECK(serial.status == par.status);
   CHECK(serial.evaluations == par.evaluations);
   CHECK(same_bits(serial.torque_lo, par.torque_lo));
@@ -218,10 +207,7 @@ TEST_CASE("identify: Monte Carlo seeds on 1 and 3 threads, bit-identical", "[par
   const IdentifyOptions o =
       test::free_options(truth, {"k_l", "k_r", "alpha_l", "alpha_r"}, {2.0, 0.5, 0.5, 2.0});
   std::vector<MonteCarloRun> serial, par;
-  {
-    Workers w(1);
-    serial = identify_monte_carlo(3, log_of_seed, o, {});
-  }
+  serial = on_workers(1, [&] { return identify_monte_carlo(3, log_of_seed, o, {}); });
   std::set<unsigned long> seen;
   {
     Workers w(3);
@@ -324,14 +310,8 @@ TEST_CASE("hunting check: the long runs on 1 and 3 threads, bit-identical", "[pa
     pb.integrator.max_steps = 5'000'000;
     const auto starts = hunting_starts(pb, 2);
     HuntingCheck a, b;
-    {
-      Workers w(1);
-      a = hunting_check(pb, starts);
-    }
-    {
-      Workers w(3);
-      b = hunting_check(pb, starts);
-    }
+    a = on_workers(1, [&] { return hunting_check(pb, starts); });
+    b = on_workers(3, [&] { return hunting_check(pb, starts); });
     REQUIRE(a.runs.size() == starts.size());
     REQUIRE(b.runs.size() == starts.size());
     for (size_t i = 0; i < a.runs.size(); ++i) {
@@ -354,14 +334,8 @@ TEST_CASE("tune outcome: rest check, responses and error curves side by side, bi
   r.baseline = evaluate_design(p, baseline_design(p));
   r.best = evaluate_design(p, p.design.decode_unit(std::vector<double>(p.design.num_free(), 0.4)));
   TuneOutcome a, b;
-  {
-    Workers w(1);
-    a = tune_outcome(p, r);
-  }
-  {
-    Workers w(3);
-    b = tune_outcome(p, r);
-  }
+  a = on_workers(1, [&] { return tune_outcome(p, r); });
+  b = on_workers(3, [&] { return tune_outcome(p, r); });
   CHECK(a.rest.status == b.rest.status);
   CHECK(a.rest.inside == b.rest.inside);
   check_same({a.rest.final_error, a.rest.tail_motion, a.rest.steady_state_error_worst},
