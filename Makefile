@@ -37,7 +37,8 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
-	/usr/bin/python3 benches/sim_vs_scipy.py --build $(BUILD)
+	/usr/bin/python3 benches/sim_vs_scipy.py $(BUILD)
+	/usr/bin/python3 benches/long_horizon.py $(BUILD)
 
 # --- sanitizers and fuzzing (tests/fuzz/README.md) ------------------------------------------
 SANITIZE_BUILD ?= build-sanitize

@@ -18,6 +18,9 @@
 //                            same state. After the run the bench prints kernel / floor (CPU
 //                            medians with --benchmark_repetitions); issue 15's goal ≤ 1.15.
 //   BM_pd_dopri5_final / _record_1ms   the PD law (25) (kp = 0.5, kd = 0.05), same 10 s.
+//   BM_fl_1000s_auto / _dopri5         the FL step over 1000 s (final state only): the default
+//                                      method auto (RODAS4 once the loop is at rest, stiff)
+//                                      and explicit DOPRI5 alone (benches/long_horizon.py).
 //   BM_fl_rk4_final / _record_1ms      fixed-step RK4, h = 1e-4 s (100 000 steps).
 //   BM_fl_rhs / BM_pd_rhs    one isolated closed-loop right-hand side call (ClosedLoop::rhs)
 //                            cycling 8 fixed states (cheaper than an in-loop call; the
@@ -25,10 +28,12 @@
 //
 // Modes handled before benchmark::Initialize (used by benches/sim_vs_scipy.py):
 //   --print-final [--case=fl|pd] [--rtol=X] [--atol=X] [--no-file-check]
-//        run the case once (dopri5, output_dt = t_final) and print one JSON line with the
-//        status, t_end, the final 6-state X(t_final), the integrator counters, and whether
-//        the same run loaded from the embedded problems/paper_{fl_step_rho20,pd_step}.yaml
-//        (t_final and output_dt set to 10 s) ends in a bit-identical state.
+//        [--t-final=T] [--method=auto|dopri5]
+//        run the case once (output_dt = t_final; default 10 s, method auto) and print one JSON
+//        line with the status, t_end, the final 6-state X(t_final), the integrator counters,
+//        and whether the same run loaded from the embedded
+//        problems/paper_{fl_step_rho20,pd_step}.yaml (t_final, output_dt and method set
+//        alike) ends in a bit-identical state.
 //   --check-alloc
 //        count calls of the global operator new during whole runs at rtol = 1e-6, 1e-8,
 //        1e-10 (so with different step counts), FL and PD, for the bare kernel and for
@@ -157,6 +162,7 @@ void set_counters(benchmark::State& state, const gts::IntegratorStats& s, long a
   state.counters["rejected"] = double(s.steps_rejected);
   state.counters["rhs_evals"] = double(s.rhs_evals);
   state.counters["events"] = double(s.events);
+  state.counters["steps_stiff"] = double(s.steps_stiff);
   state.counters["heap_allocs"] = double(allocs);
 }
 
@@ -188,6 +194,20 @@ void BM_pd_dopri5_final(benchmark::State& state) {
 }
 void BM_pd_dopri5_record_1ms(benchmark::State& state) {
   run_simulate(state, paper_step(ControllerType::pd, IntegrationMethod::dopri5, 1e-3));
+}
+// The long horizon (issue 15, goal 2): 1000 s of the paper step, final state only, with the
+// default method auto (DOPRI5, RODAS4 while stiff: the loop at rest) and explicit DOPRI5 alone.
+void BM_fl_1000s_auto(benchmark::State& state) {
+  gts::SimulationProblem pb = paper_step(ControllerType::fl, IntegrationMethod::dopri5, 1000.0);
+  pb.t_final = 1000.0;
+  pb.integrator.stiff_switching = true;
+  run_simulate(state, pb);
+}
+void BM_fl_1000s_dopri5(benchmark::State& state) {
+  gts::SimulationProblem pb = paper_step(ControllerType::fl, IntegrationMethod::dopri5, 1000.0);
+  pb.t_final = 1000.0;
+  pb.integrator.stiff_switching = false;
+  run_simulate(state, pb);
 }
 void BM_fl_rk4_final(benchmark::State& state) {
   run_simulate(state, paper_step(ControllerType::fl, IntegrationMethod::rk4, kTFinal));
@@ -558,6 +578,8 @@ BENCHMARK(BM_fl_dopri5_kernel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_floor_dopri5)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pd_dopri5_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pd_dopri5_record_1ms)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_fl_1000s_auto)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_fl_1000s_dopri5)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_record_1ms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rhs);
@@ -595,9 +617,21 @@ int print_final(int argc, char** argv) {
     std::fprintf(stderr, "bench_simulate: --case=%s: expected fl or pd\n", which.c_str());
     return 2;
   }
-  const gts::SimulationProblem pb = paper_step(
+  // --t-final=T (default 10 s) and --method=auto|dopri5 (default auto): the long-horizon
+  // bench (benches/long_horizon.py) reads the final states of both methods.
+  const double t_final = double_flag(argc, argv, "--t-final", kTFinal);
+  const char* m = flag_value(argc, argv, "--method");
+  const std::string method = m ? m : "auto";
+  if (method != "auto" && method != "dopri5") {
+    std::fprintf(stderr, "bench_simulate: --method=%s: expected auto or dopri5\n", m);
+    return 2;
+  }
+  gts::SimulationProblem pb = paper_step(
       which == "fl" ? ControllerType::fl : ControllerType::pd, IntegrationMethod::dopri5, kTFinal,
       double_flag(argc, argv, "--rtol", kRtol), double_flag(argc, argv, "--atol", kAtol));
+  pb.t_final = t_final;
+  pb.integrator.output_dt = t_final;
+  pb.integrator.stiff_switching = method == "auto";
   const gts::SimulationResult r = gts::simulate(pb);
   const auto& x = r.traj.x.back();
   // The same case read from the embedded problem file (PD: the paper's 60 s problem cut to
@@ -606,8 +640,9 @@ int print_final(int argc, char** argv) {
   const std::string file = which == "fl" ? "paper_fl_step_rho20" : "paper_pd_step";
   const char* file_match = "null";
   if (!has_flag(argc, argv, "--no-file-check")) {
-    std::vector<std::string> overrides = {"simulation.output_dt=" + std::to_string(kTFinal),
-                                          "simulation.t_final=" + std::to_string(kTFinal)};
+    std::vector<std::string> overrides = {"simulation.output_dt=" + std::to_string(t_final),
+                                          "simulation.t_final=" + std::to_string(t_final),
+                                          "simulation.method=" + method};
     if (flag_value(argc, argv, "--rtol"))
       overrides.push_back(std::string("simulation.rtol=") + flag_value(argc, argv, "--rtol"));
     if (flag_value(argc, argv, "--atol"))
@@ -623,11 +658,12 @@ int print_final(int argc, char** argv) {
       "{\"status\": \"%s\", \"case\": \"%s\", \"rtol\": %.3g, \"atol\": %.3g, "
       "\"t_end\": %.17g, \"x\": [%.17g, %.17g, %.17g, %.17g, %.17g, %.17g], "
       "\"steps_accepted\": %ld, \"steps_rejected\": %ld, \"rhs_evals\": %ld, "
-      "\"events\": %ld, \"problem_file\": \"problems/%s.yaml\", "
-      "\"problem_file_match\": %s}\n",
+      "\"events\": %ld, \"steps_stiff\": %ld, \"method\": \"%s\", "
+      "\"problem_file\": \"problems/%s.yaml\", \"problem_file_match\": %s}\n",
       gts::to_string(r.stats.status), which.c_str(), pb.integrator.rtol, pb.integrator.atol,
       r.traj.t.back(), x[0], x[1], x[2], x[3], x[4], x[5], r.stats.steps_accepted,
-      r.stats.steps_rejected, r.stats.rhs_evals, r.stats.events, file.c_str(), file_match);
+      r.stats.steps_rejected, r.stats.rhs_evals, r.stats.events, r.stats.steps_stiff,
+      method.c_str(), file.c_str(), file_match);
   return r.stats.status == gts::Status::ok ? 0 : 3;
 }
 

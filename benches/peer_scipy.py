@@ -199,8 +199,12 @@ def initial_mode(y):
 
 
 def simulate(controller="fl", mode_locked=True, output_dt=None, rtol=RTOL, atol=ATOL,
-             t_final=T_FINAL):
+             t_final=T_FINAL, method="RK45"):
     """Integrate the closed loop on [0, t_final]; returns (final state, info dict).
+
+    method: solve_ivp's method, "RK45" (gts' DOPRI5 pair) or "LSODA" (ODEPACK's Adams/BDF
+    with automatic stiffness switching, SciPy's fastest set-up for this loop: the long
+    horizons at rest are stiff, benches/long_horizon.py). Both mode-locked alike.
 
     output_dt: None → solve_ivp's own step points only (its cheapest mode; it still
     stores every step); a number → also evaluate the dense output on that grid (t_eval),
@@ -215,7 +219,7 @@ def simulate(controller="fl", mode_locked=True, output_dt=None, rtol=RTOL, atol=
     nfev = nsteps = events = segments = 0
     n_out = 0
     if not mode_locked:
-        sol = solve_ivp(make_rhs(controller, None), (0.0, t_final), y, method="RK45",
+        sol = solve_ivp(make_rhs(controller, None), (0.0, t_final), y, method=method,
                         rtol=rtol, atol=atol, t_eval=grid)
         if sol.status != 0:
             raise RuntimeError(sol.message)
@@ -228,7 +232,7 @@ def simulate(controller="fl", mode_locked=True, output_dt=None, rtol=RTOL, atol=
         t_eval = None
         if grid is not None:
             t_eval = grid[grid >= t] if segments == 0 else grid[grid > t]
-        sol = solve_ivp(make_rhs(controller, mode), (t, t_final), y, method="RK45",
+        sol = solve_ivp(make_rhs(controller, mode), (t, t_final), y, method=method,
                         rtol=rtol, atol=atol, events=evs, t_eval=t_eval)
         segments += 1
         nfev += int(sol.nfev)

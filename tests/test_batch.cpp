@@ -119,22 +119,48 @@ TEST_CASE("gts batch: a failing job is recorded, the others run; a bad manifest 
 }
 
 namespace {
-// monte_carlo.csv's rows by seed, without the wall_time column.
-std::map<std::string, std::string> monte_carlo_rows(const fs::path& csv) {
+// monte_carlo.csv's rows by seed: column name → cell, without the wall_time column.
+using McRow = std::map<std::string, std::string>;
+std::map<std::string, McRow> monte_carlo_rows(const fs::path& csv) {
   std::istringstream in(gts::test::slurp(csv));
-  std::map<std::string, std::string> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("seed,", 0) == 0) continue;
+  std::map<std::string, McRow> rows;
+  std::vector<std::string> names;
+  auto split = [](const std::string& line) {
     std::vector<std::string> cells;
     std::istringstream f(line);
     for (std::string c; std::getline(f, c, ',');) cells.push_back(c);
-    std::string key = cells[0], rest;
-    for (size_t i = 1; i < cells.size(); ++i)
-      if (i != 3) rest += cells[i] + ",";  // 3: wall_time
-    rows[key] = rest;
+    return cells;
+  };
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line.rfind("seed,", 0) == 0) {
+      names = split(line);
+      continue;
+    }
+    const auto cells = split(line);
+    McRow row;
+    for (size_t i = 1; i < cells.size() && i < names.size(); ++i)
+      if (names[i] != "wall_time") row[names[i]] = cells[i];
+    rows[cells[0]] = row;
   }
   return rows;
+}
+// The same fit of the same seed: every cell equal, except that the standard errors (columns
+// *_std, *_std_model, *_z) come from ceres::Covariance, whose last bits depend on where its
+// work arrays land in memory (tests/test_parallel.cpp: up to 5e-15 relative): 1e-13 there.
+void check_same_fit(const McRow& a, const McRow& b) {
+  REQUIRE(a.size() == b.size());
+  for (const auto& [name, cell] : a) {
+    INFO(name);
+    REQUIRE(b.count(name) == 1);
+    const bool from_covariance = name.find("_std") != std::string::npos ||
+                                 (name.size() > 2 && name.compare(name.size() - 2, 2, "_z") == 0);
+    if (from_covariance)
+      CHECK(std::stod(cell) == Approx(std::stod(b.at(name))).epsilon(1e-13).margin(0));
+    else
+      CHECK(cell == b.at(name));
+  }
 }
 }  // namespace
 
@@ -163,7 +189,7 @@ TEST_CASE("gts batch: one Monte Carlo split into jobs by monte_carlo_first_seed"
     for (const auto& [seed, row] : part) {
       INFO("seed " << seed);
       REQUIRE(all.count(seed) == 1);
-      CHECK(row == all.at(seed));  // the same fit of the same seed, whichever job ran it
+      check_same_fit(row, all.at(seed));  // the same fit of the same seed, whichever job ran it
     }
   // A first seed out of range is the job's bad input (exit 2), named.
   s.write("bad.yaml",

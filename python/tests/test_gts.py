@@ -146,10 +146,13 @@ def test_runs_release_the_gil():
 
 
 def test_ctrl_c_raises_interrupted_with_the_partial_result():
+    # A run long enough to be interrupted: explicit DOPRI5 only (the default method, auto,
+    # takes 1e6 s at rest in large RODAS4 steps and ends before the signal).
     code = (
         "import gts, sys\n"
         "try:\n"
-        "    gts.simulate('" + PAPER + "', simulation__t_final=1e6, simulation__output_dt=1)\n"
+        "    gts.simulate('" + PAPER + "', simulation__t_final=1e6, simulation__output_dt=1,\n"
+        "                 simulation__method='dopri5')\n"
         "except gts.Interrupted as e:\n"
         "    print(e.result.status, len(e.result.t)); sys.exit(0)\n"
         "sys.exit(1)\n")

@@ -44,7 +44,8 @@ std::string describe(const ProblemFile& pf) {
   if (pb.method == IntegrationMethod::rk4)
     os << "rk4 dt " << pb.rk4_dt << " s";
   else
-    os << "dopri5 rtol " << pb.integrator.rtol << " atol " << pb.integrator.atol;
+    os << integration_method_name(pb) << " rtol " << pb.integrator.rtol << " atol "
+       << pb.integrator.atol;
   return os.str();
 }
 
@@ -111,8 +112,10 @@ int run_simulate(const SimulateArgs& a) {
   std::ostringstream done;
   done << "gts simulate: " << pf.name << ": status " << to_string(res.stats.status) << ", t_end "
        << res.stats.t_end << " s, " << res.stats.steps_accepted << " steps ("
-       << res.stats.steps_rejected << " rejected), " << res.stats.events << " contact events, "
-       << run.wall_time << " s; wrote " << out << "/{";
+       << res.stats.steps_rejected << " rejected";
+  if (res.stats.steps_stiff > 0) done << ", " << res.stats.steps_stiff << " stiff";
+  done << "), " << res.stats.events << " contact events, " << run.wall_time << " s; wrote " << out
+       << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
   plog.summary(done.str());

@@ -129,8 +129,7 @@ std::string simulation_problem_yaml(const SimulationProblem& pb, const MetricsOp
   os << "  sample_time: " << num(c.sample_time) << "\n";
   os << "  iota_min: " << num(c.iota_min) << "\n";
   const IntegratorOptions& o = pb.integrator;
-  os << "simulation: {t_final: " << num(pb.t_final)
-     << ", method: " << (pb.method == IntegrationMethod::rk4 ? "rk4" : "dopri5")
+  os << "simulation: {t_final: " << num(pb.t_final) << ", method: " << integration_method_name(pb)
      << ", rtol: " << num(o.rtol) << ", atol: " << num(o.atol) << ", h_init: " << num(o.h_init)
      << ", h_min: " << num(o.h_min);
   if (std::isfinite(o.h_max)) os << ", h_max: " << num(o.h_max);

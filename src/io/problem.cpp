@@ -341,8 +341,11 @@ bool parse_simulation(const YNode& node, SimulationProblem& pb) {
   const std::string s = "simulation";
   IntegratorOptions& o = pb.integrator;
   read_number(node, s, "t_final", pb.t_final);
-  const std::string method = read_choice(node, s, "method", {"dopri5", "rk4"}, "dopri5");
+  // auto: DOPRI5 switching to RODAS4 while stiff (sim/dopri5.hpp); dopri5: explicit only.
+  const std::string method =
+      read_choice(node, s, "method", {"auto", "dopri5", "rk4"}, integration_method_name(pb));
   pb.method = method == "rk4" ? IntegrationMethod::rk4 : IntegrationMethod::dopri5;
+  if (method != "rk4") o.stiff_switching = method == "auto";
   read_number(node, s, "rtol", o.rtol);
   read_number(node, s, "atol", o.atol);
   read_number(node, s, "h_init", o.h_init);

@@ -113,8 +113,9 @@ const std::vector<KeyDoc>& problem_keys() {
        "FL law singular when iota < iota_min·min(k_l, k_r)"},
       // simulation
       {"simulation.t_final", T::number, "10", "s", R::positive, "", "horizon"},
-      {"simulation.method", T::choice, "dopri5", "", R::any, "",
-       "dopri5 (adaptive, events at the break points) | rk4 (fixed step rk4_dt)"},
+      {"simulation.method", T::choice, "auto", "", R::any, "",
+       "auto (DOPRI5, RODAS4 while stiff, e.g. at rest; events at the break points) | dopri5 "
+       "(explicit only) | rk4 (fixed step rk4_dt)"},
       {"simulation.rtol", T::number, "1e-08", "-", R::positive, "", "relative tolerance (dopri5)"},
       {"simulation.atol", T::number, "1e-10", "state units", R::positive, "",
        "absolute tolerance (dopri5)"},

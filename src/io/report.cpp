@@ -16,10 +16,9 @@ nlohmann::json json_number(const std::optional<double>& v) {
 }
 
 nlohmann::json integrator_stats_json(const IntegratorStats& s) {
-  return {{"steps_accepted", s.steps_accepted},
-          {"steps_rejected", s.steps_rejected},
-          {"rhs_evals", s.rhs_evals},
-          {"events", s.events},
+  return {{"steps_accepted", s.steps_accepted}, {"steps_rejected", s.steps_rejected},
+          {"rhs_evals", s.rhs_evals},           {"events", s.events},
+          {"steps_stiff", s.steps_stiff},       {"switches", s.switches},
           {"t_end", json_number(s.t_end)}};
 }
 

@@ -7,7 +7,8 @@
 // Keys: problem, status, message, final_error, steady_state_error_worst, theta_worst,
 // torque_peak, overshoot, rise_time, settling_time, peak_deviation, iae, contact_switches,
 // impact_speed_max, limit_cycle {detected, period, amplitude_y, amplitude_theta, cycles},
-// integrator {steps_accepted, steps_rejected, rhs_evals, events, t_end}.
+// integrator {steps_accepted, steps_rejected, rhs_evals, events, steps_stiff, switches,
+// t_end}.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>

@@ -433,7 +433,7 @@ TuneProblem parse_tune_problem(const YNode& root, const std::string& file_stem) 
   SimulationProblem sp;
   parse_simulation(root.child("simulation"), sp);
   if (sp.method != IntegrationMethod::dopri5)
-    root.child("simulation").child("method").fail("tuning evaluates designs with dopri5");
+    root.child("simulation").child("method").fail("tuning evaluates designs with auto or dopri5");
   p.t_final = sp.t_final;
   p.integrator = sp.integrator;
   if (root.has("law")) {

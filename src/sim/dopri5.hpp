@@ -34,6 +34,15 @@
 //                                                       // (s_end < 1: cut at an event)
 // No heap allocation happens inside the step loop.
 //
+// Stiffness switching (IntegratorOptions::stiff_switching): after each accepted DOPRI5 step
+// the test of Hairer's DOPRI5 code estimates h·|λ| ≈ h‖f(y1) − f(y_6)‖/‖y1 − y_6‖ (y_6 the
+// sixth stage's argument, both at t + h); after 15 estimates above 3.25 (the boundary of the
+// stability region on the negative axis) without 6 below in a row, the run continues with
+// RODAS4 (sim/rodas4.hpp): same events, time stops, observers and dense form, step factor
+// 0.9·en^(-1/4) in [0.2, 6]. It returns to DOPRI5 once 6 accepted RODAS4 steps in a row are
+// shorter than the stability-limited step 3.25/|λ| it switched at: accuracy, not stability,
+// holds the step again, and the explicit method is the cheaper one there.
+//
 // Failures raised by the right-hand side (e.g. the FL law singular) are trusted only at
 // accepted states. A failure raised while evaluating the stages of a trial step — whose
 // stage states may lie beyond the point where the trajectory itself fails — rejects the
@@ -43,11 +52,13 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 #include <utility>
 
 #include "sim/integrator_options.hpp"
+#include "sim/rodas4.hpp"
 
 namespace gts {
 
@@ -136,9 +147,15 @@ struct Dopri5Run {
   IntegratorStats st;
   State x, k1, k2, k3, k4, k5, k6, k7, y1, xt, tmp, err;
   Dopri5Dense<State> dense;
+  Rodas4Step<State> ro;  // the stiff stages (stiff_switching)
   double t;
   int mode;
   double h = 0.0;
+  // Stiffness switching: RODAS4 active; the DOPRI5 test's counters; the stability-limited step
+  // at the switch and the run of RODAS4 steps below it.
+  bool stiff = false;
+  int stiff_tests = 0, nonstiff_tests = 0, below_explicit = 0;
+  double h_explicit = 0.0;
   double log_err_prev = std::log(1e-4);  // PI step control memory: ln(previous error)
   long attempts = 0;
   long out_j = 0;  // index of the next output time t0 + out_j·output_dt
@@ -154,6 +171,11 @@ struct Dopri5Run {
     sys.rhs(tt, xx, mode, dx);
     ++st.rhs_evals;
   }
+  // f as the callable RODAS4's stages take.
+  struct Rhs {
+    Dopri5Run& run;
+    void operator()(double tt, const State& xx, State& dx) { run.f(tt, xx, dx); }
+  };
   // RMS norm of v scaled by atol + rtol·max(|a_i|, |b_i|) (HNW I, §II.4).
   double scaled_norm(const State& v, const State& a, const State& b) const {
     double s = 0;
@@ -266,6 +288,7 @@ struct Dopri5Run {
   // k1 = f(t, x) given; y1 is the 5th-order solution and k7 = f(t + h, y1) (FSAL: the
   // next step's k1).
   void trial_step() {
+    if (stiff) return trial_step_stiff();
     using namespace dp5;
     tmp = x + h * a21 * k1;
     f(t + c2 * h, tmp, k2);
@@ -281,6 +304,19 @@ struct Dopri5Run {
     f(t + h, y1, k7);
   }
 
+  // RODAS4 from (t, x): the Jacobian once per step start (kept over rejected trials), the
+  // stages, err = the embedded difference, k7 = f(t + h, y1) as in DOPRI5 (the next k1, and the
+  // observers' latest right-hand side). A singular E yields a non-finite trial (h / 10).
+  void trial_step_stiff() {
+    Rhs fr{*this};
+    if (!ro.jacobian_valid) ro.jacobian(fr, t, x, k1);
+    if (!ro.trial(fr, t, x, k1, h, y1, err)) {
+      y1.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    f(t + h, y1, k7);
+  }
+
   // A failure raised by a stage (see the header): retry with half the step down to the
   // floor when the system can forget it, else it ends the run.
   Verdict check_stage_failure(double h_floor) {
@@ -289,6 +325,7 @@ struct Dopri5Run {
       // A trial stage failed: retry with half the step, until the step floor.
       if (h * 0.5 >= h_floor) {
         sys.clear_failure();
+        ro.jacobian_valid = false;  // it may hold a failed evaluation
         ++st.steps_rejected;
         h *= 0.5;
         return Verdict::retry;
@@ -302,7 +339,7 @@ struct Dopri5Run {
   // shrinks h tenfold, en > 1 rejects with the standard factor max(0.2, 0.9 en^(-1/5)).
   Verdict check_error(double& en) {
     using namespace dp5;
-    err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
+    if (!stiff) err = h * (e1 * k1 + e3 * k3 + e4 * k4 + e5 * k5 + e6 * k6 + e7 * k7);
     en = scaled_norm(err, x, y1);
     if (!std::isfinite(en) || !y1.allFinite()) {
       ++st.steps_rejected;
@@ -315,7 +352,7 @@ struct Dopri5Run {
     }
     if (en > 1.0) {
       ++st.steps_rejected;
-      h *= std::max(0.2, 0.9 * std::pow(en, -0.2));
+      h *= std::max(0.2, 0.9 * std::pow(en, stiff ? -0.25 : -0.2));
       return Verdict::retry;
     }
     return Verdict::accept;
@@ -325,6 +362,8 @@ struct Dopri5Run {
   // then the move to the step's end (at an event: the crossing, in the new mode).
   void accept_step(const StepPlan& plan, double en) {
     ++st.steps_accepted;
+    if (stiff) ++st.steps_stiff;
+    ro.jacobian_valid = false;  // the next step starts elsewhere
     fit_dense_output();
     const Crossing ev = locate_event();
     const double t_new =
@@ -347,6 +386,7 @@ struct Dopri5Run {
         e.stops_here ? t_new - 8 * 2.220446049250313e-16 * std::max(1.0, std::abs(t_new)) : t_new;
     record_samples(e, e.stops_here);
     const double h_next = h * pi_step_factor(en);
+    if (o.stiff_switching) update_stiffness();
     if (ev.i >= 0) {
       if (ev.s >= 1.0)
         x = y1;
@@ -378,10 +418,41 @@ struct Dopri5Run {
     }
   }
 
+  // Stiffness switching (see the header), after the accepted step [t, t + h] and its next step
+  // size from the method that took it.
+  void update_stiffness() {
+    if (!stiff) {
+      // tmp is the sixth stage's argument and k6 = f(t + h, tmp); k7 = f(t + h, y1).
+      const double den = (y1 - tmp).squaredNorm();
+      const double hl = den > 0 ? h * std::sqrt((k7 - k6).squaredNorm() / den) : 0.0;
+      if (hl > 3.25) {
+        nonstiff_tests = 0;
+        if (++stiff_tests >= 15) {
+          stiff = true;
+          ++st.switches;
+          h_explicit = h;  // held at the stability bound: 3.25/|λ| ≈ h
+          below_explicit = 0;
+        }
+      } else if (++nonstiff_tests >= 6) {
+        stiff_tests = 0;
+      }
+    } else if (h < h_explicit) {
+      if (++below_explicit >= 6) {
+        stiff = false;
+        ++st.switches;
+        stiff_tests = nonstiff_tests = 0;
+        log_err_prev = std::log(1e-4);
+      }
+    } else {
+      below_explicit = 0;
+    }
+  }
+
   // Continuous extension of order 4 on [t, t + h] (HNW I, §II.6; the coefficients r1…r5
   // of Hairer's DOPRI5 code): r2 = y1 − x, r3 = h k1 − r2, r4 = r2 − h k7 − r3, and r5 from
   // the dense-output weights d_i.
   void fit_dense_output() {
+    if (stiff) return ro.dense(t, h, x, y1, dense);
     using namespace dp5;
     dense.t0 = t;
     dense.h = h;
@@ -498,6 +569,10 @@ struct Dopri5Run {
   // (β = 0.04, α = 1/5 - 0.75β, safety 0.9, factor in [0.2, 10]):
   // fac = 0.9 en^-0.17 err_prev^0.04, with ln(err_prev) kept from the previous accepted step.
   double pi_step_factor(double en) {
+    if (stiff) {
+      const double fac = 0.9 * std::pow(std::max(en, 1e-300), -0.25);
+      return std::clamp(std::isfinite(fac) ? fac : 6.0, 0.2, 6.0);
+    }
     const double log_en = std::log(std::max(en, 1e-300));
     double fac = 0.9 * std::exp(-0.17 * log_en + 0.04 * log_err_prev);
     fac = std::clamp(std::isfinite(fac) ? fac : 10.0, 0.2, 10.0);

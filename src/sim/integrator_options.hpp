@@ -18,6 +18,10 @@ struct IntegratorOptions {
   double event_tol = 1e-13;  // event times located to this width                  [s]
   int event_probes = 4;      // interior dense-output probes per step (double crossings)
   double output_dt = 1e-3;   // trajectory sampling interval (dense output)        [s]
+  // Switch from DOPRI5 to the L-stable Rosenbrock method RODAS4 (sim/rodas4.hpp) while the
+  // problem is stiff, and back when it is not (sim/dopri5.hpp, "Stiffness switching"). For
+  // long horizons: at rest DOPRI5's step is held by its stability bound, not by accuracy.
+  bool stiff_switching = true;
   // Polled every step: once set (Ctrl-C), the run stops with status interrupted and the
   // trajectory so far. May be null.
   const std::atomic<bool>* interrupt = nullptr;
@@ -31,6 +35,8 @@ struct IntegratorStats {
   long steps_rejected = 0;
   long rhs_evals = 0;
   long events = 0;
+  long steps_stiff = 0;  // accepted steps taken by RODAS4 (stiff_switching)
+  long switches = 0;     // changes between DOPRI5 and RODAS4
 };
 
 }  // namespace gts

@@ -12,7 +12,8 @@
 namespace gts {
 
 enum class IntegrationMethod {
-  dopri5,  // adaptive, mode-locked, events at θ = α_r and θ = -α_l (default)
+  dopri5,  // adaptive, mode-locked, events at θ = α_r and θ = -α_l (default); switches to
+           // RODAS4 while stiff unless integrator.stiff_switching is off (method: dopri5)
   rk4,     // fixed step `rk4_dt` (templated path, for AD comparisons)
 };
 
@@ -69,6 +70,13 @@ struct SimulationResult {
   Trajectory traj;
   IntegratorStats stats;
 };
+
+// The problem-file name of the integration method: "rk4", "auto" (DOPRI5 with stiffness
+// switching to RODAS4, the default) or "dopri5" (explicit only).
+inline const char* integration_method_name(const SimulationProblem& pb) {
+  if (pb.method == IntegrationMethod::rk4) return "rk4";
+  return pb.integrator.stiff_switching ? "auto" : "dopri5";
+}
 
 // The parameters the controller's law uses: law_plant when set, else plant.
 inline const PlantParams& law_params(const SimulationProblem& pb) {

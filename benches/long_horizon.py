@@ -1,0 +1,243 @@
+#!/usr/bin/python3
+"""gts vs SciPy LSODA on the long horizon (issue 15, goal 2): the paper's FL step over 1000 s.
+
+At rest the closed loop is stiff (eigenvalues down to -10 s^-1 against a slowest -0.24 s^-1):
+explicit DOPRI5 is held at its stability bound, about 3.3 steps per simulated second, while
+SciPy's LSODA switches to BDF. gts' default method `auto` switches to RODAS4 there
+(src/sim/dopri5.hpp, "Stiffness switching").
+
+Given the build directory it
+  1. reads the final states (`bench_simulate --print-final --t-final=T --method=M`) of gts
+     auto and gts explicit DOPRI5 at rtol 1e-8, and a tight reference (gts DOPRI5 at rtol
+     1e-13, atol 1e-15), cross-checked by SciPy LSODA at rtol 1e-12;
+  2. runs SciPy's solve_ivp (benches/peer_scipy.py, plain-Python right-hand side,
+     mode-locked with terminal events like gts) with LSODA at rtol 1e-8, 1e-9, 1e-10 and with
+     RK45 at 1e-8, and takes as "LSODA at equal accuracy" the loosest LSODA run whose final
+     error against the reference is at most gts auto's;
+  3. times, in --rounds interleaved rounds, Google Benchmark's BM_fl_1000s_auto,
+     BM_fl_1000s_dopri5 and BM_fl_dopri5_final (10 s) and the SciPy runs (medians, CPU);
+  4. writes results/bench_long.md.
+Exit status: 0 ok; 1 a final state is off the reference by more than 1e-6; 2 bad usage.
+
+Usage: /usr/bin/python3 benches/long_horizon.py [BUILD_DIR] [--rounds N] [--out FILE]
+           [--no-write]
+"""
+import argparse
+import datetime
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import peer_scipy  # noqa: E402
+
+T_LONG = 1000.0
+T_SHORT = 10.0
+GTS_BENCHES = {"BM_fl_1000s_auto": T_LONG, "BM_fl_1000s_dopri5": T_LONG,
+               "BM_fl_dopri5_final": T_SHORT}
+
+
+def fail(msg, code=2):
+    print("long_horizon: " + msg, file=sys.stderr)
+    sys.exit(code)
+
+
+def run(cmd):
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if p.returncode != 0:
+        fail("command failed (%d): %s\n%s" % (p.returncode, " ".join(cmd), p.stderr))
+    return p.stdout
+
+
+def gts_final(binary, t_final, method, rtol=None, atol=None):
+    cmd = [binary, "--print-final", "--case=fl", "--t-final=%g" % t_final,
+           "--method=" + method]
+    if rtol:
+        cmd += ["--rtol=%g" % rtol, "--atol=%g" % atol]
+    return json.loads(run(cmd))
+
+
+def err(x, ref):
+    return max(abs(a - b) for a, b in zip(x[:4], ref[:4]))
+
+
+def gts_round(binary, samples):
+    data = json.loads(run([binary, "--benchmark_filter=^(%s)$" % "|".join(GTS_BENCHES),
+                           "--benchmark_repetitions=3", "--benchmark_min_time=0.2",
+                           "--benchmark_format=json"]))
+    to_us = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
+    for b in data["benchmarks"]:
+        if b.get("run_type") != "iteration":
+            continue
+        d = samples.setdefault(b["run_name"], {"cpu": [], "counters": {}})
+        d["cpu"].append(b["cpu_time"] * to_us[b["time_unit"]])
+        d["counters"] = {k: b[k] for k in ("steps", "rejected", "rhs_evals", "events",
+                                           "steps_stiff") if k in b}
+
+
+def peer_round(kw, runs, samples):
+    d = samples.setdefault(json.dumps(kw, sort_keys=True), {"cpu": [], "info": None})
+    for _ in range(runs):
+        c0 = time.process_time()
+        _, info = peer_scipy.simulate("fl", **kw)
+        d["cpu"].append((time.process_time() - c0) * 1e6)
+        d["info"] = info
+
+
+def main(argv):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("build", nargs="?", default=os.path.join(REPO, "build"))
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--out", default=os.path.join(REPO, "results", "bench_long.md"))
+    ap.add_argument("--no-write", action="store_true")
+    a = ap.parse_args(argv)
+    if a.rounds < 1:
+        fail("--rounds must be at least 1")
+    binary = os.path.join(a.build, "bench_simulate")
+    if not os.access(binary, os.X_OK):
+        fail("%s not found; build it: cmake --build %s --target bench_simulate" %
+             (binary, a.build))
+    command = " ".join(["/usr/bin/python3", "benches/long_horizon.py"] + argv)
+
+    # --- accuracy against a tight reference, per horizon ----------------------------------
+    acc = {}
+    ok = True
+    for T in (T_SHORT, T_LONG):
+        ref = gts_final(binary, T, "dopri5", 1e-13, 1e-15)
+        x_cross, _ = peer_scipy.simulate("fl", t_final=T, method="LSODA", rtol=1e-12,
+                                         atol=1e-14)
+        runs = {"gts auto": gts_final(binary, T, "auto"),
+                "gts dopri5": gts_final(binary, T, "dopri5")}
+        e = {k: err(v["x"], ref["x"]) for k, v in runs.items()}
+        peers = {}
+        for method, rtol in (("LSODA", 1e-8), ("LSODA", 1e-9), ("LSODA", 1e-10), ("RK45", 1e-8)):
+            kw = dict(t_final=T, method=method, rtol=rtol, atol=rtol * 1e-2)
+            x, info = peer_scipy.simulate("fl", **kw)
+            peers[(method, rtol)] = (kw, err(x, ref["x"]), info)
+        acc[T] = {"ref": ref, "cross": err(x_cross, ref["x"]), "gts": runs, "err": e,
+                  "peers": peers}
+        worst = max(list(e.values()) + [p[1] for p in peers.values()])
+        ok &= worst <= 1e-6
+        print("t_final %g s: reference cross-check (LSODA rtol 1e-12) %.1e; errors: %s" %
+              (T, acc[T]["cross"], ", ".join(
+                  ["%s %.1e" % kv for kv in e.items()] +
+                  ["%s %g %.1e" % (m, r, p[1]) for (m, r), p in peers.items()])))
+    # The loosest LSODA run at least as accurate as gts auto (else the most accurate one).
+    equal = {}
+    for T in (T_SHORT, T_LONG):
+        lsoda = [(r, p) for (m, r), p in acc[T]["peers"].items() if m == "LSODA"]
+        fit = [(r, p) for r, p in lsoda if p[1] <= acc[T]["err"]["gts auto"]]
+        equal[T] = max(fit, key=lambda rp: rp[0]) if fit else min(lsoda, key=lambda rp: rp[1][1])
+
+    # --- timings, interleaved -------------------------------------------------------------
+    peer_kws = [p[0] for T in (T_SHORT, T_LONG) for p in acc[T]["peers"].values()]
+    for kw in peer_kws:
+        peer_scipy.simulate("fl", **kw)  # warm-up
+    gs, ps = {}, {}
+    for rnd in range(a.rounds):
+        print("round %d/%d ..." % (rnd + 1, a.rounds), file=sys.stderr)
+        gts_round(binary, gs)
+        for kw in peer_kws:
+            peer_round(kw, 2, ps)
+    med = statistics.median
+    g = {k: (med(v["cpu"]), v["counters"]) for k, v in gs.items()}
+    p = {k: (med(v["cpu"]), v["info"]) for k, v in ps.items()}
+
+    def peer_us(kw):
+        return p[json.dumps(kw, sort_keys=True)][0]
+
+    auto_us = g["BM_fl_1000s_auto"][0]
+    dp_us = g["BM_fl_1000s_dopri5"][0]
+    lsoda_kw = equal[T_LONG][1][0]
+    r_lsoda = peer_us(lsoda_kw) / auto_us
+    r_dp = dp_us / auto_us
+    e_auto, e_dp = acc[T_LONG]["err"]["gts auto"], acc[T_LONG]["err"]["gts dopri5"]
+    print("1000 s: gts auto %.0f us, gts dopri5 %.0f us (%.1fx), LSODA rtol %g %.0f us (%.0fx)" %
+          (auto_us, dp_us, r_dp, lsoda_kw["rtol"], peer_us(lsoda_kw), r_lsoda))
+    if not ok:
+        print("long_horizon: FAILED: a final state is more than 1e-6 off the reference",
+              file=sys.stderr)
+        return 1
+    if a.no_write:
+        return 0
+
+    L = []
+    L.append("# Performance: the long horizon, 1000 s of the paper step (gts vs SciPy LSODA)")
+    L.append("")
+    L.append("Generated by `%s` on %s (UTC). Do not edit by hand; rerun the command." %
+             (command, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")))
+    L.append("")
+    L.append("**Headline (1000 s, final state, CPU medians): gts `auto` %.0f µs; SciPy LSODA at "
+             "equal accuracy (rtol %g) %.0f µs: **%.0f×** (goal ≥ 20×: %s); gts explicit "
+             "DOPRI5 %.0f µs: **%.1f×** (goal ≥ 5×: %s), with final errors %.1e (auto) and "
+             "%.1e (DOPRI5) against the reference.**" %
+             (auto_us, lsoda_kw["rtol"], peer_us(lsoda_kw), r_lsoda,
+              "met" if r_lsoda >= 20 else "NOT met", dp_us, r_dp,
+              "met" if r_dp >= 5 and e_auto <= 2 * e_dp + 1e-12 else "NOT met", e_auto, e_dp))
+    L.append("")
+    L.append("## Case and method")
+    L.append("")
+    L.append("The FL case of `results/bench.md` (`problems/paper_fl_step_rho20.yaml`: Table I "
+             "plant, hard deadzone, derived law with ϱ = 20, poles −3 ×4, x0 = (2, 0.5, 10, 1), "
+             "r = 2) over 10 s and over 1000 s, final state only, rtol 1e-8, atol 1e-10. After "
+             "about 10 s the loop rests in the gap; its Jacobian there has eigenvalues −10.4, "
+             "−1.3, −0.24 s⁻¹, so an explicit method's step is capped near 3.25/10.4 s by "
+             "stability, not accuracy. gts `auto` (the default `simulation.method`) runs "
+             "DOPRI5 and, once Hairer's stiffness test fires 15 times, RODAS4 (L-stable "
+             "Rosenbrock, order 4(3), Jacobian by forward differences), with the same events, "
+             "time stops and dense form for the observers; it returns to DOPRI5 when accuracy "
+             "holds the step below the explicit bound again. SciPy: `solve_ivp` with a "
+             "plain-Python scalar right-hand side (`benches/peer_scipy.py`), mode-locked with "
+             "terminal events like gts; LSODA (Adams/BDF with its own stiffness switching) is "
+             "SciPy's fastest set-up here, RK45 is the same pair as gts' DOPRI5.")
+    L.append("")
+    L.append("Accuracy: max |Δ| over the four plant states at t_final against a reference run "
+             "(gts DOPRI5, rtol 1e-13, atol 1e-15), itself cross-checked by SciPy LSODA at "
+             "rtol 1e-12: %.1e (10 s), %.1e (1000 s). \"LSODA at equal accuracy\" is the "
+             "loosest of rtol 1e-8, 1e-9, 1e-10 (atol = rtol/100) whose error is at most gts "
+             "auto's; when none is, the most accurate." % (acc[T_SHORT]["cross"],
+                                                          acc[T_LONG]["cross"]))
+    L.append("")
+    L.append("## Results (CPU medians over %d rounds × 3 repetitions (gts) / 2 runs (SciPy))" %
+             a.rounds)
+    L.append("")
+    L.append("| t_final | run | CPU [µs] | vs gts auto | steps (stiff) | rhs evals | events | "
+             "error vs reference |")
+    L.append("|---:|---|---:|---:|---:|---:|---:|---:|")
+    for T, bauto, bdp in ((T_SHORT, "BM_fl_dopri5_final", None),
+                          (T_LONG, "BM_fl_1000s_auto", "BM_fl_1000s_dopri5")):
+        base = g[bauto][0]
+        c = g[bauto][1]
+        L.append("| %g s | gts auto | %.1f | 1 | %d (%d) | %d | %d | %.1e |" %
+                 (T, base, c["steps"], c.get("steps_stiff", 0), c["rhs_evals"], c["events"],
+                  acc[T]["err"]["gts auto"]))
+        if bdp:
+            c = g[bdp][1]
+            L.append("| %g s | gts dopri5 (explicit only) | %.1f | %.1f× | %d | %d | %d | "
+                     "%.1e |" % (T, g[bdp][0], g[bdp][0] / base, c["steps"], c["rhs_evals"],
+                                 c["events"], acc[T]["err"]["gts dopri5"]))
+        for (m, r), (kw, e, info) in acc[T]["peers"].items():
+            mark = " (equal accuracy)" if kw is equal[T][1][0] else ""
+            L.append("| %g s | SciPy %s rtol %g%s | %.0f | %.0f× | %d | %d | %d | %.1e |" %
+                     (T, m, r, mark, peer_us(kw), peer_us(kw) / base, info["steps"],
+                      info["nfev"], info["events"], e))
+    L.append("")
+    L.append("At 10 s the loop is still moving and `auto` never switches: it is DOPRI5, bit for "
+             "bit (tests/test_stiff_switching.cpp). At 1000 s explicit DOPRI5 spends %d of its "
+             "steps holding still; `auto` takes %d steps, %d of them RODAS4." %
+             (g["BM_fl_1000s_dopri5"][1]["steps"], g["BM_fl_1000s_auto"][1]["steps"],
+              g["BM_fl_1000s_auto"][1].get("steps_stiff", 0)))
+    L.append("")
+    with open(a.out, "w") as f:
+        f.write("\n".join(L))
+    print("wrote %s" % a.out, file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
