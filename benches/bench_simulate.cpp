@@ -21,6 +21,8 @@
 //   BM_fl_1000s_auto / _dopri5         the FL step over 1000 s (final state only): the default
 //                                      method auto (RODAS4 once the loop is at rest, stiff)
 //                                      and explicit DOPRI5 alone (benches/long_horizon.py).
+//   BM_fl_auto_tol/T/n                 auto over T s at rtol 10^-n (atol rtol/100): the
+//                                      comparisons at equal accuracy of long_horizon.py.
 //   BM_fl_rk4_final / _record_1ms      fixed-step RK4, h = 1e-4 s (100 000 steps).
 //   BM_fl_rhs / BM_pd_rhs    one isolated closed-loop right-hand side call (ClosedLoop::rhs)
 //                            cycling 8 fixed states (cheaper than an in-loop call; the
@@ -46,6 +48,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -200,6 +203,17 @@ void BM_pd_dopri5_record_1ms(benchmark::State& state) {
 void BM_fl_1000s_auto(benchmark::State& state) {
   gts::SimulationProblem pb = paper_step(ControllerType::fl, IntegrationMethod::dopri5, 1000.0);
   pb.t_final = 1000.0;
+  pb.integrator.stiff_switching = true;
+  run_simulate(state, pb);
+}
+// The same at tighter tolerances, for comparisons at equal accuracy: Args {t_final [s], n} with
+// rtol = 10^-n, atol = rtol / 100.
+void BM_fl_auto_tol(benchmark::State& state) {
+  const double t_final = double(state.range(0));
+  const double rtol = std::pow(10.0, -double(state.range(1)));
+  gts::SimulationProblem pb =
+      paper_step(ControllerType::fl, IntegrationMethod::dopri5, t_final, rtol, rtol * 1e-2);
+  pb.t_final = t_final;
   pb.integrator.stiff_switching = true;
   run_simulate(state, pb);
 }
@@ -580,6 +594,12 @@ BENCHMARK(BM_pd_dopri5_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pd_dopri5_record_1ms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_1000s_auto)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_1000s_dopri5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_fl_auto_tol)
+    ->Args({10, 9})
+    ->Args({10, 10})
+    ->Args({1000, 9})
+    ->Args({1000, 10})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_record_1ms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rhs);

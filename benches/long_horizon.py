@@ -38,8 +38,20 @@ import peer_scipy  # noqa: E402
 
 T_LONG = 1000.0
 T_SHORT = 10.0
-GTS_BENCHES = {"BM_fl_1000s_auto": T_LONG, "BM_fl_1000s_dopri5": T_LONG,
-               "BM_fl_dopri5_final": T_SHORT}
+GTS_RTOLS = (1e-8, 1e-9, 1e-10)
+PEER_RUNS = (("LSODA", 1e-6), ("LSODA", 1e-7), ("LSODA", 1e-8), ("LSODA", 1e-9),
+             ("LSODA", 1e-10), ("RK45", 1e-8))
+
+
+def gts_bench(T, rtol):
+    """The Google Benchmark of gts auto over T s at rtol (atol = rtol/100)."""
+    if rtol == 1e-8:
+        return "BM_fl_dopri5_final" if T == T_SHORT else "BM_fl_1000s_auto"
+    return "BM_fl_auto_tol/%d/%d" % (T, round(-__import__("math").log10(rtol)))
+
+
+GTS_BENCHES = [gts_bench(T, r) for T in (T_SHORT, T_LONG) for r in GTS_RTOLS] + \
+    ["BM_fl_1000s_dopri5"]
 
 
 def fail(msg, code=2):
@@ -54,11 +66,10 @@ def run(cmd):
     return p.stdout
 
 
-def gts_final(binary, t_final, method, rtol=None, atol=None):
+def gts_final(binary, t_final, method, rtol=1e-8, atol=None):
     cmd = [binary, "--print-final", "--case=fl", "--t-final=%g" % t_final,
-           "--method=" + method]
-    if rtol:
-        cmd += ["--rtol=%g" % rtol, "--atol=%g" % atol]
+           "--method=" + method, "--rtol=%g" % rtol,
+           "--atol=%g" % (atol if atol is not None else rtol * 1e-2)]
     return json.loads(run(cmd))
 
 
@@ -111,28 +122,22 @@ def main(argv):
         ref = gts_final(binary, T, "dopri5", 1e-13, 1e-15)
         x_cross, _ = peer_scipy.simulate("fl", t_final=T, method="LSODA", rtol=1e-12,
                                          atol=1e-14)
-        runs = {"gts auto": gts_final(binary, T, "auto"),
-                "gts dopri5": gts_final(binary, T, "dopri5")}
-        e = {k: err(v["x"], ref["x"]) for k, v in runs.items()}
+        gts = {r: gts_final(binary, T, "auto", r) for r in GTS_RTOLS}
+        gts_err = {r: err(v["x"], ref["x"]) for r, v in gts.items()}
+        dp = gts_final(binary, T, "dopri5")
         peers = {}
-        for method, rtol in (("LSODA", 1e-8), ("LSODA", 1e-9), ("LSODA", 1e-10), ("RK45", 1e-8)):
+        for method, rtol in PEER_RUNS:
             kw = dict(t_final=T, method=method, rtol=rtol, atol=rtol * 1e-2)
             x, info = peer_scipy.simulate("fl", **kw)
             peers[(method, rtol)] = (kw, err(x, ref["x"]), info)
-        acc[T] = {"ref": ref, "cross": err(x_cross, ref["x"]), "gts": runs, "err": e,
-                  "peers": peers}
-        worst = max(list(e.values()) + [p[1] for p in peers.values()])
+        acc[T] = {"ref": ref, "cross": err(x_cross, ref["x"]), "gts": gts, "gts_err": gts_err,
+                  "dopri5": dp, "dopri5_err": err(dp["x"], ref["x"]), "peers": peers}
+        worst = max(list(gts_err.values()) + [p[1] for p in peers.values()])
         ok &= worst <= 1e-6
         print("t_final %g s: reference cross-check (LSODA rtol 1e-12) %.1e; errors: %s" %
               (T, acc[T]["cross"], ", ".join(
-                  ["%s %.1e" % kv for kv in e.items()] +
+                  ["gts auto %g %.1e" % kv for kv in gts_err.items()] +
                   ["%s %g %.1e" % (m, r, p[1]) for (m, r), p in peers.items()])))
-    # The loosest LSODA run at least as accurate as gts auto (else the most accurate one).
-    equal = {}
-    for T in (T_SHORT, T_LONG):
-        lsoda = [(r, p) for (m, r), p in acc[T]["peers"].items() if m == "LSODA"]
-        fit = [(r, p) for r, p in lsoda if p[1] <= acc[T]["err"]["gts auto"]]
-        equal[T] = max(fit, key=lambda rp: rp[0]) if fit else min(lsoda, key=lambda rp: rp[1][1])
 
     # --- timings, interleaved -------------------------------------------------------------
     peer_kws = [p[0] for T in (T_SHORT, T_LONG) for p in acc[T]["peers"].values()]
@@ -151,14 +156,30 @@ def main(argv):
     def peer_us(kw):
         return p[json.dumps(kw, sort_keys=True)][0]
 
+    # Equal accuracy, both ways: (a) the cheapest LSODA run at least as accurate as gts auto at
+    # rtol 1e-8; (b) the cheapest gts auto run at least as accurate as LSODA at rtol 1e-8.
+    # The headline is the smaller ratio. (When no run qualifies: the most accurate one.)
+    pairs = {}
+    for T in (T_SHORT, T_LONG):
+        e_g = acc[T]["gts_err"][1e-8]
+        lsoda = [v for (m, r), v in acc[T]["peers"].items() if m == "LSODA"]
+        fit = [v for v in lsoda if v[1] <= e_g]
+        la = min(fit, key=lambda v: peer_us(v[0])) if fit else min(lsoda, key=lambda v: v[1])
+        ra = peer_us(la[0]) / g[gts_bench(T, 1e-8)][0]
+        e_l = acc[T]["peers"][("LSODA", 1e-8)][1]
+        fit_g = [r for r in GTS_RTOLS if acc[T]["gts_err"][r] <= e_l]
+        gb = (min(fit_g, key=lambda r: g[gts_bench(T, r)][0]) if fit_g else
+              min(GTS_RTOLS, key=lambda r: acc[T]["gts_err"][r]))
+        rb = peer_us(acc[T]["peers"][("LSODA", 1e-8)][0]) / g[gts_bench(T, gb)][0]
+        pairs[T] = {"a": (la, ra), "b": (gb, rb), "ratio": min(ra, rb)}
     auto_us = g["BM_fl_1000s_auto"][0]
     dp_us = g["BM_fl_1000s_dopri5"][0]
-    lsoda_kw = equal[T_LONG][1][0]
-    r_lsoda = peer_us(lsoda_kw) / auto_us
+    r_lsoda = pairs[T_LONG]["ratio"]
     r_dp = dp_us / auto_us
-    e_auto, e_dp = acc[T_LONG]["err"]["gts auto"], acc[T_LONG]["err"]["gts dopri5"]
-    print("1000 s: gts auto %.0f us, gts dopri5 %.0f us (%.1fx), LSODA rtol %g %.0f us (%.0fx)" %
-          (auto_us, dp_us, r_dp, lsoda_kw["rtol"], peer_us(lsoda_kw), r_lsoda))
+    e_auto, e_dp = acc[T_LONG]["gts_err"][1e-8], acc[T_LONG]["dopri5_err"]
+    print("1000 s: gts auto %.0f us, gts dopri5 %.0f us (%.1fx); LSODA at equal accuracy: "
+          "%.0fx (a) and %.0fx (b)" % (auto_us, dp_us, r_dp, pairs[T_LONG]["a"][1],
+                                       pairs[T_LONG]["b"][1]))
     if not ok:
         print("long_horizon: FAILED: a final state is more than 1e-6 off the reference",
               file=sys.stderr)
@@ -172,12 +193,15 @@ def main(argv):
     L.append("Generated by `%s` on %s (UTC). Do not edit by hand; rerun the command." %
              (command, datetime.datetime.utcnow().strftime("%Y-%m-%d %H:%M")))
     L.append("")
-    L.append("**Headline (1000 s, final state, CPU medians): gts `auto` %.0f µs; SciPy LSODA at "
-             "equal accuracy (rtol %g) %.0f µs: **%.0f×** (goal ≥ 20×: %s); gts explicit "
-             "DOPRI5 %.0f µs: **%.1f×** (goal ≥ 5×: %s), with final errors %.1e (auto) and "
-             "%.1e (DOPRI5) against the reference.**" %
-             (auto_us, lsoda_kw["rtol"], peer_us(lsoda_kw), r_lsoda,
-              "met" if r_lsoda >= 20 else "NOT met", dp_us, r_dp,
+    (la, ra), (gb, rb) = pairs[T_LONG]["a"], pairs[T_LONG]["b"]
+    L.append("**Headline (1000 s, final state, CPU medians):** gts `auto` (rtol 1e-8) %.0f µs. "
+             "SciPy LSODA at equal accuracy is **%.0f× slower** (goal ≥ 20×: %s): %.0f× against "
+             "the cheapest LSODA run at least as accurate as gts (rtol %g), %.0f× against LSODA "
+             "at rtol 1e-8 with gts tightened to match it (rtol %g). Explicit DOPRI5 alone: "
+             "%.0f µs, **%.1f×** slower than `auto` (goal ≥ 5×: %s) at equal accuracy (final "
+             "errors %.1e auto, %.1e DOPRI5)." %
+             (auto_us, r_lsoda, "met" if r_lsoda >= 20 else "NOT met", ra, la[0]["rtol"], rb,
+              gb, dp_us, r_dp,
               "met" if r_dp >= 5 and e_auto <= 2 * e_dp + 1e-12 else "NOT met", e_auto, e_dp))
     L.append("")
     L.append("## Case and method")
@@ -198,34 +222,40 @@ def main(argv):
     L.append("")
     L.append("Accuracy: max |Δ| over the four plant states at t_final against a reference run "
              "(gts DOPRI5, rtol 1e-13, atol 1e-15), itself cross-checked by SciPy LSODA at "
-             "rtol 1e-12: %.1e (10 s), %.1e (1000 s). \"LSODA at equal accuracy\" is the "
-             "loosest of rtol 1e-8, 1e-9, 1e-10 (atol = rtol/100) whose error is at most gts "
-             "auto's; when none is, the most accurate." % (acc[T_SHORT]["cross"],
-                                                          acc[T_LONG]["cross"]))
+             "rtol 1e-12: %.1e (10 s), %.1e (1000 s). Equal accuracy is taken both ways, and "
+             "the headline is the smaller ratio: (a) the cheapest LSODA run (rtol 1e-6 … 1e-10, "
+             "atol = rtol/100) whose error is at most gts auto's at rtol 1e-8; (b) the cheapest "
+             "gts auto run (rtol 1e-8, 1e-9, 1e-10) whose error is at most LSODA's at rtol 1e-8." %
+             (acc[T_SHORT]["cross"], acc[T_LONG]["cross"]))
     L.append("")
     L.append("## Results (CPU medians over %d rounds × 3 repetitions (gts) / 2 runs (SciPy))" %
              a.rounds)
     L.append("")
-    L.append("| t_final | run | CPU [µs] | vs gts auto | steps (stiff) | rhs evals | events | "
-             "error vs reference |")
+    L.append("| t_final | run | CPU [µs] | vs gts auto 1e-8 | steps (stiff) | rhs evals | "
+             "events | error vs reference |")
     L.append("|---:|---|---:|---:|---:|---:|---:|---:|")
-    for T, bauto, bdp in ((T_SHORT, "BM_fl_dopri5_final", None),
-                          (T_LONG, "BM_fl_1000s_auto", "BM_fl_1000s_dopri5")):
-        base = g[bauto][0]
-        c = g[bauto][1]
-        L.append("| %g s | gts auto | %.1f | 1 | %d (%d) | %d | %d | %.1e |" %
-                 (T, base, c["steps"], c.get("steps_stiff", 0), c["rhs_evals"], c["events"],
-                  acc[T]["err"]["gts auto"]))
-        if bdp:
-            c = g[bdp][1]
-            L.append("| %g s | gts dopri5 (explicit only) | %.1f | %.1f× | %d | %d | %d | "
-                     "%.1e |" % (T, g[bdp][0], g[bdp][0] / base, c["steps"], c["rhs_evals"],
-                                 c["events"], acc[T]["err"]["gts dopri5"]))
+    for T in (T_SHORT, T_LONG):
+        base = g[gts_bench(T, 1e-8)][0]
+        for r in GTS_RTOLS:
+            us, c = g[gts_bench(T, r)]
+            mark = " (b)" if r == pairs[T]["b"][0] and r != 1e-8 else ""
+            L.append("| %g s | gts auto rtol %g%s | %.1f | %s | %d (%d) | %d | %d | %.1e |" %
+                     (T, r, mark, us, "1" if r == 1e-8 else "%.2f×" % (us / base), c["steps"],
+                      c.get("steps_stiff", 0), c["rhs_evals"], c["events"],
+                      acc[T]["gts_err"][r]))
+        if T == T_LONG:
+            us, c = g["BM_fl_1000s_dopri5"]
+            L.append("| %g s | gts dopri5 (explicit only) rtol 1e-08 | %.1f | %.1f× | %d | %d | "
+                     "%d | %.1e |" % (T, us, us / base, c["steps"], c["rhs_evals"], c["events"],
+                                      acc[T]["dopri5_err"]))
         for (m, r), (kw, e, info) in acc[T]["peers"].items():
-            mark = " (equal accuracy)" if kw is equal[T][1][0] else ""
+            mark = " (a)" if kw is pairs[T]["a"][0][0] else ""
             L.append("| %g s | SciPy %s rtol %g%s | %.0f | %.0f× | %d | %d | %d | %.1e |" %
                      (T, m, r, mark, peer_us(kw), peer_us(kw) / base, info["steps"],
                       info["nfev"], info["events"], e))
+    L.append("")
+    L.append("(a), (b): the runs of the two equal-accuracy comparisons. At 10 s: %.0f× (a) and "
+             "%.0f× (b)." % (pairs[T_SHORT]["a"][1], pairs[T_SHORT]["b"][1]))
     L.append("")
     L.append("At 10 s the loop is still moving and `auto` never switches: it is DOPRI5, bit for "
              "bit (tests/test_stiff_switching.cpp). At 1000 s explicit DOPRI5 spends %d of its "
