@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The tuning studies on top of the main job's `gts tune` (results/tuning/, see its README):
 # the two fronts, the equilibrium optimum, window + error at 100 s, gts verify of the shipped
-# design, and the headlines (error over 10-1000 s of the named designs). About 6 minutes of
+# design, and the headlines (error over 10-1000 s of the named designs). About 1 minute of
 # CPU on one core. Needs the main job's results/tuning/report.json and design.yaml (make).
 # The earlier equilibrium-set studies (results/tuning/equilibrium/ below its top level):
 # bash studies/tuning_equilibrium.sh. Both: make studies.

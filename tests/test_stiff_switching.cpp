@@ -83,8 +83,8 @@ TEST_CASE("Stiff switching: a stiff linear ramp to its closed form in far fewer 
   const IntegratorStats ex = run_ramp(false, b);
   REQUIRE(st.status == Status::ok);
   REQUIRE(ex.status == Status::ok);
-  INFO("auto: " << st.steps_accepted << " steps (" << st.steps_stiff << " stiff), explicit: "
-                << ex.steps_accepted);
+  INFO("auto: " << st.steps_accepted << " steps (" << st.steps_stiff
+                << " stiff), explicit: " << ex.steps_accepted);
   CHECK(st.switches >= 1);
   CHECK(st.steps_stiff > 0);
   // The explicit method is held at h ≈ 3.3/L over the 10 s: about 3000 steps.
@@ -138,9 +138,9 @@ TEST_CASE("Stiff switching: 1000 s of the paper loop at rest, against a tight re
     REQUIRE(e.stats.status == Status::ok);
     const double err_auto = (a.traj.x.back() - r.traj.x.back()).lpNorm<Eigen::Infinity>();
     const double err_explicit = (e.traj.x.back() - r.traj.x.back()).lpNorm<Eigen::Infinity>();
-    INFO("auto: " << a.stats.steps_accepted << " steps, " << a.stats.rhs_evals
-                  << " rhs, error " << err_auto << "; explicit: " << e.stats.steps_accepted
-                  << " steps, " << e.stats.rhs_evals << " rhs, error " << err_explicit);
+    INFO("auto: " << a.stats.steps_accepted << " steps, " << a.stats.rhs_evals << " rhs, error "
+                  << err_auto << "; explicit: " << e.stats.steps_accepted << " steps, "
+                  << e.stats.rhs_evals << " rhs, error " << err_explicit);
     CHECK(a.stats.steps_stiff > 0);
     // Equal accuracy or better, for a fifth of the work or less.
     CHECK(err_auto <= 2.0 * err_explicit + 1e-12);

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 0.0006138495623244644 (baseline 0.0018802555066188553)
+# gts tune tune_paper: status ok, objective 0.0006138725630515651 (baseline 0.0018802555066188553)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 25.179193071131742
-  poles: [{re: -2.602425264258206, im: 1.6191328042573572}, -2.162020992134706, -4.2458031666297575]
-  k: [86.23428134581104, 107.97444134857139, 51.925490827982685, 11.612674687280876]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 86.23428134581104   # = k1, unit DC gain
+  rho: 25.178203378622815
+  poles: [{re: -2.6016375412232526, im: 1.618774549794184}, -2.1611764790672163, -4.248677320579853]
+  k: [86.2106576223271, 107.95899806192497, 51.92332298917568, 11.613128882093575]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 86.2106576223271   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -20,7 +20,7 @@ set key top right box opaque
 unset object 1
 plot "tuned.csv" using "t":"ref" with lines linewidth 1.2 linecolor rgb "#555555" dashtype 2 title "reference r", \
      "baseline.csv" using "t":"theta_l" with lines linewidth 1.5 linecolor rgb "#ff7f0e" title "baseline (ϱ = 20, poles -3 -3 -3 -3)", \
-     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 25.18, poles -2.602±1.619i -2.162 -4.246)"
+     "tuned.csv" using "t":"theta_l" with lines linewidth 1.8 linecolor rgb "#1f77b4" title "tuned (ϱ = 25.18, poles -2.602±1.619i -2.161 -4.249)"
 set title ""
 set xlabel "t [s]"
 set ylabel "|r − y| [rad] (log)"

@@ -28,15 +28,15 @@ initial_state: {theta_l: 2, omega_l: 0, theta_m: 9.998, omega_m: 0}
 reference: {type: step, value: 2, initial: 2, time: 0}
 controller:
   type: fl
-  rho: 25.179193071131742
-  # poles: -2.602425264258206+1.6191328042573572i -2.602425264258206-1.6191328042573572i -2.162020992134706 -4.2458031666297575 (the gains below are the exact ones)
-  k: [86.23428134581104, 107.97444134857139, 51.925490827982685, 11.612674687280876]
-  k_g: 86.23428134581104
+  rho: 25.178203378622815
+  # poles: -2.6016375412232526+1.618774549794184i -2.6016375412232526-1.618774549794184i -2.1611764790672163 -4.248677320579853 (the gains below are the exact ones)
+  k: [86.2106576223271, 107.95899806192497, 51.92332298917568, 11.613128882093575]
+  k_g: 86.2106576223271
   kp: 0.5
   kd: 0.05
   ko: 1
   ks: 0.6
   sample_time: 0
   iota_min: 1e-12
-simulation: {t_final: 100, method: dopri5, rtol: 1e-08, atol: 1e-10, h_init: 0, h_min: 1e-14, max_steps: 5000, output_dt: 0.001, event_tol: 1e-13, event_probes: 4, rk4_dt: 1e-04}
+simulation: {t_final: 100, method: auto, rtol: 1e-08, atol: 1e-10, h_init: 0, h_min: 1e-14, max_steps: 5000, output_dt: 0.001, event_tol: 1e-13, event_probes: 4, rk4_dt: 1e-04}
 metrics: {settling_band: 0.02, tail_fraction: 0.3, limit_cycle_tol: 1e-06, impact_speed_tol: 1e-08, rest_tol: 1e-06, windows: [[4, 100]], error_times: [10]}

@@ -1,4 +1,4 @@
-# gts tune tune_paper: status ok, objective 0.0009763524972847826 (baseline 0.002526345613720782)
+# gts tune tune_paper: status ok, objective 0.0009768441725024335 (baseline 0.0025263456154354103)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_design
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 22.968448524064645
-  poles: [{re: -2.7729864775872555, im: 1.1026544097936661}, -2.6200265229160107, -3.3180167738308506]
-  k: [77.41637935063193, 101.09282348904594, 50.53082023364962, 11.484016251921371]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 77.41637935063193   # = k1, unit DC gain
+  rho: 22.982813516473847
+  poles: [{re: -2.7730557143813894, im: 1.101476301250593}, -2.6215229545140004, -3.3161506633235365]
+  k: [77.39779468778174, 101.07800240595847, 50.527452633961445, 11.483785046600316]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 77.39779468778174   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [100], rest_tol: 1e-06}

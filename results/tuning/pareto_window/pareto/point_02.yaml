@@ -1,4 +1,4 @@
-# Pareto point 2 of tune_paper: torque_peak ≤ 0.13966982089818072, status not_converged (dominated)
+# Pareto point 2 of tune_paper: torque_peak ≤ 0.14027042263601824, status not_converged (dominated)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_02
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.0922177695413489
-  poles: [-0.5233215334675512, -7.882007121116298, {re: -1.5840322947880496, im: 3.5710324917002527}]
-  k: [62.95071919522269, 141.34505540686777, 46.01487949547156, 11.573393244159949]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 62.95071919522269   # = k1, unit DC gain
+  rho: 1.2117808671055592
+  poles: [-0.5794294091243741, -7.292152677186257, {re: -1.6261997752417094, im: 3.6199151273867263}]
+  k: [66.54114603923169, 137.70644850585003, 45.57512899457623, 11.123981636794051]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 66.54114603923169   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 3 of tune_paper: torque_peak ≤ 0.14490314982518795, status not_converged
+# Pareto point 3 of tune_paper: torque_peak ≤ 0.14583881268756532, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_03
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.1447102058727765
-  poles: [-0.8356696962713308, -3.010157309900306, {re: -2.036680977231354, im: 4.314813050054274}]
-  k: [57.26700798438575, 97.79940180809132, 40.94662371521281, 7.9191889606343455]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 57.26700798438575   # = k1, unit DC gain
+  rho: 1.3361277277878196
+  poles: [-0.7017751975175166, -5.372053357916814, {re: -1.7435204258784478, im: 3.7602574664988264}]
+  k: [64.76588683902182, 117.49078107393599, 42.12906179550933, 9.560869407191227]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 64.76588683902182   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

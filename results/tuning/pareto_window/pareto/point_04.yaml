@@ -1,4 +1,4 @@
-# Pareto point 4 of tune_paper: torque_peak ≤ 0.15033256786781174, status not_converged
+# Pareto point 4 of tune_paper: torque_peak ≤ 0.15162825409964495, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_04
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.163671443359579
-  poles: [-0.996696318791991, -2.205403217804929, {re: -2.0073522230721106, im: 4.657022080660405}]
-  k: [56.52967993550754, 91.17420196417865, 40.7709181224413, 7.216803982741141]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 56.52967993550754   # = k1, unit DC gain
+  rho: 1.465293762550409
+  poles: [-0.7743651187996015, -4.655088836952586, {re: -1.8432008806084839, im: 3.837292774108782}]
+  k: [65.32580977846817, 111.68219342549452, 41.74209236568415, 9.115855716969154]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 65.32580977846817   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 5 of tune_paper: torque_peak ≤ 0.15596542234585556, status not_converged
+# Pareto point 5 of tune_paper: torque_peak ≤ 0.1576475220664409, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_05
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.1584204315751303
-  poles: [-1.0697768215963048, -2.192889436520387, {re: -2.0437346797675957, im: 4.593819217915573}]
-  k: [59.30447197428071, 92.06909303378113, 40.96197710012941, 7.350135617651883]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 59.30447197428071   # = k1, unit DC gain
+  rho: 0.7908850673270357
+  poles: [-0.8391559601276828, -4.3492970034431915, {re: -1.8666577349400948, im: 3.8891857422202327}]
+  k: [67.92227894564347, 110.18365237553476, 41.630047053350516, 8.921768433451064]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 67.92227894564347   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 6 of tune_paper: torque_peak ≤ 0.1618093358779742, status ok
+# Pareto point 6 of tune_paper: torque_peak ≤ 0.16390574013571763, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_06
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.143472676782644
-  poles: [-1.1797848133083255, -2.0797294109754025, {re: -2.0663509840852057, im: 4.5711976108532015}]
-  k: [61.747283489291625, 92.16794178461268, 41.089888011736186, 7.392216192454139]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 61.747283489291625   # = k1, unit DC gain
+  rho: 0.7600985808574491
+  poles: [-0.9511415384788404, -3.5768340624682016, {re: -1.9968466876741187, im: 4.017850444492309}]
+  k: [68.48554416751601, 104.73734456031661, 41.61594050268232, 8.52166897629528]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 68.48554416751601   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 7 of tune_paper: torque_peak ≤ 0.1678722166969261, status not_converged
+# Pareto point 7 of tune_paper: torque_peak ≤ 0.17041239403759897, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_07
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.3182332236088685
-  poles: [{re: -1.3198041317195792, im: 0.5508747616533466}, {re: -1.8926510934775742, im: 5.010454894358201}]
-  k: [58.67440237735284, 83.4641309537798, 40.72384729147174, 6.424910450394307]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 58.67440237735284   # = k1, unit DC gain
+  rho: 0.7475157553299995
+  poles: [-1.053205603213701, -3.2938406903302195, {re: -2.032346658313317, im: 4.082924549053997}]
+  k: [72.15955112915245, 104.52242402428487, 41.93920730040872, 8.411739610170555]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 72.15955112915245   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

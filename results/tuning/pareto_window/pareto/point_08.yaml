@@ -1,4 +1,4 @@
-# Pareto point 8 of tune_paper: torque_peak ≤ 0.1741622693513309, status not_converged
+# Pareto point 8 of tune_paper: torque_peak ≤ 0.17717734606231483, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_08
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.2655056597905627
-  poles: [{re: -1.3214718826317704, im: 0.636118050474015}, {re: -1.9269007966824376, im: 4.983567406306329}]
-  k: [61.40678298799106, 83.74238617802631, 40.88520577792581, 6.4967453586284165]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 61.40678298799106   # = k1, unit DC gain
+  rho: 0.6910279221901657
+  poles: [{re: -1.357662000037359, im: 0.6635238098230674}, {re: -1.892367203314334, im: 4.9864973973197815}]
+  k: [64.95720347749418, 85.88315520758496, 41.0065000464316, 6.500058406703386]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 64.95720347749418   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 9 of tune_paper: torque_peak ≤ 0.18068800580841415, status ok
+# Pareto point 9 of tune_paper: torque_peak ≤ 0.18421085000870968, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_09
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.621602492201812
-  poles: [{re: -1.3719527812840338, im: 0.6765352430280757}, {re: -2.0800678237221693, im: 4.807355145099203}]
-  k: [64.20213681331094, 85.02001291469266, 41.19231935558834, 6.904041210012406]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 64.20213681331094   # = k1, unit DC gain
+  rho: 0.6372462691882625
+  poles: [{re: -1.4387452850303253, im: 0.6701785772915368}, {re: -2.0608863040028336, im: 4.887737156696631}]
+  k: [70.88125693822239, 91.34787497526497, 42.51671600310743, 6.999263178066318]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 70.88125693822239   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 10 of tune_paper: torque_peak ≤ 0.1874582569727638, status ok
+# Pareto point 10 of tune_paper: torque_peak ≤ 0.19152356672616924, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_10
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.636548716257328
-  poles: [{re: -1.4755514683449693, im: 0.678664756696429}, {re: -2.195987011507082, im: 4.664594849848995}]
-  k: [70.11585471448456, 90.02800486346626, 42.179809492845415, 7.343076959704103]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 70.11585471448456   # = k1, unit DC gain
+  rho: 0.7737493014910884
+  poles: [{re: -1.5554329333742063, im: 0.6853177018222326}, {re: -2.1788886620629824, im: 4.587277617575856}]
+  k: [74.5100750021018, 92.82107837941716, 42.23616443754872, 7.468643190874378]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 74.5100750021018   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

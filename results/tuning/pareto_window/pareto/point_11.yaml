@@ -1,4 +1,4 @@
-# Pareto point 11 of tune_paper: torque_peak ≤ 0.19448218463668693, status not_converged
+# Pareto point 11 of tune_paper: torque_peak ≤ 0.19912658027352392, status ok
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_11
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.8115417996400804
-  poles: [{re: -1.5529142452986953, im: 0.6728906758706602}, {re: -2.3847659363516893, im: 4.5952424025813094}]
-  k: [76.77352488167234, 96.90813026703391, 44.48103380164437, 7.87536036330077]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 76.77352488167234   # = k1, unit DC gain
+  rho: 0.7973107553634787
+  poles: [{re: -1.546592900833124, im: 0.6757935421925315}, {re: -2.3406929146641766, im: 4.562220298844148}]
+  k: [74.89860068621527, 94.66381162752093, 43.621740067921245, 7.774571630994601]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 74.89860068621527   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 12 of tune_paper: torque_peak ≤ 0.20176929387833692, status not_converged
+# Pareto point 12 of tune_paper: torque_peak ≤ 0.20703141471942058, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_12
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.431885402122508
-  poles: [{re: -1.6857016607637603, im: 0.6807520189445664}, {re: -2.4695909204289683, im: 4.27441281010456}]
-  k: [80.54147179372279, 98.48342209778434, 44.32647164974683, 8.310585162385458]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 80.54147179372279   # = k1, unit DC gain
+  rho: 36.25474605194302
+  poles: [{re: -2.4277065580220665, im: 1.416181502591857}, -1.9391301954394717, -4.173670681365049]
+  k: [63.931568527860776, 87.58329685475465, 45.67279357720483, 10.968213992848654]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 63.931568527860776   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 13 of tune_paper: torque_peak ≤ 0.2093294459243905, status ok
+# Pareto point 13 of tune_paper: torque_peak ≤ 0.21525005160962782, status not_converged
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_13
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 1.393671009875547
-  poles: [{re: -1.7891020417120473, im: 0.6506010438812599}, {re: -2.518639836477835, im: 4.355891203008142}]
-  k: [91.75427041766774, 108.84653771819812, 46.96591732741358, 8.615483756379763]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 91.75427041766774   # = k1, unit DC gain
+  rho: 26.08871080807578
+  poles: [{re: -2.432498496935733, im: 1.5882114742608335}, -1.929373895569728, -4.545890844270939]
+  k: [74.02020756258655, 97.31730935375688, 48.7123312454609, 11.340261733712133]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 74.02020756258655   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

@@ -1,4 +1,4 @@
-# Pareto point 14 of tune_paper: torque_peak ≤ 0.21717287149467973, status not_converged
+# Pareto point 14 of tune_paper: torque_peak ≤ 0.22379494812775003, status not_converged (dominated)
 # Simulate it: gts simulate design.yaml (the controller block can be copied into any
 # gts simulate problem).
 name: tune_paper_point_14
@@ -17,9 +17,9 @@ initial_state: {theta_l: 2, omega_l: 0.5, theta_m: 10, omega_m: 1}
 reference: {type: step, value: 2}
 controller:
   type: fl
-  rho: 2.1157410448159752
-  poles: [{re: -1.8988283713910383, im: 0.6166706910541937}, {re: -2.696346737342292, im: 4.140691031454281}]
-  k: [97.31650962422096, 114.21646795927299, 48.881038607039955, 9.19035021746666]   # coefficients of the pole polynomial (reference; agree with poles)
-  k_g: 97.31650962422096   # = k1, unit DC gain
+  rho: 26.08871080807578
+  poles: [{re: -2.432498496935733, im: 1.5882114742608335}, -1.929373895569728, -4.545890844270939]
+  k: [74.02020756258655, 97.31730935375688, 48.7123312454609, 11.340261733712133]   # coefficients of the pole polynomial (reference; agree with poles)
+  k_g: 74.02020756258655   # = k1, unit DC gain
 simulation: {t_final: 100, rtol: 1e-08, atol: 1e-10, output_dt: 0.001, h_init: 0, h_min: 1e-14, max_steps: 5000, event_tol: 1e-13, event_probes: 4}
 metrics: {settling_band: 0.02, windows: [[4, 100]], error_times: [10], rest_tol: 1e-06}

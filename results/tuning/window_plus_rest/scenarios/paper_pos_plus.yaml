@@ -28,15 +28,15 @@ initial_state: {theta_l: 2.5, omega_l: 0.5, theta_m: 12.5, omega_m: 1}
 reference: {type: step, value: 2, initial: 2, time: 0}
 controller:
   type: fl
-  rho: 22.968448524064645
-  # poles: -2.7729864775872555+1.1026544097936661i -2.7729864775872555-1.1026544097936661i -2.6200265229160107 -3.3180167738308506 (the gains below are the exact ones)
-  k: [77.41637935063193, 101.09282348904594, 50.53082023364962, 11.484016251921371]
-  k_g: 77.41637935063193
+  rho: 22.982813516473847
+  # poles: -2.7730557143813894+1.101476301250593i -2.7730557143813894-1.101476301250593i -2.6215229545140004 -3.3161506633235365 (the gains below are the exact ones)
+  k: [77.39779468778174, 101.07800240595847, 50.527452633961445, 11.483785046600316]
+  k_g: 77.39779468778174
   kp: 0.5
   kd: 0.05
   ko: 1
   ks: 0.6
   sample_time: 0
   iota_min: 1e-12
-simulation: {t_final: 100, method: dopri5, rtol: 1e-08, atol: 1e-10, h_init: 0, h_min: 1e-14, max_steps: 5000, output_dt: 0.001, event_tol: 1e-13, event_probes: 4, rk4_dt: 1e-04}
+simulation: {t_final: 100, method: auto, rtol: 1e-08, atol: 1e-10, h_init: 0, h_min: 1e-14, max_steps: 5000, output_dt: 0.001, event_tol: 1e-13, event_probes: 4, rk4_dt: 1e-04}
 metrics: {settling_band: 0.02, tail_fraction: 0.3, limit_cycle_tol: 1e-06, impact_speed_tol: 1e-08, rest_tol: 1e-06, windows: [[4, 100]], error_times: [100]}
