@@ -114,8 +114,8 @@ gts_layer(gts_identify
   SOURCES
     src/identify/equation_error.cpp src/identify/experiment.cpp src/identify/identify.cpp
     src/identify/input_interpolation.cpp src/identify/monte_carlo.cpp
-    src/identify/multiple_shooting.cpp src/identify/signal_estimates.cpp
-    src/identify/uncertainty.cpp
+    src/identify/multiple_shooting.cpp src/identify/sampling.cpp src/identify/hold_choice.cpp
+    src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
   PUBLIC gts_model gts_sim Ceres::ceres Eigen3::Eigen)
 # The Jet-heavy files of the fit (RK4 on ceres::Jet<double, 12> in every segment residual):
 # GCC's default inlining limits leave Eigen's unrolled 12-wide Jet assignments as calls (a
@@ -157,7 +157,7 @@ gts_layer(gts_io
   SOURCES
     src/io/batch_manifest.cpp src/io/bound_json.cpp src/io/csv.cpp src/io/csv_write.cpp src/io/design_file.cpp
     src/io/embedded_problems_lookup.cpp src/io/files.cpp src/io/identify_problem.cpp
-    src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
+    src/io/log_columns.cpp src/io/log_csv.cpp src/io/number_format.cpp src/io/output_folder.cpp src/io/plot.cpp
     src/io/problem.cpp src/io/problem_keys.cpp src/io/report.cpp src/io/sensor.cpp
     src/io/synthetic_experiment.cpp src/io/trajectory_io.cpp src/io/tune_problem_file.cpp
     src/io/verify_inputs.cpp src/io/yaml_util.cpp
@@ -218,7 +218,7 @@ if(BUILD_TESTING)
     tests/test_cli_output.cpp
     tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
-    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp
+    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp tests/test_log_columns.cpp tests/test_identify_logs.cpp
     tests/test_finite_time_metrics.cpp tests/test_fl_law.cpp tests/test_hunting_check.cpp
     tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
     tests/test_identify_drive_params.cpp

@@ -60,9 +60,61 @@ struct IdentifyArgs {
   std::vector<std::string> logs, validate;
   std::string plant;
   std::string free;
+  std::vector<std::string> columns;  // --column MODEL=CSV[,unit=U][,scale=S][,counts_per_rev=N]
+  bool motor_only = false;           // --motor-only
   int workers = hardware_threads();
   bool no_plots = false;
 };
+
+// --column and --motor-only into the tree's identify block (identify.columns.MODEL,
+// identify.sensors), parsed and checked there like the problem file's keys.
+void apply_column_options(const IdentifyArgs& a, YNode& tree) {
+  const char* form =
+      "expected MODEL=CSV[,unit=U][,scale=S][,counts_per_rev=N], e.g. "
+      "theta_m=pos,unit=counts,counts_per_rev=131072";
+  for (const auto& c : a.columns) {
+    const auto eq = c.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--column '" + c + "': " + form);
+    const std::string model = c.substr(0, eq);
+    std::vector<std::string> items;
+    std::stringstream ss(c.substr(eq + 1));
+    for (std::string it; std::getline(ss, it, ',');) items.push_back(it);
+    if (items.empty() || items[0].empty() || items[0].find('=') != std::string::npos)
+      throw InputError("--column '" + c + "': no CSV column name; " + form);
+    YAML::Node spec;
+    spec["column"] = items[0];
+    for (size_t i = 1; i < items.size(); ++i) {
+      const auto e = items[i].find('=');
+      if (e == std::string::npos || e == 0 || e + 1 == items[i].size())
+        throw InputError("--column '" + c + "': '" + items[i] + "' is not key=value; " + form);
+      try {
+        spec[items[i].substr(0, e)] = YAML::Load(items[i].substr(e + 1));
+      } catch (const YAML::Exception&) {
+        throw InputError("--column '" + c + "': bad value in '" + items[i] + "'");
+      }
+    }
+    tree.node["identify"]["columns"][model] = spec;
+  }
+  if (a.motor_only) tree.node["identify"]["sensors"] = "motor_only";
+  check_yaml_tree(tree);
+}
+
+// The sampling of a log (identify/sampling.hpp) as one terminal line.
+std::string sampling_line(const LogFit& f) {
+  std::ostringstream os;
+  os << "gts identify: log " << f.name << ": " << f.sampling.samples << " samples, median dt "
+     << g6(f.sampling.median_dt) << " s, jitter " << g6(f.sampling.jitter_percent) << " %, ";
+  if (f.sampling.gaps == 0) {
+    os << "no gaps";
+  } else {
+    os << f.sampling.gaps << " gap(s) > " << g6(f.sampling.gap_factor) << "x median ("
+       << g6(f.sampling.gap_time) << " s) at rows";
+    for (const auto& g : f.sampling.gap_list) os << " " << g.row + 1 << " (" << g6(g.dt) << " s)";
+    if (f.sampling.gap_list.size() < f.sampling.gaps) os << " ...";
+  }
+  os << "; integrated on the timestamps as logged";
+  return os.str();
+}
 
 // The shorthand as a problem tree: plant from --plant (its `plant:` block, or the whole
 // file when it has none), logs and free names from the options; then --set.
@@ -93,7 +145,7 @@ ExperimentLog read_named_log(const IdentifyProblem& pb, const std::string& key, 
                              bool with_omega_m, bool with_omega_l) {
   const std::string& f = key == "identify.logs" ? pb.logs[k] : pb.validate[k];
   try {
-    return read_experiment_log(f, with_omega_m, with_omega_l);
+    return read_experiment_log(f, with_omega_m, with_omega_l, pb.columns);
   } catch (const InputError& e) {
     if (pb.source.empty() || pb.source[0] == '(') throw;
     throw InputError(pb.source + ": " + key + "[" + std::to_string(k) + "]: " + e.what());
@@ -120,6 +172,7 @@ int run_identify(const IdentifyArgs& a) {
     tree = load_yaml_with_overrides(kDefaultProblem, "<built-in identify_paper>", a.sets);
     source = "<built-in identify_paper>";
   }
+  apply_column_options(a, tree);
   IdentifyProblem pb = parse_identify_problem(tree, stem, base);
   pb.source = source;
 
@@ -139,6 +192,9 @@ int run_identify(const IdentifyArgs& a) {
   }
   for (size_t k = 0; k < pb.validate.size(); ++k)
     held.push_back(read_named_log(pb, "identify.validate", k, false, false));
+  if (pb.synthetic && pb.columns.motor_only)  // the simulated logger without its load encoder
+    for (auto* v : {&logs, &held})
+      for (auto& l : *v) l.theta_l.clear();
   const std::string out = a.out.empty() ? default_out_folder("identification", pb.name) : a.out;
   OutputFolder folder(out, "identify");  // checked (and recovered) before computing
 
@@ -147,7 +203,9 @@ int run_identify(const IdentifyArgs& a) {
   ProgressLog plog;  // cli/progress.hpp
   plog.note("gts identify: " + pb.name + ": " + std::to_string(logs.size()) + " log(s), " +
             std::to_string(pb.options.free.size()) + " free parameter(s), input " +
-            to_string(pb.options.hold) + " (Ctrl-C stops and keeps the estimates so far) ...");
+            (pb.options.hold_auto ? std::string("auto") : std::string(to_string(pb.options.hold))) +
+            (pb.columns.motor_only ? ", motor encoder only" : "") +
+            " (Ctrl-C stops and keeps the estimates so far) ...");
   InterruptScope interrupt;
   IdentifyOptions opt = pb.options;
   opt.progress = [&plog](const std::string& line) { plog.update(line); };
@@ -197,11 +255,27 @@ int run_identify(const IdentifyArgs& a) {
   done << "gts identify: " << pb.name << ": status " << to_string(r.status) << ", " << r.iterations
        << " iterations, " << g6(r.wall_time) << " s;";
   for (const auto& e : r.estimates)
-    done << " " << e.name << " = " << g6(e.value) << " ± " << g6(e.std) << ";";
+    if (e.identifiable)
+      done << " " << e.name << " = " << g6(e.value) << " ± " << g6(e.std) << ";";
+    else
+      done << " " << e.name << ": not identifiable;";
   done << " wrote " << out << "/{";
   for (size_t i = 0; i < written.size(); ++i) done << (i ? "," : "") << written[i];
   done << "}";
   plog.summary(done.str());
+  for (const auto& f : r.fits)
+    if (!f.held_out) plog.summary(sampling_line(f));
+  if (r.hold_choice.automatic)
+    plog.summary("gts identify: input_hold auto -> " +
+                 std::string(to_string(r.hold_choice.chosen)) + " (" + r.hold_choice.method +
+                 "): " + r.hold_choice.note);
+  if (r.motor_only || !r.not_identifiable.empty()) {
+    std::string ok, bad;
+    for (const auto& e : r.estimates) (e.identifiable ? ok : bad) += " " + e.name;
+    plog.summary("gts identify: identifiable:" + (ok.empty() ? std::string(" none") : ok) +
+                 "; NOT identifiable (no estimate):" + (bad.empty() ? std::string(" none") : bad) +
+                 (r.motor_only ? " (motor encoder only)" : ""));
+  }
   if (r.status != Status::ok) {
     plog.error("gts identify: " + pb.name + ": did not succeed: " + to_string(r.status) + ": " +
                r.message);
@@ -231,6 +305,16 @@ const RegisterCommand reg{Command{
                      "comma-separated parameters to identify, e.g. k_l,k_r,alpha_l,alpha_r");
       sub.add_option("--validate", args->validate, "held-out log CSV (repeatable): fit % only")
           ->allow_extra_args(false);
+      sub.add_option(
+             "--column", args->columns,
+             "map a log column onto the CSV: MODEL=CSV[,unit=U][,scale=S][,counts_per_rev=N]"
+             " (repeatable; = identify.columns.MODEL), e.g. --column t=time_ms,unit=ms "
+             "--column theta_m=pos,unit=counts,counts_per_rev=131072 --column "
+             "tau=iq_A,unit=A,scale=0.12")
+          ->allow_extra_args(false);
+      sub.add_flag("--motor-only", args->motor_only,
+                   "the logs have no load encoder (= identify.sensors: motor_only): motor-side "
+                   "residuals only; unidentifiable parameters flagged, exit 3");
       sub.add_option("--workers", args->workers, kWorkersHelp);
       sub.add_flag("--no-plots", args->no_plots, "skip the PNG plots and their .gp scripts");
       sub.footer(

@@ -48,7 +48,7 @@ void validate_log(const ExperimentLog& log) {
   check_column(log, log.t, "t", false);
   check_column(log, log.tau, "tau", false);
   check_column(log, log.theta_m, "theta_m", false);
-  check_column(log, log.theta_l, "theta_l", false);
+  check_column(log, log.theta_l, "theta_l", true);  // empty: motor only
   check_column(log, log.omega_m, "omega_m", true);
   check_column(log, log.omega_l, "omega_l", true);
   for (size_t i = 1; i < log.t.size(); ++i) {

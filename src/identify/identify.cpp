@@ -12,7 +12,9 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "identify/equation_error.hpp"
+#include "identify/hold_choice.hpp"
 #include "identify/multiple_shooting.hpp"
+#include "identify/sampling.hpp"
 #include "identify/signal_estimates.hpp"
 #include "identify/uncertainty.hpp"
 #include "model/errors.hpp"
@@ -71,7 +73,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // fit % of the free run f.simulated on θ_l, θ_m and θ = θ_m − N0 θ_l.
+// Motor only: θ_m alone (θ_l and θ are not measured: NaN).
 void set_fit_percent(LogFit& f, const ExperimentLog& log, double N0) {
+  f.sampling = sampling_stats(log.t);
+  f.motor_only = log.motor_only();
+  if (log.motor_only()) {
+    std::vector<double> ym, hm;
+    for (size_t k = 0; k < log.size(); ++k) {
+      ym.push_back(log.theta_m[k]);
+      hm.push_back(f.simulated[k][2]);
+    }
+    f.fit_theta_m = fit_percent(ym, hm);
+    f.fit_theta_l = f.fit_theta = std::numeric_limits<double>::quiet_NaN();
+    return;
+  }
   std::vector<double> yl, ym, yt, hl, hm, ht;
   for (size_t k = 0; k < log.size(); ++k) {
     yl.push_back(log.theta_l[k]);
@@ -160,6 +175,16 @@ Eigen::Matrix4d torque_noise_covariance(const PlantParams& p, double kappa, doub
   return 0.5 * (Q + Q.transpose());
 }
 
+// The longest log interval a segment integrates over (its last one reaches the next
+// segment's first sample).
+double segment_h_max(const SegmentSpec& sp) {
+  const ExperimentLog& log = *sp.log;
+  const int last = std::min<int>(sp.first + sp.count, int(log.size()) - 1);
+  double h = 0;
+  for (int k = sp.first; k < last; ++k) h = std::max(h, log.t[k + 1] - log.t[k]);
+  return h;
+}
+
 class Fit {
  public:
   Fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& o) : logs_(logs), o_(o) {}
@@ -238,7 +263,14 @@ void Fit::start_values(IdentifyResult& r) {
   for (const auto& f : o_.free)
     if (!f.initial) need[f.index] = any = true;
   EquationErrorFit ee;
-  if (any) {
+  const bool motor_only = std::any_of(logs_.begin(), logs_.end(),
+                                      [](const ExperimentLog& l) { return l.motor_only(); });
+  if (any && motor_only) {
+    // The summed equation needs the load's motion: no equation-error start without θ_l.
+    r.equation_error_note =
+        "no equation-error start: a log has the motor encoder only (identify.sensors: "
+        "motor_only); free parameters without initial: start from the plant: block";
+  } else if (any) {
     ee = equation_error_fit(logs_, o_.plant, need);
     r.equation_error_note = ee.note;
   }
@@ -274,7 +306,7 @@ void Fit::start_values(IdentifyResult& r) {
       if (f.index == kAlphaL || f.index == kAlphaR) {
         double m = 0;
         for (const auto& l : logs_)
-          for (size_t k = 0; k < l.size(); ++k) {
+          for (size_t k = 0; k < l.size() && !l.motor_only(); ++k) {
             const double th = l.theta_m[k] - o_.plant.N0 * l.theta_l[k];
             m = std::max(m, f.index == kAlphaR ? th : -th);
           }
@@ -310,7 +342,10 @@ void Fit::setup_logs() {
     const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
     s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
                                    : std::max(difference_noise_std(log.theta_m), range_m);
+    // Motor only: σ_l only scales the continuity floor (no θ_l residuals): the motor
+    // encoder's noise seen through the gear.
     s.sig_l = o_.noise_theta_l > 0 ? o_.noise_theta_l
+              : log.motor_only()   ? s.sig_m / p0.N0
                                    : std::max(difference_noise_std(log.theta_l), range_m);
     if (log.has_omega_m())
       s.sig_wm = o_.noise_omega_m > 0 ? o_.noise_omega_m
@@ -370,6 +405,11 @@ std::vector<SegmentSpec> Fit::make_segments() {
       sp.count = count;
       sp.has_next = first + count < n;
       sp.n_sub = s.n_sub;
+      if (o_.substeps <= 0) {  // from the segment's own longest interval (irregular logs)
+        const PlantParams p0 = current_plant();
+        sp.n_sub = rk4_substeps(2.0 * std::max(p0.k_l, p0.k_r), p0.J_m, p0.J_l, p0.N0, p0.c_m,
+                                p0.c_l, segment_h_max(sp));
+      }
       segs.push_back(sp);
       first += count;
     }
@@ -383,12 +423,14 @@ void Fit::initial_states() {
     const ExperimentLog& log = logs_[li];
     std::vector<double> wm, wl;
     local_derivatives(log.t, log.theta_m, 5, &wm, nullptr);
-    local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
+    // Motor only: the load starts where the gear is centred, θ = 0 (θ_l = θ_m/N0).
+    const double N0 = current_plant().N0;
+    if (!log.motor_only()) local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
     for (int s = setup_[li].first_seg; s < setup_[li].first_seg + setup_[li].num_seg; ++s) {
       const int k = ms_->segments()[s].first;
       double* x = ms_->state(s);
-      x[0] = log.theta_l[k];
-      x[1] = log.has_omega_l() ? log.omega_l[k] : wl[k];
+      x[0] = log.motor_only() ? log.theta_m[k] / N0 : log.theta_l[k];
+      x[1] = log.has_omega_l() ? log.omega_l[k] : log.motor_only() ? wm[k] / N0 : wl[k];
       x[2] = log.theta_m[k];
       x[3] = log.has_omega_m() ? log.omega_m[k] : wm[k];
     }
@@ -402,7 +444,7 @@ void Fit::update_weights() {
     for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
       SegmentSpec& sp = ms_->segments()[s];
       sp.w_theta_m = 1.0 / st.sig_m;
-      sp.w_theta_l = 1.0 / st.sig_l;
+      sp.w_theta_l = sp.log->motor_only() ? 0.0 : 1.0 / st.sig_l;
       sp.w_omega_m = st.sig_wm > 0 ? 1.0 / st.sig_wm : 0.0;
       sp.w_omega_l = st.sig_wl > 0 ? 1.0 / st.sig_wl : 0.0;
       if (!sp.has_next) continue;
@@ -483,12 +525,17 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   // Sub-steps for the current estimates (the stiffness may have grown since the start).
   if (o_.substeps <= 0) {
     const PlantParams p = current_plant();
+    // Per segment, from its own longest interval: a gap in an irregular log makes only its
+    // segment's sub-steps finer (n_sub of the log: the largest, for the free run).
     for (size_t li = 0; li < logs_.size(); ++li) {
       LogSetup& st = setup_[li];
-      const int n = std::max(st.n_sub, rk4_substeps(1.5 * std::max(p.k_l, p.k_r), p.J_m, p.J_l,
-                                                    p.N0, p.c_m, p.c_l, st.h_max));
-      st.n_sub = n;
-      for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) ms_->segments()[s].n_sub = n;
+      for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
+        SegmentSpec& sp = ms_->segments()[s];
+        const int n = std::max(sp.n_sub, rk4_substeps(1.5 * std::max(p.k_l, p.k_r), p.J_m, p.J_l,
+                                                      p.N0, p.c_m, p.c_l, segment_h_max(sp)));
+        sp.n_sub = n;
+        st.n_sub = std::max(st.n_sub, n);
+      }
     }
   }
   update_weights();
@@ -594,7 +641,7 @@ void Fit::reweight() {
       for (int j = 0; j < sp.count; ++j) {
         const int k = sp.first + j;
         em.push_back(out[4 * j + 2] - log.theta_m[k]);
-        el.push_back(out[4 * j + 0] - log.theta_l[k]);
+        if (!log.motor_only()) el.push_back(out[4 * j + 0] - log.theta_l[k]);
         if (log.has_omega_m()) ewm.push_back(out[4 * j + 3] - log.omega_m[k]);
         if (log.has_omega_l()) ewl.push_back(out[4 * j + 1] - log.omega_l[k]);
       }
@@ -611,7 +658,7 @@ void Fit::reweight() {
       return std::sqrt(s2 / (double(e.size()) * dof));
     };
     if (!(o_.noise_theta_m > 0)) st.sig_m = std::max(scale(em), 1e-12);
-    if (!(o_.noise_theta_l > 0)) st.sig_l = std::max(scale(el), 1e-12);
+    if (!(o_.noise_theta_l > 0) && !el.empty()) st.sig_l = std::max(scale(el), 1e-12);
     if (log.has_omega_m() && !(o_.noise_omega_m > 0)) st.sig_wm = std::max(scale(ewm), 1e-12);
     if (log.has_omega_l() && !(o_.noise_omega_l > 0)) st.sig_wl = std::max(scale(ewl), 1e-12);
   }
@@ -650,11 +697,12 @@ LogFit Fit::log_fit(int li) {
       f.segment_prediction.push_back(x);
       const int k = sp.first + j;
       sm += std::pow(x[2] - log.theta_m[k], 2);
-      sl += std::pow(x[0] - log.theta_l[k], 2);
+      if (!log.motor_only()) sl += std::pow(x[0] - log.theta_l[k], 2);
     }
   }
   f.rms_theta_m = std::sqrt(sm / double(log.size()));
-  f.rms_theta_l = std::sqrt(sl / double(log.size()));
+  f.rms_theta_l = log.motor_only() ? std::numeric_limits<double>::quiet_NaN()
+                                   : std::sqrt(sl / double(log.size()));
   set_fit_percent(f, log, p.N0);
   return f;
 }
@@ -685,7 +733,8 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
                         : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
   f.substeps = n_sub;
   f.noise_theta_m = std::max(difference_noise_std(log.theta_m), 1e-12);
-  f.noise_theta_l = std::max(difference_noise_std(log.theta_l), 1e-12);
+  f.noise_theta_l = log.motor_only() ? f.noise_theta_m / p.N0
+                                     : std::max(difference_noise_std(log.theta_l), 1e-12);
   SegmentContext c;
   c.fixed = p;
   c.slot.fill(-1);
@@ -698,11 +747,17 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   sp.count = int(std::min<size_t>(log.size(), std::max(setup_[0].S, 50)));
   sp.n_sub = n_sub;
   sp.w_theta_m = 1.0 / f.noise_theta_m;
-  sp.w_theta_l = 1.0 / f.noise_theta_l;
+  sp.w_theta_l = log.motor_only() ? 0.0 : 1.0 / f.noise_theta_l;
   std::vector<double> wm, wl;
   local_derivatives(log.t, log.theta_m, 5, &wm, nullptr);
-  local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
-  double x0[4] = {log.theta_l[0], wl[0], log.theta_m[0], wm[0]};
+  if (log.motor_only()) {
+    wl = wm;
+    for (double& v : wl) v /= p.N0;
+  } else {
+    local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
+  }
+  double x0[4] = {log.motor_only() ? log.theta_m[0] / p.N0 : log.theta_l[0], wl[0], log.theta_m[0],
+                  wm[0]};
   ceres::Problem pb;
   pb.AddResidualBlock(new ceres::AutoDiffCostFunction<InitialStateCost, ceres::DYNAMIC, 4>(
                           new InitialStateCost{&c, sp}, sp.num_residuals()),
@@ -993,10 +1048,101 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
 
 }  // namespace
 
+namespace {
+
+IdentifyResult run_fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
+                       const std::vector<ExperimentLog>& validation) {
+  Fit fit(logs, options);
+  IdentifyResult r = fit.run(validation);
+  r.motor_only =
+      std::any_of(logs.begin(), logs.end(), [](const ExperimentLog& l) { return l.motor_only(); });
+  r.hold_choice.chosen = options.hold;
+  return r;
+}
+
+// −2 ln L of the fitted logs' measurement residuals (hold_choice.hpp); NaN when the fit
+// produced no log fits (stopped early).
+double hold_score(const IdentifyResult& r) {
+  double s = 0;
+  int n_logs = 0;
+  for (const auto& f : r.fits) {
+    if (f.held_out) continue;
+    ++n_logs;
+    const double n = double(f.simulated.size());
+    s += n * std::log(f.rms_theta_m * f.rms_theta_m);
+    if (!f.motor_only) s += n * std::log(f.rms_theta_l * f.rms_theta_l);
+  }
+  return n_logs > 0 ? s : std::numeric_limits<double>::quiet_NaN();
+}
+
+// input_hold: auto (hold_choice.hpp).
+IdentifyResult identify_auto_hold(const std::vector<ExperimentLog>& logs,
+                                  const IdentifyOptions& options,
+                                  const std::vector<ExperimentLog>& validation) {
+  for (const auto& l : logs) validate_log(l);
+  HoldChoice hc;
+  hc.automatic = true;
+  hc.repeated_fraction = repeated_torque_fraction(logs);
+  IdentifyOptions o = options;
+  o.hold_auto = false;
+  std::ostringstream note;
+  note.precision(4);
+  if (hc.repeated_fraction >= kHeldRepeatedFraction) {
+    o.hold = InputHold::zoh;
+    IdentifyResult r = run_fit(logs, o, validation);
+    hc.chosen = InputHold::zoh;
+    hc.method = "steps";
+    note << "zoh: " << 100.0 * hc.repeated_fraction
+         << " % of consecutive torque samples are equal (a held command logged faster than "
+            "it changes; threshold "
+         << 100.0 * kHeldRepeatedFraction << " %)";
+    hc.note = note.str();
+    r.hold_choice = hc;
+    return r;
+  }
+  if (o.progress) o.progress("identify: input_hold auto: fit with linear ...");
+  o.hold = InputHold::linear;
+  IdentifyResult rl = run_fit(logs, o, validation);
+  if (rl.status == Status::interrupted) {
+    hc.method = "fit_comparison";
+    hc.note = "interrupted in the linear fit: the zoh fit was not run (linear kept)";
+    rl.hold_choice = hc;
+    return rl;
+  }
+  if (o.progress) o.progress("identify: input_hold auto: fit with zoh ...");
+  o.hold = InputHold::zoh;
+  IdentifyResult rz = run_fit(logs, o, validation);
+  hc.method = "fit_comparison";
+  hc.score_linear = hold_score(rl);
+  hc.score_zoh = hold_score(rz);
+  hc.delta = hc.score_linear - hc.score_zoh;
+  // The larger score loses; a NaN one (a fit stopped early) loses to a finite one.
+  const bool zoh = std::isfinite(hc.score_zoh) && !(hc.score_linear <= hc.score_zoh);
+  IdentifyResult& win = zoh ? rz : rl;
+  const IdentifyResult& lose = zoh ? rl : rz;
+  hc.chosen = zoh ? InputHold::zoh : InputHold::linear;
+  for (const auto& e : lose.estimates) {
+    hc.alternative_names.push_back(e.name);
+    hc.alternative_values.push_back(e.value);
+  }
+  note << (zoh ? "zoh" : "linear") << ": -2 ln L of the residuals " << hc.score_linear
+       << " (linear) vs " << hc.score_zoh << " (zoh), delta " << hc.delta << " (> 0 favours zoh); "
+       << 100.0 * hc.repeated_fraction << " % of consecutive torque samples equal";
+  if (std::abs(hc.delta) < kWeakHoldEvidence)
+    note << "; weak evidence (|delta| < " << kWeakHoldEvidence
+         << "): the two holds fit these logs about equally well";
+  hc.note = note.str();
+  win.hold_choice = hc;
+  win.wall_time += lose.wall_time;
+  return std::move(win);
+}
+
+}  // namespace
+
 IdentifyResult identify(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
                         const std::vector<ExperimentLog>& validation) {
-  Fit fit(logs, options);
-  return fit.run(validation);
+  if (options.hold_auto) return identify_auto_hold(logs, options, validation);
+  return run_fit(logs, options, validation);
 }
 
 }  // namespace gts

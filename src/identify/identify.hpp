@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "identify/experiment.hpp"
+#include "identify/hold_choice.hpp"
 #include "identify/identify_options.hpp"
+#include "identify/sampling.hpp"
 #include "model/errors.hpp"
 #include "model/plant.hpp"
 
@@ -41,7 +43,9 @@ struct RhoStage {
 // Per-log quality of fit.
 struct LogFit {
   std::string name;
-  bool held_out = false;  // a validation log (not used in the fit)
+  bool held_out = false;    // a validation log (not used in the fit)
+  bool motor_only = false;  // no load encoder: θ_l, θ fit % and θ_l residuals are NaN
+  SamplingStats sampling;   // its timestamps: median interval, jitter, gaps
   // fit % = 100 (1 − ‖y − ŷ‖/‖y − mean y‖) of the free-run simulation (hard model (2),
   // driven by the logged torque from the estimated initial state) on θ_l, θ_m, θ.
   double fit_theta_l = 0, fit_theta_m = 0, fit_theta = 0;
@@ -71,6 +75,10 @@ struct IdentifyResult {
   int clusters = 0;                           // clusters of the sandwich
   std::vector<std::string> not_identifiable;  // names, when status == not_identifiable
   std::string identifiability_note;
+  // A log has the motor encoder only: the identifiable subset is the free parameters not in
+  // not_identifiable (the rank test of uncertainty.hpp; their estimates' `identifiable` flag).
+  bool motor_only = false;
+  HoldChoice hold_choice;   // the input hold used, and with input_hold: auto the evidence
   double sigma2 = 0;        // residual variance factor SSR/(m − p) of the weighted residuals
   long num_residuals = 0;   // m
   long num_parameters = 0;  // p (segment states + free parameters)

@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/log_columns.hpp"
 #include "io/number_format.hpp"
 
 namespace gts {
@@ -93,7 +94,7 @@ struct SensorLog {
   std::vector<double> t;        // [s], strictly increasing
   std::vector<double> tau;      // motor torque command        [N·m]
   std::vector<double> theta_m;  // motor angle                 [rad]
-  std::vector<double> theta_l;  // load angle                  [rad]
+  std::vector<double> theta_l;  // load angle [rad]; empty in the motor-only mode
   std::vector<double> omega_m;  // motor speed [rad/s]; empty when the log has no column
   std::vector<double> omega_l;  // load speed  [rad/s]; empty when the log has no column
   std::vector<long> lines;      // file line of each row (for messages)
@@ -120,9 +121,13 @@ const std::vector<std::string>& log_optional_columns();  // omega_m, omega_l
 // The SI unit of a log column as the units line writes it: s, N*m, rad, rad/s.
 std::string log_column_unit(const std::string& name);
 
-// Throws InputError naming file, line, row and column of a value beyond `limits`.
+// Throws InputError naming file, line, row and column of a value beyond `limits`. `columns`
+// (io/log_columns.hpp) maps the model columns onto the CSV's names and units; a mapped column
+// the CSV lacks → InputError naming the mapping's key; its units-line entry is not checked
+// (the mapping gives the unit). motor_only: theta_l is neither required nor read.
 SensorLog parse_log(const std::string& text, const std::string& source, size_t min_rows = 2,
-                    const LogPlausibility& limits = {});
-SensorLog read_log(const std::string& path, size_t min_rows = 2);
+                    const LogPlausibility& limits = {}, const LogReadOptions& columns = {});
+SensorLog read_log(const std::string& path, size_t min_rows = 2,
+                   const LogReadOptions& columns = {});
 
 }  // namespace gts

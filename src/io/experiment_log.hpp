@@ -32,9 +32,10 @@ inline ExperimentLog experiment_from_sensor_log(const SensorLog& s, bool with_sp
 // increasing, too short, constant torque (validate_log) → InputError naming row and column.
 // A requested speed column (identify.use_speeds) that the log lacks → InputError naming
 // the file and the column (silently fitting the encoders only would hide it).
+// `columns`: the column mapping and the motor-only mode (io/log_columns.hpp).
 inline ExperimentLog read_experiment_log(const std::string& path, bool with_omega_m,
-                                         bool with_omega_l) {
-  const SensorLog s = read_log(path, 1);
+                                         bool with_omega_l, const LogReadOptions& columns = {}) {
+  const SensorLog s = read_log(path, 1, columns);
   auto require = [&](bool wanted, bool present, const char* c) {
     if (wanted && !present)
       throw InputError(path + ": no column '" + c +

@@ -42,6 +42,17 @@ const std::vector<IdKey>& id_keys() {
       {"synthetic.monte_carlo_first_seed", "1", "-",
        "the Monte Carlo's seeds are first..first+N-1 (a large study split into gts batch jobs)"},
       {"validate", "[]", "", "held-out logs: only their fit % is computed"},
+      {"columns.<col>", "by name, SI", "",
+       "col = t, tau, theta_m, theta_l, omega_m, omega_l: a CSV column name, or {column, unit, "
+       "scale, counts_per_rev}: SI value = raw · unit factor · scale (CLI: --column)"},
+      {"columns.<col>.unit", "SI", "",
+       "t: s, ms, us, ns; theta: rad, deg, rev, counts; omega: rad/s, deg/s, rpm, rev/s, "
+       "counts/s; tau: N*m, mN*m, A (with scale = K_t [N·m/A])"},
+      {"columns.<col>.scale", "1", "-", "a fixed number multiplying the value (after the unit)"},
+      {"columns.<col>.counts_per_rev", "", "-", "encoder counts per revolution (unit counts)"},
+      {"sensors", "both", "",
+       "both (motor and load encoders) or motor_only (no theta_l column needed; residuals on "
+       "the motor side only; parameters the rank test finds unidentifiable are flagged, exit 3)"},
       {"free", "required", "",
        "parameters to identify: a list of names, or name: {initial, lower, upper}"},
       {"free.<name>.initial", "auto", "SI",
@@ -58,7 +69,9 @@ const std::vector<IdKey>& id_keys() {
       {"input_hold", "linear", "",
        "torque between samples: linear (continuous signal), cubic (continuous signal, the "
        "cubic through four samples: for torques with ringing near the log rate) or zoh (held "
-       "command)"},
+       "command) or auto (chosen from the data: equal consecutive torque samples → zoh, else the "
+       "linear and zoh fits compared by −2 ln L of their residuals; report.json input_hold; "
+       "twice the fit time). Not the default: it doubles every fit's (and Monte Carlo's) time"},
       {"use_speeds", "false", "",
        "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
        "requested column missing → exit 2. Only for speeds measured independently of the "
@@ -212,6 +225,70 @@ void parse_log_sources(const YNode& id, const std::string& base_dir, IdentifyPro
     pb.validate.push_back(resolve_path(base_dir, f));
 }
 
+// identify.columns and identify.sensors (io/log_columns.hpp).
+void parse_columns(const YNode& id, IdentifyProblem& pb) {
+  LogReadOptions& ro = pb.columns;
+  ro.where = id.file + ": identify.columns";
+  if (id.has("sensors")) {
+    const std::string v = id.child("sensors").as_string();
+    if (v == "motor_only")
+      ro.motor_only = true;
+    else if (v != "both")
+      id.child("sensors").fail("got '" + v + "': expected both or motor_only");
+  }
+  const YNode cols = id.child("columns");
+  if (!cols.defined()) return;
+  if (!cols.is_map()) cols.fail("expected a mapping: log column → {column, unit, scale}");
+  check(cols, {"t", "tau", "theta_m", "theta_l", "omega_m", "omega_l"});
+  for (const auto& kv : cols.node) {
+    const std::string model = cols.key_name(kv.first);
+    const YNode n = cols.child(model);
+    if (ro.motor_only && model == "theta_l")
+      n.fail("identify.sensors is motor_only: there is no load encoder column to map");
+    LogColumnSpec c;
+    if (n.node.IsScalar()) {
+      c.column = n.as_string();
+    } else {
+      if (!n.is_map())
+        n.fail("expected a CSV column name or {column, unit, scale, counts_per_rev}");
+      check(n, {"column", "unit", "scale", "counts_per_rev"});
+      if (!n.has("column")) n.fail("missing key 'column' (the CSV header name)");
+      c.column = n.child("column").as_string();
+      n.get("unit", c.unit);
+      if (n.has("scale")) {
+        const YNode sc = n.child("scale");
+        double v = 0;
+        try {
+          v = sc.node.as<double>();
+        } catch (const YAML::Exception&) {
+          sc.fail("got '" + (sc.node.IsScalar() ? sc.node.Scalar() : std::string("?")) +
+                  "': scale must be a number (a free parameter such as the torque constant "
+                  "K_t cannot be named here: give its value, e.g. scale: 0.12 for 0.12 N·m/A)");
+        }
+        if (!std::isfinite(v) || v == 0)
+          sc.fail("got " + format_num(v) + ": must be a finite, non-zero number");
+        if (model == "t" && !(v > 0))
+          sc.fail("got " + format_num(v) + ": time's scale must be > 0");
+        c.scale = v;
+      }
+      if (n.has("counts_per_rev")) {
+        c.counts_per_rev = n.child("counts_per_rev").as_double();
+        if (!(c.counts_per_rev > 0)) n.child("counts_per_rev").fail("must be > 0");
+      }
+      if (c.unit == "A" && !n.has("scale"))
+        n.child("unit").fail("a current needs scale: the torque constant K_t [N·m/A], a number");
+    }
+    if (c.column.empty()) n.fail("empty CSV column name");
+    const YNode u = n.is_map() ? n.child("unit") : n;
+    const std::string uwhere = u.file + ":" + std::to_string(u.line()) + ": " + u.path;
+    c.factor = log_unit_factor(model, c.unit, c.counts_per_rev, uwhere) * c.scale;
+    for (const auto& [other, spec] : ro.columns)
+      if (spec.column == c.column)
+        n.fail("CSV column '" + c.column + "' is already mapped to " + other);
+    ro.columns[model] = c;
+  }
+}
+
 // identify.free: a list of names or a mapping name → {initial, lower, upper}.
 void parse_free_parameters(const YNode& id, IdentifyOptions& o) {
   const YNode free = id.child("free");
@@ -276,8 +353,10 @@ void parse_model_keys(const YNode& id, IdentifyProblem& pb, IdentifyOptions& o) 
       o.hold = InputHold::zoh;
     else if (h == "cubic")
       o.hold = InputHold::cubic;
+    else if (h == "auto")
+      o.hold_auto = true;
     else
-      id.child("input_hold").fail("got '" + h + "': expected linear, cubic or zoh");
+      id.child("input_hold").fail("got '" + h + "': expected linear, cubic, zoh or auto");
   } else {
     o.hold = InputHold::linear;
   }
@@ -436,11 +515,12 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   o.plant = parse_plant(root.child("plant"));
   const YNode id = root.child("identify");
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
-  check(id, {"logs", "synthetic", "validate", "free", "model", "input_hold", "use_speeds",
-             "segment_time", "substeps", "noise", "loss", "rho", "solver", "covariance",
-             "cluster_segments", "identifiability"});
+  check(id, {"logs", "synthetic", "validate", "columns", "sensors", "free", "model", "input_hold",
+             "use_speeds", "segment_time", "substeps", "noise", "loss", "rho", "solver",
+             "covariance", "cluster_segments", "identifiability"});
 
   parse_log_sources(id, base_dir, pb);
+  parse_columns(id, pb);
   parse_free_parameters(id, o);
   parse_model_keys(id, pb, o);
   parse_noise(id, o);

@@ -16,6 +16,11 @@
 //       monte_carlo: 30                 # refit over sensor seeds 1..N (spread vs std errors)
 //       monte_carlo_first_seed: 1       # ... or first .. first + N - 1
 //     validate: [heldout.csv]           # optional held-out logs (fit % only)
+//     columns:                          # optional: the CSV's own names and units
+//       t: {column: time_ms, unit: ms}  # or scale: 0.001
+//       theta_m: {column: pos, unit: counts, counts_per_rev: 131072}
+//       tau: iq_Nm                      # a bare name: that column, SI
+//     sensors: motor_only               # optional: no load encoder (default both)
 //     free:                             # a list of names, or a mapping name → settings
 //       k_l: {initial: 0.4, lower: 0.01, upper: 10}   # initial: number | auto | plant
 //       alpha_r: {}
@@ -25,6 +30,7 @@
 #include <vector>
 
 #include "identify/identify_options.hpp"
+#include "io/log_columns.hpp"
 #include "io/yaml_util.hpp"
 
 namespace gts {
@@ -51,6 +57,9 @@ struct IdentifyProblem {
   // Speed columns fitted besides the encoders (use_speeds: true → both, omega_m or
   // omega_l → that one, false → none); a log without a requested column is an InputError.
   bool use_omega_m = false, use_omega_l = false;
+  // identify.columns (the CSV's names, units and scales of the log columns) and
+  // identify.sensors: motor_only (no load encoder): how every log is read.
+  LogReadOptions columns;
 };
 
 // `root` is the whole document (after --set overrides).

@@ -33,7 +33,9 @@ std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) 
      << " covariance):\n";
   for (const auto& e : r.estimates) {
     os << "#   " << e.name << " = " << e.value;
-    if (std::isfinite(e.std))
+    if (!e.identifiable)
+      os << "  NOT IDENTIFIABLE from these logs: where the fit stopped, not an estimate";
+    else if (std::isfinite(e.std))
       os << " ± " << g6(e.std) << "  [" << g6(e.ci_low) << ", " << g6(e.ci_high) << "]";
     else
       os << "  (not identifiable)";
@@ -41,8 +43,12 @@ std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) 
   }
   os << "name: " << pb.name << "_identified\n";
   os << "plant:\n";
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i) << "\n";
+  for (int i = 0; i < kNumPlantParams; ++i) {
+    os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i);
+    for (const auto& e : r.estimates)
+      if (e.name == plant_param_names()[i] && !e.identifiable) os << "  # NOT IDENTIFIABLE";
+    os << "\n";
+  }
   return os.str();
 }
 
@@ -58,7 +64,11 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   json est = json::object();
   for (const auto& e : r.estimates) {
     json x;
-    x["value"] = json_number(e.value);
+    // Not identifiable: no value passed off as an estimate (value null; where the fit
+    // stopped is value_at_stop).
+    x["status"] = e.identifiable ? "estimated" : "not_identifiable";
+    x["value"] = e.identifiable ? json_number(e.value) : json();
+    if (!e.identifiable) x["value_at_stop"] = json_number(e.value);
     x["std"] = json_number(e.std);
     x["ci95"] = json::array({json_number(e.ci_low), json_number(e.ci_high)});
     x["std_model"] = json_number(e.std_model);
@@ -91,6 +101,11 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["covariance_method"] = r.covariance_method;
   j["clusters"] = r.clusters;
   j["not_identifiable"] = r.not_identifiable;
+  json subset = json::array();
+  for (const auto& e : r.estimates)
+    if (e.identifiable) subset.push_back(e.name);
+  j["identifiable"] = subset;
+  j["sensors"] = r.motor_only ? "motor_only" : "both";
   j["identifiability_note"] = r.identifiability_note;
   json fits = json::object(), fitlist = json::array();
   for (size_t i = 0; i < r.fits.size(); ++i) {
@@ -115,6 +130,20 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
       x["segments"] = f.segments;
     }
     x["substeps"] = f.substeps;
+    x["motor_only"] = f.motor_only;
+    json gaps = json::array();
+    for (const auto& g : f.sampling.gap_list)
+      gaps.push_back({{"row", g.row + 1}, {"t", g.t}, {"dt", g.dt}});
+    x["sampling"] = {{"samples", f.sampling.samples},
+                     {"median_dt", json_number(f.sampling.median_dt)},
+                     {"min_dt", json_number(f.sampling.min_dt)},
+                     {"max_dt", json_number(f.sampling.max_dt)},
+                     {"jitter_percent", json_number(f.sampling.jitter_percent)},
+                     {"gap_factor", f.sampling.gap_factor},
+                     {"gaps", f.sampling.gaps},
+                     {"gap_time", json_number(f.sampling.gap_time)},
+                     {"gap_list", gaps},
+                     {"integration", "on the timestamps as logged (no resampling)"}};
     fitlist.push_back(x);
   }
   j["fit_percent"] = fitlist;
@@ -136,7 +165,22 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["num_parameters"] = r.num_parameters;
   j["covariance_crosscheck"] = json_number(r.covariance_crosscheck);
   j["equation_error_note"] = r.equation_error_note;
-  j["input_hold"] = to_string(pb.options.hold);
+  j["input_hold"] = to_string(r.hold_choice.chosen);
+  {
+    const HoldChoice& h = r.hold_choice;
+    json names = json::object();
+    for (size_t i = 0; i < h.alternative_names.size(); ++i)
+      names[h.alternative_names[i]] = json_number(h.alternative_values[i]);
+    j["input_hold_choice"] = {{"requested", h.automatic ? "auto" : to_string(h.chosen)},
+                              {"chosen", to_string(h.chosen)},
+                              {"method", h.method},
+                              {"repeated_torque_fraction", json_number(h.repeated_fraction)},
+                              {"score_linear", json_number(h.score_linear)},
+                              {"score_zoh", json_number(h.score_zoh)},
+                              {"delta", json_number(h.delta)},
+                              {"alternative_estimates", names},
+                              {"note", h.note}};
+  }
   j["model"] = to_string(pb.options.model);
   j["plant"] = json::object();
   for (int i = 0; i < kNumPlantParams; ++i)
@@ -299,7 +343,14 @@ std::vector<std::string> write_fit_outputs(const std::string& out,
                                            std::vector<std::string>& written) {
   std::vector<std::string> files;
   for (size_t i = 0; i < r.fits.size(); ++i) {
-    const ExperimentLog& log = i < logs.size() ? logs[i] : held[i - logs.size()];
+    const ExperimentLog& given = i < logs.size() ? logs[i] : held[i - logs.size()];
+    // Motor only: the load encoder's columns are written as NaN (nothing measured).
+    ExperimentLog filled;
+    if (given.motor_only()) {
+      filled = given;
+      filled.theta_l.assign(given.size(), NAN);
+    }
+    const ExperimentLog& log = given.motor_only() ? filled : given;
     const std::string stem = r.fits[i].held_out ? "validate_" + std::to_string(i - logs.size() + 1)
                                                 : "fit_" + std::to_string(i + 1);
     write_fit_csv((fs::path(out) / (stem + ".csv")).string(), log, r.fits[i], r.plant.N0);
