@@ -218,7 +218,7 @@ if(BUILD_TESTING)
     tests/test_cli_output.cpp
     tests/test_cli_simulate.cpp
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
-    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp tests/test_log_columns.cpp tests/test_identify_logs.cpp
+    tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp tests/test_log_columns.cpp tests/test_identify_logs.cpp tests/test_identify_logs_cli.cpp
     tests/test_finite_time_metrics.cpp tests/test_fl_law.cpp tests/test_hunting_check.cpp
     tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
     tests/test_identify_drive_params.cpp

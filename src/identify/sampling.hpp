@@ -19,9 +19,9 @@ struct SamplingStats {
   double median_dt = 0, min_dt = 0, max_dt = 0;  // [s]
   // RMS of (dt − median)/median over the intervals that are not gaps [%].
   double jitter_percent = 0;
-  double gap_factor = 1.5;          // an interval longer than gap_factor · median is a gap
-  std::size_t gaps = 0;             // how many
-  double gap_time = 0;              // their total length [s]
+  double gap_factor = 1.5;            // an interval longer than gap_factor · median is a gap
+  std::size_t gaps = 0;               // how many
+  double gap_time = 0;                // their total length [s]
   std::vector<SamplingGap> gap_list;  // the first max_listed of them
   bool regular() const { return gaps == 0 && jitter_percent < 1.0; }
 };

@@ -35,7 +35,7 @@ const std::vector<UnitFactor>& units_of(const std::string& model) {
                                              {"rpm", 2.0 * M_PI / 60.0},
                                              {"rev/s", 2.0 * M_PI},
                                              {"counts/s", 0.0}};
-  static const std::vector<UnitFactor> torque{{"N*m", 1.0}, {"N·m", 1.0},   {"Nm", 1.0},
+  static const std::vector<UnitFactor> torque{{"N*m", 1.0},   {"N·m", 1.0},  {"Nm", 1.0},
                                               {"mN*m", 1e-3}, {"mNm", 1e-3}, {"A", 1.0}};
   if (model == "t") return time;
   if (model == "tau") return torque;
@@ -55,7 +55,8 @@ double log_unit_factor(const std::string& model, const std::string& unit, double
     if (unit != u.unit) continue;
     if (u.factor != 0.0) return u.factor;
     if (!(counts_per_rev > 0))
-      throw InputError(where + ": unit '" + unit + "' needs counts_per_rev (> 0) in the same entry");
+      throw InputError(where + ": unit '" + unit +
+                       "' needs counts_per_rev (> 0) in the same entry");
     return 2.0 * M_PI / counts_per_rev;
   }
   throw InputError(where + ": got '" + unit + "': not a unit of column " + model + " (one of " +
