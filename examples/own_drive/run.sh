@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The tutorial of README.md, "Tutorial: the backlash of your own drive", as one script: a
 # drive's trace export (here a stand-in, stand_in_drive.py: the paper's plant in a drive's
-# units) → log.csv (convert_log.py) → gts identify with known.yaml → what to read.
+# units) → gts identify reading it through --column, with known.yaml → what to read.
 # Usage: examples/own_drive/run.sh [OUT]   (GTS=path/to/gts; PLOTS=0: no plots, for CI)
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -16,11 +16,16 @@ mkdir -p "$OUT"
 "$GTS" -q simulate embedded:identify_paper_pd_sine --log "$OUT/sim.csv" --no-plots --out "$OUT/stand_in"
 $PY "$HERE/stand_in_drive.py" "$OUT/sim.csv" "$OUT/drive.csv"
 
-# 1. Convert the drive's export to gts' log (SI units, the four columns).
-$PY "$HERE/convert_log.py" "$OUT/drive.csv" "$OUT/log.csv"
-
-# 2. Identify the backlash; the rest of the plant from the datasheet (known.yaml).
-"$GTS" identify --log "$OUT/log.csv" --plant "$HERE/known.yaml" \
+# 1.+2. Identify the backlash straight from the drive's export: --column maps each log column
+#    onto the export's name and unit (= identify.columns in a problem file; gts identify
+#    --help): time in ms, the current in A times the torque constant K_t = 0.08 N·m/A, both
+#    encoders in counts. The rest of the plant from the datasheet (known.yaml). (An export
+#    that needs more than names and units, e.g. repeated samples dropped, goes through
+#    convert_log.py to an SI log first.)
+"$GTS" identify --log "$OUT/drive.csv" --plant "$HERE/known.yaml" \
+  --column "t=Time [ms],unit=ms" --column "tau=Iq [A],unit=A,scale=0.08" \
+  --column "theta_m=Motor encoder [cnt],unit=counts,counts_per_rev=65536" \
+  --column "theta_l=Load encoder [cnt],unit=counts,counts_per_rev=262144" \
   --free k_l,k_r,alpha_l,alpha_r "${NOPLOTS[@]}" --out "$OUT/identify"
 
 # 3. What to read: the estimates with their 95 % intervals and the fit %.
