@@ -104,6 +104,24 @@ TEST_CASE("identify: motor encoder only, the identifiable subset", "[identify][l
   CHECK(r.fits[0].fit_theta_m > 99.0);
 }
 
+TEST_CASE("identify: a motor-only fit that misses the data is not_converged, not an estimate",
+          "[identify][log]") {
+  // The backlash from factor-2 guesses without the load encoder: Levenberg–Marquardt ends in
+  // a local minimum (on the paper's 20 s log: θ_m residual ~500× the encoder noise), which
+  // reweighting alone would take for noise. The adequacy check names it.
+  const PlantParams truth;
+  ExperimentLog log = experiment(paper_pd_sine(10.0), acceptance_sensors(5), "motor only");
+  log.theta_l.clear();
+  const IdentifyResult r = identify({log}, free_options(truth, kBacklash, kFactor2));
+  INFO(r.message);
+  const double ratio = r.fits[0].rms_theta_m / 3e-5;  // the data's encoder noise ≈ 3e-5 rad
+  CHECK(r.status == Status::not_converged);
+  CHECK(r.message.find("did not reach the data") != std::string::npos);
+  CHECK(ratio > 10.0);
+  // k_l, k_r there are far from the truth: the status, not their flags, is what tells.
+  CHECK(std::abs(rel_err(r, "k_l", truth)) > 0.05);
+}
+
 TEST_CASE("identify: input_hold auto picks zoh on a held log, linear on a continuous one",
           "[identify][log]") {
   const PlantParams truth;

@@ -29,10 +29,8 @@ std::string drive_export(const ExperimentLog& e) {
     counts.push_back(std::round(e.theta_m[k] / (2.0 * M_PI) * 65536.0));
     deg.push_back(e.theta_l[k] * 180.0 / M_PI);
   }
-  std::string text = csv_text({{"time_ms", "ms", ms},
-                               {"iq_A", "A", iq},
-                               {"pos", "1", counts},
-                               {"load_deg", "deg", deg}});
+  std::string text = csv_text(
+      {{"time_ms", "ms", ms}, {"iq_A", "A", iq}, {"pos", "1", counts}, {"load_deg", "deg", deg}});
   return text.substr(text.find('\n') + 1);  // without the "# units:" line
 }
 
@@ -42,7 +40,8 @@ const char* kMap =
 
 }  // namespace
 
-TEST_CASE("gts identify --column: a drive export identified as its SI log", "[identify][cli][log]") {
+TEST_CASE("gts identify --column: a drive export identified as its SI log",
+          "[identify][cli][log]") {
   ScratchDir s("identify_columns");
   s.write("plant.yaml", gts::test::plant_block_yaml(gts::test::paper_plant()));
   // Acceptance sensors: the motor encoder already has 2^16 counts/rev, so the export's counts
@@ -64,9 +63,9 @@ TEST_CASE("gts identify --column: a drive export identified as its SI log", "[id
   REQUIRE(r.rc == 0);
   const auto j_si = nlohmann::json::parse(gts::test::slurp(s.dir / "si" / "report.json"));
   r = run_cli(std::string("identify --log export.csv --plant plant.yaml --free "
-                               "k_l,k_r,alpha_l,alpha_r --no-plots --out out ") +
-                       kMap + fixed,
-                   s);
+                          "k_l,k_r,alpha_l,alpha_r --no-plots --out out ") +
+                  kMap + fixed,
+              s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
   CHECK(r.err.find("median dt 0.001 s") != std::string::npos);
@@ -104,8 +103,8 @@ TEST_CASE("gts identify --column: a drive export identified as its SI log", "[id
 TEST_CASE("gts identify --motor-only: the identifiable subset, exit 3", "[identify][cli][log]") {
   ScratchDir s("identify_motor_only");
   s.write("plant.yaml", gts::test::plant_block_yaml(gts::test::paper_plant()));
-  const ExperimentLog log = gts::test::experiment(gts::test::paper_pd_sine(5.0),
-                                                  gts::test::acceptance_sensors(2), "x");
+  const ExperimentLog log =
+      gts::test::experiment(gts::test::paper_pd_sine(5.0), gts::test::acceptance_sensors(2), "x");
   std::string text = drive_export(log);
   s.write("export.csv", text);
   // The load column is in the file but not read (no --column theta_l: motor only).

@@ -220,8 +220,10 @@ int run_identify(const IdentifyArgs& a) {
     const auto log_of_seed = [&](int k) {
       SensorOptions sensor = train->pf.sensor;
       sensor.seed = std::uint64_t(first + k - 1);
-      return sampled_log(*train, sensor, "seed " + std::to_string(sensor.seed), pb.use_omega_m,
-                         pb.use_omega_l);
+      ExperimentLog l = sampled_log(*train, sensor, "seed " + std::to_string(sensor.seed),
+                                    pb.use_omega_m, pb.use_omega_l);
+      if (pb.columns.motor_only) l.theta_l.clear();  // as the fitted log
+      return l;
     };
     const int n = pb.synthetic->monte_carlo;
     mc = identify_monte_carlo(n, log_of_seed, quiet, [n, first, &plog](const MonteCarloRun& run) {
@@ -275,6 +277,9 @@ int run_identify(const IdentifyArgs& a) {
     plog.summary("gts identify: identifiable:" + (ok.empty() ? std::string(" none") : ok) +
                  "; NOT identifiable (no estimate):" + (bad.empty() ? std::string(" none") : bad) +
                  (r.motor_only ? " (motor encoder only)" : ""));
+    if (r.motor_only && r.identifiability_note.find("motor encoder only:") != std::string::npos)
+      plog.summary("gts identify: " + r.identifiability_note.substr(
+                                          r.identifiability_note.find("motor encoder only:")));
   }
   if (r.status != Status::ok) {
     plog.error("gts identify: " + pb.name + ": did not succeed: " + to_string(r.status) + ": " +

@@ -108,8 +108,9 @@ struct LogSetup {
   int first_seg = 0, num_seg = 0;
   double h_mean = 0, h_max = 0;
   double sig_m = 0, sig_l = 0, sig_wm = 0, sig_wl = 0;
-  TorqueNoise tn;      // logged-torque noise model
-  double sig_tau = 0;  // its RMS over the log [N·m]
+  double sig_m_data = 0;  // the motor encoder's noise from the data alone (before reweighting)
+  TorqueNoise tn;         // logged-torque noise model
+  double sig_tau = 0;     // its RMS over the log [N·m]
 };
 
 void check_options(const IdentifyOptions& o) {
@@ -184,6 +185,10 @@ double segment_h_max(const SegmentSpec& sp) {
   for (int k = sp.first; k < last; ++k) h = std::max(h, log.t[k + 1] - log.t[k]);
   return h;
 }
+
+// Motor only: the largest ratio of the θ_m residual RMS to the data's encoder noise that
+// is still a fit of the data (a good fit: ≈ 1; quantisation and torque noise: < 2).
+constexpr double kMotorOnlyResidualRatio = 10.0;
 
 class Fit {
  public:
@@ -342,6 +347,7 @@ void Fit::setup_logs() {
     const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
     s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
                                    : std::max(difference_noise_std(log.theta_m), range_m);
+    s.sig_m_data = std::max(difference_noise_std(log.theta_m), range_m);
     // Motor only: σ_l only scales the continuity floor (no θ_l residuals): the motor
     // encoder's noise seen through the gear.
     s.sig_l = o_.noise_theta_l > 0 ? o_.noise_theta_l
@@ -963,6 +969,21 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   r.covariance = robust ? u.covariance_robust : u.covariance_model;
   r.covariance_crosscheck = u.crosscheck;
   r.identifiability_note = u.note;
+  // Motor only: the load angle's offset is unmeasured, so one gap edge is measured only
+  // relative to the other (fixed) one, weakly, and its std is too small: the paper's 20 s
+  // log, k_l, k_r, alpha_r free, 8 sensor seeds: alpha_r's spread 22 % against a mean std
+  // of 12 %, 6 of 8 intervals covering (k_l, k_r: spread/std 1.5 and 0.9, 0.05 %).
+  const bool motor_only = std::any_of(logs_.begin(), logs_.end(),
+                                      [](const ExperimentLog& l) { return l.motor_only(); });
+  const bool al = std::count(free_idx_.begin(), free_idx_.end(), int(kAlphaL)) > 0;
+  const bool ar = std::count(free_idx_.begin(), free_idx_.end(), int(kAlphaR)) > 0;
+  if (motor_only && al != ar)
+    r.identifiability_note +=
+        std::string(r.identifiability_note.empty() ? "" : "; ") +
+        "motor encoder only: " + (al ? "alpha_l" : "alpha_r") +
+        " is measured relative to the fixed " + (al ? "alpha_r" : "alpha_l") +
+        " (the load angle's offset is not measured), weakly, and its std is too small (about 2x "
+        "in a Monte Carlo study): treat it as indicative, or log the load encoder";
   const int P = int(free_idx_.size());
   r.correlation = Eigen::MatrixXd::Constant(P, P, std::numeric_limits<double>::quiet_NaN());
   for (int i = 0; i < P; ++i)
@@ -992,7 +1013,35 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
 void Fit::final_status(IdentifyResult& r, const UncertaintyResult& u,
                        const ceres::Solver::Summary& last, bool converged) const {
   std::ostringstream msg;
-  if (!u.identifiable) {
+  // Motor only: no θ_l shows a fit that missed the load's motion, and reweighting takes any
+  // residual for encoder noise. A motor residual far above the encoder's noise in the data
+  // (third differences) is a fit that did not reach the data (a local minimum from the
+  // initial guesses): none of its values is an estimate.
+  std::string inadequate;
+  for (size_t li = 0; li < logs_.size() && li < r.fits.size(); ++li) {
+    if (!logs_[li].motor_only()) continue;
+    const double ratio = r.fits[li].rms_theta_m / setup_[li].sig_m_data;
+    if (ratio > kMotorOnlyResidualRatio) {
+      std::ostringstream os;
+      os.precision(3);
+      os << "motor-only fit did not reach the data: " << logs_[li].name
+         << ": the theta_m residual RMS " << r.fits[li].rms_theta_m << " rad is " << ratio
+         << "x the encoder noise of the data (" << setup_[li].sig_m_data << " rad, limit "
+         << kMotorOnlyResidualRatio
+         << "x): a local minimum from the initial guesses, or a model the log does not follow; "
+            "no value is an estimate (give better initial values, or log the load encoder)";
+      inadequate = os.str();
+      break;
+    }
+  }
+  if (!inadequate.empty()) {
+    r.status = Status::not_converged;
+    msg << inadequate;
+    if (!u.identifiable) {
+      msg << "; not identifiable either:";
+      for (const auto& n : r.not_identifiable) msg << " " << n;
+    }
+  } else if (!u.identifiable) {
     r.status = Status::not_identifiable;
     msg << "not identifiable from these logs:";
     for (const auto& n : r.not_identifiable) msg << " " << n;

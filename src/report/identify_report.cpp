@@ -66,7 +66,10 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
     json x;
     // Not identifiable: no value passed off as an estimate (value null; where the fit
     // stopped is value_at_stop).
-    x["status"] = e.identifiable ? "estimated" : "not_identifiable";
+    // "estimated" only from a fit that succeeded; else the fit's status (not_converged, ...).
+    x["status"] = !e.identifiable          ? "not_identifiable"
+                  : r.status == Status::ok ? "estimated"
+                                           : to_string(r.status);
     x["value"] = e.identifiable ? json_number(e.value) : json();
     if (!e.identifiable) x["value_at_stop"] = json_number(e.value);
     x["std"] = json_number(e.std);
