@@ -128,8 +128,11 @@ struct LogInput {
   std::map<std::string, std::vector<double>> columns;
 };
 
-gts::ExperimentLog experiment_of(const LogInput& in, bool with_omega_m, bool with_omega_l) {
-  if (!in.path.empty()) return gts::read_experiment_log(in.path, with_omega_m, with_omega_l);
+// `ro`: the problem's identify.columns (CSV paths) and identify.sensors (motor only: no
+// theta_l, arrays or CSV).
+gts::ExperimentLog experiment_of(const LogInput& in, bool with_omega_m, bool with_omega_l,
+                                 const gts::LogReadOptions& ro) {
+  if (!in.path.empty()) return gts::read_experiment_log(in.path, with_omega_m, with_omega_l, ro);
   gts::ExperimentLog e;
   e.name = in.name;
   auto column = [&](const std::string& c, bool required) -> std::vector<double> {
@@ -143,7 +146,7 @@ gts::ExperimentLog experiment_of(const LogInput& in, bool with_omega_m, bool wit
   e.t = column("t", true);
   e.tau = column("tau", true);
   e.theta_m = column("theta_m", true);
-  e.theta_l = column("theta_l", true);
+  if (!ro.motor_only) e.theta_l = column("theta_l", true);
   if (with_omega_m) e.omega_m = column("omega_m", true);
   if (with_omega_l) e.omega_l = column("omega_l", true);
   gts::validate_log(e);
@@ -170,8 +173,9 @@ py::dict identify(const std::string& problem_text, const std::vector<std::string
         pb = gts::parse_identify_problem(tree, "identify", ".");
         std::vector<gts::ExperimentLog> fit, validate;
         for (const LogInput& l : logs)
-          fit.push_back(experiment_of(l, pb.use_omega_m, pb.use_omega_l));
-        for (const LogInput& l : held) validate.push_back(experiment_of(l, false, false));
+          fit.push_back(experiment_of(l, pb.use_omega_m, pb.use_omega_l, pb.columns));
+        for (const LogInput& l : held)
+          validate.push_back(experiment_of(l, false, false, pb.columns));
         gts::IdentifyOptions opt = pb.options;
         opt.interrupt = flag;
         return gts::identify(fit, opt, validate);

@@ -68,10 +68,10 @@ const std::vector<IdKey>& id_keys() {
        "itself, event-located mode-locked RK4: needed for stiff gears)"},
       {"input_hold", "linear", "",
        "torque between samples: linear (continuous signal), cubic (continuous signal, the "
-       "cubic through four samples: for torques with ringing near the log rate) or zoh (held "
-       "command) or auto (chosen from the data: equal consecutive torque samples → zoh, else the "
-       "linear and zoh fits compared by −2 ln L of their residuals; report.json input_hold; "
-       "twice the fit time). Not the default: it doubles every fit's (and Monte Carlo's) time"},
+       "cubic through four samples: for torques with ringing near the log rate), zoh (held "
+       "command) or auto (from the data: runs of equal torque samples → zoh, else the linear "
+       "and zoh fits compared by −2 ln L of their residuals; report.json input_hold_choice; "
+       "not the default: twice every fit's and Monte Carlo's time)"},
       {"use_speeds", "false", "",
        "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
        "requested column missing → exit 2. Only for speeds measured independently of the "
