@@ -165,3 +165,21 @@ TEST_CASE("input_hold auto: a held command logged faster than it changes is a ru
   const ExperimentLog cont = experiment(paper_pd_sine(2.0), clean_sensors(4000.0));
   CHECK(repeated_torque_fraction({cont}) < 0.01);
 }
+
+TEST_CASE("identify: input_hold auto on an oversampled held command: zoh by the steps test",
+          "[identify][log]") {
+  const PlantParams truth;
+  SimulationProblem pb = paper_pd_sine(5.0);
+  pb.controller.sample_time = 1e-3;
+  const ExperimentLog held = experiment(pb, clean_sensors(4000.0), "held 4 kHz");
+  IdentifyOptions o = free_options(truth, kBacklash, kFactor2);
+  o.hold_auto = true;
+  const IdentifyResult r = identify({held}, o);
+  REQUIRE(r.status == Status::ok);
+  CHECK(r.hold_choice.method == "steps");  // one fit, no comparison
+  CHECK(r.hold_choice.chosen == InputHold::zoh);
+  CHECK(std::isnan(r.hold_choice.delta));
+  // zoh is the exact model of this log (the torque is held on each log interval): only the
+  // integration error remains.
+  for (const auto& n : kBacklash) CHECK(std::abs(rel_err(r, n, truth)) < 1e-3);
+}

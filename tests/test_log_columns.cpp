@@ -126,6 +126,18 @@ TEST_CASE("log columns: bad mappings name the key and the value", "[log]") {
   CHECK(has(e, "identify.columns.theta_m.column"));
 }
 
+TEST_CASE("log columns: time going back is named in the export's own column", "[log]") {
+  const IdentifyProblem pb = problem_with(
+      "  columns:\n    t: {column: time_ms, unit: ms}\n    tau: iq_A\n"
+      "    theta_m: pos\n    theta_l: load_deg\n");
+  const std::string csv = "time_ms,iq_A,pos,load_deg\n0,1,0,0\n2,1,0,0\n1,2,0,0\n";
+  const std::string e = log_error(csv, pb.columns);
+  CHECK(has(e, "x.csv:4"));
+  CHECK(has(e, "row 3"));
+  CHECK(has(e, "'time_ms'"));
+  CHECK(has(e, "strictly increasing"));
+}
+
 TEST_CASE("log columns: motor-only logs need no load encoder", "[log]") {
   const std::string csv = "t,tau,theta_m\n0,1,0\n0.001,2,0.001\n0.002,1,0.002\n";
   CHECK(has(log_error(csv, {}), "missing required column 'theta_l'"));
