@@ -1982,3 +1982,43 @@
   exit: 2
   names:
   - simulat
+- id: identify_column_unit_unknown
+  cmd: identify --log b.csv --plant plant.yaml --free k_l --column theta_m=theta_m,unit=furlongs
+  copy:
+    plant.yaml: problems/paper_fl_step_rho20.yaml
+  log_edit:
+    file: b.csv
+    row: 1
+    column: tau
+    value: '0.1'
+  exit: 2
+  names:
+  - identify.columns.theta_m.unit
+  - furlongs
+- id: identify_column_missing_in_csv
+  cmd: identify --log b.csv --plant plant.yaml --free k_l --column theta_m=pos,unit=counts,counts_per_rev=65536
+  copy:
+    plant.yaml: problems/paper_fl_step_rho20.yaml
+  log_edit:
+    file: b.csv
+    row: 1
+    column: tau
+    value: '0.1'
+  exit: 2
+  names:
+  - b.csv
+  - '''pos'''
+  - identify.columns.theta_m.column
+- id: identify_column_scale_not_a_number
+  cmd: identify --log b.csv --plant plant.yaml --free k_l --column tau=tau,unit=A,scale=K_t
+  copy:
+    plant.yaml: problems/paper_fl_step_rho20.yaml
+  log_edit:
+    file: b.csv
+    row: 1
+    column: tau
+    value: '0.1'
+  exit: 2
+  names:
+  - identify.columns.tau.scale
+  - K_t
