@@ -53,7 +53,7 @@ TEST_CASE("identify drive: equation error recovers J_m, J_l, c_m, c_l from a cle
   // was 4 % off.
   const ExperimentLog log = experiment(paper_pd_sine(20.0), clean_sensors(), "clean");
   const IdentifyOptions o = auto_options(kAll8);
-  std::array<bool, kNumPlantParams> free{};
+  std::array<bool, kNumAllPlantParams> free{};
   for (const auto& n : kAll8) free[plant_param_index(n)] = true;
   const EquationErrorFit ee = equation_error_fit({log}, o.plant, free);
   INFO(ee.note);

@@ -81,7 +81,7 @@ TEST_CASE("identify: acceptance log (20 s, encoders, 1 % torque noise) within to
 TEST_CASE("identify: equation-error guesses, and the same optimum from two starts", "[identify]") {
   const PlantParams truth;
   const ExperimentLog log = experiment(paper_pd_sine(20.0), acceptance_sensors(3), "seed3");
-  std::array<bool, kNumPlantParams> free{};
+  std::array<bool, kNumAllPlantParams> free{};
   for (const auto& n : kBacklash) free[plant_param_index(n)] = true;
   PlantParams given = truth;  // the values the fit would fall back to: deliberately off
   given.k_l *= 2, given.k_r *= 0.5, given.alpha_l *= 0.5, given.alpha_r *= 2;

@@ -17,7 +17,7 @@ namespace gts {
 namespace {
 
 bool same_plant(const PlantParams& a, const PlantParams& b) {
-  for (int i = 0; i < kNumPlantParams; ++i)
+  for (int i = 0; i < kNumAllPlantParams; ++i)
     if (plant_param(a, i) != plant_param(b, i)) return false;
   return true;
 }

@@ -92,7 +92,7 @@ int run_simulate(const SimulateArgs& a) {
   const std::string stage = folder.staging();
   std::vector<std::string> written = write_simulation_data(stage, pf, run);
   if (!a.log.empty()) {
-    const SensorLog log = sample_sensor(res.traj, pf.sensor);
+    const SensorLog log = sample_sensor(res.traj, pf.sensor, pf.sim.plant);
     const std::string path =
         log_in_out ? (fs::path(stage) / fs::path(a.log).filename()).string() : a.log;
     write_sensor_log(path, log, sensor_log_metadata(pf));

@@ -13,17 +13,29 @@ namespace {
 
 struct Derived {
   std::vector<double> wm, am, wl, al, theta, tau;
+  std::vector<double> fm, fl;  // Coulomb friction torques at the given T_cm, T_cl (plant.hpp)
 };
 
-Derived derive(const ExperimentLog& log, double N0, int w) {
+// The extension of issue 16 at its given values: θ_l = logged θ_l − δ, τ = K_t·u + tau_bias,
+// and the (regularised) Coulomb friction torques from the estimated speeds.
+Derived derive(const ExperimentLog& log, const PlantParams& given, int w) {
+  const double N0 = given.N0;
   Derived d;
   local_derivatives(log.t, log.theta_m, w, &d.wm, &d.am);
   local_derivatives(log.t, log.theta_l, w, &d.wl, &d.al);
   if (log.has_omega_m()) d.wm = log.omega_m;
   if (log.has_omega_l()) d.wl = log.omega_l;
   d.theta.resize(log.size());
-  for (size_t k = 0; k < log.size(); ++k) d.theta[k] = log.theta_m[k] - N0 * log.theta_l[k];
-  d.tau = log.tau;
+  for (size_t k = 0; k < log.size(); ++k)
+    d.theta[k] = log.theta_m[k] - N0 * (log.theta_l[k] - given.delta);
+  d.tau.resize(log.size());
+  d.fm.resize(log.size());
+  d.fl.resize(log.size());
+  for (size_t k = 0; k < log.size(); ++k) {
+    d.tau[k] = given.K_t * log.tau[k] + given.tau_bias;
+    d.fm[k] = given.T_cm * std::tanh(d.wm[k] / given.coulomb_speed);
+    d.fl[k] = given.T_cl * std::tanh(d.wl[k] / given.coulomb_speed);
+  }
   return d;
 }
 
@@ -54,7 +66,7 @@ struct SummedFit {
 };
 
 SummedFit summed_fit(const std::vector<Derived>& der, const PlantParams& given,
-                     const std::array<bool, kNumPlantParams>& free, const std::vector<int>& unk,
+                     const std::array<bool, kNumAllPlantParams>& free, const std::vector<int>& unk,
                      size_t edge) {
   const int nu = int(unk.size());
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(nu, nu);
@@ -62,7 +74,7 @@ SummedFit summed_fit(const std::vector<Derived>& der, const PlantParams& given,
   auto sample = [&](const Derived& d, size_t k, Eigen::VectorXd& phi) {
     // regressor columns in the order J_m, J_l, c_m, c_l (plant_param_names order)
     const double col[4] = {d.am[k], d.al[k] / given.N0, d.wm[k], d.wl[k] / given.N0};
-    double rhs = d.tau[k];
+    double rhs = d.tau[k] - d.fm[k] - d.fl[k] / given.N0;
     for (int i = 0; i < 4; ++i)
       if (!free[i]) rhs -= plant_param(given, i) * col[i];
     for (int j = 0; j < nu; ++j) phi[j] = col[unk[j]];
@@ -92,7 +104,7 @@ SummedFit summed_fit(const std::vector<Derived>& der, const PlantParams& given,
 
 EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
                                     const PlantParams& given,
-                                    const std::array<bool, kNumPlantParams>& free) {
+                                    const std::array<bool, kNumAllPlantParams>& free) {
   EquationErrorFit fit;
   fit.plant = given;
   std::ostringstream note;
@@ -110,12 +122,12 @@ EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
   for (int w : {5, 10, 20, 40, 80, 160}) {
     std::vector<Derived> dw;
     for (const auto& log : logs)
-      if (int(log.size()) >= 4 * w + 20) dw.push_back(derive(log, given.N0, w));
+      if (int(log.size()) >= 4 * w + 20) dw.push_back(derive(log, given, w));
     const SummedFit f = summed_fit(dw, given, free, unk, size_t(w));
     if (f.n > 0 && f.mean_square < best) best = f.mean_square, best_w = w;
   }
   std::vector<Derived> der;
-  for (const auto& log : logs) der.push_back(derive(log, given.N0, best_w));
+  for (const auto& log : logs) der.push_back(derive(log, given, best_w));
 
   // 1) Inertias and frictions from the summed equation (edges of each log skipped).
   if (!unk.empty()) {
@@ -140,8 +152,8 @@ EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
     double dmax = 0;
     for (const auto& d : der) {
       for (size_t k = 10; k + 10 < d.tau.size(); ++k) {
-        const double Dm = d.tau[k] - p.J_m * d.am[k] - p.c_m * d.wm[k];
-        const double Dl = (p.J_l * d.al[k] + p.c_l * d.wl[k]) / p.N0;
+        const double Dm = d.tau[k] - p.J_m * d.am[k] - p.c_m * d.wm[k] - d.fm[k];
+        const double Dl = (p.J_l * d.al[k] + p.c_l * d.wl[k] + d.fl[k]) / p.N0;
         th.push_back(d.theta[k]);
         D.push_back(0.5 * (Dm + Dl));
       }

@@ -13,7 +13,9 @@
 // and each flank of (2) is a straight line in θ = θ_m − N0 θ_l: on samples with
 // D̂ > δ (δ = 10 % of the 99th percentile of |D̂|), D̂ = k_r θ − k_r α_r; on D̂ < −δ, D̂ = k_l θ + k_l
 // α_l (least squares for slope and intercept). A flank with fewer than 20 such samples is left
-// unestimated (its parameters keep their given values).
+// unestimated (its parameters keep their given values). The extension of issue 16 (Coulomb
+// friction, offset δ, K_t, tau_bias) enters at its given values and is not estimated here:
+// τ is K_t·u + tau_bias, θ_l the logged one − δ, and the Coulomb torques are subtracted.
 #include <array>
 #include <string>
 #include <vector>
@@ -24,13 +26,13 @@
 namespace gts {
 
 struct EquationErrorFit {
-  PlantParams plant;                              // given values, free ones replaced
-  std::array<bool, kNumPlantParams> estimated{};  // which parameters the fit produced
-  std::string note;                               // what could not be estimated and why
+  PlantParams plant;                                 // given values, free ones replaced
+  std::array<bool, kNumAllPlantParams> estimated{};  // which parameters the fit produced
+  std::string note;                                  // what could not be estimated and why
 };
 
 EquationErrorFit equation_error_fit(const std::vector<ExperimentLog>& logs,
                                     const PlantParams& given,
-                                    const std::array<bool, kNumPlantParams>& free);
+                                    const std::array<bool, kNumAllPlantParams>& free);
 
 }  // namespace gts

@@ -70,6 +70,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Model states → the log's coordinates: the load encoder reads θ_l + δ (plant.delta).
+std::vector<PlantState<double>> to_log_coordinates(std::vector<PlantState<double>> x,
+                                                   const PlantParams& p) {
+  for (auto& v : x) v[0] += p.delta;
+  return x;
+}
+
 // fit % of the free run f.simulated on θ_l, θ_m and θ = θ_m − N0 θ_l.
 void set_fit_percent(LogFit& f, const ExperimentLog& log, double N0) {
   std::vector<double> yl, ym, yt, hl, hm, ht;
@@ -102,9 +109,13 @@ void check_options(const IdentifyOptions& o) {
   if (o.free.empty()) throw InputError("identify: no free parameter (free: is empty)");
   std::set<int> seen;
   for (const auto& f : o.free) {
-    if (f.index < 0 || f.index >= kNumPlantParams)
+    if (f.index < 0 || f.index >= kNumAllPlantParams)
       throw InputError("identify: free parameter index " + std::to_string(f.index) +
-                       " is not one of the nine plant parameters");
+                       " is not one of the plant parameters");
+    if (f.index == kCoulombSpeed)
+      throw InputError(
+          "identify: free.coulomb_speed: the Coulomb regularisation speed is a modelling choice "
+          "(model/plant.hpp), not a parameter to fit; free T_cm, T_cl instead");
     const std::string& n = plant_param_names()[f.index];
     if (!seen.insert(f.index).second) throw InputError("identify: free." + n + " given twice");
     if (f.initial && !std::isfinite(*f.initial))
@@ -233,7 +244,7 @@ PlantParams Fit::current_plant() const {
 }
 
 void Fit::start_values(IdentifyResult& r) {
-  std::array<bool, kNumPlantParams> need{};
+  std::array<bool, kNumAllPlantParams> need{};
   bool any = false;
   for (const auto& f : o_.free)
     if (!f.initial) need[f.index] = any = true;
@@ -259,7 +270,10 @@ void Fit::start_values(IdentifyResult& r) {
       e.initial_source = "plant";
     }
     double lo = f.lower, hi = f.upper;
-    if (!std::isfinite(lo)) lo = plant_param_must_be_positive(f.index) ? 1e-6 * std::abs(v) : 0.0;
+    if (!std::isfinite(lo))
+      lo = plant_param_must_be_positive(f.index) ? 1e-6 * std::abs(v)
+           : plant_param_is_signed(f.index)      ? -HUGE_VAL
+                                                 : 0.0;
     if (!std::isfinite(hi)) {
       // A positive parameter 1000× its nominal value (the plant: block) is a fit running away:
       // an outlier in a log drives the stiffnesses up, and the RK4 sub-steps with them (hours
@@ -275,7 +289,7 @@ void Fit::start_values(IdentifyResult& r) {
         double m = 0;
         for (const auto& l : logs_)
           for (size_t k = 0; k < l.size(); ++k) {
-            const double th = l.theta_m[k] - o_.plant.N0 * l.theta_l[k];
+            const double th = l.theta_m[k] - o_.plant.N0 * (l.theta_l[k] - o_.plant.delta);
             m = std::max(m, f.index == kAlphaR ? th : -th);
           }
         if (m > 0) hi = m;
@@ -305,8 +319,7 @@ void Fit::setup_logs() {
     const size_t n = log.size();
     s.h_mean = (log.t.back() - log.t.front()) / double(n - 1);
     for (size_t k = 1; k < n; ++k) s.h_max = std::max(s.h_max, log.t[k] - log.t[k - 1]);
-    s.n_sub = o_.substeps > 0 ? o_.substeps
-                              : rk4_substeps(k_hi, p0.J_m, p0.J_l, p0.N0, p0.c_m, p0.c_l, s.h_max);
+    s.n_sub = o_.substeps > 0 ? o_.substeps : rk4_substeps_for(p0, k_hi, s.h_max);
     const double range_m = 1e-9 * (1.0 + std::abs(log.theta_m.front()));
     s.sig_m = o_.noise_theta_m > 0 ? o_.noise_theta_m
                                    : std::max(difference_noise_std(log.theta_m), range_m);
@@ -379,6 +392,7 @@ std::vector<SegmentSpec> Fit::make_segments() {
 }
 
 void Fit::initial_states() {
+  const double delta = current_plant().delta;  // model θ_l = logged θ_l − δ
   for (size_t li = 0; li < logs_.size(); ++li) {
     const ExperimentLog& log = logs_[li];
     std::vector<double> wm, wl;
@@ -387,7 +401,7 @@ void Fit::initial_states() {
     for (int s = setup_[li].first_seg; s < setup_[li].first_seg + setup_[li].num_seg; ++s) {
       const int k = ms_->segments()[s].first;
       double* x = ms_->state(s);
-      x[0] = log.theta_l[k];
+      x[0] = log.theta_l[k] - delta;
       x[1] = log.has_omega_l() ? log.omega_l[k] : wl[k];
       x[2] = log.theta_m[k];
       x[3] = log.has_omega_m() ? log.omega_m[k] : wm[k];
@@ -485,8 +499,7 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
     const PlantParams p = current_plant();
     for (size_t li = 0; li < logs_.size(); ++li) {
       LogSetup& st = setup_[li];
-      const int n = std::max(st.n_sub, rk4_substeps(1.5 * std::max(p.k_l, p.k_r), p.J_m, p.J_l,
-                                                    p.N0, p.c_m, p.c_l, st.h_max));
+      const int n = std::max(st.n_sub, rk4_substeps_for(p, 1.5 * std::max(p.k_l, p.k_r), st.h_max));
       st.n_sub = n;
       for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) ms_->segments()[s].n_sub = n;
     }
@@ -584,6 +597,7 @@ void Fit::reweight() {
   for (const auto& sp : ms_->segments()) m += sp.num_residuals();
   const double dof = std::max(0.05, 1.0 - double(ms_->num_parameters()) / double(m));
   std::vector<double> res, out;
+  const double delta = current_plant().delta;
   for (size_t li = 0; li < logs_.size(); ++li) {
     LogSetup& st = setup_[li];
     const ExperimentLog& log = logs_[li];
@@ -594,7 +608,7 @@ void Fit::reweight() {
       for (int j = 0; j < sp.count; ++j) {
         const int k = sp.first + j;
         em.push_back(out[4 * j + 2] - log.theta_m[k]);
-        el.push_back(out[4 * j + 0] - log.theta_l[k]);
+        el.push_back(out[4 * j + 0] + delta - log.theta_l[k]);
         if (log.has_omega_m()) ewm.push_back(out[4 * j + 3] - log.omega_m[k]);
         if (log.has_omega_l()) ewl.push_back(out[4 * j + 1] - log.omega_l[k]);
       }
@@ -635,7 +649,8 @@ LogFit Fit::log_fit(int li) {
   f.x0 << x0[0], x0[1], x0[2], x0[3];
   const PlantParams p = current_plant();
   const PlantModel hard{DeadzoneKind::hard, 0.0};
-  f.simulated = simulate_log(p, log, f.x0, o_.hold, st.n_sub, hard, hard_events());
+  f.simulated =
+      to_log_coordinates(simulate_log(p, log, f.x0, o_.hold, st.n_sub, hard, hard_events()), p);
   SegmentContext hc = ms_->context();
   hc.model = hard;
   hc.events = hard_events();
@@ -646,7 +661,7 @@ LogFit Fit::log_fit(int li) {
     segment_outputs(hc, s, res, out);
     for (int j = 0; j < sp.count; ++j) {
       PlantState<double> x;
-      x << out[4 * j], out[4 * j + 1], out[4 * j + 2], out[4 * j + 3];
+      x << out[4 * j] + p.delta, out[4 * j + 1], out[4 * j + 2], out[4 * j + 3];
       f.segment_prediction.push_back(x);
       const int k = sp.first + j;
       sm += std::pow(x[2] - log.theta_m[k], 2);
@@ -680,9 +695,7 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   const double k_hi = std::max(p.k_l, p.k_r);
   double h_max = 0;
   for (size_t k = 1; k < log.size(); ++k) h_max = std::max(h_max, log.t[k] - log.t[k - 1]);
-  const int n_sub = o_.substeps > 0
-                        ? o_.substeps
-                        : rk4_substeps(2.0 * k_hi, p.J_m, p.J_l, p.N0, p.c_m, p.c_l, h_max);
+  const int n_sub = o_.substeps > 0 ? o_.substeps : rk4_substeps_for(p, 2.0 * k_hi, h_max);
   f.substeps = n_sub;
   f.noise_theta_m = std::max(difference_noise_std(log.theta_m), 1e-12);
   f.noise_theta_l = std::max(difference_noise_std(log.theta_l), 1e-12);
@@ -702,7 +715,7 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   std::vector<double> wm, wl;
   local_derivatives(log.t, log.theta_m, 5, &wm, nullptr);
   local_derivatives(log.t, log.theta_l, 5, &wl, nullptr);
-  double x0[4] = {log.theta_l[0], wl[0], log.theta_m[0], wm[0]};
+  double x0[4] = {log.theta_l[0] - p.delta, wl[0], log.theta_m[0], wm[0]};
   ceres::Problem pb;
   pb.AddResidualBlock(new ceres::AutoDiffCostFunction<InitialStateCost, ceres::DYNAMIC, 4>(
                           new InitialStateCost{&c, sp}, sp.num_residuals()),
@@ -714,8 +727,9 @@ LogFit Fit::validation_fit(const ExperimentLog& log) {
   ceres::Solver::Summary sum;
   ceres::Solve(so, &pb, &sum);
   f.x0 << x0[0], x0[1], x0[2], x0[3];
-  f.simulated = simulate_log(p, log, f.x0, o_.hold, n_sub, PlantModel{DeadzoneKind::hard, 0.0},
-                             hard_events());
+  f.simulated = to_log_coordinates(simulate_log(p, log, f.x0, o_.hold, n_sub,
+                                                PlantModel{DeadzoneKind::hard, 0.0}, hard_events()),
+                                   p);
   set_fit_percent(f, log, p.N0);
   return f;
 }
@@ -891,6 +905,17 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   uo.max_relative_std = o_.max_relative_std;
   uo.cluster_segments = o_.cluster_segments;
   uo.threads = o_.threads;
+  // Signed parameters may be 0: their scale is physical. δ: the gap as a load angle,
+  // (α_l + α_r)/N0 (δ moves the gap's edges by N0·δ); tau_bias: the RMS applied torque.
+  double tau_rms = 0;
+  long n_tau = 0;
+  for (const auto& l : logs_)
+    for (double v : l.tau) tau_rms += v * v, ++n_tau;
+  tau_rms = r.plant.K_t * std::sqrt(tau_rms / double(std::max<long>(1, n_tau)));
+  for (int i : free_idx_)
+    uo.scale_floor.push_back(i == kDelta     ? (r.plant.alpha_l + r.plant.alpha_r) / r.plant.N0
+                             : i == kTauBias ? tau_rms
+                                             : 0.0);
   u = parameter_uncertainty(*ms_, free_names_, uo);
   if (!u.evaluated) {
     finish_stopped(r, Status::failed, "covariance: " + u.note);

@@ -53,7 +53,8 @@ struct LogFit {
   double torque_noise_relative = 0;             // multiplicative part [-]
   int samples_per_segment = 0, segments = 0, substeps = 0;
   PlantState<double> x0 = PlantState<double>::Zero();  // initial state used for the free run
-  // Free-run simulation at every sample: [θ_l, ω_l, θ_m, ω_m].
+  // Free-run simulation at every sample, in the log's coordinates: [θ_l + δ, ω_l, θ_m, ω_m]
+  // (δ = plant.delta, 0 by default); the same for segment_prediction.
   std::vector<PlantState<double>> simulated;
   // Multiple-shooting prediction at every sample (fitted logs only; empty otherwise).
   std::vector<PlantState<double>> segment_prediction;

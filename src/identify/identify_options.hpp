@@ -20,8 +20,9 @@ struct FreeParameter {
   // Initial guess. nullopt: the equation-error fit (equation_error.hpp) when it yields a
   // value for this parameter, else the value in IdentifyOptions::plant.
   std::optional<double> initial;
-  // Bounds. NaN → defaults: lower = 0 for c_m, c_l, alpha_l, alpha_r and 1e-6·initial for
-  // J_m, J_l, N0, k_l, k_r (all physical parameters are ≥ 0, these > 0); no upper bound.
+  // Bounds. NaN → defaults: lower = 0 for c_m, c_l, alpha_l, alpha_r, T_cm, T_cl, 1e-6·initial
+  // for J_m, J_l, N0, k_l, k_r, K_t (> 0), none for delta, tau_bias (any sign); upper: see
+  // Fit::start_values. coulomb_speed cannot be free (a modelling choice, model/plant.hpp).
   double lower = std::numeric_limits<double>::quiet_NaN();
   double upper = std::numeric_limits<double>::quiet_NaN();
 };

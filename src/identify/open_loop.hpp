@@ -3,10 +3,12 @@
 // identification, templated on the scalar (double for simulation and checks, ceres::Jet
 // for the Jacobians of the multiple-shooting problem).
 //
-// Between two log samples t_k < t_{k+1} the torque is the piece of input_interpolation.hpp
-// (zoh, linear or cubic in the local time), and the state is advanced by `n_sub` classical RK4
-// steps (sim/rk4.hpp) of equal size (t_{k+1} − t_k)/n_sub. The transmission torque is the hard
-// deadzone (2) or the smooth model T_s (3) with soft degree ϱ (PlantModel).
+// Between two log samples t_k < t_{k+1} the logged torque u is the piece of
+// input_interpolation.hpp (zoh, linear or cubic in the local time); the model is driven by
+// τ = K_t·u + tau_bias (issue 16; exactly u at the defaults K_t = 1, tau_bias = 0), and the state
+// is advanced by `n_sub` classical RK4 steps (sim/rk4.hpp) of equal size (t_{k+1} − t_k)/n_sub. The
+// transmission torque is the hard deadzone (2) or the smooth model T_s (3) with soft degree ϱ
+// (PlantModel).
 #include <cmath>
 
 #include "identify/input_interpolation.hpp"
@@ -16,13 +18,19 @@
 
 namespace gts {
 
+// The torque applied to the model for the logged torque u: K_t·u + tau_bias.
+template <class T, class P>
+T applied_torque(const T& u, const PlantParamsT<P>& p) {
+  return p.K_t * u + p.tau_bias;
+}
+
 template <class T, class P>
 struct OpenLoopRhs {
   const PlantParamsT<P>& p;
   const PlantModel& model;
   TorquePiece tau_s;  // the torque in the interval's local time  [N·m]
   void operator()(double s, const PlantState<T>& x, PlantState<T>& dx) const {
-    const T tau(tau_s.at(s));
+    const T tau = applied_torque(T(tau_s.at(s)), p);
     dx = plant_rhs(x, tau, p, model);
   }
 };
@@ -43,7 +51,7 @@ struct OpenLoopLockedRhs {
   const PlantParamsT<P>& p;
   TorquePiece tau_s;
   void rhs(const T& s, const PlantState<T>& x, Contact mode, PlantState<T>& dx) const {
-    const T tau = tau_s.at(s);
+    const T tau = applied_torque(tau_s.at(s), p);
     dx = plant_rhs_given_torque(x, tau, dead_piece(theta(x), p, mode), p);
   }
   T theta(const PlantState<T>& x) const { return x[2] - p.N0 * x[0]; }
@@ -75,6 +83,15 @@ inline int rk4_substeps(double k_max, double J_m, double J_l, double N0, double 
   const double rate = std::sqrt(w2) + c_m / J_m + c_l / J_l;
   const double n = std::ceil(rate * h / omega_h_max);
   return n < 1 ? 1 : (n > 1000 ? 1000 : int(n));
+}
+
+// The same for plant p with rigidity k_max, adding the rate of the regularised Coulomb
+// friction near ω = 0 (plant.hpp), T_cm/(ω_c J_m) + T_cl/(ω_c J_l), as a friction rate.
+inline int rk4_substeps_for(const PlantParams& p, double k_max, double h,
+                            double omega_h_max = 0.25) {
+  const double c_m = p.c_m + p.T_cm / p.coulomb_speed;
+  const double c_l = p.c_l + p.T_cl / p.coulomb_speed;
+  return rk4_substeps(k_max, p.J_m, p.J_l, p.N0, c_m, c_l, h, omega_h_max);
 }
 
 }  // namespace gts

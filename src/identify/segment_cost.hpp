@@ -7,13 +7,15 @@
 // segment's initial state x_{s+1} (when there is one) and the free plant parameters.
 // From x_s the open-loop plant (14) is integrated sample to sample under the logged torque
 // (open_loop.hpp); the residuals are
-//   measurements, each sample k:  w_m (θ_m(t_k) − θ_m,k),  w_l (θ_l(t_k) − θ_l,k)
+//   measurements, each sample k:  w_m (θ_m(t_k) − θ_m,k),  w_l (θ_l(t_k) + δ − θ_l,k)
 //                                 [w_ωm (ω_m − ω_m,k), w_ωl (ω_l − ω_l,k) if logged]
 //   continuity (when has_next):   W (x_{s+1} − x(t_{first+count}))
-// with w = 1/σ of the channel and W a square root of Q⁻¹ (WᵀW = Q⁻¹), Q the covariance of the
-// segment-end state error that the logged torque's noise produces over the segment (plus a floor).
-// An optional robust loss acts per measurement residual r (in noise std units) through the
-// square-root transform r̃ = sign(r)·sqrt(2ϕ(r)), so that Σ r̃² = Σ 2ϕ(r):
+// (δ = plant.delta: the load encoder's offset, output equation of issue 16; the logged torque
+// u drives the model as K_t·u + tau_bias, open_loop.hpp), with w = 1/σ of the channel and W a
+// square root of Q⁻¹ (WᵀW = Q⁻¹), Q the covariance of the segment-end state error that the logged
+// torque's noise produces over the segment (plus a floor). An optional robust loss acts per
+// measurement residual r (in noise std units) through the square-root transform r̃ =
+// sign(r)·sqrt(2ϕ(r)), so that Σ r̃² = Σ 2ϕ(r):
 //   Huber(c):  ϕ = r²/2 (|r| ≤ c),  c|r| − c²/2 (else);   Cauchy(c): ϕ = (c²/2) ln(1 + r²/c²).
 #include <Eigen/Core>
 #include <array>
@@ -29,9 +31,9 @@ namespace gts {
 
 // Shared by every segment of one fit.
 struct SegmentContext {
-  PlantParams fixed;                        // values of the fixed parameters
-  std::array<int, kNumPlantParams> slot{};  // position in the free vector, or −1
-  PlantModel model;                         // smooth T_s (3) with ϱ, or hard (2)
+  PlantParams fixed;                           // values of the fixed parameters
+  std::array<int, kNumAllPlantParams> slot{};  // position in the free vector, or −1
+  PlantModel model;                            // smooth T_s (3) with ϱ, or hard (2)
   // Hard model (2) integrated by the event-located, mode-locked RK4 (sim/rk4_events.hpp):
   // differentiable in the parameters and states (model.kind is then ignored).
   bool events = false;
@@ -74,8 +76,20 @@ T& plant_param_ref(PlantParamsT<T>& p, int i) {
       return p.k_r;
     case 7:
       return p.alpha_l;
-    default:
+    case 8:
       return p.alpha_r;
+    case 9:
+      return p.T_cm;
+    case 10:
+      return p.T_cl;
+    case 11:
+      return p.coulomb_speed;
+    case 12:
+      return p.delta;
+    case 13:
+      return p.K_t;
+    default:
+      return p.tau_bias;
   }
 }
 
@@ -83,7 +97,7 @@ T& plant_param_ref(PlantParamsT<T>& p, int i) {
 template <class T>
 PlantParamsT<T> assemble_params(const SegmentContext& c, const T* theta) {
   PlantParamsT<T> p = c.fixed.template cast<T>();
-  for (int i = 0; i < kNumPlantParams; ++i)
+  for (int i = 0; i < kNumAllPlantParams; ++i)
     if (c.slot[i] >= 0) plant_param_ref(p, i) = theta[c.slot[i]];
   return p;
 }
@@ -129,7 +143,7 @@ bool segment_residuals(const SegmentContext& c, const SegmentSpec& s, const T* x
     if (s.w_theta_m > 0)
       res[r++] = robustify(T(s.w_theta_m) * (x[2] - L.theta_m[k]), loss, c.loss_scale);
     if (s.w_theta_l > 0)
-      res[r++] = robustify(T(s.w_theta_l) * (x[0] - L.theta_l[k]), loss, c.loss_scale);
+      res[r++] = robustify(T(s.w_theta_l) * (x[0] + p.delta - L.theta_l[k]), loss, c.loss_scale);
     if (s.w_omega_m > 0)
       res[r++] = robustify(T(s.w_omega_m) * (x[3] - L.omega_m[k]), loss, c.loss_scale);
     if (s.w_omega_l > 0)

@@ -82,7 +82,9 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
   // Rank of the relatively scaled information.
   const std::vector<double>& th = ms.theta();
   Eigen::VectorXd d(P);
-  for (int i = 0; i < P; ++i) d[i] = std::max(std::abs(th[i]), 1e-12);
+  for (int i = 0; i < P; ++i)
+    d[i] =
+        std::max({std::abs(th[i]), 1e-12, i < int(o.scale_floor.size()) ? o.scale_floor[i] : 0.0});
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(d.asDiagonal() * S * d.asDiagonal());
   u.relative_eigenvalues = es.eigenvalues();
   const double lmax = std::max(es.eigenvalues().maxCoeff(), 0.0);

@@ -19,7 +19,8 @@
 //
 // S⁻¹ is computed by ceres::Covariance (SPARSE_QR) and, independently, by the Schur
 // complement with a sparse Cholesky of H_xx; the two are compared (crosscheck). The
-// eigen-decomposition of the relatively scaled S_rel = diag|θ| S diag|θ| reveals the rank:
+// eigen-decomposition of the relatively scaled S_rel = diag d S diag d, d_i = max(|θ_i|,
+// scale_floor_i), reveals the rank:
 // a direction with eigenvalue below rcond·max, or with relative standard error σ̂/√λ above
 // max_relative_std, is not identifiable, and the parameters with weight ≥ 0.1 in it are
 // named. The covariance of the others is then given conditional on the named ones (held at
@@ -38,6 +39,9 @@ struct UncertaintyOptions {
   double max_relative_std = 0.5;
   int cluster_segments = 4;  // consecutive segments per cluster of the sandwich
   int threads = 1;
+  // Per free parameter (empty: none): the least |θ_i| of the relative scaling, for signed
+  // parameters whose value may be 0 (delta, tau_bias), where "relative to |θ|" means nothing.
+  std::vector<double> scale_floor;
 };
 
 struct UncertaintyResult {

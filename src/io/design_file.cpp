@@ -86,8 +86,9 @@ std::string reference_yaml(const Reference& r) {
 
 std::string plant_yaml(const PlantParams& p, const std::string& indent) {
   std::ostringstream os;
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << indent << plant_param_names()[i] << ": " << num(plant_param(p, i)) << "\n";
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(p, i))
+      os << indent << plant_param_names()[i] << ": " << num(plant_param(p, i)) << "\n";
   return os.str();
 }
 

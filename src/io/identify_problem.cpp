@@ -465,7 +465,9 @@ std::string identify_keys_help() {
   std::ostringstream os;
   os << "Problem-file keys of gts identify (top level: name, description, plant, identify):\n"
      << "  plant.<J_m|J_l|c_m|c_l|N0|k_l|k_r|alpha_l|alpha_r>   all nine, SI units (see gts "
-        "simulate --help)\n";
+        "simulate --help)\n"
+     << "  plant.<T_cm|T_cl|coulomb_speed|delta|K_t|tau_bias>   optional (issue 16: Coulomb "
+        "friction, load-encoder offset, logged torque tau = K_t u + tau_bias)\n";
   for (const auto& k : id_keys()) {
     std::string left = std::string("  identify.") + k.path;
     if (left.size() < 44) left.resize(44, ' ');

@@ -149,6 +149,8 @@ PlantParams parse_plant(const YNode& node) {
     const std::string& name = plant_param_names()[i];
     plant_param(p, i) = require_number(node, "plant", name.c_str());
   }
+  for (int i = kNumPlantParams; i < kNumAllPlantParams; ++i)  // the optional extension
+    read_number(node, "plant", plant_param_names()[i].c_str(), plant_param(p, i));
   validate(p, where_of(node));  // backstop: same rules as the library
   return p;
 }
@@ -156,8 +158,8 @@ PlantParams parse_plant(const YNode& node) {
 PlantParams parse_law_plant(const YNode& node, const PlantParams& plant) {
   PlantParams p = plant;
   if (!block_present(node)) return p;
-  check_block(node, "plant");  // the same nine keys, the same rules
-  for (int i = 0; i < kNumPlantParams; ++i) {
+  check_block(node, "plant");  // the same keys, the same rules
+  for (int i = 0; i < kNumAllPlantParams; ++i) {
     const std::string& name = plant_param_names()[i];
     read_number(node, "plant", name.c_str(), plant_param(p, i));
   }

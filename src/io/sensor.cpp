@@ -41,7 +41,7 @@ void check_sensor_grid(const SensorOptions& s, double output_dt, const std::stri
                      num(output_dt) + " s (need rate <= 1/output_dt)");
 }
 
-SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
+SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s, const PlantParams& plant) {
   SensorLog log;
   log.source = "sensor model";
   const size_t n = tr.t.size();
@@ -78,10 +78,12 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s) {
       return w == 0.0 ? a : a + w * (get(i + 1) - a);
     };
     const double theta_m = at([&](size_t m) { return tr.x[m][2]; });
-    const double theta_l = at([&](size_t m) { return tr.x[m][0]; });
+    // The load encoder reads θ_l + δ (plant.delta; issue 16).
+    const double theta_l = at([&](size_t m) { return tr.x[m][0]; }) + plant.delta;
     const double omega_m = at([&](size_t m) { return tr.x[m][3]; });
     const double omega_l = at([&](size_t m) { return tr.x[m][1]; });
-    const double tau = at([&](size_t m) { return tr.tau[m]; });
+    // The torque column is the drive's u = (τ − tau_bias)/K_t (plant.K_t, plant.tau_bias).
+    const double tau = (at([&](size_t m) { return tr.tau[m]; }) - plant.tau_bias) / plant.K_t;
     const double n_tm = g.next(), n_tl = g.next(), n_wm = g.next(), n_wl = g.next();
     const double n_ta = g.next(), n_tr = g.next();
     log.t.push_back(tk);
@@ -101,12 +103,14 @@ std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   md.push_back("gts sensor log (gts simulate --log); SI units (units line above the header)");
   md.push_back("problem = " + pf.name);
   md.push_back("source = " + pf.source);
-  for (int i = 0; i < kNumPlantParams; ++i)
-    md.push_back("plant." + plant_param_names()[i] + " = " + num(plant_param(pf.sim.plant, i)));
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(pf.sim.plant, i))
+      md.push_back("plant." + plant_param_names()[i] + " = " + num(plant_param(pf.sim.plant, i)));
   if (pf.sim.law_plant)
-    for (int i = 0; i < kNumPlantParams; ++i)
-      md.push_back("law_plant." + plant_param_names()[i] + " = " +
-                   num(plant_param(*pf.sim.law_plant, i)));
+    for (int i = 0; i < kNumAllPlantParams; ++i)
+      if (plant_param_listed(*pf.sim.law_plant, i))
+        md.push_back("law_plant." + plant_param_names()[i] + " = " +
+                     num(plant_param(*pf.sim.law_plant, i)));
   md.push_back(std::string("plant_model.deadzone = ") +
                (pf.sim.plant_model.kind == DeadzoneKind::smooth ? "smooth" : "hard"));
   if (pf.sim.plant_model.kind == DeadzoneKind::smooth)

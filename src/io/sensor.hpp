@@ -9,7 +9,11 @@
 //    the noise is zero; with encoder_phase: random the grid is shifted by u ~ U[0, q) per
 //    encoder (drawn from the seed): θ_log = q·round((θ + n + u)/q) − u;
 //  - speeds: ω + n (not quantised: a speed estimate), n ~ N(0, noise_omega²);
-//  - torque: τ·(1 + n_rel) + n_abs, n_rel ~ N(0, noise_tau_relative²), n_abs ~ N(0, noise_tau²);
+//  - torque: u·(1 + n_rel) + n_abs, n_rel ~ N(0, noise_tau_relative²), n_abs ~ N(0, noise_tau²),
+//    where u = (τ − tau_bias)/K_t is the drive's logged quantity (a current when K_t is a
+//    torque constant; u = τ at the defaults K_t = 1, tau_bias = 0 of the plant);
+//  - load angle: the encoder reads θ_l + δ, δ = plant.delta (default 0), before noise and
+//    quantisation (issue 16: the offset of the load encoder's zero);
 //  - noise from std::mt19937_64(seed) through Box–Muller written here (std::normal_
 //    distribution is implementation-defined), six draws per sample in a fixed order
 //    (θ_m, θ_l, ω_m, ω_l, τ_abs, τ_rel) whatever the stds: same seed → same log on any
@@ -43,8 +47,9 @@ double quantize_angle(double theta, long counts);
 // faster than the trajectory grid.
 void check_sensor_grid(const SensorOptions& s, double output_dt, const std::string& where);
 
-// The sampled, quantised, noisy log of a trajectory.
-SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s);
+// The sampled, quantised, noisy log of a trajectory of `plant` (its delta, K_t, tau_bias).
+SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s,
+                        const PlantParams& plant = PlantParams{});
 
 // "# key = value" metadata lines: problem, plant parameters, plant model, controller,
 // sensor settings and seed.

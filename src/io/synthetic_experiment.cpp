@@ -19,8 +19,8 @@ SimulatedExperiment simulate_experiment(const std::string& problem,
 
 ExperimentLog sampled_log(const SimulatedExperiment& s, const SensorOptions& sensor,
                           const std::string& name, bool with_omega_m, bool with_omega_l) {
-  ExperimentLog e =
-      experiment_from_sensor_log(sample_sensor(s.res.traj, sensor), with_omega_m, with_omega_l);
+  ExperimentLog e = experiment_from_sensor_log(sample_sensor(s.res.traj, sensor, s.pf.sim.plant),
+                                               with_omega_m, with_omega_l);
   e.name = name;
   validate_log(e);
   return e;

@@ -309,6 +309,12 @@ std::vector<std::pair<std::string, PlantParams>> identified_scenarios(const YNod
     if (!v.is_number()) fn.fail(file + ": plant." + nm + " is not a number");
     plant_param(u.plant, i) = v.get<double>();
   }
+  for (int i = kNumPlantParams; i < kNumAllPlantParams; ++i) {  // the optional extension
+    const std::string& nm = plant_param_names()[size_t(i)];
+    if (!pl.contains(nm)) continue;
+    if (!pl[nm].is_number()) fn.fail(file + ": plant." + nm + " is not a number");
+    plant_param(u.plant, i) = pl[nm].get<double>();
+  }
   validate(u.plant, file + ": plant");
   const nlohmann::json& corr = need(j, "correlation");
   const nlohmann::json& names = need(corr, "names");
@@ -720,9 +726,10 @@ std::string plant_override_from_file(const std::string& path) {
   const PlantParams pl = parse_plant(root.child("plant"));
   std::ostringstream os;
   os << "plant={";
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << (i ? ", " : "") << plant_param_names()[size_t(i)] << ": "
-       << format_shortest(plant_param(pl, i));
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(pl, i))
+      os << (i ? ", " : "") << plant_param_names()[size_t(i)] << ": "
+         << format_shortest(plant_param(pl, i));
   os << "}";
   return os.str();
 }

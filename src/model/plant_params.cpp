@@ -7,16 +7,23 @@
 
 namespace gts {
 
-const std::array<std::string, kNumPlantParams>& plant_param_names() {
-  static const std::array<std::string, kNumPlantParams> names = {
-      "J_m", "J_l", "c_m", "c_l", "N0", "k_l", "k_r", "alpha_l", "alpha_r"};
+const std::array<std::string, kNumAllPlantParams>& plant_param_names() {
+  static const std::array<std::string, kNumAllPlantParams> names = {
+      "J_m",     "J_l",  "c_m",  "c_l",           "N0",    "k_l", "k_r",     "alpha_l",
+      "alpha_r", "T_cm", "T_cl", "coulomb_speed", "delta", "K_t", "tau_bias"};
   return names;
 }
 
 static double* field(PlantParams& p, int i) {
-  double* f[kNumPlantParams] = {&p.J_m, &p.J_l, &p.c_m,     &p.c_l,    &p.N0,
-                                &p.k_l, &p.k_r, &p.alpha_l, &p.alpha_r};
-  return (i >= 0 && i < kNumPlantParams) ? f[i] : nullptr;
+  double* f[kNumAllPlantParams] = {&p.J_m,  &p.J_l,           &p.c_m,     &p.c_l,     &p.N0,
+                                   &p.k_l,  &p.k_r,           &p.alpha_l, &p.alpha_r, &p.T_cm,
+                                   &p.T_cl, &p.coulomb_speed, &p.delta,   &p.K_t,     &p.tau_bias};
+  return (i >= 0 && i < kNumAllPlantParams) ? f[i] : nullptr;
+}
+
+bool plant_param_listed(const PlantParams& p, int index) {
+  static const PlantParams defaults;
+  return index < kNumPlantParams || plant_param(p, index) != plant_param(defaults, index);
 }
 
 double& plant_param(PlantParams& p, int index) { return *field(p, index); }
@@ -26,7 +33,7 @@ double plant_param(const PlantParams& p, int index) {
 
 int plant_param_index(const std::string& name) {
   const auto& n = plant_param_names();
-  for (int i = 0; i < kNumPlantParams; ++i)
+  for (int i = 0; i < kNumAllPlantParams; ++i)
     if (n[i] == name) return i;
   return -1;
 }
@@ -38,7 +45,7 @@ void validate(const PlantParams& p, const std::string& where) {
     os << where << "." << name << " = " << v << ": " << rule;
     throw InputError(os.str());
   };
-  for (int i = 0; i < kNumPlantParams; ++i) {
+  for (int i = 0; i < kNumAllPlantParams; ++i) {
     const double v = plant_param(p, i);
     if (!std::isfinite(v)) fail(plant_param_names()[i], v, "must be finite");
   }
@@ -51,6 +58,11 @@ void validate(const PlantParams& p, const std::string& where) {
   if (p.k_r <= 0) fail("k_r", p.k_r, "rigidity must be > 0 N·m/rad");
   if (p.alpha_l < 0) fail("alpha_l", p.alpha_l, "break point must be ≥ 0 rad");
   if (p.alpha_r < 0) fail("alpha_r", p.alpha_r, "break point must be ≥ 0 rad");
+  if (p.T_cm < 0) fail("T_cm", p.T_cm, "Coulomb friction must be ≥ 0 N·m");
+  if (p.T_cl < 0) fail("T_cl", p.T_cl, "Coulomb friction must be ≥ 0 N·m");
+  if (p.coulomb_speed <= 0)
+    fail("coulomb_speed", p.coulomb_speed, "regularisation speed must be > 0 rad/s");
+  if (p.K_t <= 0) fail("K_t", p.K_t, "torque constant must be > 0");
 }
 
 const char* to_string(Status s) {

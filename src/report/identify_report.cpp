@@ -41,8 +41,9 @@ std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) 
   }
   os << "name: " << pb.name << "_identified\n";
   os << "plant:\n";
-  for (int i = 0; i < kNumPlantParams; ++i)
-    os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i) << "\n";
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(r.plant, i))
+      os << "  " << plant_param_names()[i] << ": " << plant_param(r.plant, i) << "\n";
   return os.str();
 }
 
@@ -139,8 +140,9 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["input_hold"] = to_string(pb.options.hold);
   j["model"] = to_string(pb.options.model);
   j["plant"] = json::object();
-  for (int i = 0; i < kNumPlantParams; ++i)
-    j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(r.plant, i))
+      j["plant"][plant_param_names()[i]] = plant_param(r.plant, i);
   return j;
 }
 
@@ -148,8 +150,9 @@ namespace {
 
 // The unit of a plant parameter (the problem files' units, ASCII as in the CSV units line).
 std::string plant_param_unit(const std::string& name) {
-  static const std::array<const char*, kNumPlantParams> u = {
-      "kg*m^2", "kg*m^2", "N*m*s/rad", "N*m*s/rad", "1", "N*m/rad", "N*m/rad", "rad", "rad"};
+  static const std::array<const char*, kNumAllPlantParams> u = {
+      "kg*m^2", "kg*m^2", "N*m*s/rad", "N*m*s/rad", "1",   "N*m/rad",  "N*m/rad", "rad",
+      "rad",    "N*m",    "N*m",       "rad/s",     "rad", "N*m/unit", "N*m"};
   const int i = plant_param_index(name);
   return i < 0 ? "" : u[size_t(i)];
 }
@@ -424,12 +427,12 @@ std::vector<std::string> write_identify_outputs(
   if (train) {
     make_dirs((fs::path(dir) / "logs").string());
     write_sensor_log((fs::path(dir) / "logs" / "train.csv").string(),
-                     sample_sensor(train->res.traj, train->pf.sensor),
+                     sample_sensor(train->res.traj, train->pf.sensor, train->pf.sim.plant),
                      sensor_log_metadata(train->pf));
     written.push_back("logs/train.csv");
     if (heldout) {
       write_sensor_log((fs::path(dir) / "logs" / "validate.csv").string(),
-                       sample_sensor(heldout->res.traj, heldout->pf.sensor),
+                       sample_sensor(heldout->res.traj, heldout->pf.sensor, heldout->pf.sim.plant),
                        sensor_log_metadata(heldout->pf));
       written.push_back("logs/validate.csv");
     }

@@ -107,8 +107,9 @@ nlohmann::json simulation_metrics_json(const ProblemFile& pf, const SimulationRu
   report["controller"] = to_string(pf.sim.controller.type);
   if (pf.sim.law_plant) {  // the law's model of the plant, when it is not the plant
     nlohmann::json lp;
-    for (int i = 0; i < kNumPlantParams; ++i)
-      lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
+    for (int i = 0; i < kNumAllPlantParams; ++i)
+      if (plant_param_listed(*pf.sim.law_plant, i))
+        lp[plant_param_names()[i]] = plant_param(*pf.sim.law_plant, i);
     report["law_plant"] = lp;
   }
   // The loop at rest (FL laws, step reference): does it attract, and can it hunt?

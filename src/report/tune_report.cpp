@@ -48,7 +48,8 @@ std::string poles_yaml(const std::vector<std::complex<double>>& poles) {
 
 json plant_json(const PlantParams& p) {
   json j;
-  for (int i = 0; i < kNumPlantParams; ++i) j[plant_param_names()[i]] = plant_param(p, i);
+  for (int i = 0; i < kNumAllPlantParams; ++i)
+    if (plant_param_listed(p, i)) j[plant_param_names()[i]] = plant_param(p, i);
   return j;
 }
 
