@@ -229,7 +229,7 @@ if(BUILD_TESTING)
     tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_local_derivatives.cpp
     tests/test_metrics.cpp
     tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_parallel.cpp
-    tests/test_plant.cpp
+    tests/test_plant.cpp tests/test_plant_extension.cpp
     tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
     tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp
     tests/test_sampled_torque.cpp tests/test_sensor.cpp tests/test_torque_peak.cpp
