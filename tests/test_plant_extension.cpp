@@ -24,10 +24,10 @@ PlantState<double> rhs14(const PlantState<double>& x, double tau, double D, cons
 // The paper's plant with the extension of the "realistic" logs (issue 16, item 5).
 PlantParams realistic_plant() {
   PlantParams p;
-  p.T_cm = 0.02;    // ≈ 7.5 % of the peak motor torque of paper_pd_sine(…, 0.5, 0.25)
-  p.T_cl = 0.03;    // ≈ 7.5 % of the peak load-side torque N0·D
-  p.delta = 0.05;   // load-encoder offset [rad]
-  p.K_t = 0.98;     // true torque constant; the nominal guess 1 is 2 % off
+  p.T_cm = 0.02;   // ≈ 7.5 % of the peak motor torque of paper_pd_sine(…, 0.5, 0.25)
+  p.T_cl = 0.03;   // ≈ 7.5 % of the peak load-side torque N0·D
+  p.delta = 0.05;  // load-encoder offset [rad]
+  p.K_t = 0.98;    // true torque constant; the nominal guess 1 is 2 % off
   return p;
 }
 
@@ -43,8 +43,7 @@ ExperimentLog realistic_log(const PlantParams& plant, const SensorOptions& s, do
 
 }  // namespace
 
-TEST_CASE("plant extension: defaults give exactly (14) and the old sensor log",
-          "[plant_ext]") {
+TEST_CASE("plant extension: defaults give exactly (14) and the old sensor log", "[plant_ext]") {
   const PlantParams p;  // T_cm = T_cl = 0, δ = 0, K_t = 1, bias = 0
   for (int k = 0; k < 50; ++k) {
     PlantState<double> x;
@@ -236,8 +235,8 @@ TEST_CASE("plant extension: the offset and the gap's centre are one direction", 
   double change = 0, size = 0;
   for (size_t i = 0; i < a.size(); ++i)
     change = std::max(change, std::abs(a[i] - b[i])), size = std::max(size, std::abs(a[i]));
-  CHECK(size > 1e-3);      // the segment moves (residuals of the zero initial speeds)
-  CHECK(change < 1e-12);   // but not along the direction
+  CHECK(size > 1e-3);     // the segment moves (residuals of the zero initial speeds)
+  CHECK(change < 1e-12);  // but not along the direction
 }
 
 TEST_CASE("plant extension: identify a realistic log (friction, offset, K_t 2 % off)",
@@ -266,4 +265,41 @@ TEST_CASE("plant extension: identify a realistic log (friction, offset, K_t 2 % 
     if (e.name == "alpha_l") CHECK(std::abs(e.value - t) < 0.03 * t);
   }
   CHECK(r.fits[0].fit_theta > 99.0);
+}
+
+TEST_CASE("plant extension: identify with a known offset, K_t and bias equals the plain fit",
+          "[plant_ext][identify]") {
+  // The same closed loop logged twice with the same noise draws: once plainly (the defaults),
+  // once through δ, K_t, tau_bias (θ_l + δ and u = (τ − bias)/K_t, load encoder unquantised so
+  // the shift is exact). Identified with the extension known (fixed at its values), the
+  // output and input equations undo it: the same estimates and standard errors.
+  // Torque noise off: u·(1 + n) through K_t·u + bias would be τ(1 + n) − bias·n, another noise.
+  SensorOptions s = test::acceptance_sensors(2);
+  s.counts_load = 0;
+  s.noise_tau_relative = 0.0;
+  PlantParams shifted;
+  shifted.delta = -0.3, shifted.K_t = 1.25, shifted.tau_bias = 0.01;
+  SimulationProblem pb = test::paper_pd_sine(10.0);
+  pb.integrator.output_dt = 1e-3;
+  const SimulationResult res = simulate(pb);
+  REQUIRE(res.stats.status == Status::ok);
+  const ExperimentLog plain = experiment_from_sensor_log(sample_sensor(res.traj, s), false);
+  const ExperimentLog moved =
+      experiment_from_sensor_log(sample_sensor(res.traj, s, shifted), false);
+  const std::vector<std::string> names = {"k_l", "k_r", "alpha_l", "alpha_r"};
+  const std::vector<double> f = {2.0, 0.5, 0.5, 2.0};
+  IdentifyOptions oa = test::free_options(PlantParams{}, names, f);
+  IdentifyOptions ob = oa;
+  ob.plant.delta = shifted.delta, ob.plant.K_t = shifted.K_t, ob.plant.tau_bias = shifted.tau_bias;
+  oa.torque_noise = ob.torque_noise = 0.0;  // the logged torque is exact
+  oa.torque_noise_relative = ob.torque_noise_relative = 0.0;
+  const IdentifyResult a = identify({plain}, oa), b = identify({moved}, ob);
+  REQUIRE(a.status == Status::ok);
+  REQUIRE(b.status == Status::ok);
+  for (size_t i = 0; i < names.size(); ++i) {
+    INFO(names[i] << ": " << a.estimates[i].value << " vs " << b.estimates[i].value);
+    CHECK(std::abs(a.estimates[i].value - b.estimates[i].value) < 1e-3 * a.estimates[i].std);
+    CHECK(b.estimates[i].std == Approx(a.estimates[i].std).epsilon(1e-3));
+  }
+  CHECK(b.fits[0].fit_theta_l == Approx(a.fits[0].fit_theta_l).margin(1e-6));
 }
