@@ -89,6 +89,21 @@ TEST_CASE("log columns: without a mapping the reader is unchanged", "[log]") {
   CHECK(has(log_error(kExport, pb.columns), "missing required column 't'"));
 }
 
+TEST_CASE("log columns: tau's scale K_t reads the current as it is, K_t given or free", "[log]") {
+  const std::string head =
+      "plant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, "
+      "alpha_l: 0.002, alpha_r: 0.001";
+  const std::string cols = "  columns:\n    tau: {column: iq_A, unit: A, scale: K_t}\n";
+  for (const std::string& text :
+       {head + ", K_t: 0.12}\nidentify:\n  logs: [a.csv]\n  free: [k_l]\n" + cols,
+        head + "}\nidentify:\n  logs: [a.csv]\n  free: [k_l, K_t]\n" + cols}) {
+    const IdentifyProblem pb = parse_identify_problem(load_yaml_text(text, "p.yaml"), "p", ".");
+    REQUIRE(pb.columns.mapped("tau"));
+    CHECK(pb.columns.columns.at("tau").scale_is_K_t);
+    CHECK(pb.columns.factor("tau") == 1.0);  // the model multiplies by K_t, not the reader
+  }
+}
+
 TEST_CASE("log columns: bad mappings name the key and the value", "[log]") {
   std::string e = problem_error("  columns:\n    theta_m: {column: pos, units: counts}\n");
   CHECK(has(e, "p.yaml"));
@@ -100,9 +115,15 @@ TEST_CASE("log columns: bad mappings name the key and the value", "[log]") {
   CHECK(has(e, "counts"));  // lists the allowed units
   e = problem_error("  columns:\n    theta_m: {column: pos, unit: counts}\n");
   CHECK(has(e, "counts_per_rev"));
+  // scale: K_t names the plant's torque constant: it must be given or free.
   e = problem_error("  columns:\n    tau: {column: iq_A, scale: K_t}\n");
   CHECK(has(e, "identify.columns.tau.scale"));
-  CHECK(has(e, "K_t"));
+  CHECK(has(e, "plant.K_t"));
+  CHECK(has(e, "identify.free: K_t"));
+  e = problem_error("  columns:\n    tau: {column: iq_A, scale: Kt}\n");
+  CHECK(has(e, "must be a number"));
+  e = problem_error("  columns:\n    theta_m: {column: pos, scale: K_t}\n");
+  CHECK(has(e, "identify.columns.theta_m.scale"));
   CHECK(has(e, "must be a number"));
   e = problem_error("  columns:\n    tau: {column: iq_A, unit: A}\n");
   CHECK(has(e, "torque constant"));

@@ -550,8 +550,8 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
       LogSetup& st = setup_[li];
       for (int s = st.first_seg; s < st.first_seg + st.num_seg; ++s) {
         SegmentSpec& sp = ms_->segments()[s];
-        const int n =
-            std::max(sp.n_sub, rk4_substeps_for(p, 1.5 * std::max(p.k_l, p.k_r), segment_h_max(sp)));
+        const int n = std::max(
+            sp.n_sub, rk4_substeps_for(p, 1.5 * std::max(p.k_l, p.k_r), segment_h_max(sp)));
         sp.n_sub = n;
         st.n_sub = std::max(st.n_sub, n);
       }

@@ -48,7 +48,9 @@ const std::vector<IdKey>& id_keys() {
       {"columns.<col>.unit", "SI", "",
        "t: s, ms, us, ns; theta: rad, deg, rev, counts; omega: rad/s, deg/s, rpm, rev/s, "
        "counts/s; tau: N*m, mN*m, A (with scale = K_t [N·m/A])"},
-      {"columns.<col>.scale", "1", "-", "a fixed number multiplying the value (after the unit)"},
+      {"columns.<col>.scale", "1", "-",
+       "a fixed number multiplying the value (after the unit); tau: or K_t (the plant parameter, "
+       "given or free)"},
       {"columns.<col>.counts_per_rev", "", "-", "encoder counts per revolution (unit counts)"},
       {"sensors", "both", "",
        "both (motor and load encoders) or motor_only (no theta_l column needed; residuals on "
@@ -258,12 +260,17 @@ void parse_columns(const YNode& id, IdentifyProblem& pb) {
       if (n.has("scale")) {
         const YNode sc = n.child("scale");
         double v = 0;
-        try {
-          v = sc.node.as<double>();
-        } catch (const YAML::Exception&) {
-          sc.fail("got '" + (sc.node.IsScalar() ? sc.node.Scalar() : std::string("?")) +
-                  "': scale must be a number (a free parameter such as the torque constant "
-                  "K_t cannot be named here: give its value, e.g. scale: 0.12 for 0.12 N·m/A)");
+        if (model == "tau" && sc.node.IsScalar() && sc.node.Scalar() == "K_t") {
+          c.scale_is_K_t = true;  // τ = K_t·u + tau_bias in the model (checked below)
+          v = 1.0;
+        } else {
+          try {
+            v = sc.node.as<double>();
+          } catch (const YAML::Exception&) {
+            sc.fail("got '" + (sc.node.IsScalar() ? sc.node.Scalar() : std::string("?")) +
+                    "': scale must be a number (or, for tau, K_t: the plant's torque constant, "
+                    "given in plant or free)");
+          }
         }
         if (!std::isfinite(v) || v == 0)
           sc.fail("got " + format_num(v) + ": must be a finite, non-zero number");
@@ -527,6 +534,16 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   parse_loss_and_rho(id, o);
   parse_solver(id, o);
   parse_uncertainty_keys(id, o);
+  // `scale: K_t` reads the current as it is: the plant's K_t must then be known or fitted.
+  const auto tau = pb.columns.columns.find("tau");
+  if (tau != pb.columns.columns.end() && tau->second.scale_is_K_t) {
+    bool k_t_free = false;
+    for (const auto& f : o.free) k_t_free |= f.index == plant_param_index("K_t");
+    if (!k_t_free && !root.child("plant").has("K_t"))
+      id.child("columns").child("tau").child("scale").fail(
+          "K_t: the torque is plant.K_t · current + plant.tau_bias, so give plant.K_t (the "
+          "nominal value, N·m/A) or free it (identify.free: K_t)");
+  }
   return pb;
 }
 

@@ -9,10 +9,11 @@
 //   units:  t        s, ms, us, ns
 //           theta_*  rad, deg, rev, counts (2π/counts_per_rev)
 //           omega_*  rad/s, deg/s, rpm, rev/s, counts/s (2π/counts_per_rev)
-//           tau      N*m (N·m, Nm), mN*m (mNm), A (a current: scale must be the torque
-//                    constant K_t in N·m/A, a number)
-// `scale` is a fixed number. (K_t as a free parameter of the fit is not supported by the
-// reader: give its value; a name there is an InputError saying so.)
+//           tau      N*m (N·m, Nm), mN*m (mNm), A (a current: scale is the torque
+//                    constant K_t in N·m/A, a number, or the name K_t)
+// `scale` is a fixed number, or for tau the name `K_t`: the column is read as it is and the
+// model's torque is plant.K_t · u + plant.tau_bias (model/plant_params.hpp), with K_t given in
+// the plant block or free in the fit (the problem parser refuses it otherwise).
 #include <map>
 #include <string>
 
@@ -23,6 +24,7 @@ struct LogColumnSpec {
   std::string unit;           // as given ("" = the column's SI unit)
   double scale = 1.0;         // fixed factor after the unit's
   double counts_per_rev = 0;  // unit counts, counts/s
+  bool scale_is_K_t = false;  // tau: `scale: K_t`, the plant parameter (scale stays 1 here)
   double factor = 1.0;        // unit factor · scale: raw → SI
 };
 

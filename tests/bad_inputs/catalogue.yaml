@@ -2009,7 +2009,7 @@
   - b.csv
   - '''pos'''
   - identify.columns.theta_m.column
-- id: identify_column_scale_not_a_number
+- id: identify_column_scale_K_t_neither_given_nor_free
   cmd: identify --log b.csv --plant plant.yaml --free k_l --column tau=tau,unit=A,scale=K_t
   copy:
     plant.yaml: problems/paper_fl_step_rho20.yaml
