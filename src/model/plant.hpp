@@ -57,14 +57,15 @@ GTS_ALWAYS_INLINE PlantState<T> plant_rhs_given_torque(const PlantState<T>& x, c
 
 // Transmission torque of the plant model at relative displacement θ.
 template <class T, class P>
-T transmission_torque(const T& theta, const PlantParamsT<P>& p, const PlantModel& m) {
+GTS_ALWAYS_INLINE T transmission_torque(const T& theta, const PlantParamsT<P>& p,
+                                        const PlantModel& m) {
   return m.kind == DeadzoneKind::smooth ? dead_smooth(theta, p, m.rho) : dead_hard(theta, p);
 }
 
 // (14) with the hard deadzone (2) or the smooth model (3).
 template <class T, class P>
-PlantState<T> plant_rhs(const PlantState<T>& x, const T& tau, const PlantParamsT<P>& p,
-                        const PlantModel& m) {
+GTS_ALWAYS_INLINE PlantState<T> plant_rhs(const PlantState<T>& x, const T& tau,
+                                          const PlantParamsT<P>& p, const PlantModel& m) {
   const T theta = x[2] - p.N0 * x[0];
   return plant_rhs_given_torque(x, tau, transmission_torque(theta, p, m), p);
 }
