@@ -18,11 +18,11 @@
 //                            same state. After the run the bench prints kernel / floor (CPU
 //                            medians with --benchmark_repetitions); issue 15's goal ≤ 1.15.
 //   BM_pd_dopri5_final / _record_1ms   the PD law (25) (kp = 0.5, kd = 0.05), same 10 s.
-//   BM_fl_1000s_auto / _dopri5         the FL step over 1000 s (final state only): the default
-//                                      method auto (RODAS4 once the loop is at rest, stiff)
-//                                      and explicit DOPRI5 alone (benches/long_horizon.py).
-//   BM_fl_auto_tol/T/n                 auto over T s at rtol 10^-n (atol rtol/100): the
-//                                      comparisons at equal accuracy of long_horizon.py.
+//   BM_fl_auto_tol/T/n, BM_fl_dopri5_tol/T/n
+//                                      the FL step over T s (final state only) at rtol 10^-n
+//                                      (atol rtol/100), with the default method auto (RODAS4
+//                                      once the loop rests, stiff) and explicit DOPRI5 alone:
+//                                      benches/long_horizon.py.
 //   BM_fl_rk4_final / _record_1ms      fixed-step RK4, h = 1e-4 s (100 000 steps).
 //   BM_fl_rhs / BM_pd_rhs    one isolated closed-loop right-hand side call (ClosedLoop::rhs)
 //                            cycling 8 fixed states (cheaper than an in-loop call; the
@@ -198,31 +198,20 @@ void BM_pd_dopri5_final(benchmark::State& state) {
 void BM_pd_dopri5_record_1ms(benchmark::State& state) {
   run_simulate(state, paper_step(ControllerType::pd, IntegrationMethod::dopri5, 1e-3));
 }
-// The long horizon (issue 15, goal 2): 1000 s of the paper step, final state only, with the
-// default method auto (DOPRI5, RODAS4 while stiff: the loop at rest) and explicit DOPRI5 alone.
-void BM_fl_1000s_auto(benchmark::State& state) {
-  gts::SimulationProblem pb = paper_step(ControllerType::fl, IntegrationMethod::dopri5, 1000.0);
-  pb.t_final = 1000.0;
-  pb.integrator.stiff_switching = true;
-  run_simulate(state, pb);
-}
-// The same at tighter tolerances, for comparisons at equal accuracy: Args {t_final [s], n} with
-// rtol = 10^-n, atol = rtol / 100.
-void BM_fl_auto_tol(benchmark::State& state) {
+// The long horizon (issue 15, goal 2): the paper step over Args {t_final [s], n}, final state
+// only, rtol = 10^-n and atol = rtol / 100, with the default method auto (DOPRI5, RODAS4 while
+// stiff: the loop at rest) or explicit DOPRI5 alone.
+void run_fl_horizon(benchmark::State& state, bool stiff_switching) {
   const double t_final = double(state.range(0));
   const double rtol = std::pow(10.0, -double(state.range(1)));
   gts::SimulationProblem pb =
       paper_step(ControllerType::fl, IntegrationMethod::dopri5, t_final, rtol, rtol * 1e-2);
   pb.t_final = t_final;
-  pb.integrator.stiff_switching = true;
+  pb.integrator.stiff_switching = stiff_switching;
   run_simulate(state, pb);
 }
-void BM_fl_1000s_dopri5(benchmark::State& state) {
-  gts::SimulationProblem pb = paper_step(ControllerType::fl, IntegrationMethod::dopri5, 1000.0);
-  pb.t_final = 1000.0;
-  pb.integrator.stiff_switching = false;
-  run_simulate(state, pb);
-}
+void BM_fl_auto_tol(benchmark::State& state) { run_fl_horizon(state, true); }
+void BM_fl_dopri5_tol(benchmark::State& state) { run_fl_horizon(state, false); }
 void BM_fl_rk4_final(benchmark::State& state) {
   run_simulate(state, paper_step(ControllerType::fl, IntegrationMethod::rk4, kTFinal));
 }
@@ -592,14 +581,14 @@ BENCHMARK(BM_fl_dopri5_kernel)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_floor_dopri5)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pd_dopri5_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_pd_dopri5_record_1ms)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_fl_1000s_auto)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_fl_1000s_dopri5)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_auto_tol)
     ->Args({10, 9})
     ->Args({10, 10})
+    ->Args({1000, 8})
     ->Args({1000, 9})
     ->Args({1000, 10})
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_fl_dopri5_tol)->Args({1000, 8})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_final)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rk4_record_1ms)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fl_rhs);

@@ -14,8 +14,9 @@ Given the build directory it
      mode-locked with terminal events like gts) with LSODA at rtol 1e-8, 1e-9, 1e-10 and with
      RK45 at 1e-8, and takes as "LSODA at equal accuracy" the loosest LSODA run whose final
      error against the reference is at most gts auto's;
-  3. times, in --rounds interleaved rounds, Google Benchmark's BM_fl_1000s_auto,
-     BM_fl_1000s_dopri5 and BM_fl_dopri5_final (10 s) and the SciPy runs (medians, CPU);
+  3. times, in --rounds interleaved rounds, Google Benchmark's BM_fl_auto_tol/T/n (auto at
+     rtol 10^-n), BM_fl_dopri5_tol/1000/8 and BM_fl_dopri5_final (10 s) and the SciPy runs
+     (medians, CPU);
   4. writes results/bench_long.md.
 Exit status: 0 ok; 1 a final state is off the reference by more than 1e-6; 2 bad usage.
 
@@ -25,6 +26,7 @@ Usage: /usr/bin/python3 benches/long_horizon.py [BUILD_DIR] [--rounds N] [--out 
 import argparse
 import datetime
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -45,13 +47,13 @@ PEER_RUNS = (("LSODA", 1e-6), ("LSODA", 1e-7), ("LSODA", 1e-8), ("LSODA", 1e-9),
 
 def gts_bench(T, rtol):
     """The Google Benchmark of gts auto over T s at rtol (atol = rtol/100)."""
-    if rtol == 1e-8:
-        return "BM_fl_dopri5_final" if T == T_SHORT else "BM_fl_1000s_auto"
-    return "BM_fl_auto_tol/%d/%d" % (T, round(-__import__("math").log10(rtol)))
+    if rtol == 1e-8 and T == T_SHORT:
+        return "BM_fl_dopri5_final"  # the 10 s bench of results/bench.md (auto: no switch)
+    return "BM_fl_auto_tol/%d/%d" % (T, round(-math.log10(rtol)))
 
 
-GTS_BENCHES = [gts_bench(T, r) for T in (T_SHORT, T_LONG) for r in GTS_RTOLS] + \
-    ["BM_fl_1000s_dopri5"]
+DOPRI5_LONG = "BM_fl_dopri5_tol/1000/8"
+GTS_BENCHES = [gts_bench(T, r) for T in (T_SHORT, T_LONG) for r in GTS_RTOLS] + [DOPRI5_LONG]
 
 
 def fail(msg, code=2):
@@ -172,8 +174,8 @@ def main(argv):
               min(GTS_RTOLS, key=lambda r: acc[T]["gts_err"][r]))
         rb = peer_us(acc[T]["peers"][("LSODA", 1e-8)][0]) / g[gts_bench(T, gb)][0]
         pairs[T] = {"a": (la, ra), "b": (gb, rb), "ratio": min(ra, rb)}
-    auto_us = g["BM_fl_1000s_auto"][0]
-    dp_us = g["BM_fl_1000s_dopri5"][0]
+    auto_us = g[gts_bench(T_LONG, 1e-8)][0]
+    dp_us = g[DOPRI5_LONG][0]
     r_lsoda = pairs[T_LONG]["ratio"]
     r_dp = dp_us / auto_us
     e_auto, e_dp = acc[T_LONG]["gts_err"][1e-8], acc[T_LONG]["dopri5_err"]
@@ -244,7 +246,7 @@ def main(argv):
                       c.get("steps_stiff", 0), c["rhs_evals"], c["events"],
                       acc[T]["gts_err"][r]))
         if T == T_LONG:
-            us, c = g["BM_fl_1000s_dopri5"]
+            us, c = g[DOPRI5_LONG]
             L.append("| %g s | gts dopri5 (explicit only) rtol 1e-08 | %.1f | %.1f× | %d | %d | "
                      "%d | %.1e |" % (T, us, us / base, c["steps"], c["rhs_evals"], c["events"],
                                       acc[T]["dopri5_err"]))
@@ -260,8 +262,8 @@ def main(argv):
     L.append("At 10 s the loop is still moving and `auto` never switches: it is DOPRI5, bit for "
              "bit (tests/test_stiff_switching.cpp). At 1000 s explicit DOPRI5 spends %d of its "
              "steps holding still; `auto` takes %d steps, %d of them RODAS4." %
-             (g["BM_fl_1000s_dopri5"][1]["steps"], g["BM_fl_1000s_auto"][1]["steps"],
-              g["BM_fl_1000s_auto"][1].get("steps_stiff", 0)))
+             (g[DOPRI5_LONG][1]["steps"], g[gts_bench(T_LONG, 1e-8)][1]["steps"],
+              g[gts_bench(T_LONG, 1e-8)][1].get("steps_stiff", 0)))
     L.append("")
     with open(a.out, "w") as f:
         f.write("\n".join(L))
