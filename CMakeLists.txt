@@ -112,7 +112,8 @@ gts_layer(gts_tune
 # identify: Ceres (public: its headers template the dynamics on ceres::Jet).
 gts_layer(gts_identify
   SOURCES
-    src/identify/equation_error.cpp src/identify/experiment.cpp src/identify/identify.cpp
+    src/identify/bootstrap.cpp src/identify/equation_error.cpp src/identify/experiment.cpp
+    src/identify/identify.cpp
     src/identify/input_interpolation.cpp src/identify/monte_carlo.cpp
     src/identify/multiple_shooting.cpp src/identify/sampling.cpp src/identify/hold_choice.cpp
     src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
@@ -220,7 +221,7 @@ if(BUILD_TESTING)
     tests/test_contact_stability.cpp tests/test_controllers.cpp tests/test_deadzone.cpp
     tests/test_edge_response.cpp tests/test_equilibrium.cpp tests/test_file_formats.cpp tests/test_log_columns.cpp tests/test_identify_logs.cpp tests/test_identify_logs_cli.cpp
     tests/test_finite_time_metrics.cpp tests/test_fl_law.cpp tests/test_hunting_check.cpp
-    tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
+    tests/test_identify_bootstrap.cpp tests/test_identify_cli.cpp tests/test_identify_covariance.cpp
     tests/test_identify_drive_params.cpp
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "identify/bootstrap.hpp"
 #include "identify/equation_error.hpp"
 #include "identify/hold_choice.hpp"
 #include "identify/multiple_shooting.hpp"
@@ -157,6 +158,9 @@ void check_options(const IdentifyOptions& o) {
   positive(double(o.max_iterations), "max_iterations");
   positive(double(o.max_rho_stages), "max_rho_stages");
   positive(double(o.threads), "threads");
+  if (o.bootstrap.samples < 10)
+    throw InputError("identify: bootstrap.samples = " + std::to_string(o.bootstrap.samples) +
+                     " must be ≥ 10 (its 2.5 % and 97.5 % quantiles; 200 is the default)");
   if (o.substeps < 0) throw InputError("identify: substeps must be ≥ 0 (0 = automatic)");
   if (o.segment_time < 0 || !std::isfinite(o.segment_time))
     throw InputError("identify: segment_time must be ≥ 0 s (0 = automatic)");
@@ -251,6 +255,7 @@ class Fit {
   bool final_stage(IdentifyResult& r, ceres::Solver::Summary& last);
   void hard_model_check(IdentifyResult& r);
   bool uncertainty(IdentifyResult& r, UncertaintyResult& u);
+  BootstrapResult bootstrap(IdentifyResult& r, const UncertaintyResult& u);
   void final_status(IdentifyResult& r, const UncertaintyResult& u,
                     const ceres::Solver::Summary& last, bool converged) const;
 
@@ -825,7 +830,7 @@ void Fit::finish_stopped(IdentifyResult& r, Status st, const std::string& msg) {
   for (int i = 0; i < P; ++i) {
     ParameterEstimate& e = r.estimates[i];
     e.value = ms_->theta()[i];
-    e.std = e.std_model = e.std_robust = e.ci_low = e.ci_high = nan;
+    e.std = e.std_model = e.std_robust = e.std_bootstrap = e.ci_low = e.ci_high = nan;
   }
   if (st == Status::interrupted)
     for (size_t li = 0; li < logs_.size(); ++li) r.fits.push_back(log_fit(int(li)));
@@ -992,6 +997,13 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   const bool robust = o_.covariance == CovarianceKind::robust && u.robust_available;
   r.covariance_method = robust ? "robust" : "model";
   r.covariance = robust ? u.covariance_robust : u.covariance_model;
+  BootstrapResult boot;
+  const bool use_boot = o_.covariance == CovarianceKind::bootstrap;
+  if (use_boot) {
+    boot = bootstrap(r, u);
+    r.covariance_method = "bootstrap";
+    r.covariance = boot.covariance;
+  }
   r.covariance_crosscheck = u.crosscheck;
   r.identifiability_note = u.note;
   // Motor only: the load angle's offset is unmeasured, so one gap edge is measured only
@@ -1023,14 +1035,57 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
     e.std = std::sqrt(r.covariance(i, i));
     e.std_model = std::sqrt(u.covariance_model(i, i));
     e.std_robust = std::sqrt(u.covariance_robust(i, i));
+    e.std_bootstrap = use_boot ? e.std : std::numeric_limits<double>::quiet_NaN();
     e.ci_low = e.value - 1.96 * e.std;
     e.ci_high = e.value + 1.96 * e.std;
+    if (use_boot) {
+      e.ci_basic_low = e.value + boot.lower_offset[i];
+      e.ci_basic_high = e.value + boot.upper_offset[i];
+    }
     const double tol = 1e-9 * std::max(1.0, std::abs(e.value));
     e.at_bound = std::abs(e.value - e.lower) <= tol ||
                  (std::isfinite(e.upper) && std::abs(e.value - e.upper) <= tol);
     if (bad) r.not_identifiable.push_back(e.name);
   }
   return false;
+}
+
+// covariance: bootstrap (bootstrap.hpp) at the estimate: each log's encoder counts (given,
+// or from its data), the dither left of the fit's encoder noise beside the quantisation,
+// σ_d² = max(0, σ² − q²/12), the speeds' and the torque's noise as the fit weighted them.
+BootstrapResult Fit::bootstrap(IdentifyResult& r, const UncertaintyResult& u) {
+  std::vector<BootstrapLogNoise> noise;
+  for (size_t li = 0; li < logs_.size(); ++li) {
+    const LogSetup& st = setup_[li];
+    const ExperimentLog& log = logs_[li];
+    BootstrapLogNoise n;
+    n.log = &log;
+    n.quantum_theta_m = o_.bootstrap.quantum_theta_m >= 0 ? o_.bootstrap.quantum_theta_m
+                                                          : encoder_quantum(log.theta_m);
+    n.quantum_theta_l = log.motor_only()                    ? 0.0
+                        : o_.bootstrap.quantum_theta_l >= 0 ? o_.bootstrap.quantum_theta_l
+                                                            : encoder_quantum(log.theta_l);
+    n.dither_theta_m =
+        std::sqrt(std::max(0.0, st.sig_m * st.sig_m - n.quantum_theta_m * n.quantum_theta_m / 12));
+    n.dither_theta_l =
+        std::sqrt(std::max(0.0, st.sig_l * st.sig_l - n.quantum_theta_l * n.quantum_theta_l / 12));
+    n.noise_omega_m = st.sig_wm;
+    n.noise_omega_l = st.sig_wl;
+    n.torque = st.tn;
+    noise.push_back(n);
+    r.bootstrap_quantum_theta_m.push_back(n.quantum_theta_m);
+    r.bootstrap_quantum_theta_l.push_back(n.quantum_theta_l);
+    r.bootstrap_dither_theta_m.push_back(n.dither_theta_m);
+    r.bootstrap_dither_theta_l.push_back(n.dither_theta_l);
+  }
+  const Clock::time_point t0 = Clock::now();
+  BootstrapResult b = linearised_bootstrap(*ms_, u.projected_jacobian, u.information_inverse,
+                                           u.keep, noise, o_.bootstrap.samples, o_.bootstrap.seed);
+  r.bootstrap_samples = b.samples;
+  r.bootstrap_failures = b.failures;
+  r.bootstrap_seed = (unsigned long)o_.bootstrap.seed;
+  r.bootstrap_wall_time = std::chrono::duration<double>(Clock::now() - t0).count();
+  return b;
 }
 
 // The status and its message, in order of precedence: not identifiable, continuation not

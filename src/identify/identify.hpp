@@ -4,6 +4,7 @@
 // hard model (2), standard errors from the covariance at the optimum. See
 // results/identification/README.md for the method, its choices and a worked example.
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,16 @@ struct ParameterEstimate {
   double std = 0;         // standard error (NaN when not identifiable), of covariance_method
   double std_model = 0;   // from σ̂² (JᵀJ)⁻¹
   double std_robust = 0;  // from the cluster-robust sandwich (NaN when unavailable)
-  double ci_low = 0, ci_high = 0;  // 95 % interval value ± 1.96 std
-  double lower = 0, upper = 0;     // bounds used (±inf: none)
+  double std_bootstrap = std::numeric_limits<double>::quiet_NaN();  // from the bootstrap (NaN
+                                                                    // unless covariance: bootstrap)
+  double ci_low = 0, ci_high = 0;  // 95 % interval value ± 1.96 std (bootstrap: its std)
+  // covariance: bootstrap: the basic bootstrap 95 % interval, [θ̂ − Δθ_(97.5 %), θ̂ − Δθ_(2.5 %)]
+  // (NaN otherwise): it follows a skewed distribution, but its tails rest on the 5 outermost
+  // of 200 samples, and it covered less than ± 1.96 std in the Monte Carlo studies
+  // (results/identification/bootstrap/README.md), so it is reported beside the interval.
+  double ci_basic_low = std::numeric_limits<double>::quiet_NaN();
+  double ci_basic_high = std::numeric_limits<double>::quiet_NaN();
+  double lower = 0, upper = 0;  // bounds used (±inf: none)
   bool identifiable = true;
   bool at_bound = false;       // ended on a bound: its interval is not meaningful
   std::string initial_source;  // "given", "equation_error" or "plant"
@@ -71,9 +80,16 @@ struct IdentifyResult {
   std::vector<ParameterEstimate> estimates;  // free parameters, in the order of options.free
   Eigen::MatrixXd covariance;                // of the free parameters (identifiable ones) [SI²]
   Eigen::MatrixXd correlation;
-  std::string covariance_method;  // "robust" or "model": which one `covariance` is
+  std::string covariance_method;  // "robust", "model" or "bootstrap": which `covariance` is
   Eigen::MatrixXd covariance_model, covariance_robust;
-  int clusters = 0;                           // clusters of the sandwich
+  int clusters = 0;  // clusters of the sandwich
+  // covariance: bootstrap (bootstrap.hpp): samples asked, failures left out, seed, and per
+  // fitted log the encoder counts and dither used [rad].
+  int bootstrap_samples = 0, bootstrap_failures = 0;
+  double bootstrap_wall_time = 0;  // [s], included in wall_time
+  unsigned long bootstrap_seed = 0;
+  std::vector<double> bootstrap_quantum_theta_m, bootstrap_quantum_theta_l;
+  std::vector<double> bootstrap_dither_theta_m, bootstrap_dither_theta_l;
   std::vector<std::string> not_identifiable;  // names, when status == not_identifiable
   std::string identifiability_note;
   // A log has the motor encoder only: the identifiable subset is the free parameters not in

@@ -2,6 +2,7 @@
 // What to identify and how: the free parameters with initial guesses and bounds, and the
 // options of the multiple-shooting output-error fit (documented defaults).
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <optional>
@@ -108,7 +109,16 @@ struct IdentifyOptions {
   // Which covariance gives `std` and the 95 % intervals: the cluster-robust sandwich
   // (default; falls back to the model one when there are fewer than 4·free clusters) or
   // the model covariance σ̂² (JᵀJ)⁻¹. Both are always reported.
+  // bootstrap: the linearised parametric bootstrap (bootstrap.hpp), which simulates the
+  // encoders' quantisation; its basic-bootstrap intervals are then the 95 % intervals.
   CovarianceKind covariance = CovarianceKind::robust;
+  struct Bootstrap {
+    int samples = 200;       // ≥ 10 (identify.bootstrap.samples)
+    std::uint64_t seed = 1;  // of sample b's generator, with b (identify.bootstrap.seed)
+    // Encoder count [rad]: < 0 → estimated from each log (encoder_quantum); 0 → none.
+    double quantum_theta_m = -1.0;
+    double quantum_theta_l = -1.0;
+  } bootstrap;
   int cluster_segments = 4;  // consecutive segments per cluster of the sandwich
   // A direction of the parameters is not identifiable when its eigenvalue in the reduced,
   // relatively scaled information matrix is below rcond × the largest one (numerical rank

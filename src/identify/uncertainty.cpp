@@ -10,7 +10,11 @@
 
 namespace gts {
 
-const char* to_string(CovarianceKind k) { return k == CovarianceKind::robust ? "robust" : "model"; }
+const char* to_string(CovarianceKind k) {
+  return k == CovarianceKind::robust  ? "robust"
+         : k == CovarianceKind::model ? "model"
+                                      : "bootstrap";
+}
 
 namespace {
 
@@ -112,6 +116,9 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
 
   // S⁻¹ on the identifiable parameters: own Schur complement, and ceres::Covariance.
   Eigen::MatrixXd Sinv = restricted_inverse(S, keep);
+  // The bootstrap's S⁻¹: this one, whose bits do not depend on where ceres::Covariance's work
+  // arrays land in memory (bit-identical bootstrap samples, bootstrap.hpp).
+  u.information_inverse = Sinv;
   if (u.identifiable) {
     ceres::Covariance::Options co;
     co.algorithm_type = ceres::SPARSE_QR;
@@ -134,9 +141,11 @@ UncertaintyResult parameter_uncertainty(MultipleShooting& ms,
     }
   }
   u.covariance_model = u.sigma2 * Sinv;
+  u.keep = keep;
 
   // Cluster-robust sandwich.
-  const Eigen::MatrixXd Jp = Jt - Jx * X;  // projected Jacobian J̃ (m × P)
+  u.projected_jacobian = Jt - Jx * X;  // projected Jacobian J̃ (m × P)
+  const Eigen::MatrixXd& Jp = u.projected_jacobian;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(P, P);
   Eigen::VectorXd g = Eigen::VectorXd::Zero(P);
   int row = 0, in_cluster = 0, G = 0;

@@ -61,6 +61,11 @@ struct UncertaintyResult {
   double crosscheck = -1;  // max |S⁻¹_ceres − S⁻¹_schur| / sqrt(diag·diag); −1: n/a
   bool ceres_ok = false;   // ceres::Covariance succeeded
   Eigen::VectorXd relative_eigenvalues;  // of S_rel (ascending)
+  // For the bootstrap (bootstrap.hpp): the projected Jacobian J̃ (m × P, rows in the order of
+  // the residuals), S⁻¹ by the own Schur complement (NaN outside `keep`) and the identifiable
+  // positions `keep`.
+  Eigen::MatrixXd projected_jacobian, information_inverse;
+  std::vector<int> keep;
 };
 
 UncertaintyResult parameter_uncertainty(MultipleShooting& ms,

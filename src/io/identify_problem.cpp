@@ -111,7 +111,14 @@ const std::vector<IdKey>& id_keys() {
       {"solver.settle_window", "10", "-", "successful iterations of the settle rule"},
       {"solver.threads", "1", "-", "threads of the Jacobian evaluation"},
       {"covariance", "robust", "",
-       "standard errors from the robust (cluster sandwich) or the model covariance"},
+       "standard errors from the robust (cluster sandwich), the model covariance, or bootstrap: "
+       "the linearised parametric bootstrap that simulates the encoders' quantisation "
+       "(intervals: basic bootstrap)"},
+      {"bootstrap.samples", "200", "-", "covariance: bootstrap: samples (≥ 10)"},
+      {"bootstrap.seed", "1", "-", "covariance: bootstrap: seed of the samples' generators"},
+      {"bootstrap.quantum_theta_m", "estimated", "rad",
+       "motor encoder count (0: not quantised); estimated from the log's steps when absent"},
+      {"bootstrap.quantum_theta_l", "estimated", "rad", "load encoder count, likewise"},
       {"cluster_segments", "4", "-", "consecutive segments per cluster of the sandwich"},
       {"identifiability.rcond", "1e-10", "-",
        "relative eigenvalue below which a direction is unidentifiable"},
@@ -492,8 +499,33 @@ void parse_uncertainty_keys(const YNode& id, IdentifyOptions& o) {
       o.covariance = CovarianceKind::robust;
     else if (c == "model")
       o.covariance = CovarianceKind::model;
+    else if (c == "bootstrap")
+      o.covariance = CovarianceKind::bootstrap;
     else
-      id.child("covariance").fail("got '" + c + "': expected robust or model");
+      id.child("covariance").fail("got '" + c + "': expected robust, model or bootstrap");
+  }
+  if (id.has("bootstrap")) {
+    const YNode n = id.child("bootstrap");
+    check(n, {"samples", "seed", "quantum_theta_m", "quantum_theta_l"});
+    if (n.has("samples")) {
+      const long v = n.child("samples").as_long();
+      if (v < 10 || v > 100000)
+        n.child("samples").fail("got " + std::to_string(v) +
+                                ": must be in 10..100000 (its 2.5 % and 97.5 % quantiles)");
+      o.bootstrap.samples = int(v);
+    }
+    if (n.has("seed")) {
+      const long v = n.child("seed").as_long();
+      if (v < 0) n.child("seed").fail("got " + std::to_string(v) + ": must be ≥ 0");
+      o.bootstrap.seed = std::uint64_t(v);
+    }
+    for (const char* k : {"quantum_theta_m", "quantum_theta_l"})
+      if (n.has(k)) {
+        const double v = n.child(k).as_double();
+        if (!std::isfinite(v) || v < 0)
+          n.child(k).fail("must be ≥ 0 rad (0: not quantised; leave out to estimate it)");
+        (k[14] == 'm' ? o.bootstrap.quantum_theta_m : o.bootstrap.quantum_theta_l) = v;
+      }
   }
   if (id.has("cluster_segments")) {
     const long v = id.child("cluster_segments").as_long();
@@ -524,7 +556,7 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
   check(id, {"logs", "synthetic", "validate", "columns", "sensors", "free", "model", "input_hold",
              "use_speeds", "segment_time", "substeps", "noise", "loss", "rho", "solver",
-             "covariance", "cluster_segments", "identifiability"});
+             "covariance", "bootstrap", "cluster_segments", "identifiability"});
 
   parse_log_sources(id, base_dir, pb);
   parse_columns(id, pb);

@@ -77,6 +77,10 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
     x["ci95"] = json::array({json_number(e.ci_low), json_number(e.ci_high)});
     x["std_model"] = json_number(e.std_model);
     x["std_robust"] = json_number(e.std_robust);
+    if (std::isfinite(e.std_bootstrap)) {
+      x["std_bootstrap"] = json_number(e.std_bootstrap);
+      x["ci95_basic"] = json::array({json_number(e.ci_basic_low), json_number(e.ci_basic_high)});
+    }
     x["initial"] = json_number(e.initial);
     x["initial_source"] = e.initial_source;
     x["lower"] = json_number(e.lower);
@@ -89,7 +93,7 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
       x["error_relative"] = json_number((e.value - t) / t);
       x["z"] = json_number((e.value - t) / e.std);
       x["ci95_covers_truth"] =
-          std::isfinite(e.std) ? json(std::abs(e.value - t) <= 1.96 * e.std) : json();
+          std::isfinite(e.std) ? json(e.ci_low <= t && t <= e.ci_high) : json();
     }
     est[e.name] = x;
   }
@@ -104,6 +108,26 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
   j["correlation"] = {{"names", names}, {"matrix", corr}};
   j["covariance_method"] = r.covariance_method;
   j["clusters"] = r.clusters;
+  if (r.covariance_method == "bootstrap") {
+    json b;
+    b["samples"] = r.bootstrap_samples;
+    b["failures"] = r.bootstrap_failures;
+    b["seed"] = r.bootstrap_seed;
+    b["wall_time"] = r.bootstrap_wall_time;
+    b["method"] =
+        "linearised parametric bootstrap (one Gauss-Newton step per sample); ci95 = value +- "
+        "1.96 std, ci95_basic = the basic bootstrap interval";
+    auto arr = [](const std::vector<double>& v) {
+      json a = json::array();
+      for (double x : v) a.push_back(json_number(x));
+      return a;
+    };
+    b["quantum_theta_m"] = arr(r.bootstrap_quantum_theta_m);
+    b["quantum_theta_l"] = arr(r.bootstrap_quantum_theta_l);
+    b["dither_theta_m"] = arr(r.bootstrap_dither_theta_m);
+    b["dither_theta_l"] = arr(r.bootstrap_dither_theta_l);
+    j["bootstrap"] = b;
+  }
   j["not_identifiable"] = r.not_identifiable;
   json subset = json::array();
   for (const auto& e : r.estimates)
@@ -383,11 +407,11 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   if (runs.empty()) return summary;
   const auto& first = runs.front().result.estimates;
   const size_t P = first.size();
-  // One row per seed: status, then per parameter value, std, std_model, z.
+  // One row per seed: status, then per parameter value, std, std_model, std_robust, z.
   std::vector<CsvColumn> cols = {
       {"seed", "1"}, {"ok", "1"}, {"iterations", "1"}, {"wall_time", "s"}};
   for (const auto& e : first)
-    for (const char* k : {"", "_std", "_std_model", "_z"})
+    for (const char* k : {"", "_std", "_std_model", "_std_robust", "_z"})
       cols.emplace_back(e.name + k, *k == '\0' || k[1] == 's' ? plant_param_unit(e.name) : "1");
   int n_ok = 0;
   for (const auto& run : runs) {
@@ -401,10 +425,11 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     for (size_t i = 0; i < P; ++i) {
       const auto& e = r.estimates[i];
       const double t = plant_param(truth, plant_param_index(e.name));
-      cols[4 + 4 * i].values.push_back(e.value);
-      cols[5 + 4 * i].values.push_back(e.std);
-      cols[6 + 4 * i].values.push_back(e.std_model);
-      cols[7 + 4 * i].values.push_back((e.value - t) / e.std);
+      cols[4 + 5 * i].values.push_back(e.value);
+      cols[5 + 5 * i].values.push_back(e.std);
+      cols[6 + 5 * i].values.push_back(e.std_model);
+      cols[7 + 5 * i].values.push_back(e.std_robust);
+      cols[8 + 5 * i].values.push_back((e.value - t) / e.std);
     }
   }
   write_csv((fs::path(out) / "monte_carlo.csv").string(), cols,
@@ -417,14 +442,17 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   for (size_t i = 0; i < P; ++i) {
     const std::string& name = first[i].name;
     const double t = plant_param(truth, plant_param_index(name));
-    double m = 0, m2 = 0, s_std = 0, s_model = 0, worst = 0;
-    int cover = 0, cover_model = 0, n = 0;
+    double m = 0, m2 = 0, s_std = 0, s_model = 0, s_robust = 0, worst = 0;
+    int cover = 0, cover_model = 0, cover_robust = 0, cover_basic = 0, n = 0, n_robust = 0;
     for (const auto& run : runs) {
       if (run.result.status != Status::ok) continue;
       const auto& e = run.result.estimates[i];
       m += e.value, m2 += e.value * e.value, s_std += e.std, s_model += e.std_model, ++n;
-      cover += std::abs(e.value - t) <= 1.96 * e.std;
+      if (std::isfinite(e.std_robust)) s_robust += e.std_robust, ++n_robust;
+      cover += e.ci_low <= t && t <= e.ci_high;  // the reported interval
+      if (std::isfinite(e.ci_basic_low)) cover_basic += e.ci_basic_low <= t && t <= e.ci_basic_high;
       cover_model += std::abs(e.value - t) <= 1.96 * e.std_model;
+      cover_robust += std::abs(e.value - t) <= 1.96 * e.std_robust;
       worst = std::max(worst, std::abs(e.value - t) / t);
     }
     if (n == 0) continue;
@@ -441,6 +469,11 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     x["mean_std_model"] = s_model / n;
     x["spread_over_std_model"] = json_number(spread / (s_model / n));
     x["coverage95_model"] = double(cover_model) / n;
+    // The sandwich is unavailable with fewer than 4·(free) clusters (uncertainty.hpp).
+    x["mean_std_robust"] = n_robust ? json_number(s_robust / n_robust) : json();
+    x["coverage95_robust"] = n_robust ? json(double(cover_robust) / n_robust) : json();
+    if (std::isfinite(first[i].ci_basic_low))
+      x["coverage95_bootstrap_basic"] = double(cover_basic) / n;
     x["max_error_relative"] = worst;
     params[name] = x;
   }
