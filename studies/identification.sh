@@ -34,3 +34,11 @@ if [ "${STIFF_MONTE_CARLO:-0}" = 1 ]; then
     bash studies/identify_stiff_monte_carlo.sh "$GTS" 30
   OUT=$R/stiff/monte_carlo_zero_phase PHASE=zero bash studies/identify_stiff_monte_carlo.sh "$GTS" 30
 fi
+# Quantisation-aware intervals (covariance: bootstrap, issue 16 item 6): three 30-seed Monte
+# Carlo runs, each with its summary table (≈ 13 min on two cores).
+if [ "${BOOTSTRAP_MONTE_CARLO:-0}" = 1 ]; then
+  for c in coarse realistic stiff; do
+    run identify $R/bootstrap/${c}_problem.yaml --out $R/bootstrap/$c --no-plots
+    /usr/bin/python3 studies/identify_bootstrap_summary.py $R/bootstrap/$c
+  done
+fi
