@@ -1153,6 +1153,11 @@ void Fit::final_status(IdentifyResult& r, const UncertaintyResult& u,
       msg << " (final stage stopped by the settle rule: no free parameter moved more than "
           << o_.settle_tolerance << " relative over " << o_.settle_window << " iterations)";
   }
+  // The bootstrap's left-out samples (a model that turned non-finite): said, never silent.
+  if (r.bootstrap_failures > 0)
+    msg << "; bootstrap: " << r.bootstrap_failures << " of " << r.bootstrap_samples
+        << " samples failed (non-finite model) and are left out"
+        << (r.bootstrap_samples - r.bootstrap_failures < 2 ? ": no standard errors" : "");
   r.message = msg.str();
 }
 
