@@ -2022,3 +2022,27 @@
   names:
   - identify.columns.tau.scale
   - K_t
+- id: identify_bootstrap_samples_one
+  cmd: identify i.yaml
+  files:
+    i.yaml: "name: fit\nplant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l:\
+      \ 0.002, alpha_r: 0.001}\nidentify:\n  logs: [log.csv]\n  free: [k_l, k_r]\n  covariance: bootstrap\n\
+      \  bootstrap: {samples: 1}\n"
+  clean_log: log.csv
+  exit: 2
+  names:
+  - i.yaml
+  - identify.bootstrap.samples
+  - '1'
+- id: identify_covariance_unknown
+  cmd: identify i.yaml
+  files:
+    i.yaml: "name: fit\nplant: {J_m: 0.01, J_l: 0.5, c_m: 0.1, c_l: 0.12, N0: 5, k_l: 0.2, k_r: 0.3, alpha_l:\
+      \ 0.002, alpha_r: 0.001}\nidentify:\n  logs: [log.csv]\n  free: [k_l, k_r]\n  covariance: jackknife\n"
+  clean_log: log.csv
+  exit: 2
+  names:
+  - i.yaml
+  - identify.covariance
+  - jackknife
+  - bootstrap
