@@ -232,7 +232,8 @@ if(BUILD_TESTING)
     tests/test_plant.cpp tests/test_plant_extension.cpp
     tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
     tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp
-    tests/test_sampled_torque.cpp tests/test_sensor.cpp tests/test_stiff_switching.cpp
+    tests/test_sampled_torque.cpp tests/test_sensor.cpp tests/test_sensor_export.cpp
+    tests/test_stiff_switching.cpp
     tests/test_torque_peak.cpp
     tests/test_tune_band_margin.cpp
     tests/test_tune_cli.cpp tests/test_tune_design.cpp tests/test_tune_gradient.cpp

@@ -96,7 +96,7 @@ int run_simulate(const SimulateArgs& a) {
     const SensorLog log = sample_sensor(res.traj, pf.sensor, pf.sim.plant);
     const std::string path =
         log_in_out ? (fs::path(stage) / fs::path(a.log).filename()).string() : a.log;
-    write_sensor_log(path, log, sensor_log_metadata(pf));
+    write_sensor_log(path, log, sensor_log_metadata(pf), pf.sensor, pf.sim.plant);
     std::ostringstream os;
     os << "gts simulate: wrote log " << a.log << " (" << log.size() << " samples at "
        << pf.sensor.rate << " Hz, seed " << pf.sensor.seed << ")";

@@ -431,6 +431,15 @@ SensorOptions parse_sensor(const YNode& node) {
   read_number(node, s, "noise_tau_relative", o.noise_tau_relative);
   o.random_encoder_phase =
       read_choice(node, s, "encoder_phase", {"zero", "random"}, "zero") == "random";
+  read_number(node, s, "jitter", o.jitter);
+  if (node.has("jitter") && !(o.jitter >= 0.0 && o.jitter < 0.5))
+    node.child("jitter").fail("got " + num_text(o.jitter) +
+                              ": the intervals' relative std must be in [0, 0.5)");
+  o.log_export = read_choice(node, s, "export", {"si", "drive"}, "si") == "drive" ? LogExport::drive
+                                                                                  : LogExport::si;
+  if (o.log_export == LogExport::drive && (o.counts_motor <= 0 || o.counts_load <= 0))
+    node.child("export").fail(
+        "drive writes the encoders in counts: give sensor.counts_motor and sensor.counts_load");
   long seed = long(o.seed);
   read_integer(node, s, "seed", seed);
   o.seed = std::uint64_t(seed);
@@ -477,9 +486,16 @@ ProblemFile parse_problem(const YNode& root, const std::string& file_stem,
     const YNode sen = root.child("sensor");
     const double period = 1.0 / pf.sensor.rate;
     if (!pf.output_dt_given) {
-      // A grid that divides the sensor period and is no coarser than the default 1 ms.
-      const double m = std::max(1.0, std::ceil(period / 1e-3 - 1e-9));
+      // A grid that divides the sensor period and is no coarser than the default 1 ms; with
+      // jitter ten points per period (the samples fall between them: io/sensor.hpp).
+      const double m = std::max(pf.sensor.jitter > 0 ? 10.0 : 1.0, std::ceil(period / 1e-3 - 1e-9));
       pb.integrator.output_dt = period / m;
+    } else if (pf.sensor.jitter > 0 &&
+               10.0 * pf.sensor.rate * pb.integrator.output_dt > 1.0 + 1e-9) {
+      sen.child("jitter").fail(
+          "jittered samples are interpolated in the trajectory: simulation.output_dt = " +
+          num_text(pb.integrator.output_dt) + " s must be <= 0.1/sensor.rate = " +
+          num_text(0.1 * period) + " s (or leave output_dt out)");
     } else if (pf.sensor.rate * pb.integrator.output_dt > 1.0 + 1e-9) {
       (sen.has("rate") ? sen.child("rate") : sen)
           .fail("sensor rate " + num_text(pf.sensor.rate) +

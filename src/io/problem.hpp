@@ -50,6 +50,12 @@ std::vector<std::string> keys_under(const std::string& section, const std::strin
 std::string problem_keys_help(int width = 100);
 
 // ---- options that are not part of SimulationProblem ----------------------------------------
+// Column layout of the written log (io/sensor.hpp): si — the DESIGN.md log (t, tau, theta_m,
+// theta_l, omega_m, omega_l in SI); drive — a drive-style export (time in ms, the torque
+// column as a current in A, encoders as integer counts, speeds in rpm) whose metadata gives the
+// identify.columns mapping that reads it back.
+enum class LogExport { si, drive };
+
 // Sensor model of `gts simulate --log` (see io/sensor.hpp).
 struct SensorOptions {
   double rate = 1000.0;             // sample rate                                [Hz]
@@ -66,6 +72,11 @@ struct SensorOptions {
   // contains 0; true → shifted by a uniform fraction of one count drawn from the seed (a real
   // encoder's zero is not aligned with the start position to a fraction of a count).
   bool random_encoder_phase = false;
+  // Relative std of the sample intervals: dt_k = (1/rate)·(1 + jitter·n_k), n_k ~ N(0, 1) from
+  // its own generator (the other channels' noise is unchanged), floored at 0.1/rate. 0: the
+  // regular grid t_k = k/rate. Needs simulation.output_dt <= 0.1/rate (values interpolated).
+  double jitter = 0.0;  // [-]
+  LogExport log_export = LogExport::si;
 };
 
 // A parsed problem file.

@@ -185,6 +185,13 @@ const std::vector<KeyDoc>& problem_keys() {
        "zero: each encoder's count grid contains angle 0 | random: shifted by a uniform fraction "
        "of a count drawn from the seed (the quantisation error then differs between seeds of one "
        "trajectory)"},
+      {"sensor.jitter", T::number, "0", "-", R::nonnegative, "",
+       "relative std of the sample intervals, dt = (1 + jitter·n)/rate (seeded; values "
+       "interpolated at the jittered times; needs simulation.output_dt <= 0.1/rate)"},
+      {"sensor.export", T::choice, "si", "", R::any, "",
+       "si: t,tau,theta_m,theta_l,omega_m,omega_l in SI | drive: time_ms [ms], iq_A [A], "
+       "motor_counts, load_counts [counts], motor_rpm, load_rpm [rpm], with the identify.columns "
+       "mapping in the metadata (needs counts_motor, counts_load)"},
       {"sensor.seed", T::integer, "1", "-", R::nonnegative, "",
        "seed of std::mt19937_64 (same seed → same log)"},
   };

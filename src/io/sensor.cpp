@@ -41,26 +41,49 @@ void check_sensor_grid(const SensorOptions& s, double output_dt, const std::stri
                      num(output_dt) + " s (need rate <= 1/output_dt)");
 }
 
-SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s, const PlantParams& plant) {
-  SensorLog log;
-  log.source = "sensor model";
-  const size_t n = tr.t.size();
-  if (n == 0) return log;
-  const double t0 = tr.t.front(), t_end = tr.t.back();
-  const double period = 1.0 / s.rate;
-  const long n_samples = long(std::floor((t_end - t0) * s.rate + 1e-9)) + 1;
-  GaussianSource g(s.seed);
-  // Grid offsets u ∈ [0, q) of the two encoders: reading = q·round((θ + n + u)/q) − u. From
-  // their own generator, so the noise draws stay those of encoder_phase: zero.
+namespace {
+
+// Grid offsets u ∈ [0, q) of the two encoders (encoder_phase: random), from their own
+// generator so that the noise draws stay those of encoder_phase: zero.
+std::pair<double, double> encoder_phases(const SensorOptions& s) {
   double u_m = 0.0, u_l = 0.0;
   if (s.random_encoder_phase) {
     std::mt19937_64 r(s.seed ^ 0x9e3779b97f4a7c15ULL);
     if (s.counts_motor > 0) u_m = double(r() >> 11) * 0x1.0p-53 * kTwoPi / double(s.counts_motor);
     if (s.counts_load > 0) u_l = double(r() >> 11) * 0x1.0p-53 * kTwoPi / double(s.counts_load);
   }
+  return {u_m, u_l};
+}
+
+}  // namespace
+
+std::vector<double> sensor_sample_times(double t0, double t_end, const SensorOptions& s) {
+  std::vector<double> t;
+  const double period = 1.0 / s.rate;
+  if (s.jitter <= 0.0) {
+    const long n_samples = long(std::floor((t_end - t0) * s.rate + 1e-9)) + 1;
+    t.reserve(size_t(n_samples));
+    for (long k = 0; k < n_samples; ++k) t.push_back(t0 + double(k) * period);
+    return t;
+  }
+  // dt_k = period·(1 + jitter·n_k), floored at 0.1·period; its own generator.
+  GaussianSource g(s.seed ^ 0x6a09e667f3bcc909ULL);
+  const double end = t_end + 1e-9 * period;
+  for (double tk = t0; tk <= end; tk += period * std::max(0.1, 1.0 + s.jitter * g.next()))
+    t.push_back(tk);
+  return t;
+}
+
+SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s, const PlantParams& plant) {
+  SensorLog log;
+  log.source = "sensor model";
+  const size_t n = tr.t.size();
+  if (n == 0) return log;
+  const std::vector<double> times = sensor_sample_times(tr.t.front(), tr.t.back(), s);
+  GaussianSource g(s.seed);
+  const auto [u_m, u_l] = encoder_phases(s);
   size_t i = 0;  // tr.t[i] ≤ t_k < tr.t[i+1]
-  for (long k = 0; k < n_samples; ++k) {
-    const double tk = t0 + double(k) * period;
+  for (const double tk : times) {
     while (i + 1 < n && tr.t[i + 1] <= tk) ++i;
     // Grid tolerance: a sample within 1e-9 of a grid spacing is that grid point.
     double w = 0.0;
@@ -100,7 +123,10 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s, const Plan
 
 std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   std::vector<std::string> md;
-  md.push_back("gts sensor log (gts simulate --log); SI units (units line above the header)");
+  md.push_back(pf.sensor.log_export == LogExport::drive
+                   ? "gts sensor log (gts simulate --log), drive export: units line above the "
+                     "header, identify.columns mapping below"
+                   : "gts sensor log (gts simulate --log); SI units (units line above the header)");
   md.push_back("problem = " + pf.name);
   md.push_back("source = " + pf.source);
   for (int i = 0; i < kNumAllPlantParams; ++i)
@@ -128,18 +154,66 @@ std::vector<std::string> sensor_log_metadata(const ProblemFile& pf) {
   md.push_back("sensor.noise_tau = " + num(s.noise_tau));
   md.push_back("sensor.noise_tau_relative = " + num(s.noise_tau_relative));
   if (s.random_encoder_phase) md.push_back("sensor.encoder_phase = random");
+  if (s.jitter > 0) md.push_back("sensor.jitter = " + num(s.jitter));
+  if (s.log_export == LogExport::drive) md.push_back("sensor.export = drive");
   md.push_back("sensor.seed = " + std::to_string(s.seed));
   return md;
 }
 
+bool torque_is_drive_quantity(const PlantParams& plant) {
+  return plant.K_t != 1.0 || plant.tau_bias != 0.0;
+}
+
+std::vector<std::string> drive_export_mapping(const SensorOptions& s, const PlantParams& plant) {
+  const std::string cm = std::to_string(s.counts_motor), cl = std::to_string(s.counts_load);
+  return {
+      "identify.columns.t = {column: time_ms, unit: ms}",
+      std::string("identify.columns.tau = {column: iq_A, unit: A, scale: ") +
+          (torque_is_drive_quantity(plant) ? "K_t}" : "1}"),
+      "identify.columns.theta_m = {column: motor_counts, unit: counts, counts_per_rev: " + cm + "}",
+      "identify.columns.theta_l = {column: load_counts, unit: counts, counts_per_rev: " + cl + "}",
+      "identify.columns.omega_m = {column: motor_rpm, unit: rpm}",
+      "identify.columns.omega_l = {column: load_rpm, unit: rpm}"};
+}
+
 void write_sensor_log(const std::string& path, const SensorLog& log,
-                      const std::vector<std::string>& metadata) {
+                      std::vector<std::string> metadata, const SensorOptions& s,
+                      const PlantParams& plant) {
+  if (s.log_export == LogExport::drive) {
+    // Integer counts: the encoder's reading before the phase u is subtracted (io/sensor.hpp).
+    const auto [u_m, u_l] = encoder_phases(s);
+    auto counts = [](const std::vector<double>& th, double u, long c) {
+      std::vector<double> v(th.size());
+      const double q = kTwoPi / double(c);
+      for (size_t k = 0; k < th.size(); ++k) v[k] = std::nearbyint((th[k] + u) / q);
+      return v;
+    };
+    auto scaled = [](const std::vector<double>& x, double f) {
+      std::vector<double> v(x.size());
+      for (size_t k = 0; k < x.size(); ++k) v[k] = x[k] * f;
+      return v;
+    };
+    for (const auto& m : drive_export_mapping(s, plant)) metadata.push_back(m);
+    const double rpm = 60.0 / kTwoPi;
+    write_csv(path,
+              {CsvColumn("time_ms", "ms", scaled(log.t, 1e3)), CsvColumn("iq_A", "A", log.tau),
+               CsvColumn("motor_counts", "counts", counts(log.theta_m, u_m, s.counts_motor)),
+               CsvColumn("load_counts", "counts", counts(log.theta_l, u_l, s.counts_load)),
+               CsvColumn("motor_rpm", "rpm", scaled(log.omega_m, rpm)),
+               CsvColumn("load_rpm", "rpm", scaled(log.omega_l, rpm))},
+              metadata);
+    return;
+  }
+  // SI; the torque column of a plant with K_t ≠ 1 or tau_bias ≠ 0 is the drive's u, in A.
+  const bool u = torque_is_drive_quantity(plant);
+  if (u) metadata.push_back("identify.columns.tau = {column: tau, unit: A, scale: K_t}");
   auto col = [](const char* name, const std::vector<double>& v) {
     return CsvColumn(name, log_column_unit(name), v);
   };
   write_csv(path,
-            {col("t", log.t), col("tau", log.tau), col("theta_m", log.theta_m),
-             col("theta_l", log.theta_l), col("omega_m", log.omega_m), col("omega_l", log.omega_l)},
+            {col("t", log.t), u ? CsvColumn("tau", "A", log.tau) : col("tau", log.tau),
+             col("theta_m", log.theta_m), col("theta_l", log.theta_l), col("omega_m", log.omega_m),
+             col("omega_l", log.omega_l)},
             metadata);
 }
 

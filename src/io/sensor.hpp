@@ -1,7 +1,10 @@
 #pragma once
 // Sensor model of `gts simulate --log`: what a drive's data logger would record.
 //
-//  - samples at t_k = k / rate, k = 0, 1, ... while t_k ≤ t_end; a sample that falls on
+//  - samples at t_k = k / rate, k = 0, 1, ... while t_k ≤ t_end (jitter > 0: t_k = t_{k−1} +
+//    (1 + jitter·n_k)/rate, n_k ~ N(0, 1) from a generator of its own, each interval floored at
+//    0.1/rate; the grid is then ≤ 0.1/rate and the linear interpolation's error is at most
+//    h²/8·max|θ̈|, 3e-8 rad for the paper's plant at 1 kHz); a sample that falls on
 //    the trajectory grid (the usual case: the parser makes output_dt divide 1/rate) is
 //    taken exactly, otherwise states and τ are interpolated linearly between grid points;
 //  - angles: θ + n, n ~ N(0, noise_theta²), then encoder quantisation to the nearest
@@ -55,8 +58,25 @@ SensorLog sample_sensor(const Trajectory& tr, const SensorOptions& s,
 // sensor settings and seed.
 std::vector<std::string> sensor_log_metadata(const ProblemFile& pf);
 
-// Writes the log CSV (t,tau,theta_m,theta_l,omega_m,omega_l) with the metadata header.
+// The sample times of a trajectory on [t0, t_end] (regular, or jittered: see above).
+std::vector<double> sensor_sample_times(double t0, double t_end, const SensorOptions& s);
+
+// The logged torque is the drive's u = (τ − tau_bias)/K_t rather than τ (K_t ≠ 1 or
+// tau_bias ≠ 0): its unit is then A, read back with identify.columns.tau.scale: K_t.
+bool torque_is_drive_quantity(const PlantParams& plant);
+
+// The identify.columns mapping of export: drive, as "identify.columns.X = {...}" lines (tau's
+// scale: K_t when torque_is_drive_quantity(plant), else 1).
+std::vector<std::string> drive_export_mapping(const SensorOptions& s, const PlantParams& plant);
+
+// Writes the log CSV with the metadata header. export si: t,tau,theta_m,theta_l,omega_m,
+// omega_l, SI (tau in A when torque_is_drive_quantity(plant), with the mapping line);
+// export drive: time_ms [ms], iq_A [A] (= u), motor_counts, load_counts (integer counts of
+// counts_motor / counts_load per rev: round((θ_log + u_phase)/q), so that counts·q is the
+// SI log's angle up to the phase of encoder_phase: random), motor_rpm, load_rpm [rpm], and
+// the identify.columns lines that read it back (drive_export_mapping).
 void write_sensor_log(const std::string& path, const SensorLog& log,
-                      const std::vector<std::string>& metadata);
+                      std::vector<std::string> metadata, const SensorOptions& s = SensorOptions{},
+                      const PlantParams& plant = PlantParams{});
 
 }  // namespace gts
