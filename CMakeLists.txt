@@ -115,7 +115,7 @@ gts_layer(gts_identify
     src/identify/equation_error.cpp src/identify/experiment.cpp src/identify/identify.cpp
     src/identify/input_interpolation.cpp src/identify/monte_carlo.cpp
     src/identify/multiple_shooting.cpp src/identify/sampling.cpp src/identify/hold_choice.cpp
-    src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
+    src/identify/model_choice.cpp src/identify/signal_estimates.cpp src/identify/uncertainty.cpp
   PUBLIC gts_model gts_sim Ceres::ceres Eigen3::Eigen)
 # The Jet-heavy files of the fit (RK4 on ceres::Jet<double, 12> in every segment residual):
 # GCC's default inlining limits leave Eigen's unrolled 12-wide Jet assignments as calls (a
@@ -233,7 +233,7 @@ if(BUILD_TESTING)
     tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
     tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp
     tests/test_sampled_torque.cpp tests/test_sensor.cpp tests/test_sensor_export.cpp
-    tests/test_stiff_switching.cpp
+    tests/test_identify_detection.cpp tests/test_stiff_switching.cpp
     tests/test_torque_peak.cpp
     tests/test_tune_band_margin.cpp
     tests/test_tune_cli.cpp tests/test_tune_design.cpp tests/test_tune_gradient.cpp

@@ -86,7 +86,7 @@ TEST_CASE("gts identify --column: a drive export identified as its SI log",
       {"--column theta_m=pos,unit=furlongs", {"identify.columns.theta_m.unit", "furlongs"}},
       {"--column theta_m=position", {"'position'", "identify.columns.theta_m.column"}},
       {"--column theta_m=pos,units=counts", {"identify.columns.theta_m", "units"}},
-      {"--column tau=iq_A,scale=K_t", {"identify.columns.tau.scale", "K_t", "number"}},
+      {"--column tau=iq_A,scale=K_t", {"identify.columns.tau.scale", "plant.K_t", "free it"}},
       {"--column theta_m", {"--column 'theta_m'", "MODEL=CSV"}},
   };
   for (const auto& b : bad) {

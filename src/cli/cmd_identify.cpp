@@ -267,6 +267,9 @@ int run_identify(const IdentifyArgs& a) {
   plog.summary(done.str());
   for (const auto& f : r.fits)
     if (!f.held_out) plog.summary(sampling_line(f));
+  plog.summary("gts identify: backlash detected: " + r.backlash.note);
+  if (r.coulomb_comparison.performed)
+    plog.summary("gts identify: Coulomb friction: " + r.coulomb_comparison.note);
   if (r.hold_choice.automatic)
     plog.summary("gts identify: input_hold auto -> " +
                  std::string(to_string(r.hold_choice.chosen)) + " (" + r.hold_choice.method +

@@ -973,10 +973,21 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   for (const auto& l : logs_)
     for (double v : l.tau) tau_rms += v * v, ++n_tau;
   tau_rms = r.plant.K_t * std::sqrt(tau_rms / double(std::max<long>(1, n_tau)));
+  // T_cm, T_cl may be 0 (no Coulomb friction: the compare_coulomb fit of a log without it):
+  // a friction torque's scale is the RMS applied torque, as tau_bias's.
+  // α_l, α_r may be 0 (a rigid drive: issue 16's "no backlash detected"): their scale is the
+  // resolution of θ = θ_m − N0 θ_l in the data, √(σ_m² + N0² σ_l²) (the finest log's), so
+  // an α at 0 whose std is below max_relative_std of it is an estimate, not a lost direction.
+  double theta_resolution = std::numeric_limits<double>::infinity();
+  for (const auto& st : setup_)
+    theta_resolution = std::min(theta_resolution, std::hypot(st.sig_m, r.plant.N0 * st.sig_l));
+  if (!std::isfinite(theta_resolution)) theta_resolution = 0.0;
   for (int i : free_idx_)
     uo.scale_floor.push_back(i == kDelta     ? (r.plant.alpha_l + r.plant.alpha_r) / r.plant.N0
                              : i == kTauBias ? tau_rms
-                                             : 0.0);
+                             : (i == kAlphaL || i == kAlphaR) ? theta_resolution
+                             : (i == kTcm || i == kTcl)       ? tau_rms
+                                                              : 0.0);
   u = parameter_uncertainty(*ms_, free_names_, uo);
   if (!u.evaluated) {
     finish_stopped(r, Status::failed, "covariance: " + u.note);
@@ -1213,10 +1224,55 @@ IdentifyResult identify_auto_hold(const std::vector<ExperimentLog>& logs,
 
 }  // namespace
 
-IdentifyResult identify(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
-                        const std::vector<ExperimentLog>& validation) {
+namespace {
+
+IdentifyResult identify_one_model(const std::vector<ExperimentLog>& logs,
+                                  const IdentifyOptions& options,
+                                  const std::vector<ExperimentLog>& validation) {
   if (options.hold_auto) return identify_auto_hold(logs, options, validation);
   return run_fit(logs, options, validation);
+}
+
+// compare_coulomb (model_choice.hpp): the fit with the Coulomb frictions free, then without
+// them (fixed at 0); the chosen one is returned with the comparison.
+IdentifyResult identify_compare_coulomb(const std::vector<ExperimentLog>& logs,
+                                        const IdentifyOptions& options,
+                                        const std::vector<ExperimentLog>& validation) {
+  IdentifyOptions without = options;
+  without.free.clear();
+  for (const auto& f : options.free)
+    if (f.index != kTcm && f.index != kTcl) without.free.push_back(f);
+  if (without.free.size() == options.free.size())
+    throw InputError(
+        "identify.compare_coulomb: T_cm or T_cl must be free (the model without "
+        "Coulomb friction fixes them at 0)");
+  if (without.free.empty())
+    throw InputError(
+        "identify.compare_coulomb: the model without Coulomb friction would have no "
+        "free parameter");
+  without.plant.T_cm = 0.0;
+  without.plant.T_cl = 0.0;
+  if (options.progress)
+    options.progress("identify: compare_coulomb: fit with Coulomb friction ...");
+  IdentifyResult with = identify_one_model(logs, options, validation);
+  if (with.status == Status::interrupted) return with;
+  if (options.progress) options.progress("identify: compare_coulomb: fit without it ...");
+  IdentifyResult no = identify_one_model(logs, without, validation);
+  CoulombComparison c = choose_coulomb(with, no);
+  IdentifyResult& win = c.chosen == "coulomb" ? with : no;
+  win.wall_time = with.wall_time + no.wall_time;
+  win.coulomb_comparison = std::move(c);
+  return std::move(win);
+}
+
+}  // namespace
+
+IdentifyResult identify(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
+                        const std::vector<ExperimentLog>& validation) {
+  IdentifyResult r = options.compare_coulomb ? identify_compare_coulomb(logs, options, validation)
+                                             : identify_one_model(logs, options, validation);
+  r.backlash = detect_backlash(r);
+  return r;
 }
 
 }  // namespace gts

@@ -10,6 +10,7 @@
 #include "identify/experiment.hpp"
 #include "identify/hold_choice.hpp"
 #include "identify/identify_options.hpp"
+#include "identify/model_choice.hpp"
 #include "identify/sampling.hpp"
 #include "model/errors.hpp"
 #include "model/plant.hpp"
@@ -92,6 +93,11 @@ struct IdentifyResult {
   double rms_hard = 0;    // the same residuals recomputed with the hard model (2)
   std::string equation_error_note;
   std::vector<LogFit> fits;  // fitted logs, then validation logs
+  // Issue 16 item 4 (model_choice.hpp): is there a gap (the 95 % interval of α_l + α_r
+  // excludes 0), and, with options.compare_coulomb, the fits with and without Coulomb friction
+  // compared by BIC (this result is the chosen one's).
+  BacklashDetection backlash;
+  CoulombComparison coulomb_comparison;
 };
 
 // Identifies the free parameters of `options` from `logs` (experiments sharing the plant)

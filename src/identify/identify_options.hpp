@@ -60,6 +60,11 @@ struct IdentifyOptions {
   // at twice the initial stiffness; 4..400 samples.
   double segment_time = 0.0;
 
+  // Also fit the model without Coulomb friction (T_cm = T_cl = 0 fixed, dropped from `free`)
+  // and keep the one with the smaller BIC (model_choice.hpp; twice the time). Needs T_cm or
+  // T_cl free. identify.compare_coulomb (problem files) is auto: on when they are free.
+  bool compare_coulomb = false;
+
   // --- noise model (all standard deviations; ≤ 0 or NaN → estimated from the data) ---
   double noise_theta_m = 0.0;  // motor encoder [rad]
   double noise_theta_l = 0.0;  // load encoder [rad]

@@ -74,6 +74,10 @@ const std::vector<IdKey>& id_keys() {
        "command) or auto (from the data: runs of equal torque samples → zoh, else the linear "
        "and zoh fits compared by −2 ln L of their residuals; report.json input_hold_choice; "
        "not the default: twice every fit's and Monte Carlo's time)"},
+      {"compare_coulomb", "auto", "",
+       "also fit without Coulomb friction (T_cm = T_cl = 0) and keep the model with the smaller "
+       "BIC: true, false or auto (on when T_cm or T_cl is free; twice the time); report.json "
+       "coulomb_comparison"},
       {"use_speeds", "false", "",
        "also fit the log's speeds: true (omega_m and omega_l), omega_l or omega_m alone; a "
        "requested column missing → exit 2. Only for speeds measured independently of the "
@@ -341,6 +345,32 @@ void parse_free_parameters(const YNode& id, IdentifyOptions& o) {
   if (o.free.empty()) free.fail("no free parameter");
 }
 
+// identify.compare_coulomb: auto (the default) → on when T_cm or T_cl is free.
+void parse_compare_coulomb(const YNode& id, IdentifyOptions& o) {
+  bool coulomb_free = false, other_free = false;
+  for (const auto& f : o.free)
+    (f.index == kTcm || f.index == kTcl ? coulomb_free : other_free) = true;
+  const std::string v =
+      id.has("compare_coulomb") ? id.child("compare_coulomb").as_string() : "auto";
+  if (v == "auto") {
+    o.compare_coulomb = coulomb_free && other_free;
+    return;
+  }
+  if (v != "true" && v != "false")
+    id.child("compare_coulomb").fail("got '" + v + "': expected true, false or auto");
+  o.compare_coulomb = v == "true";
+  if (o.compare_coulomb && !coulomb_free)
+    id.child("compare_coulomb")
+        .fail(
+            "true: needs T_cm or T_cl in identify.free (the model without Coulomb friction "
+            "fixes them at 0)");
+  if (o.compare_coulomb && !other_free)
+    id.child("compare_coulomb")
+        .fail(
+            "true: the model without Coulomb friction would have no free parameter (free "
+            "more, or compare_coulomb: false)");
+}
+
 // identify.model, input_hold, use_speeds, segment_time, substeps.
 void parse_model_keys(const YNode& id, IdentifyProblem& pb, IdentifyOptions& o) {
   if (id.has("model")) {
@@ -523,13 +553,14 @@ IdentifyProblem parse_identify_problem(const YNode& root, const std::string& fil
   const YNode id = root.child("identify");
   if (!id.defined()) root.fail("missing block 'identify' (logs and free parameters)");
   check(id, {"logs", "synthetic", "validate", "columns", "sensors", "free", "model", "input_hold",
-             "use_speeds", "segment_time", "substeps", "noise", "loss", "rho", "solver",
-             "covariance", "cluster_segments", "identifiability"});
+             "compare_coulomb", "use_speeds", "segment_time", "substeps", "noise", "loss", "rho",
+             "solver", "covariance", "cluster_segments", "identifiability"});
 
   parse_log_sources(id, base_dir, pb);
   parse_columns(id, pb);
   parse_free_parameters(id, o);
   parse_model_keys(id, pb, o);
+  parse_compare_coulomb(id, o);
   parse_noise(id, o);
   parse_loss_and_rho(id, o);
   parse_solver(id, o);

@@ -41,6 +41,9 @@ std::string identified_yaml(const IdentifyProblem& pb, const IdentifyResult& r) 
       os << "  (not identifiable)";
     os << "\n";
   }
+  os << "# backlash detected: " << r.backlash.note << "\n";
+  if (r.coulomb_comparison.performed)
+    os << "# Coulomb friction: " << r.coulomb_comparison.note << "\n";
   os << "name: " << pb.name << "_identified\n";
   os << "plant:\n";
   for (int i = 0; i < kNumAllPlantParams; ++i) {
@@ -184,6 +187,34 @@ nlohmann::json identify_report_json(const IdentifyProblem& pb, const IdentifyRes
                               {"delta", json_number(h.delta)},
                               {"alternative_estimates", names},
                               {"note", h.note}};
+  }
+  const BacklashDetection& d = r.backlash;
+  j["backlash"] = {{"tested", d.tested},
+                   {"detected", d.detected},
+                   {"width", json_number(d.width)},
+                   {"std", json_number(d.std)},
+                   {"ci95", json::array({json_number(d.ci_low), json_number(d.ci_high)})},
+                   {"note", d.note}};
+  if (r.coulomb_comparison.performed) {
+    const CoulombComparison& c = r.coulomb_comparison;
+    auto score = [](const ModelScore& m) {
+      json est = json::object();
+      for (size_t i = 0; i < m.names.size(); ++i) est[m.names[i]] = json_number(m.values[i]);
+      return json{{"status", m.status},
+                  {"neg2_log_likelihood", json_number(m.neg2_log_likelihood)},
+                  {"parameters", m.parameters},
+                  {"residuals", m.residuals},
+                  {"aic", json_number(m.aic)},
+                  {"bic", json_number(m.bic)},
+                  {"estimates", est}};
+    };
+    j["coulomb_comparison"] = {{"chosen", c.chosen},
+                               {"criterion", "bic"},
+                               {"delta_bic", json_number(c.delta_bic)},
+                               {"delta_aic", json_number(c.delta_aic)},
+                               {"coulomb", score(c.coulomb)},
+                               {"no_coulomb", score(c.no_coulomb)},
+                               {"note", c.note}};
   }
   j["model"] = to_string(pb.options.model);
   j["plant"] = json::object();
@@ -381,11 +412,28 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   using nlohmann::json;
   json summary;
   if (runs.empty()) return summary;
-  const auto& first = runs.front().result.estimates;
+  // The parameters of the run with the most (with compare_coulomb a seed whose choice is the
+  // model without Coulomb friction has no T_cm, T_cl: NaN in its row, not in the statistics).
+  const std::vector<ParameterEstimate>* most = &runs.front().result.estimates;
+  for (const auto& run : runs)
+    if (run.result.estimates.size() > most->size()) most = &run.result.estimates;
+  const auto& first = *most;
   const size_t P = first.size();
-  // One row per seed: status, then per parameter value, std, std_model, z.
-  std::vector<CsvColumn> cols = {
-      {"seed", "1"}, {"ok", "1"}, {"iterations", "1"}, {"wall_time", "s"}};
+  auto find = [](const IdentifyResult& r, const std::string& name) -> const ParameterEstimate* {
+    for (const auto& e : r.estimates)
+      if (e.name == name) return &e;
+    return nullptr;
+  };
+  // One row per seed: status, detection, model choice, then per parameter value, std,
+  // std_model, z.
+  std::vector<CsvColumn> cols = {{"seed", "1"},
+                                 {"ok", "1"},
+                                 {"iterations", "1"},
+                                 {"wall_time", "s"},
+                                 {"backlash_detected", "1"},
+                                 {"coulomb_chosen", "1"}};
+  constexpr size_t kC = 6;  // columns before the parameters'
+  int n_detected = 0, n_coulomb = 0, n_compared = 0;
   for (const auto& e : first)
     for (const char* k : {"", "_std", "_std_model", "_z"})
       cols.emplace_back(e.name + k, *k == '\0' || k[1] == 's' ? plant_param_unit(e.name) : "1");
@@ -398,13 +446,18 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     cols[1].values.push_back(ok ? 1.0 : 0.0);
     cols[2].values.push_back(r.iterations);
     cols[3].values.push_back(r.wall_time);
+    cols[4].values.push_back(r.backlash.detected ? 1.0 : 0.0);
+    const bool compared = r.coulomb_comparison.performed;
+    const bool coulomb = compared && r.coulomb_comparison.chosen == "coulomb";
+    cols[5].values.push_back(compared ? (coulomb ? 1.0 : 0.0) : NAN);
+    n_detected += r.backlash.detected, n_compared += compared, n_coulomb += coulomb;
     for (size_t i = 0; i < P; ++i) {
-      const auto& e = r.estimates[i];
-      const double t = plant_param(truth, plant_param_index(e.name));
-      cols[4 + 4 * i].values.push_back(e.value);
-      cols[5 + 4 * i].values.push_back(e.std);
-      cols[6 + 4 * i].values.push_back(e.std_model);
-      cols[7 + 4 * i].values.push_back((e.value - t) / e.std);
+      const ParameterEstimate* e = find(r, first[i].name);
+      const double t = plant_param(truth, plant_param_index(first[i].name));
+      cols[kC + 4 * i].values.push_back(e ? e->value : NAN);
+      cols[kC + 1 + 4 * i].values.push_back(e ? e->std : NAN);
+      cols[kC + 2 + 4 * i].values.push_back(e ? e->std_model : NAN);
+      cols[kC + 3 + 4 * i].values.push_back(e ? (e->value - t) / e->std : NAN);
     }
   }
   write_csv((fs::path(out) / "monte_carlo.csv").string(), cols,
@@ -413,6 +466,8 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   written.push_back("monte_carlo.csv");
   summary["runs"] = runs.size();
   summary["runs_ok"] = n_ok;
+  summary["backlash_detected"] = n_detected;
+  if (n_compared > 0) summary["coulomb_chosen"] = n_coulomb;
   json params = json::object();
   for (size_t i = 0; i < P; ++i) {
     const std::string& name = first[i].name;
@@ -420,8 +475,9 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     double m = 0, m2 = 0, s_std = 0, s_model = 0, worst = 0;
     int cover = 0, cover_model = 0, n = 0;
     for (const auto& run : runs) {
-      if (run.result.status != Status::ok) continue;
-      const auto& e = run.result.estimates[i];
+      const ParameterEstimate* found = find(run.result, name);
+      if (run.result.status != Status::ok || !found) continue;
+      const auto& e = *found;
       m += e.value, m2 += e.value * e.value, s_std += e.std, s_model += e.std_model, ++n;
       cover += std::abs(e.value - t) <= 1.96 * e.std;
       cover_model += std::abs(e.value - t) <= 1.96 * e.std_model;
@@ -482,12 +538,12 @@ std::vector<std::string> write_identify_outputs(
     make_dirs((fs::path(dir) / "logs").string());
     write_sensor_log((fs::path(dir) / "logs" / "train.csv").string(),
                      sample_sensor(train->res.traj, train->pf.sensor, train->pf.sim.plant),
-                     sensor_log_metadata(train->pf));
+                     sensor_log_metadata(train->pf), train->pf.sensor, train->pf.sim.plant);
     written.push_back("logs/train.csv");
     if (heldout) {
       write_sensor_log((fs::path(dir) / "logs" / "validate.csv").string(),
                        sample_sensor(heldout->res.traj, heldout->pf.sensor, heldout->pf.sim.plant),
-                       sensor_log_metadata(heldout->pf));
+                       sensor_log_metadata(heldout->pf), heldout->pf.sensor, heldout->pf.sim.plant);
       written.push_back("logs/validate.csv");
     }
   }
