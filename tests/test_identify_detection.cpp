@@ -106,6 +106,26 @@ TEST_CASE("backlash detection: yes on the paper gear, with the true width inside
   CHECK(r.backlash.ci_low > 0.0025);  // far from 0: the gap is ~100 standard errors wide
 }
 
+TEST_CASE("covariance max: per parameter the larger standard error, the robust correlation",
+          "[identify][covariance]") {
+  const PlantParams truth;
+  IdentifyOptions o = test::free_options(truth, kGap, {2.0, 0.5, 0.5, 2.0});
+  o.covariance = CovarianceKind::max;
+  const IdentifyResult r = identify({log_of(truth, 10.0, 3)}, o);
+  REQUIRE(r.status == Status::ok);
+  REQUIRE(r.covariance_method == "max");
+  for (size_t i = 0; i < r.estimates.size(); ++i) {
+    const auto& e = r.estimates[i];
+    CHECK(e.std == Approx(std::max(e.std_model, e.std_robust)).epsilon(1e-12));
+    CHECK(e.ci_high - e.ci_low == Approx(2 * 1.96 * e.std).epsilon(1e-9));
+    for (size_t j = 0; j < r.estimates.size(); ++j) {
+      const double robust = r.covariance_robust(i, j) /
+                            std::sqrt(r.covariance_robust(i, i) * r.covariance_robust(j, j));
+      CHECK(r.correlation(i, j) == Approx(robust).margin(1e-12));
+    }
+  }
+}
+
 TEST_CASE("backlash detection: a rigid drive (alpha = 0) reports no backlash and exits 0",
           "[identify][detection][cli]") {
   test::ScratchDir s("rigid");
@@ -114,9 +134,9 @@ TEST_CASE("backlash detection: a rigid drive (alpha = 0) reports no backlash and
   s.write("rigid.yaml", exp);
   const auto sim = test::run_cli("simulate rigid.yaml --log rigid.csv --out sim --no-plots", s);
   REQUIRE(sim.rc == 0);
-  s.write("id.yaml",
-          drive_problem("rigid.csv", "{k_l: {initial: 0.4}, k_r: {initial: 0.15}, alpha_l: "
-                                     "{initial: 0.001}, alpha_r: {initial: 0.002}}"));
+  s.write("id.yaml", drive_problem("rigid.csv",
+                                   "{k_l: {initial: 0.4}, k_r: {initial: 0.15}, alpha_l: "
+                                   "{initial: 0.001}, alpha_r: {initial: 0.002}}"));
   const auto id = test::run_cli("identify id.yaml --out out --no-plots", s);
   INFO(id.err);
   CHECK(id.rc == 0);
@@ -189,9 +209,9 @@ TEST_CASE("realistic log acceptance (one seed): drive export with jitter, guesse
   const auto j = nlohmann::json::parse(test::slurp(s.dir / "out" / "report.json"));
   CHECK(j["backlash"]["detected"] == true);
   CHECK(j["coulomb_comparison"]["chosen"] == "coulomb");
-  const std::map<std::string, double> truth = {
-      {"k_l", 0.2},  {"k_r", 0.3},   {"alpha_l", 0.002}, {"T_cm", 0.02},
-      {"T_cl", 0.03}, {"delta", 0.05}, {"K_t", 0.98},      {"tau_bias", 0.0}};
+  const std::map<std::string, double> truth = {{"k_l", 0.2},   {"k_r", 0.3},     {"alpha_l", 0.002},
+                                               {"T_cm", 0.02}, {"T_cl", 0.03},   {"delta", 0.05},
+                                               {"K_t", 0.98},  {"tau_bias", 0.0}};
   for (const auto& [name, t] : truth) {
     const auto& e = j["estimates"][name];
     const double v = e["value"].get<double>();

@@ -1000,9 +1000,16 @@ bool Fit::uncertainty(IdentifyResult& r, UncertaintyResult& u) {
   r.covariance_model = u.covariance_model;
   r.covariance_robust = u.covariance_robust;
   r.clusters = u.clusters;
-  const bool robust = o_.covariance == CovarianceKind::robust && u.robust_available;
-  r.covariance_method = robust ? "robust" : "model";
+  // robust and max need the sandwich (enough clusters); else the model covariance.
+  const bool robust = o_.covariance != CovarianceKind::model && u.robust_available;
+  r.covariance_method = robust ? to_string(o_.covariance) : "model";
   r.covariance = robust ? u.covariance_robust : u.covariance_model;
+  if (robust && o_.covariance == CovarianceKind::max) {  // D R_robust D (uncertainty_kind.hpp)
+    const Eigen::VectorXd sr = u.covariance_robust.diagonal().cwiseSqrt();
+    const Eigen::VectorXd d = sr.cwiseMax(u.covariance_model.diagonal().cwiseSqrt());
+    const Eigen::VectorXd f = d.cwiseQuotient(sr);
+    r.covariance = f.asDiagonal() * u.covariance_robust * f.asDiagonal();
+  }
   r.covariance_crosscheck = u.crosscheck;
   r.identifiability_note = u.note;
   // Motor only: the load angle's offset is unmeasured, so one gap edge is measured only

@@ -112,7 +112,8 @@ struct IdentifyOptions {
   // --- uncertainty (uncertainty.hpp) ---
   // Which covariance gives `std` and the 95 % intervals: the cluster-robust sandwich
   // (default; falls back to the model one when there are fewer than 4·free clusters) or
-  // the model covariance σ̂² (JᵀJ)⁻¹. Both are always reported.
+  // the model covariance σ̂² (JᵀJ)⁻¹, or max: per parameter the larger of the two standard
+  // errors with the robust correlation (uncertainty_kind.hpp). Both are always reported.
   CovarianceKind covariance = CovarianceKind::robust;
   int cluster_segments = 4;  // consecutive segments per cluster of the sandwich
   // A direction of the parameters is not identifiable when its eigenvalue in the reduced,

@@ -10,7 +10,9 @@
 
 namespace gts {
 
-const char* to_string(CovarianceKind k) { return k == CovarianceKind::robust ? "robust" : "model"; }
+const char* to_string(CovarianceKind k) {
+  return k == CovarianceKind::robust ? "robust" : k == CovarianceKind::model ? "model" : "max";
+}
 
 namespace {
 

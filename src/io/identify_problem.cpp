@@ -115,7 +115,9 @@ const std::vector<IdKey>& id_keys() {
       {"solver.settle_window", "10", "-", "successful iterations of the settle rule"},
       {"solver.threads", "1", "-", "threads of the Jacobian evaluation"},
       {"covariance", "robust", "",
-       "standard errors from the robust (cluster sandwich) or the model covariance"},
+       "standard errors from the robust (cluster sandwich) or the model covariance, or max: per "
+       "parameter the larger of the two with the robust correlation (a hedge against the "
+       "sandwich's small-sample bias)"},
       {"cluster_segments", "4", "-", "consecutive segments per cluster of the sandwich"},
       {"identifiability.rcond", "1e-10", "-",
        "relative eigenvalue below which a direction is unidentifiable"},
@@ -522,8 +524,10 @@ void parse_uncertainty_keys(const YNode& id, IdentifyOptions& o) {
       o.covariance = CovarianceKind::robust;
     else if (c == "model")
       o.covariance = CovarianceKind::model;
+    else if (c == "max")
+      o.covariance = CovarianceKind::max;
     else
-      id.child("covariance").fail("got '" + c + "': expected robust or model");
+      id.child("covariance").fail("got '" + c + "': expected robust, model or max");
   }
   if (id.has("cluster_segments")) {
     const long v = id.child("cluster_segments").as_long();
