@@ -49,8 +49,7 @@ std::string temp_path(const std::string& tag) {
 
 }  // namespace
 
-TEST_CASE("sensor jitter: the intervals' relative std is the option, values at the jittered "
-          "times",
+TEST_CASE("sensor jitter: the intervals' std is the option, values at the jittered times",
           "[sensor][jitter]") {
   const Trajectory tr = fine_trajectory(10.0);
   SensorOptions s;
@@ -169,14 +168,14 @@ TEST_CASE("drive export read back through its identify.columns equals the SI log
   REQUIRE(back.size() == log.size());
   const double q_m = 2 * kPi / 65536, q_l = 2 * kPi / 262144;
   for (size_t k = 0; k < log.size(); ++k) {
-    CHECK(back.t[k] == Approx(log.t[k]).epsilon(1e-14));  // ms → s
-    CHECK(back.tau[k] == log.tau[k]);                     // the current as written
+    CHECK(back.t[k] == Approx(log.t[k]).epsilon(1e-14));              // ms → s
+    CHECK(back.tau[k] == log.tau[k]);                                 // the current as written
     CHECK(std::abs(back.theta_m[k] - log.theta_m[k]) <= 1e-9 * q_m);  // counts · q
     CHECK(std::abs(back.theta_l[k] - log.theta_l[k]) <= 1e-9 * q_l);
     CHECK(back.omega_m[k] == Approx(log.omega_m[k]).epsilon(1e-14).margin(1e-15));  // rpm
   }
   // Integer counts in the file: the third cell of the first data row.
-  const auto row = text.find('\n', text.find("\ntime_ms,")+1) + 1;
+  const auto row = text.find('\n', text.find("\ntime_ms,") + 1) + 1;
   const std::string first = text.substr(row, text.find('\n', row) - row);
   std::vector<std::string> cells;
   std::istringstream cs(first);

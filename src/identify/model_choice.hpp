@@ -27,8 +27,8 @@ struct IdentifyResult;
 struct BacklashDetection {
   bool tested = false;    // alpha_l or alpha_r is free (else the gap is given, not measured)
   bool detected = false;  // the 95 % interval of the width excludes 0
-  double width = std::numeric_limits<double>::quiet_NaN();  // α_l + α_r [rad]
-  double std = std::numeric_limits<double>::quiet_NaN();    // [rad]
+  double width = std::numeric_limits<double>::quiet_NaN();                     // α_l + α_r [rad]
+  double std = std::numeric_limits<double>::quiet_NaN();                       // [rad]
   double ci_low = std::numeric_limits<double>::quiet_NaN(), ci_high = ci_low;  // [rad]
   std::string note;  // one line: yes/no and why
 };
@@ -52,7 +52,7 @@ struct ModelScore {
 struct CoulombComparison {
   bool performed = false;
   ModelScore coulomb, no_coulomb;
-  std::string chosen;  // "coulomb" or "no_coulomb"
+  std::string chosen;                                           // "coulomb" or "no_coulomb"
   double delta_bic = std::numeric_limits<double>::quiet_NaN();  // BIC(no) − BIC(coulomb)
   double delta_aic = std::numeric_limits<double>::quiet_NaN();
   std::string note;
