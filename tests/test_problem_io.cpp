@@ -166,6 +166,7 @@ TEST_CASE("the key table's defaults are the defaults the parser applies", "[io]"
       {"sensor.noise_tau", pf.sensor.noise_tau},
       {"sensor.noise_tau_relative", pf.sensor.noise_tau_relative},
       {"sensor.seed", double(pf.sensor.seed)},
+      {"sensor.jitter", pf.sensor.jitter},
       {"plant.T_cm", pb.plant.T_cm},
       {"plant.T_cl", pb.plant.T_cl},
       {"plant.coulomb_speed", pb.plant.coulomb_speed},
