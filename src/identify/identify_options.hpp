@@ -61,6 +61,11 @@ struct IdentifyOptions {
   // at twice the initial stiffness; 4..400 samples.
   double segment_time = 0.0;
 
+  // Also fit the model without Coulomb friction (T_cm = T_cl = 0 fixed, dropped from `free`)
+  // and keep the one with the smaller BIC (model_choice.hpp; twice the time). Needs T_cm or
+  // T_cl free. identify.compare_coulomb (problem files) is auto: on when they are free.
+  bool compare_coulomb = false;
+
   // --- noise model (all standard deviations; ≤ 0 or NaN → estimated from the data) ---
   double noise_theta_m = 0.0;  // motor encoder [rad]
   double noise_theta_l = 0.0;  // load encoder [rad]
@@ -108,7 +113,8 @@ struct IdentifyOptions {
   // --- uncertainty (uncertainty.hpp) ---
   // Which covariance gives `std` and the 95 % intervals: the cluster-robust sandwich
   // (default; falls back to the model one when there are fewer than 4·free clusters) or
-  // the model covariance σ̂² (JᵀJ)⁻¹. Both are always reported.
+  // the model covariance σ̂² (JᵀJ)⁻¹, or max: per parameter the larger of the two standard
+  // errors with the robust correlation (uncertainty_kind.hpp). Both are always reported.
   // bootstrap: the linearised parametric bootstrap (bootstrap.hpp), which simulates the
   // encoders' quantisation; its basic-bootstrap intervals are then the 95 % intervals.
   CovarianceKind covariance = CovarianceKind::robust;

@@ -11,9 +11,17 @@
 namespace gts {
 
 const char* to_string(CovarianceKind k) {
-  return k == CovarianceKind::robust  ? "robust"
-         : k == CovarianceKind::model ? "model"
-                                      : "bootstrap";
+  switch (k) {
+    case CovarianceKind::robust:
+      return "robust";
+    case CovarianceKind::model:
+      return "model";
+    case CovarianceKind::bootstrap:
+      return "bootstrap";
+    case CovarianceKind::max:
+      return "max";
+  }
+  return "?";
 }
 
 namespace {
