@@ -5,6 +5,7 @@
 #   k_r = 0.3000027191 ± 3.85358e-06  [0.299995, 0.30001]
 #   alpha_l = 0.00200467429 ± 2.7899e-06  [0.00199921, 0.00201014]
 #   alpha_r = 0.001001006104 ± 2.4962e-06  [0.000996114, 0.0010059]
+# backlash detected: yes: gap width alpha_l + alpha_r = 0.003006 ± 4.825e-06 rad, 95 % interval [0.002996, 0.003015] excludes 0
 name: identify_paper_identified
 plant:
   J_m: 0.01
