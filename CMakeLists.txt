@@ -303,4 +303,6 @@ if(BUILD_BENCHMARKS)
   endforeach()
   set_source_files_properties(benches/bench_identify.cpp
     PROPERTIES COMPILE_OPTIONS "${GTS_JET_INLINE_OPTIONS}")
+  # BM_IdentifyRealistic reads results/identification/realistic/ from the source tree.
+  target_compile_definitions(bench_identify PRIVATE GTS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

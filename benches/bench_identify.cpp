@@ -8,6 +8,8 @@
 //    (ceres::NumericDiffCostFunction); Jacobian/AutoDiffContinued: the fit's own cost
 //    (identify/segment_cost_function.hpp: Jets over x_s and θ, the continuity rows'
 //    derivative in x_{s+1} written out); Residuals: the residuals alone (the floor);
+//  * IdentifyRealistic/0, /1: issue 16's realistic 20 s drive log, 8 free parameters (goal
+//    ≤ 2 s), without and with the Coulomb model comparison (below);
 //  * LocalDerivatives/even vs LocalDerivatives/jittered: the equation-error start's local
 //    quadratic fits (identify/signal_estimates.hpp) of one 20 s log at the six window sizes
 //    it tries (5 … 160 samples): on the evenly spaced log by Savitzky–Golay weights, on the
@@ -18,6 +20,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "identify/identify.hpp"
@@ -25,7 +28,11 @@
 #include "identify/segment_cost_function.hpp"
 #include "identify/signal_estimates.hpp"
 #include "io/experiment_log.hpp"
+#include "io/files.hpp"
+#include "io/identify_problem.hpp"
+#include "io/problem.hpp"
 #include "io/sensor.hpp"
+#include "io/yaml_util.hpp"
 #include "support/identify_cases.hpp"
 
 using namespace gts;
@@ -78,6 +85,46 @@ void BM_IdentifyAcceptance(benchmark::State& st) {
   st.counters["lm_iterations"] = iters;
 }
 BENCHMARK(BM_IdentifyAcceptance)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The realistic drive log of issue 16 (results/identification/realistic/): `gts simulate
+// experiment.yaml --log` as the library writes it (20 s, Coulomb friction 7.5 %, offset 0.05 rad,
+// K_t 2 % off, encoders in counts, 1 % timestamp jitter, the drive export) into a temporary
+// folder, read back through problem_drive_log.yaml's column mapping; the fit of its 8 free
+// parameters alone (/0, the goal ≤ 2 s) and with the Coulomb model comparison (/1, two fits).
+struct RealisticFixture {
+  IdentifyProblem pb;
+  std::vector<ExperimentLog> logs;
+  RealisticFixture() {
+    namespace fs = std::filesystem;
+    const fs::path src = fs::path(GTS_SOURCE_DIR) / "results" / "identification" / "realistic";
+    const fs::path tmp = fs::temp_directory_path() / "gts_bench_identify_realistic";
+    fs::create_directories(tmp);
+    const ProblemFile pf = load_problem((src / "experiment.yaml").string());
+    const SimulationResult sim = simulate(pf.sim);
+    write_sensor_log((tmp / "realistic.csv").string(),
+                     sample_sensor(sim.traj, pf.sensor, pf.sim.plant), sensor_log_metadata(pf),
+                     pf.sensor, pf.sim.plant);
+    const std::string text = read_text_file((src / "problem_drive_log.yaml").string());
+    pb = parse_identify_problem(load_yaml_text(text, "problem_drive_log.yaml"), "realistic",
+                                tmp.string());
+    for (const auto& f : pb.logs) logs.push_back(read_experiment_log(f, false, false, pb.columns));
+  }
+};
+
+void BM_IdentifyRealistic(benchmark::State& st) {
+  static const RealisticFixture fx;
+  IdentifyOptions o = fx.pb.options;
+  o.compare_coulomb = st.range(0) != 0;
+  int iters = 0;
+  for (auto _ : st) {
+    const IdentifyResult r = identify(fx.logs, o);
+    iters = r.iterations;
+    if (r.status != Status::ok) st.SkipWithError(to_string(r.status));
+    benchmark::DoNotOptimize(r.plant.k_l);
+  }
+  st.counters["lm_iterations"] = iters;
+}
+BENCHMARK(BM_IdentifyRealistic)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The multiple-shooting problem of the acceptance fit at the truth (segments of 45 samples,
 // as chosen by the automatic rule for this log), with AutoDiff or NumericDiff blocks.

@@ -29,7 +29,7 @@ struct OpenLoopRhs {
   const PlantParamsT<P>& p;
   const PlantModel& model;
   TorquePiece tau_s;  // the torque in the interval's local time  [N·m]
-  void operator()(double s, const PlantState<T>& x, PlantState<T>& dx) const {
+  GTS_ALWAYS_INLINE void operator()(double s, const PlantState<T>& x, PlantState<T>& dx) const {
     const T tau = applied_torque(T(tau_s.at(s)), p);
     dx = plant_rhs(x, tau, p, model);
   }

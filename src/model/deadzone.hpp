@@ -59,7 +59,7 @@ namespace detail {
 // log1p(0) = 0, so it is not taken: the same numbers (for Jets, up to the sign of a zero),
 // without libm's slow underflow path (a tenth of a stiff-gear fit's samples at large ϱ).
 template <class T>
-T softplus_over_rho(const T& x, const T& lin_over_rho, const T& rho) {
+GTS_ALWAYS_INLINE T softplus_over_rho(const T& x, const T& lin_over_rho, const T& rho) {
   using std::exp;
   using std::log1p;
   constexpr double kExpIsZero = 746.0;
