@@ -182,4 +182,16 @@ TEST_CASE("identify: input_hold auto on an oversampled held command: zoh by the 
   // zoh is the exact model of this log (the torque is held on each log interval): only the
   // integration error remains.
   for (const auto& n : kBacklash) CHECK(std::abs(rel_err(r, n, truth)) < 1e-3);
+  // The same log under the default linear hold: fitted as asked, with a note that the torque
+  // looks held (the steps test: 3 of 4 samples repeat at 4 kHz of a 1 kHz hold).
+  o.hold_auto = false;
+  o.hold = InputHold::linear;
+  const IdentifyResult lin = identify({held}, o);
+  CHECK(lin.hold_choice.chosen == InputHold::linear);
+  CHECK(lin.hold_choice.repeated_fraction == Approx(0.75).margin(0.01));
+  CHECK(lin.hold_choice.note.find("looks held") != std::string::npos);
+  // A continuous torque gets no such note.
+  SimulationProblem pc = paper_pd_sine(5.0);
+  const IdentifyResult cont = identify({experiment(pc, clean_sensors(1000.0), "continuous")}, o);
+  CHECK(cont.hold_choice.note.empty());
 }

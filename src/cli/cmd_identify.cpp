@@ -274,6 +274,8 @@ int run_identify(const IdentifyArgs& a) {
     plog.summary("gts identify: input_hold auto -> " +
                  std::string(to_string(r.hold_choice.chosen)) + " (" + r.hold_choice.method +
                  "): " + r.hold_choice.note);
+  else if (!r.hold_choice.note.empty())
+    plog.note("gts identify: " + r.hold_choice.note);
   if (r.motor_only || !r.not_identifiable.empty()) {
     std::string ok, bad;
     for (const auto& e : r.estimates) (e.identifiable ? ok : bad) += " " + e.name;

@@ -1212,6 +1212,18 @@ IdentifyResult run_fit(const std::vector<ExperimentLog>& logs, const IdentifyOpt
   r.motor_only =
       std::any_of(logs.begin(), logs.end(), [](const ExperimentLog& l) { return l.motor_only(); });
   r.hold_choice.chosen = options.hold;
+  // A hold chosen by the user: the steps test still runs (it is cheap) and a held-looking
+  // torque under linear or cubic interpolation gets a note (input_hold: auto decides it).
+  if (options.hold != InputHold::zoh) {
+    r.hold_choice.repeated_fraction = repeated_torque_fraction(logs);
+    if (r.hold_choice.repeated_fraction >= kHeldRepeatedFraction) {
+      std::ostringstream note;
+      note << "the logged torque looks held (" << 100.0 * r.hold_choice.repeated_fraction
+           << " % of consecutive samples equal) but input_hold is " << to_string(options.hold)
+           << ": consider input_hold: zoh (or auto)";
+      r.hold_choice.note = note.str();
+    }
+  }
   return r;
 }
 
