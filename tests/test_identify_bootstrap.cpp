@@ -11,6 +11,7 @@
 #include "model/errors.hpp"
 #include "model/parallel.hpp"
 #include "support/identify_cases.hpp"
+#include "support/small_shooting.hpp"
 // Ceres brings glog, whose CHECK macros would replace Catch's: Catch must come last.
 #undef CHECK
 #undef CHECK_EQ
@@ -90,36 +91,10 @@ TEST_CASE("bootstrap: Gaussian noise gives the asymptotic covariance S⁻¹ J̃�
   // −S⁻¹J̃ᵀr* has the covariance S⁻¹ (J̃_measᵀ J̃_meas) S⁻¹ (the measurement rows carry
   // noise of unit variance, the continuity rows none), computed here from the Jacobian.
   const PlantParams truth;
-  SimulationProblem pb = gts::test::paper_pd_sine(1.0);
-  pb.integrator.output_dt = 1e-3;
-  const SimulationResult sim = simulate(pb);
-  SensorOptions sn = gts::test::clean_sensors();
-  sn.noise_theta_m = sn.noise_theta_l = 3e-5;
-  const ExperimentLog log = experiment_from_sensor_log(sample_sensor(sim.traj, sn), false);
-  SegmentContext ctx;
-  ctx.fixed = truth;
-  ctx.slot.fill(-1);
-  ctx.slot[plant_param_index("c_m")] = 0;
-  ctx.slot[plant_param_index("k_r")] = 1;
-  ctx.slot[plant_param_index("alpha_r")] = 2;
-  ctx.model = PlantModel{DeadzoneKind::smooth, 1e4};
-  ctx.hold = InputHold::linear;
-  std::vector<SegmentSpec> segs;
-  const int S = 100;
-  for (int first = 0; first < int(log.size()); first += S) {
-    SegmentSpec s;
-    s.log = &log;
-    s.first = first;
-    s.count = std::min(S, int(log.size()) - first);
-    s.has_next = first + s.count < int(log.size());
-    s.n_sub = 2;
-    s.w_theta_m = s.w_theta_l = 1.0 / 3e-5;
-    s.W = Eigen::Matrix4d::Identity() * 1e4;
-    segs.push_back(s);
-  }
-  MultipleShooting ms(ctx, segs, {truth.c_m, truth.k_r, truth.alpha_r});
+  const gts::test::SmallShootingCase c;
+  MultipleShooting ms(c.ctx, c.segs, {truth.c_m, truth.k_r, truth.alpha_r});
   for (int s = 0; s < ms.num_segments(); ++s)
-    for (int q = 0; q < 4; ++q) ms.state(s)[q] = sim.traj.x[size_t(segs[s].first)][q];
+    for (int q = 0; q < 4; ++q) ms.state(s)[q] = c.sim.traj.x[size_t(c.segs[s].first)][q];
   ms.build();
   UncertaintyOptions uo;
   uo.max_relative_std = 1e3;  // 1 s determines alpha_r poorly: only the formulas matter here
@@ -135,7 +110,7 @@ TEST_CASE("bootstrap: Gaussian noise gives the asymptotic covariance S⁻¹ J̃�
   }
   const Eigen::MatrixXd C = u.information_inverse * M * u.information_inverse;
   BootstrapLogNoise nz;
-  nz.log = &log;
+  nz.log = &c.log;
   nz.dither_theta_m = nz.dither_theta_l = 3e-5;
   const BootstrapResult b =
       linearised_bootstrap(ms, u.projected_jacobian, u.information_inverse, u.keep, {nz}, 400, 5);

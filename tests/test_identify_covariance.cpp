@@ -7,6 +7,7 @@
 #include "identify/multiple_shooting.hpp"
 #include "identify/uncertainty.hpp"
 #include "support/identify_cases.hpp"
+#include "support/small_shooting.hpp"
 // Ceres brings glog, whose CHECK macros would replace Catch's: Catch must come last.
 #undef CHECK
 #undef CHECK_EQ
@@ -21,40 +22,13 @@ using namespace gts;
 
 TEST_CASE("identify: covariance equals σ̂²(JᵀJ)⁻¹ of a finite-difference Jacobian", "[identify]") {
   const PlantParams truth;
-  SimulationProblem pb = gts::test::paper_pd_sine(1.0);
-  pb.integrator.output_dt = 1e-3;
-  const SimulationResult sim = simulate(pb);
-  SensorOptions sn = gts::test::clean_sensors();
-  sn.noise_theta_m = sn.noise_theta_l = 3e-5;
-  const ExperimentLog log = experiment_from_sensor_log(sample_sensor(sim.traj, sn), false);
-
-  // Free: c_m, k_r, alpha_r (the gear is on the right flank within these 0.4 s).
-  SegmentContext ctx;
-  ctx.fixed = truth;
-  ctx.slot.fill(-1);
-  ctx.slot[plant_param_index("c_m")] = 0;
-  ctx.slot[plant_param_index("k_r")] = 1;
-  ctx.slot[plant_param_index("alpha_r")] = 2;
-  ctx.model = PlantModel{DeadzoneKind::smooth, 1e4};
-  ctx.hold = InputHold::linear;
-  std::vector<SegmentSpec> segs;
-  const int S = 100;
-  for (int first = 0; first < int(log.size()); first += S) {
-    SegmentSpec s;
-    s.log = &log;
-    s.first = first;
-    s.count = std::min(S, int(log.size()) - first);
-    s.has_next = first + s.count < int(log.size());
-    s.n_sub = 2;
-    s.w_theta_m = s.w_theta_l = 1.0 / 3e-5;
-    s.W = Eigen::Matrix4d::Identity() * 1e4;
-    s.W(0, 1) = 2e3;  // a non-diagonal continuity weight
-    segs.push_back(s);
-  }
-  MultipleShooting ms(ctx, segs, {truth.c_m * 1.1, truth.k_r * 0.97, truth.alpha_r * 1.2});
+  // Free: c_m, k_r, alpha_r (the gear is on the right flank within these 0.4 s), with a
+  // non-diagonal continuity weight.
+  const gts::test::SmallShootingCase c(2e3);
+  MultipleShooting ms(c.ctx, c.segs, {truth.c_m * 1.1, truth.k_r * 0.97, truth.alpha_r * 1.2});
   for (int s = 0; s < ms.num_segments(); ++s)
     for (int q = 0; q < 4; ++q)
-      ms.state(s)[q] = sim.traj.x[size_t(segs[s].first)][q] + 1e-4 * (q + 1);
+      ms.state(s)[q] = c.sim.traj.x[size_t(c.segs[s].first)][q] + 1e-4 * (q + 1);
   ms.build();
   UncertaintyOptions uo;
   uo.max_relative_std =
