@@ -20,7 +20,7 @@ namespace gts {
 
 // The torque applied to the model for the logged torque u: K_t·u + tau_bias.
 template <class T, class P>
-T applied_torque(const T& u, const PlantParamsT<P>& p) {
+GTS_ALWAYS_INLINE T applied_torque(const T& u, const PlantParamsT<P>& p) {
   return p.K_t * u + p.tau_bias;
 }
 
@@ -37,8 +37,9 @@ struct OpenLoopRhs {
 
 // Advances x over one log interval of length h (local time s ∈ [0, h]).
 template <class T, class P>
-void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p, const PlantModel& model,
-                      const TorquePiece& tau, double h, int n_sub) {
+GTS_FLATTEN void advance_interval(PlantState<T>& x, const PlantParamsT<P>& p,
+                                  const PlantModel& model, const TorquePiece& tau, double h,
+                                  int n_sub) {
   const OpenLoopRhs<T, P> f{p, model, tau};
   const double hs = h / double(n_sub);
   for (int j = 0; j < n_sub; ++j) rk4_step<T, 4>(f, double(j) * hs, x, hs);
@@ -50,7 +51,8 @@ template <class T, class P>
 struct OpenLoopLockedRhs {
   const PlantParamsT<P>& p;
   TorquePiece tau_s;
-  void rhs(const T& s, const PlantState<T>& x, Contact mode, PlantState<T>& dx) const {
+  GTS_ALWAYS_INLINE void rhs(const T& s, const PlantState<T>& x, Contact mode,
+                             PlantState<T>& dx) const {
     const T tau = applied_torque(tau_s.at(s), p);
     dx = plant_rhs_given_torque(x, tau, dead_piece(theta(x), p, mode), p);
   }

@@ -48,6 +48,7 @@
 #include <cmath>
 
 #include "model/deadzone.hpp"
+#include "model/inline.hpp"
 #include "model/scalar.hpp"
 
 namespace gts {
@@ -73,9 +74,9 @@ namespace detail_rk4e {
 // One classical RK4 step of length h (double or T) in the locked `mode`, from (t, x) with
 // k1 = f(t, x) given. Time is a T: after a crossing the rest of the step starts at t + s_T.
 template <class T, int N, class Sys, class H>
-void locked_step(const Sys& sys, const T& t, const Eigen::Matrix<T, N, 1>& x,
-                 const Eigen::Matrix<T, N, 1>& k1, const H& h, Contact mode,
-                 Eigen::Matrix<T, N, 1>& out) {
+GTS_FLATTEN void locked_step(const Sys& sys, const T& t, const Eigen::Matrix<T, N, 1>& x,
+                             const Eigen::Matrix<T, N, 1>& k1, const H& h, Contact mode,
+                             Eigen::Matrix<T, N, 1>& out) {
   Eigen::Matrix<T, N, 1> k2, k3, k4, tmp;
   const H half = h * 0.5;
   const T tm = t + half, te = t + h;
