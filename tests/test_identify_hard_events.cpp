@@ -171,6 +171,33 @@ TEST_CASE("identify: hard_events on the acceptance log agrees with the smooth co
   }
 }
 
+// The continuation's stages before the final solve stop at solver.stage_function_tolerance
+// (1e-7): a second method, every stage at the final tolerance (1e-10), lands on the same
+// estimates — the final solve sets the digits — in more iterations.
+TEST_CASE("identify: loose continuation stages land where tight ones do", "[identify]") {
+  const PlantParams truth;
+  const ExperimentLog log = acceptance_log();
+  for (const IdentifyModel model : {IdentifyModel::smooth, IdentifyModel::hard_events}) {
+    IdentifyOptions o = backlash_options_from_factor2(truth);
+    o.model = model;
+    const IdentifyResult loose = identify({log}, o);
+    o.stage_function_tolerance = o.function_tolerance;
+    const IdentifyResult tight = identify({log}, o);
+    REQUIRE(loose.status == Status::ok);
+    REQUIRE(tight.status == Status::ok);
+    INFO(to_string(model) << ": iterations " << loose.iterations << " loose, " << tight.iterations
+                          << " tight");
+    CHECK(loose.iterations < tight.iterations);
+    for (size_t i = 0; i < kBacklashParams.size(); ++i) {
+      const auto& el = loose.estimates[i];
+      const auto& et = tight.estimates[i];
+      INFO(el.name << ": " << el.value << " (loose) vs " << et.value << " (tight) ± " << et.std);
+      CHECK(std::abs(el.value - et.value) < 0.02 * et.std);
+      CHECK(el.std == Approx(et.std).epsilon(0.01));
+    }
+  }
+}
+
 TEST_CASE("identify: the model key of problem files", "[identify]") {
   const std::string head =
       "plant: {J_m: 2.0e-4, J_l: 0.05, c_m: 0.01, c_l: 0.2, N0: 10, k_l: 300, k_r: 400, "

@@ -217,8 +217,15 @@ class Fit {
   std::vector<SegmentSpec> make_segments();
   void initial_states();
   void update_weights();  // measurement weights from setups, continuity weights from Q
-  ceres::Solver::Summary solve(int stage, bool states_only = false, bool events = false);
+  // One Levenberg–Marquardt solve. `loose`: a stage before the final one (tolerance below).
+  ceres::Solver::Summary solve(int stage, bool states_only = false, bool events = false,
+                               bool loose = false);
   bool hard_events() const { return o_.model == IdentifyModel::hard_events; }
+  // Whether final_stage() solves again after the continuation (then the continuation's
+  // stages may stop loosely: the final solve, at the user's tolerance, sets the digits).
+  bool final_stage_solves() const {
+    return hard_events() || o_.reweight || o_.loss != LossType::none;
+  }
   // Summary of a finished stage (smooth: with its smooth-vs-hard mismatch).
   RhoStage stage_summary(const ceres::Solver::Summary& s, bool hard) {
     RhoStage rs;
@@ -545,7 +552,13 @@ class SettleCallback : public ceres::IterationCallback {
   std::deque<std::vector<double>> history_;
 };
 
-ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
+// Relative cost decrease at which the states-only start stops: it needs a trajectory near the
+// data, not its last digits (the stages after it move the states again with the parameters).
+// The continuation's stages before a final solve stop at solver.stage_function_tolerance.
+// Their tails were a third of the stiff gear's iterations (issue 15, goal 4).
+constexpr double kStatesOnlyTolerance = 1e-4;
+
+ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events, bool loose) {
   // Sub-steps for the current estimates (the stiffness may have grown since the start).
   if (o_.substeps <= 0) {
     const PlantParams p = current_plant();
@@ -572,10 +585,9 @@ ceres::Solver::Summary Fit::solve(int stage, bool states_only, bool events) {
   so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
   so.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   so.max_num_iterations = o_.max_iterations;
-  // The states-only start needs a trajectory near the data, not the last digits: the stages
-  // after it move the states again with the parameters.
-  so.function_tolerance =
-      states_only ? std::max(o_.function_tolerance, 1e-6) : o_.function_tolerance;
+  so.function_tolerance = o_.function_tolerance;
+  if (states_only) so.function_tolerance = std::max(so.function_tolerance, kStatesOnlyTolerance);
+  if (loose) so.function_tolerance = std::max(so.function_tolerance, o_.stage_function_tolerance);
   so.parameter_tolerance = o_.parameter_tolerance;
   so.gradient_tolerance = 1e-14;
   so.num_threads = o_.threads;
@@ -894,7 +906,7 @@ bool Fit::continuation(IdentifyResult& r, ceres::Solver::Summary& last, bool& co
   r.iterations += std::max(0, int(last.iterations.size()) - 1);
   if (stopped(r, "the initial fit of the segment states")) return true;
   for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
-    last = solve(stage);
+    last = solve(stage, false, false, final_stage_solves());
     if (stopped(r, "stage " + std::to_string(stage) + " (rho " + std::to_string(rho_) + ")"))
       return true;
     RhoStage rs = stage_summary(last, false);

@@ -100,6 +100,12 @@ struct IdentifyOptions {
   // --- solver ---
   int max_iterations = 100;  // Levenberg–Marquardt iterations per stage
   double function_tolerance = 1e-10;
+  // The continuation's stages before the final solve stop at this relative cost decrease
+  // (never below function_tolerance): they only bring the estimates near the next stage's
+  // start, and the final solve, at function_tolerance, sets the digits. It applies only when a
+  // final solve follows (model hard_events, reweight or a robust loss; else the last stage is
+  // the final one). The states-only start stops at max(function_tolerance, 1e-4).
+  double stage_function_tolerance = 1e-7;
   double parameter_tolerance = 1e-10;
   // hard_events' final stage also stops (successfully) once every free parameter has moved by
   // less than settle_tolerance·|value| over the last settle_window successful iterations:

@@ -108,6 +108,8 @@ const std::vector<IdKey>& id_keys() {
        "model: hard_events: leave the continuation for the hard model below this mismatch"},
       {"solver.max_iterations", "100", "-", "Levenberg–Marquardt iterations per stage"},
       {"solver.function_tolerance", "1e-10", "-", "Ceres function tolerance"},
+      {"solver.stage_function_tolerance", "1e-7", "-",
+       "function tolerance of the continuation stages before the final solve"},
       {"solver.parameter_tolerance", "1e-10", "-", "Ceres parameter tolerance"},
       {"solver.settle_tolerance", "1e-6", "-",
        "hard_events final stage: stop once every free parameter moved less than this, "
@@ -494,14 +496,16 @@ void parse_loss_and_rho(const YNode& id, IdentifyOptions& o) {
 void parse_solver(const YNode& id, IdentifyOptions& o) {
   if (id.has("solver")) {
     const YNode n = id.child("solver");
-    check(n, {"max_iterations", "function_tolerance", "parameter_tolerance", "threads",
-              "settle_tolerance", "settle_window"});
+    check(n, {"max_iterations", "function_tolerance", "stage_function_tolerance",
+              "parameter_tolerance", "threads", "settle_tolerance", "settle_window"});
     if (n.has("max_iterations")) {
       const long v = n.child("max_iterations").as_long();
       if (v < 1) n.child("max_iterations").fail("must be ≥ 1");
       o.max_iterations = int(v);
     }
     o.function_tolerance = positive(n.child("function_tolerance"), o.function_tolerance);
+    o.stage_function_tolerance =
+        positive(n.child("stage_function_tolerance"), o.stage_function_tolerance);
     o.parameter_tolerance = positive(n.child("parameter_tolerance"), o.parameter_tolerance);
     if (n.has("settle_tolerance")) {
       const double v = n.child("settle_tolerance").as_double();
