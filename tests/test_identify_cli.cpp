@@ -120,7 +120,8 @@ TEST_CASE("gts identify: a run writes report.json and an identified.yaml gts sim
       s);
   INFO(r.err);
   REQUIRE(r.rc == 0);
-  CHECK(r.err.find("identify: stage 0") != std::string::npos);  // progress on stderr
+  // Progress on stderr (throttled: the first event, the default input_hold auto's first fit).
+  CHECK(r.err.find("identify: input_hold auto: fit with linear") != std::string::npos);
   const auto j = nlohmann::json::parse(gts::test::slurp(s.dir / "out" / "report.json"));
   CHECK(j["status"] == "ok");
   for (const char* n : {"k_l", "k_r", "alpha_l", "alpha_r"}) {

@@ -148,6 +148,17 @@ TEST_CASE("identify: input_hold auto picks zoh on a held log, linear on a contin
   REQUIRE(a_held.hold_choice.alternative_names.size() == 4);
   CHECK(a_held.hold_choice.alternative_values[3] ==
         Approx(estimate(l_held, "alpha_r").value).epsilon(1e-9));
+  // The zoh fit starts from the linear one's estimates at its last soft degree: a second
+  // method, zoh from the guesses, lands on the same estimates.
+  IdentifyOptions z = lin;
+  z.hold = InputHold::zoh;
+  const IdentifyResult z_held = identify({held}, z);
+  REQUIRE(z_held.status == Status::ok);
+  for (const auto& e : z_held.estimates) {
+    INFO(e.name << ": cold zoh " << e.value << " ± " << e.std << ", warm "
+                << estimate(a_held, e.name).value);
+    CHECK(std::abs(estimate(a_held, e.name).value - e.value) < 0.05 * e.std);
+  }
 
   const IdentifyResult a_cont = identify({cont}, o);
   REQUIRE(a_cont.status == Status::ok);

@@ -1290,6 +1290,13 @@ IdentifyResult identify_auto_hold(const std::vector<ExperimentLog>& logs,
   }
   if (o.progress) o.progress("identify: input_hold auto: fit with zoh ...");
   o.hold = InputHold::zoh;
+  // The two holds differ by half a sample of input delay, so their optima are close: the zoh
+  // fit starts from the linear one's estimates at its last soft degree (a converged fit's),
+  // which skips the continuation from the guesses.
+  if (rl.status == Status::ok && !rl.stages.empty()) {
+    for (auto& f : o.free) f.initial = plant_param(rl.plant, f.index);
+    o.rho_initial = rl.stages.back().rho;
+  }
   IdentifyResult rz = run_fit(logs, o, validation);
   hc.method = "fit_comparison";
   hc.score_linear = hold_score(rl);
@@ -1350,10 +1357,19 @@ IdentifyResult identify_compare_coulomb(const std::vector<ExperimentLog>& logs,
     options.progress("identify: compare_coulomb: fit with Coulomb friction ...");
   IdentifyResult with = identify_one_model(logs, options, validation);
   if (with.status == Status::interrupted) return with;
+  // The hold is the logger's, not the friction model's: chosen once, on the larger model.
+  if (options.hold_auto) {
+    without.hold_auto = false;
+    without.hold = with.hold_choice.chosen;
+  }
   if (options.progress) options.progress("identify: compare_coulomb: fit without it ...");
   IdentifyResult no = identify_one_model(logs, without, validation);
   CoulombComparison c = choose_coulomb(with, no);
   IdentifyResult& win = c.chosen == "coulomb" ? with : no;
+  if (options.hold_auto && &win == &no) {
+    win.hold_choice = with.hold_choice;
+    win.hold_choice.note += " (chosen on the fit with Coulomb friction; its alternative)";
+  }
   win.wall_time = with.wall_time + no.wall_time;
   win.coulomb_comparison = std::move(c);
   return std::move(win);

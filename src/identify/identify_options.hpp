@@ -48,9 +48,10 @@ struct IdentifyOptions {
   // (e.g. `gts simulate --log` of a continuous controller), zoh for a drive that holds its
   // command τ_k on [t_k, t_{k+1}).
   InputHold hold = InputHold::linear;
-  // input_hold: auto: choose zoh or linear from the data (hold_choice.hpp: a steps test on
-  // the torque, else both fits compared by their likelihood); `hold` is then ignored.
-  bool hold_auto = false;
+  // input_hold: auto (the default): choose zoh or linear from the data (hold_choice.hpp: a
+  // steps test on the torque, else both fits compared by their likelihood, the zoh fit started
+  // from the linear one's estimates); `hold` is then ignored. false: `hold` as given.
+  bool hold_auto = true;
   // Sub-steps of RK4 per log interval; 0 → rk4_substeps() at the largest stiffness the
   // fit may reach (2 × the larger of the initial k_l, k_r) and the initial inertias.
   int substeps = 0;

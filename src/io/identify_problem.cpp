@@ -68,12 +68,12 @@ const std::vector<IdKey>& id_keys() {
        "final model: smooth (continuation in rho ends on T_s (3), hard (2) checked) or "
        "hard_events (continuation until rho.events_switch, then the hard deadzone (2) "
        "itself, event-located mode-locked RK4: needed for stiff gears)"},
-      {"input_hold", "linear", "",
+      {"input_hold", "auto", "",
        "torque between samples: linear (continuous signal), cubic (continuous signal, the "
        "cubic through four samples: for torques with ringing near the log rate), zoh (held "
        "command) or auto (from the data: runs of equal torque samples → zoh, else the linear "
-       "and zoh fits compared by −2 ln L of their residuals; report.json input_hold_choice; "
-       "not the default: twice every fit's and Monte Carlo's time)"},
+       "and zoh fits compared by −2 ln L of their residuals, the zoh fit started from the "
+       "linear one's estimates (≈ 1.3× the time); report.json input_hold_choice)"},
       {"compare_coulomb", "auto", "",
        "also fit without Coulomb friction (T_cm = T_cl = 0) and keep the model with the smaller "
        "BIC: true, false or auto (on when T_cm or T_cl is free; twice the time); report.json "
@@ -394,6 +394,7 @@ void parse_model_keys(const YNode& id, IdentifyProblem& pb, IdentifyOptions& o) 
   }
   if (id.has("input_hold")) {
     const std::string h = id.child("input_hold").as_string();
+    o.hold_auto = false;
     if (h == "linear")
       o.hold = InputHold::linear;
     else if (h == "zoh")
@@ -406,6 +407,7 @@ void parse_model_keys(const YNode& id, IdentifyProblem& pb, IdentifyOptions& o) 
       id.child("input_hold").fail("got '" + h + "': expected linear, cubic, zoh or auto");
   } else {
     o.hold = InputHold::linear;
+    o.hold_auto = true;
   }
   if (id.has("use_speeds")) {
     const YNode n = id.child("use_speeds");

@@ -67,7 +67,8 @@ inline IdentifyOptions free_options(const PlantParams& truth, const std::vector<
                                     const std::vector<double>& factors) {
   IdentifyOptions o;
   o.plant = truth;
-  o.hold = InputHold::linear;
+  o.hold = InputHold::linear;  // as given (not input_hold: auto, the default)
+  o.hold_auto = false;
   for (size_t i = 0; i < names.size(); ++i) {
     FreeParameter f;
     f.index = plant_param_index(names[i]);
