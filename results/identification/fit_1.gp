@@ -54,7 +54,7 @@ set key below horizontal box opaque
 set bmargin 5
 set xlabel offset 0,0.3
 unset object 1
-set object 1 rectangle from graph 0, first -0.00200467429029954 to graph 1, first 0.0010010061037402979 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
+set object 1 rectangle from graph 0, first -0.0020046740896158244 to graph 1, first 0.001001005702648209 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
 plot "fit_1.csv" using "t":"theta" with lines linewidth 2.5 linecolor rgb "#999999" title "measured θ", \
      "fit_1.csv" using "t":"theta_sim" with lines linewidth 1.2 linecolor rgb "#9467bd" title "simulated θ (fit 99.91 %)", \
      NaN with boxes fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder title "identified gap (−α_l, α_r)"
@@ -68,12 +68,12 @@ set format x "% h"
 unset logscale y
 set format y "% h"
 set xrange [1.1505000000000003:1.1804999999999997]
-set yrange [-0.008016035078379218:0.0070123668918199746]
+set yrange [-0.008016033674143892:0.007012365287176276]
 set key outside right top vertical box opaque
 unset object 1
-set object 1 rectangle from graph 0, first -0.00200467429029954 to graph 1, first 0.0010010061037402979 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
+set object 1 rectangle from graph 0, first -0.0020046740896158244 to graph 1, first 0.001001005702648209 fillcolor rgb "#dddddd" fillstyle solid 0.6 noborder behind
 plot "fit_1.csv" using "t":"theta" with linespoints linewidth 2.5 linecolor rgb "#999999" title "measured θ", \
      "fit_1.csv" using "t":"theta_sim" with lines linewidth 1.2 linecolor rgb "#9467bd" title "simulated θ (fit 99.91 %)", \
-     0.0010010061037402979 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "α_r = 0.00100101 rad", \
-     -0.00200467429029954 with lines linewidth 1.2 linecolor rgb "#ff7f0e" dashtype 2 title "−α_l = −0.00200467 rad"
+     0.001001005702648209 with lines linewidth 1.2 linecolor rgb "#d62728" dashtype 2 title "α_r = 0.00100101 rad", \
+     -0.0020046740896158244 with lines linewidth 1.2 linecolor rgb "#ff7f0e" dashtype 2 title "−α_l = −0.00200467 rad"
 unset multiplot

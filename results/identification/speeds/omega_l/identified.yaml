@@ -1,10 +1,11 @@
 # gts identify: identify_speeds — status ok
-# ok: 4 stages, 11 iterations
+# ok: 4 stages, 10 iterations
 # free parameters (value ± std, 95 % interval, robust covariance):
-#   k_l = 0.2000017218 ± 2.12848e-06  [0.199998, 0.200006]
-#   k_r = 0.300001508 ± 4.96471e-06  [0.299992, 0.300011]
-#   alpha_l = 0.00200316519 ± 3.15859e-06  [0.00199697, 0.00200936]
-#   alpha_r = 0.0009998381068 ± 3.06893e-06  [0.000993823, 0.00100585]
+#   k_l = 0.2000017218 ± 2.12856e-06  [0.199998, 0.200006]
+#   k_r = 0.300001508 ± 4.96481e-06  [0.299992, 0.300011]
+#   alpha_l = 0.002003165179 ± 3.15869e-06  [0.00199697, 0.00200936]
+#   alpha_r = 0.0009998381182 ± 3.069e-06  [0.000993823, 0.00100585]
+# backlash detected: yes: gap width alpha_l + alpha_r = 0.003003 ± 5.389e-06 rad, 95 % interval [0.002992, 0.003014] excludes 0
 name: identify_speeds_identified
 plant:
   J_m: 0.01
@@ -14,5 +15,5 @@ plant:
   N0: 5
   k_l: 0.2000017218
   k_r: 0.300001508
-  alpha_l: 0.00200316519
-  alpha_r: 0.0009998381068
+  alpha_l: 0.002003165179
+  alpha_r: 0.0009998381182
