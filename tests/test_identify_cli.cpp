@@ -236,6 +236,9 @@ TEST_CASE("gts identify: the built-in synthetic study (truth, held-out log, Mont
   CHECK(j["fit_percent"][1]["theta_l"].get<double>() > 99.0);
   CHECK(j["monte_carlo"]["runs"] == 3);
   CHECK(j["monte_carlo"]["runs_ok"] == 3);
+  // The default input_hold auto on a continuous PD torque, sampled: linear in every seed.
+  CHECK(j["input_hold_choice"]["requested"] == "auto");
+  CHECK(j["monte_carlo"]["hold_zoh_chosen"] == 0);
   CHECK(fs::exists(s.dir / "out" / "logs" / "train.csv"));
   CHECK(fs::exists(s.dir / "out" / "logs" / "validate.csv"));
   CHECK(fs::exists(s.dir / "out" / "monte_carlo.csv"));

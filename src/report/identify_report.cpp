@@ -455,9 +455,10 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
                                  {"iterations", "1"},
                                  {"wall_time", "s"},
                                  {"backlash_detected", "1"},
-                                 {"coulomb_chosen", "1"}};
-  constexpr size_t kC = 6;  // columns before the parameters'
-  int n_detected = 0, n_coulomb = 0, n_compared = 0;
+                                 {"coulomb_chosen", "1"},
+                                 {"hold_zoh", "1"}};
+  constexpr size_t kC = 7;  // columns before the parameters'
+  int n_detected = 0, n_coulomb = 0, n_compared = 0, n_auto_hold = 0, n_zoh = 0;
   for (const auto& e : first)
     for (const char* k : {"", "_std", "_std_model", "_std_robust", "_z"})
       cols.emplace_back(e.name + k, *k == '\0' || k[1] == 's' ? plant_param_unit(e.name) : "1");
@@ -475,6 +476,10 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
     const bool coulomb = compared && r.coulomb_comparison.chosen == "coulomb";
     cols[5].values.push_back(compared ? (coulomb ? 1.0 : 0.0) : NAN);
     n_detected += r.backlash.detected, n_compared += compared, n_coulomb += coulomb;
+    // input_hold auto: 1 when zoh was chosen, 0 linear (NaN: the hold was given).
+    const bool zoh = r.hold_choice.chosen == InputHold::zoh;
+    cols[6].values.push_back(r.hold_choice.automatic ? (zoh ? 1.0 : 0.0) : NAN);
+    n_auto_hold += r.hold_choice.automatic, n_zoh += r.hold_choice.automatic && zoh;
     for (size_t i = 0; i < P; ++i) {
       const ParameterEstimate* e = find(r, first[i].name);
       const double t = plant_param(truth, plant_param_index(first[i].name));
@@ -493,6 +498,7 @@ nlohmann::json write_monte_carlo(const std::string& out, const PlantParams& trut
   summary["runs_ok"] = n_ok;
   summary["backlash_detected"] = n_detected;
   if (n_compared > 0) summary["coulomb_chosen"] = n_coulomb;
+  if (n_auto_hold > 0) summary["hold_zoh_chosen"] = n_zoh;
   json params = json::object();
   for (size_t i = 0; i < P; ++i) {
     const std::string& name = first[i].name;
