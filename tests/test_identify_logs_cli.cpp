@@ -76,7 +76,7 @@ TEST_CASE("gts identify --column: a drive export identified as its SI log",
           Approx(j_si["estimates"][n]["value"].get<double>()).epsilon(1e-6));
   CHECK(j["fit_percent"][0]["sampling"]["gaps"] == 0);
   CHECK(j["input_hold_choice"]["requested"] == "auto");  // the default
-  CHECK(j["input_hold_choice"]["chosen"] == "linear");    // a continuous torque, sampled
+  CHECK(j["input_hold_choice"]["chosen"] == "linear");   // a continuous torque, sampled
 
   // Bad mappings: exit 2, the option or key and the value named, nothing written.
   struct Bad {
