@@ -9,7 +9,8 @@
 //    (identify/segment_cost_function.hpp: Jets over x_s and θ, the continuity rows'
 //    derivative in x_{s+1} written out); Residuals: the residuals alone (the floor);
 //  * IdentifyRealistic/0, /1: issue 16's realistic 20 s drive log, 8 free parameters (goal
-//    ≤ 2 s), without and with the Coulomb model comparison (below);
+//    ≤ 2 s), with the default input_hold auto, without and with the Coulomb model comparison
+//    (whose two fits run side by side: wall time);
 //  * LocalDerivatives/even vs LocalDerivatives/jittered: the equation-error start's local
 //    quadratic fits (identify/signal_estimates.hpp) of one 20 s log at the six window sizes
 //    it tries (5 … 160 samples): on the evenly spaced log by Savitzky–Golay weights, on the
@@ -124,7 +125,12 @@ void BM_IdentifyRealistic(benchmark::State& st) {
   }
   st.counters["lm_iterations"] = iters;
 }
-BENCHMARK(BM_IdentifyRealistic)->Arg(0)->Arg(1)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_IdentifyRealistic)
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->UseRealTime();  // wall: /1's two fits run side by side on two cores
 
 // The multiple-shooting problem of the acceptance fit at the truth (segments of 45 samples,
 // as chosen by the automatic rule for this log), with AutoDiff or NumericDiff blocks.

@@ -238,6 +238,33 @@ TEST_CASE("identify: Monte Carlo seeds on 1 and 3 threads, bit-identical", "[par
   }
 }
 
+TEST_CASE("identify: compare_coulomb's two fits side by side, bit-identical",
+          "[parallel][identify]") {
+  PlantParams truth;
+  truth.T_cm = 0.02;
+  truth.T_cl = 0.03;
+  SimulationProblem pb = test::paper_pd_sine(5.0);
+  pb.plant = truth;
+  const ExperimentLog log = test::experiment(pb, test::acceptance_sensors(2));
+  IdentifyOptions o = test::free_options(
+      truth, {"k_l", "k_r", "alpha_l", "alpha_r", "T_cm", "T_cl"}, {2.0, 0.5, 0.5, 2.0, 1.5, 0.7});
+  o.compare_coulomb = true;
+  o.hold_auto = true;  // the default: each model chooses its own hold
+  const IdentifyResult a = on_workers(1, [&] { return identify({log}, o); });
+  const IdentifyResult b = on_workers(2, [&] { return identify({log}, o); });
+  REQUIRE(a.coulomb_comparison.performed);
+  CHECK(a.coulomb_comparison.chosen == b.coulomb_comparison.chosen);
+  CHECK(a.status == b.status);
+  CHECK(a.iterations == b.iterations);
+  check_same({a.coulomb_comparison.coulomb.neg2_log_likelihood,
+              a.coulomb_comparison.no_coulomb.neg2_log_likelihood, a.hold_choice.delta},
+             {b.coulomb_comparison.coulomb.neg2_log_likelihood,
+              b.coulomb_comparison.no_coulomb.neg2_log_likelihood, b.hold_choice.delta});
+  REQUIRE(a.estimates.size() == b.estimates.size());
+  for (size_t k = 0; k < a.estimates.size(); ++k)
+    check_same({a.estimates[k].value}, {b.estimates[k].value});
+}
+
 TEST_CASE("verify: a scenario set on 1 and 3 threads, bit-identical", "[parallel][verify]") {
   const auto sub = scenario_subset(default_scenario_set(), 9, 5);
   REQUIRE(sub.size() == 9);

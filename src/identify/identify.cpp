@@ -19,6 +19,7 @@
 #include "identify/signal_estimates.hpp"
 #include "identify/uncertainty.hpp"
 #include "model/errors.hpp"
+#include "model/parallel.hpp"
 
 namespace gts {
 
@@ -1353,23 +1354,20 @@ IdentifyResult identify_compare_coulomb(const std::vector<ExperimentLog>& logs,
         "free parameter");
   without.plant.T_cm = 0.0;
   without.plant.T_cl = 0.0;
+  // The two models' fits are independent: side by side (parallel_for, bit-identical to one
+  // thread; serial under --workers 1 or inside a Monte Carlo's seeds), each with its own hold
+  // under input_hold: auto.
   if (options.progress)
-    options.progress("identify: compare_coulomb: fit with Coulomb friction ...");
-  IdentifyResult with = identify_one_model(logs, options, validation);
-  if (with.status == Status::interrupted) return with;
-  // The hold is the logger's, not the friction model's: chosen once, on the larger model.
-  if (options.hold_auto) {
-    without.hold_auto = false;
-    without.hold = with.hold_choice.chosen;
-  }
-  if (options.progress) options.progress("identify: compare_coulomb: fit without it ...");
-  IdentifyResult no = identify_one_model(logs, without, validation);
+    options.progress("identify: compare_coulomb: fits with and without Coulomb friction ...");
+  IdentifyResult fits[2];
+  parallel_for(2, [&](size_t i) {
+    fits[i] = identify_one_model(logs, i == 0 ? options : without, validation);
+  });
+  IdentifyResult& with = fits[0];
+  IdentifyResult& no = fits[1];
+  if (with.status == Status::interrupted) return std::move(with);
   CoulombComparison c = choose_coulomb(with, no);
   IdentifyResult& win = c.chosen == "coulomb" ? with : no;
-  if (options.hold_auto && &win == &no) {
-    win.hold_choice = with.hold_choice;
-    win.hold_choice.note += " (chosen on the fit with Coulomb friction; its alternative)";
-  }
   win.wall_time = with.wall_time + no.wall_time;
   win.coulomb_comparison = std::move(c);
   return std::move(win);
