@@ -10,7 +10,7 @@
 #   K_t = 0.9799279091 ± 0.000103736  [0.979725, 0.980131]
 #   tau_bias = -1.789532574e-06 ± 1.03969e-05  [-2.21674e-05, 1.85883e-05]
 # backlash detected: yes: gap width alpha_l + alpha_r = 0.003004 ± 5.498e-06 rad, 95 % interval [0.002993, 0.003015] excludes 0
-# Coulomb friction: coulomb by BIC: -851212 (Coulomb, k = 1828) vs -468783 (without, k = 1826), n = 40000; AIC -866927 vs -484481 (agrees)
+# Coulomb friction: coulomb by BIC: -851212 (Coulomb, k = 1828) vs -502636 (without, k = 1826), n = 40000; AIC -866927 vs -518334 (agrees)
 name: bootstrap_realistic_identified
 plant:
   J_m: 0.01

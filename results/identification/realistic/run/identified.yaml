@@ -10,7 +10,7 @@
 #   K_t = 0.9799279091 ± 8.53086e-05  [0.979761, 0.980095]
 #   tau_bias = -1.789532574e-06 ± 7.45227e-06  [-1.6396e-05, 1.28169e-05]
 # backlash detected: yes: gap width alpha_l + alpha_r = 0.003004 ± 9.825e-06 rad, 95 % interval [0.002985, 0.003023] excludes 0
-# Coulomb friction: coulomb by BIC: -851212 (Coulomb, k = 1828) vs -468783 (without, k = 1826), n = 40000; AIC -866927 vs -484481 (agrees)
+# Coulomb friction: coulomb by BIC: -851212 (Coulomb, k = 1828) vs -502636 (without, k = 1826), n = 40000; AIC -866927 vs -518334 (agrees)
 name: identify_realistic_identified
 plant:
   J_m: 0.01
