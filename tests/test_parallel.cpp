@@ -174,6 +174,27 @@ TEST_CASE("tune: the local stage's multistarts on 1 and 3 threads, bit-identical
   check_same(p, serial, par);
 }
 
+TEST_CASE("tune: the Ipopt multistarts on 1 and 2 threads, bit-identical", "[parallel][tune]") {
+  // Three starts (the box centre, two seeded random points), each a plain solve, then two
+  // in a trust region with the finite-difference Hessian (eval_h): every start on an
+  // application of its own, the evaluations outside the Ipopt lock.
+  for (const std::vector<std::string>& o :
+       {std::vector<std::string>{"solver.name=ipopt", "solver.multistart=3"},
+        std::vector<std::string>{"solver.name=ipopt", "solver.multistart=2",
+                                 "solver.trust_radius=0.05", "solver.max_iter=60",
+                                 "solver.hessian=exact_fd"}}) {
+    const TuneProblem p = test::short_paper(o);
+    TuneResult serial, par;
+    serial = on_workers(1, [&] { return run_tune(p, {}); });
+    par = on_workers(2, [&] { return run_tune(p, {}); });
+    INFO(serial.solver.solver);
+    CHECK(serial.solver.solver.find(std::to_string(p.solver.ipopt.multistart) + " starts") !=
+          std::string::npos);
+    CHECK(serial.solver.gradient_evaluations > 0);
+    check_same(p, serial, par);
+  }
+}
+
 TEST_CASE("tune: Pareto payoff runs and sweeps side by side, bit-identical", "[parallel][tune]") {
   const TuneProblem p =
       test::short_paper({"pareto.enabled=true", "pareto.levels=3", "solver.global_max_evals=150",

@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "model/parallel.hpp"
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
@@ -20,17 +21,48 @@ using Ipopt::Index;
 using Ipopt::Number;
 
 // Ipopt 3.11's MUMPS interface is not thread-safe (MUMPS keeps Fortran globals; Ipopt 3.14
-// put a mutex around it): the solves of runs on several threads (a Pareto front's sweeps side
-// by side, model/parallel.hpp) take turns here. So the Ipopt multistart stays sequential.
+// put a mutex around it), so every call into Ipopt — creating, initialising and destroying an
+// IpoptApplication, setting its options, OptimizeTNLP — holds this one lock: at most one
+// thread is ever inside Ipopt or MUMPS. But a solve gives the lock up while Ipopt calls back
+// TuneTnlp's evaluations (eval_f, eval_grad_f, eval_g, eval_jac_g, eval_h: the forward-
+// sensitivity RK4 of the design, about 60 % of a solve's time; EvaluatingUnlocked below;
+// not for the callbacks its cache answers, which would only hand the lock over for nothing),
+// so the multistarts (IpoptLocalStage::run) and a Pareto front's sweeps side by side
+// (model/parallel.hpp) evaluate on every core while their Ipopt steps take turns here.
+// Interleaving the solves of different applications (each with its own MUMPS instance) is
+// what a single thread running several solves one step at a time would do; MUMPS supports
+// several instances in one process.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
   return m;
 }
 
+// Releases the Ipopt lock of the solve running on this thread (`held`: its lock, or null
+// outside a solve) for the scope of an evaluation callback, and takes it back when the scope
+// ends — also when the evaluation throws, so Ipopt's own code (which catches the exception)
+// runs holding the lock again.
+class EvaluatingUnlocked {
+ public:
+  explicit EvaluatingUnlocked(std::unique_lock<std::mutex>* held)
+      : held_(held && held->owns_lock() ? held : nullptr) {
+    if (held_) held_->unlock();
+  }
+  ~EvaluatingUnlocked() {
+    if (held_) held_->lock();
+  }
+  EvaluatingUnlocked(const EvaluatingUnlocked&) = delete;
+  EvaluatingUnlocked& operator=(const EvaluatingUnlocked&) = delete;
+
+ private:
+  std::unique_lock<std::mutex>* held_;
+};
+
 class TuneTnlp : public Ipopt::TNLP {
  public:
+  // `gradient_evals`: the start's counter of derivative evaluations (this solve adds to it);
+  // `evals_before`: the start's value evaluations before this solve (for the progress).
   TuneTnlp(const SmoothNlp& nlp, std::vector<double> x0, const SolverControl& control,
-           const Stopwatch& clock, std::string stage, long* gradient_evals, long* evals_so_far,
+           const Stopwatch& clock, std::string stage, long* gradient_evals, long evals_before,
            const BestTracker& tracker, bool exact_hessian)
       : nlp_(nlp),
         x0_(std::move(x0)),
@@ -38,7 +70,7 @@ class TuneTnlp : public Ipopt::TNLP {
         clock_(clock),
         stage_(std::move(stage)),
         gradient_evals_(gradient_evals),
-        evals_(evals_so_far),
+        evals_before_(evals_before),
         tracker_(tracker),
         exact_hessian_(exact_hessian),
         lo_(nlp.lower()),
@@ -51,6 +83,8 @@ class TuneTnlp : public Ipopt::TNLP {
     hi_ = std::move(hi);
   }
   void set_objective_scale(double scale) { obj_scale_ = scale; }
+  // The lock of the solve under way (optimize below), given up during evaluations; null after.
+  void hold(std::unique_lock<std::mutex>* lock) { held_ = lock; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -123,6 +157,7 @@ class TuneTnlp : public Ipopt::TNLP {
       return k == nele_hess;
     }
     if (m != nlp_.m()) return false;
+    EvaluatingUnlocked unlocked(held_);
     *gradient_evals_ += 2 * n;
     return lagrangian_hessian_fd(nlp_, x, obj_scale_ * obj_factor, lambda, values_out);
   }
@@ -133,6 +168,9 @@ class TuneTnlp : public Ipopt::TNLP {
     x_final_.assign(x, x + n);
     obj_final_ = obj;
   }
+  // Called inside Ipopt, so holding the Ipopt lock: the progress calls of starts on several
+  // threads come one at a time. The tracker is only read (the starts' designs are offered to
+  // it after the parallel part).
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number obj, Number inf_pr, Number,
                              Number, Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
@@ -141,7 +179,7 @@ class TuneTnlp : public Ipopt::TNLP {
       Progress pr;
       pr.stage = stage_;
       pr.iteration = iter;
-      pr.evaluations = *evals_ + value_evals_;
+      pr.evaluations = evals_before_ + value_evals_;  // this start's
       pr.objective = tracker_.best_objective();
       pr.current = obj;
       pr.violation = inf_pr;
@@ -168,6 +206,7 @@ class TuneTnlp : public Ipopt::TNLP {
     if (same(xd_, n, x)) return ok_d_;
     xv_.assign(x, x + n);
     g_.resize(size_t(nlp_.m()));
+    EvaluatingUnlocked unlocked(held_);
     ok_v_ = nlp_.eval(x, f_, g_.data());
     ++value_evals_;
     return ok_v_;
@@ -179,6 +218,7 @@ class TuneTnlp : public Ipopt::TNLP {
     g_.resize(size_t(nlp_.m()));
     grad_.resize(size_t(n));
     jac_.resize(size_t(nlp_.m()) * size_t(n));
+    EvaluatingUnlocked unlocked(held_);
     ok_d_ = nlp_.eval_derivatives(x, f_, grad_.data(), g_.data(), jac_.data());
     ++*gradient_evals_;
     return ok_d_;
@@ -190,9 +230,10 @@ class TuneTnlp : public Ipopt::TNLP {
   const Stopwatch& clock_;
   std::string stage_;
   long* gradient_evals_;
-  long* evals_;
+  long evals_before_ = 0;
   const BestTracker& tracker_;
   bool exact_hessian_ = false;
+  std::unique_lock<std::mutex>* held_ = nullptr;
   std::vector<double> lo_, hi_;
   double obj_scale_ = 1.0;
   std::vector<double> xv_, xd_, g_, grad_, jac_, x_final_;
@@ -241,25 +282,81 @@ const char* status_name(Ipopt::SolverReturn s) {
 }
 
 struct StartRun {
+  bool ran = false;  // false: skipped (the interrupt came before it)
   Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
   std::vector<double> x;  // final point (empty: none)
   long iterations = 0;
   long value_evaluations = 0;
+  long gradient_evaluations = 0;
   std::string note;  // trust-region summary
 };
 
-// One Ipopt solve from x0 on the whole box.
-StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
-                     const std::vector<double>& x0, const SolverControl& control,
-                     const Stopwatch& clock, const std::string& stage, long* gradient_evals,
-                     long* value_evals, const BestTracker& tracker, bool exact_hessian) {
-  StartRun r;
-  Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage, gradient_evals,
-                                                value_evals, tracker, exact_hessian);
-  {
+// An IpoptApplication with the problem's options (solver.ipopt.*), created, initialised and
+// destroyed holding ipopt_mutex(). One per start: the starts on several threads share no
+// Ipopt state, and the trust region's max_iter per subproblem is the start's own.
+class IpoptApp {
+ public:
+  explicit IpoptApp(const TuneProblem& p) {
+    const IpoptOptions& o = p.solver.ipopt;
     std::lock_guard<std::mutex> lock(ipopt_mutex());
-    app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    app_ = IpoptApplicationFactory();
+    Ipopt::SmartPtr<Ipopt::OptionsList> opt = app_->Options();
+    opt->SetStringValue("sb", "yes");
+    opt->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
+    opt->SetStringValue("hessian_approximation",
+                        o.hessian == "exact_fd" ? "exact" : "limited-memory");
+    opt->SetStringValue("mu_strategy", o.mu_strategy);
+    // Hundreds of rows share each epigraph variable: with the default initial barrier
+    // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
+    // to large s first; start with a small one.
+    opt->SetNumericValue("mu_init", o.mu_init);
+    opt->SetNumericValue("tol", o.tol);
+    opt->SetNumericValue("constr_viol_tol", 1e-7);
+    opt->SetNumericValue("acceptable_tol", 1e-5);
+    opt->SetIntegerValue("max_iter", o.max_iter);
+    if (p.solver.trust.radius > 0) {
+      // Each subproblem starts at the current point: do not move it into the box's interior
+      // by more than a sliver (the default push, 1e-2, is larger than the epigraph variable).
+      opt->SetNumericValue("bound_push", 1e-8);
+      opt->SetNumericValue("bound_frac", 1e-8);
+    }
+    initialised_ = app_->Initialize() == Ipopt::Solve_Succeeded;
   }
+  ~IpoptApp() {
+    std::lock_guard<std::mutex> lock(ipopt_mutex());
+    app_ = nullptr;  // (with it the last solve's TNLP and MUMPS instance)
+  }
+  IpoptApp(const IpoptApp&) = delete;
+  IpoptApp& operator=(const IpoptApp&) = delete;
+
+  bool initialised() const { return initialised_; }
+
+  // Solves `tnlp` (max_iter > 0: that iteration limit from now on) holding ipopt_mutex() but
+  // while tnlp evaluates.
+  void optimize(const Ipopt::SmartPtr<TuneTnlp>& tnlp, int max_iter = 0) {
+    std::unique_lock<std::mutex> lock(ipopt_mutex());
+    struct Hold {
+      TuneTnlp& t;
+      Hold(TuneTnlp& tt, std::unique_lock<std::mutex>* l) : t(tt) { t.hold(l); }
+      ~Hold() { t.hold(nullptr); }
+    } hold(*tnlp, &lock);
+    if (max_iter > 0) app_->Options()->SetIntegerValue("max_iter", max_iter);
+    app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  bool initialised_ = false;
+};
+
+// One Ipopt solve from x0 on the whole box.
+StartRun plain_start(const SmoothNlp& nlp, IpoptApp& app, const std::vector<double>& x0,
+                     const SolverControl& control, const Stopwatch& clock, const std::string& stage,
+                     const BestTracker& tracker, bool exact_hessian) {
+  StartRun r;
+  Ipopt::SmartPtr<TuneTnlp> tnlp = new TuneTnlp(nlp, x0, control, clock, stage,
+                                                &r.gradient_evaluations, 0, tracker, exact_hessian);
+  app.optimize(tnlp);
   r.status = tnlp->status();
   r.x = tnlp->x_final();
   r.iterations = tnlp->iterations();
@@ -271,10 +368,9 @@ StartRun plain_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
 // solved by Ipopt from x_k with at most solver.trust.inner_iter iterations and the objective scaled
 // to 1 at x_k; Ipopt's convergence is the subproblem's; at most solver.ipopt.max_iter Ipopt
 // iterations in all. Why a trust region: the comment of run_trust_region.
-StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
-                            const std::vector<double>& x0, const TuneProblem& p,
-                            const SolverControl& control, const Stopwatch& clock,
-                            const std::string& stage, long* gradient_evals, long* value_evals,
+StartRun trust_region_start(const SmoothNlp& nlp, IpoptApp& app, const std::vector<double>& x0,
+                            const TuneProblem& p, const SolverControl& control,
+                            const Stopwatch& clock, const std::string& stage,
                             const BestTracker& tracker) {
   StartRun r;
   std::vector<double> x = x0;
@@ -285,15 +381,11 @@ StartRun trust_region_start(const SmoothNlp& nlp, Ipopt::IpoptApplication& app,
   o.print_level = p.solver.print_level;  // with Ipopt's own output, on stdout
   auto solve = [&](const TrustBox& box, const std::vector<double>& xk, double fk, long budget) {
     Ipopt::SmartPtr<TuneTnlp> tnlp =
-        new TuneTnlp(nlp, xk, control, clock, stage, gradient_evals, value_evals, tracker,
-                     p.solver.ipopt.hessian == "exact_fd");
+        new TuneTnlp(nlp, xk, control, clock, stage, &r.gradient_evaluations, r.value_evaluations,
+                     tracker, p.solver.ipopt.hessian == "exact_fd");
     tnlp->set_box(box.lo, box.hi);
     tnlp->set_objective_scale(1.0 / std::max(std::abs(fk), 1e-12));
-    app.Options()->SetIntegerValue("max_iter", int(budget));
-    {
-      std::lock_guard<std::mutex> lock(ipopt_mutex());
-      app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-    }
+    app.optimize(tnlp, int(budget));
     r.iterations += std::max(1L, tnlp->iterations());
     r.value_evaluations += tnlp->value_evaluations();
     TrustSubproblem s;
@@ -322,7 +414,6 @@ struct IpoptLocalStage::Impl {
   const SmoothNlp nlp;
   std::mt19937_64 rng;
   std::uniform_real_distribution<double> uni{0.0, 1.0};
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   bool initialised = false;
 
   explicit Impl(const TuneProblem& problem)
@@ -335,30 +426,7 @@ struct IpoptLocalStage::Impl {
 };
 
 IpoptLocalStage::IpoptLocalStage(const TuneProblem& p) : impl_(std::make_unique<Impl>(p)) {
-  const IpoptOptions& o = p.solver.ipopt;
-  Ipopt::SmartPtr<Ipopt::IpoptApplication>& app = impl_->app;
-  app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("print_level", std::clamp(p.solver.print_level, 0, 12));
-  app->Options()->SetStringValue("hessian_approximation",
-                                 o.hessian == "exact_fd" ? "exact" : "limited-memory");
-  app->Options()->SetStringValue("mu_strategy", o.mu_strategy);
-  // Hundreds of rows share each epigraph variable: with the default initial barrier
-  // parameter (0.1) their barrier terms outweigh the objective and push the iterates away
-  // to large s first; start with a small one.
-  app->Options()->SetNumericValue("mu_init", o.mu_init);
-  app->Options()->SetNumericValue("tol", o.tol);
-  app->Options()->SetNumericValue("constr_viol_tol", 1e-7);
-  app->Options()->SetNumericValue("acceptable_tol", 1e-5);
-  app->Options()->SetIntegerValue("max_iter", o.max_iter);
-  if (p.solver.trust.radius > 0) {
-    // Each subproblem starts at the current point: do not move it into the box's interior
-    // by more than a sliver (the default push, 1e-2, is larger than the epigraph variable).
-    app->Options()->SetNumericValue("bound_push", 1e-8);
-    app->Options()->SetNumericValue("bound_frac", 1e-8);
-  }
-  std::lock_guard<std::mutex> lock(ipopt_mutex());
-  impl_->initialised = app->Initialize() == Ipopt::Solve_Succeeded;
+  impl_->initialised = IpoptApp(p).initialised();
 }
 
 IpoptLocalStage::~IpoptLocalStage() = default;
@@ -378,6 +446,15 @@ std::string IpoptLocalStage::settings() const {
   return desc.str();
 }
 
+// The starts on the cores (model/parallel.hpp): everything sequential first — the random
+// points completing `starts`, then each start's point for the smooth program, with the
+// random redraws where a start cannot be evaluated, in the order the serial loop drew them —
+// then one Ipopt solve (or trust region) per start, each on an application of its own and
+// into its own slot (its counters; its progress shows its own evaluations), and last the
+// slots combined in start order as the serial loop did: the counts summed, the text, the
+// re-evaluation of each final design (c.eval, feeding the tracker, which the starts only
+// read). So the result does not depend on the thread count. With solver.print_level > 0 the
+// starts run one after another (Ipopt's iteration logs would interleave).
 StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<double>>& starts) {
   Impl& m = *impl_;
   const TuneProblem& p = m.p;
@@ -385,24 +462,46 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
   const bool trust = p.solver.trust.radius > 0;
   const bool exact_hessian = p.solver.ipopt.hessian == "exact_fd";
   while (int(starts.size()) < p.solver.ipopt.multistart) starts.push_back(m.random_u());
+  const size_t ns = starts.size();
+  // Each start's point x0 (one value evaluation each, side by side), then the redraws.
+  std::vector<std::vector<double>> x0(ns);
+  std::vector<char> have_x0(ns, 0);
+  // (None once interrupted: the stage then stops at once.)
+  parallel_for(ns, [&](size_t k) {
+    if (!c.control.interrupted()) have_x0[k] = m.nlp.start_point(starts[k], x0[k]);
+  });
+  for (size_t k = 0; k < ns; ++k) {
+    if (have_x0[k] || c.control.interrupted()) continue;
+    int tries = 1;  // the first, above
+    std::vector<double> u;
+    do u = m.random_u();
+    while (!(have_x0[k] = m.nlp.start_point(u, x0[k])) && ++tries < 20);
+  }
+  std::vector<StartRun> runs(ns);
+  parallel_for(
+      ns,
+      [&](size_t k) {
+        if (!have_x0[k] || c.control.interrupted()) return;
+        std::ostringstream stage;
+        stage << "ipopt start " << k + 1 << "/" << ns;
+        IpoptApp app(p);
+        runs[k] = trust ? trust_region_start(m.nlp, app, x0[k], p, c.control, c.clock, stage.str(),
+                                             c.tracker)
+                        : plain_start(m.nlp, app, x0[k], c.control, c.clock, stage.str(), c.tracker,
+                                      exact_hessian);
+        runs[k].ran = true;
+      },
+      p.solver.print_level > 0 ? 1 : 0);
   StageResult out;
   std::ostringstream desc;
   bool any_converged = false;
   long value_evals = 0;
-  for (size_t k = 0; k < starts.size() && !c.control.interrupted(); ++k) {
-    std::vector<double> u = starts[k];
-    std::vector<double> x0;
-    int tries = 0;
-    while (!m.nlp.start_point(u, x0) && ++tries < 20) u = m.random_u();
-    if (tries >= 20) continue;
-    std::ostringstream stage;
-    stage << "ipopt start " << k + 1 << "/" << starts.size();
-    const StartRun run =
-        trust ? trust_region_start(m.nlp, *m.app, x0, p, c.control, c.clock, stage.str(),
-                                   &out.gradient_evaluations, &value_evals, c.tracker)
-              : plain_start(m.nlp, *m.app, x0, c.control, c.clock, stage.str(),
-                            &out.gradient_evaluations, &value_evals, c.tracker, exact_hessian);
+  for (size_t k = 0; k < ns; ++k) {
+    if (!have_x0[k]) continue;  // no evaluable point in 20 tries
+    const StartRun& run = runs[k];
+    if (!run.ran) break;  // the interrupt came before it (and stops the later ones)
     value_evals += run.value_evaluations;
+    out.gradient_evaluations += run.gradient_evaluations;
     out.iterations += run.iterations;
     desc << (k ? ", " : " ") << status_name(run.status) << " (" << run.iterations << " it";
     if (!run.note.empty()) desc << ", " << run.note;
@@ -412,6 +511,7 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
       desc << ", " << (e.feasible ? "feasible " : "infeasible ") << e.objective;
     }
     desc << ")";
+    if (run.status == Ipopt::USER_REQUESTED_STOP) break;  // interrupted: the serial loop's end
   }
   out.text = desc.str();
   out.evaluations = value_evals;

@@ -34,7 +34,9 @@ class IpoptLocalStage {
   // forward-sensitivity gradients, RK4 dt = 0.001 s[, trust region ...])".
   std::string settings() const;
   // Completes `starts` (unit box) with seeded random points up to solver.multistart, then
-  // runs Ipopt from each (stage "ipopt start k/K") until c.control is interrupted. Text: the
+  // runs Ipopt from each (stage "ipopt start k/K") until c.control is interrupted, the starts
+  // side by side on the default worker count (model/parallel.hpp; the result does not
+  // depend on it; one after another with solver.print_level > 0). Text: the
   // status per start, " success (12 it, feasible 0.5), ..."; evaluations: the smooth
   // program's value evaluations; verdict: not_converged when no start converged.
   StageResult run(const StageContext& c, std::vector<std::vector<double>>& starts);
