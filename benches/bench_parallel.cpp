@@ -7,8 +7,10 @@
 //   build/bench_parallel --benchmark_filter=verify        # one pair
 //
 // The pairs: gts verify's default run (2448 scenarios, the design's, the claims), identify's
-// Monte Carlo over 8 sensor seeds of a 5 s log, and one tune evaluation of tune_paper's
-// design over its 8 starts.
+// Monte Carlo over 8 sensor seeds of a 5 s log, one tune evaluation of tune_paper's design
+// over its 8 starts, and the solver of a shortened paper tune with Ipopt from 4 starts (the
+// multistarts side by side; their Ipopt steps take turns on one lock, their evaluations not),
+// with the limited-memory and the exact_fd Hessian.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -25,7 +27,9 @@
 #include "model/parallel.hpp"
 #include "sim/simulate.hpp"
 #include "support/identify_cases.hpp"
+#include "support/tune_support.hpp"
 #include "tune/evaluate.hpp"
+#include "tune/solver_pipeline.hpp"
 
 using namespace gts;
 
@@ -74,6 +78,23 @@ void BM_tune_evaluation_8_starts(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(evaluate_design(p, d).objective);
   set_default_workers(hardware_threads());
 }
+
+// The solver pipeline of tests/support/tune_support.hpp's shortened paper tune with solver
+// ipopt and 4 starts (the box centre, 3 seeded random points; one plain solve each), with
+// the limited-memory Hessian (Ipopt's own steps, which take turns, are ~37 % of a solve) and
+// with exact_fd (2n gradient runs per iteration: the evaluations are ~94 %).
+void ipopt_4_starts(benchmark::State& state, const char* hessian) {
+  const TuneProblem p = gts::test::short_paper(
+      {"solver.name=ipopt", "solver.multistart=4", std::string("solver.hessian=") + hessian});
+  set_default_workers(int(state.range(0)));
+  for (auto _ : state) {
+    BestTracker tracker;
+    benchmark::DoNotOptimize(run_solver_pipeline(p, {}, tracker).iterations);
+  }
+  set_default_workers(hardware_threads());
+}
+void BM_tune_ipopt_4_starts(benchmark::State& state) { ipopt_4_starts(state, "limited_memory"); }
+void BM_tune_ipopt_4_starts_exact_fd(benchmark::State& state) { ipopt_4_starts(state, "exact_fd"); }
 
 // Console output as usual, and the medians kept for the speed-up lines.
 class SpeedupReporter : public benchmark::ConsoleReporter {
@@ -133,6 +154,26 @@ BENCHMARK(BM_tune_evaluation_8_starts)
     ->Arg(2)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+BENCHMARK(BM_tune_ipopt_4_starts)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+
+BENCHMARK(BM_tune_ipopt_4_starts_exact_fd)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
     ->ReportAggregatesOnly(true)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
