@@ -85,6 +85,16 @@ class TuneTnlp : public Ipopt::TNLP {
   void set_objective_scale(double scale) { obj_scale_ = scale; }
   // The lock of the solve under way (optimize below), given up during evaluations; null after.
   void hold(std::unique_lock<std::mutex>* lock) { held_ = lock; }
+  // With other solves running side by side: at a new point, evaluate the derivatives right
+  // after the values, in the same unlocked stretch. Ipopt asks for them at nearly every
+  // point whose values it asked for (the trial point accepted by the line search), but only
+  // after a short step of its own in between: two stretches of evaluation per iteration, the
+  // first short, leave another solve's long Ipopt step (factorisation and solves) too little
+  // room and made the solves wait for each other. The speculative result is used exactly as
+  // an evaluation made when Ipopt asks (derivatives() below; the same values, the same
+  // count), and dropped, uncounted, when it asks for another point instead: the results and
+  // counts do not depend on it.
+  void set_speculate(bool on) { speculate_ = on; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -209,6 +219,13 @@ class TuneTnlp : public Ipopt::TNLP {
     EvaluatingUnlocked unlocked(held_);
     ok_v_ = nlp_.eval(x, f_, g_.data());
     ++value_evals_;
+    if (ok_v_ && speculate_) {
+      sx_.assign(x, x + n);
+      sg_.resize(size_t(nlp_.m()));
+      sgrad_.resize(size_t(n));
+      sjac_.resize(size_t(nlp_.m()) * size_t(n));
+      ok_s_ = nlp_.eval_derivatives(x, sf_, sgrad_.data(), sg_.data(), sjac_.data());
+    }
     return ok_v_;
   }
   bool derivatives(Index n, const Number* x) {
@@ -218,8 +235,17 @@ class TuneTnlp : public Ipopt::TNLP {
     g_.resize(size_t(nlp_.m()));
     grad_.resize(size_t(n));
     jac_.resize(size_t(nlp_.m()) * size_t(n));
-    EvaluatingUnlocked unlocked(held_);
-    ok_d_ = nlp_.eval_derivatives(x, f_, grad_.data(), g_.data(), jac_.data());
+    if (same(sx_, n, x)) {  // the speculative evaluation, as if made now
+      f_ = sf_;
+      g_.swap(sg_);
+      grad_.swap(sgrad_);
+      jac_.swap(sjac_);
+      ok_d_ = ok_s_;
+    } else {
+      EvaluatingUnlocked unlocked(held_);
+      ok_d_ = nlp_.eval_derivatives(x, f_, grad_.data(), g_.data(), jac_.data());
+    }
+    sx_.clear();
     ++*gradient_evals_;
     return ok_d_;
   }
@@ -234,6 +260,10 @@ class TuneTnlp : public Ipopt::TNLP {
   const BestTracker& tracker_;
   bool exact_hessian_ = false;
   std::unique_lock<std::mutex>* held_ = nullptr;
+  bool speculate_ = false;
+  std::vector<double> sx_, sg_, sgrad_, sjac_;  // the speculative derivatives at sx_
+  double sf_ = 0;
+  bool ok_s_ = false;
   std::vector<double> lo_, hi_;
   double obj_scale_ = 1.0;
   std::vector<double> xv_, xd_, g_, grad_, jac_, x_final_;
@@ -296,7 +326,8 @@ struct StartRun {
 // Ipopt state, and the trust region's max_iter per subproblem is the start's own.
 class IpoptApp {
  public:
-  explicit IpoptApp(const TuneProblem& p) {
+  // `concurrent`: other solves may run side by side (TuneTnlp::set_speculate).
+  explicit IpoptApp(const TuneProblem& p, bool concurrent = false) : concurrent_(concurrent) {
     const IpoptOptions& o = p.solver.ipopt;
     std::lock_guard<std::mutex> lock(ipopt_mutex());
     app_ = IpoptApplicationFactory();
@@ -340,6 +371,7 @@ class IpoptApp {
       Hold(TuneTnlp& tt, std::unique_lock<std::mutex>* l) : t(tt) { t.hold(l); }
       ~Hold() { t.hold(nullptr); }
     } hold(*tnlp, &lock);
+    tnlp->set_speculate(concurrent_);
     if (max_iter > 0) app_->Options()->SetIntegerValue("max_iter", max_iter);
     app_->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
   }
@@ -347,6 +379,7 @@ class IpoptApp {
  private:
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
   bool initialised_ = false;
+  bool concurrent_ = false;
 };
 
 // One Ipopt solve from x0 on the whole box.
@@ -477,6 +510,10 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
     do u = m.random_u();
     while (!(have_x0[k] = m.nlp.start_point(u, x0[k])) && ++tries < 20);
   }
+  const int workers = p.solver.print_level > 0 ? 1 : default_workers();
+  // Other Ipopt solves side by side: this stage's on several threads, or another run's (a
+  // Pareto front's sweeps).
+  const bool concurrent = (workers > 1 && ns > 1) || in_parallel_region();
   std::vector<StartRun> runs(ns);
   parallel_for(
       ns,
@@ -484,14 +521,14 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
         if (!have_x0[k] || c.control.interrupted()) return;
         std::ostringstream stage;
         stage << "ipopt start " << k + 1 << "/" << ns;
-        IpoptApp app(p);
+        IpoptApp app(p, concurrent);
         runs[k] = trust ? trust_region_start(m.nlp, app, x0[k], p, c.control, c.clock, stage.str(),
                                              c.tracker)
                         : plain_start(m.nlp, app, x0[k], c.control, c.clock, stage.str(), c.tracker,
                                       exact_hessian);
         runs[k].ran = true;
       },
-      p.solver.print_level > 0 ? 1 : 0);
+      workers);
   StageResult out;
   std::ostringstream desc;
   bool any_converged = false;
