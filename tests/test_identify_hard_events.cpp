@@ -198,6 +198,33 @@ TEST_CASE("identify: loose continuation stages land where tight ones do", "[iden
   }
 }
 
+// input_hold auto's zoh fit starts from the linear fit's estimates; under hard_events it skips
+// the continuation in ϱ altogether (Fit's `warm`). A second method, the zoh fit from the
+// guesses with the whole continuation, lands on the same estimates.
+TEST_CASE("identify: hard_events with input_hold auto: the warm zoh fit equals a cold one",
+          "[identify]") {
+  const PlantParams truth;
+  const ExperimentLog log = acceptance_log();
+  IdentifyOptions o = backlash_options_from_factor2(truth);
+  o.model = IdentifyModel::hard_events;
+  o.hold_auto = true;
+  const IdentifyResult a = identify({log}, o);
+  REQUIRE(a.status == Status::ok);
+  REQUIRE(a.hold_choice.method == "fit_comparison");
+  CHECK(a.hold_choice.chosen == InputHold::linear);  // a continuous torque, sampled
+  o.hold_auto = false;
+  o.hold = InputHold::zoh;
+  const IdentifyResult z = identify({log}, o);
+  REQUIRE(z.status == Status::ok);
+  REQUIRE(a.hold_choice.alternative_values.size() == kBacklashParams.size());
+  for (size_t i = 0; i < kBacklashParams.size(); ++i) {
+    INFO(kBacklashParams[i] << ": warm zoh " << a.hold_choice.alternative_values[i] << ", cold "
+                            << z.estimates[i].value << " ± " << z.estimates[i].std);
+    CHECK(std::abs(a.hold_choice.alternative_values[i] - z.estimates[i].value) <
+          0.05 * z.estimates[i].std);
+  }
+}
+
 TEST_CASE("identify: the model key of problem files", "[identify]") {
   const std::string head =
       "plant: {J_m: 2.0e-4, J_l: 0.05, c_m: 0.01, c_l: 0.2, N0: 10, k_l: 300, k_r: 400, "

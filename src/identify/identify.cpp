@@ -208,7 +208,10 @@ constexpr double kMotorOnlyResidualRatio = 10.0;
 
 class Fit {
  public:
-  Fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& o) : logs_(logs), o_(o) {}
+  // `warm`: the free parameters start from a converged fit of the same logs (input_hold
+  // auto's second fit); with model hard_events the continuation in ϱ is then skipped.
+  Fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& o, bool warm = false)
+      : logs_(logs), o_(o), warm_(warm) {}
 
   IdentifyResult run(const std::vector<ExperimentLog>& validation);
 
@@ -276,6 +279,7 @@ class Fit {
   std::unique_ptr<MultipleShooting> ms_;
   double rho_ = 0;
   bool settled_ = false;  // the hard_events final stage stopped by the settle rule
+  bool warm_ = false;     // see the constructor
   Clock::time_point t0_;  // start of run()
 };
 
@@ -906,6 +910,12 @@ bool Fit::continuation(IdentifyResult& r, ceres::Solver::Summary& last, bool& co
   last = solve(0, true);
   r.iterations += std::max(0, int(last.iterations.size()) - 1);
   if (stopped(r, "the initial fit of the segment states")) return true;
+  // From a converged fit's estimates the continuation has nothing left to do for the hard
+  // model: its job, estimates near the hard model's optimum, is where the fit starts.
+  if (warm_ && hard_events()) {
+    converged = true;
+    return false;
+  }
   for (int stage = 0; stage < o_.max_rho_stages; ++stage) {
     last = solve(stage, false, false, final_stage_solves());
     if (stopped(r, "stage " + std::to_string(stage) + " (rho " + std::to_string(rho_) + ")"))
@@ -1219,8 +1229,8 @@ IdentifyResult Fit::run(const std::vector<ExperimentLog>& validation) {
 namespace {
 
 IdentifyResult run_fit(const std::vector<ExperimentLog>& logs, const IdentifyOptions& options,
-                       const std::vector<ExperimentLog>& validation) {
-  Fit fit(logs, options);
+                       const std::vector<ExperimentLog>& validation, bool warm = false) {
+  Fit fit(logs, options, warm);
   IdentifyResult r = fit.run(validation);
   r.motor_only =
       std::any_of(logs.begin(), logs.end(), [](const ExperimentLog& l) { return l.motor_only(); });
@@ -1293,12 +1303,13 @@ IdentifyResult identify_auto_hold(const std::vector<ExperimentLog>& logs,
   o.hold = InputHold::zoh;
   // The two holds differ by half a sample of input delay, so their optima are close: the zoh
   // fit starts from the linear one's estimates at its last soft degree (a converged fit's),
-  // which skips the continuation from the guesses.
-  if (rl.status == Status::ok && !rl.stages.empty()) {
+  // which skips the continuation from the guesses (all of it under hard_events: Fit's `warm`).
+  const bool warm = rl.status == Status::ok && !rl.stages.empty();
+  if (warm) {
     for (auto& f : o.free) f.initial = plant_param(rl.plant, f.index);
     o.rho_initial = rl.stages.back().rho;
   }
-  IdentifyResult rz = run_fit(logs, o, validation);
+  IdentifyResult rz = run_fit(logs, o, validation, warm);
   hc.method = "fit_comparison";
   hc.score_linear = hold_score(rl);
   hc.score_zoh = hold_score(rz);
