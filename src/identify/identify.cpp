@@ -1370,6 +1370,7 @@ IdentifyResult identify_compare_coulomb(const std::vector<ExperimentLog>& logs,
   // under input_hold: auto.
   if (options.progress)
     options.progress("identify: compare_coulomb: fits with and without Coulomb friction ...");
+  const auto t0 = Clock::now();
   IdentifyResult fits[2];
   parallel_for(2, [&](size_t i) {
     fits[i] = identify_one_model(logs, i == 0 ? options : without, validation);
@@ -1379,7 +1380,7 @@ IdentifyResult identify_compare_coulomb(const std::vector<ExperimentLog>& logs,
   if (with.status == Status::interrupted) return std::move(with);
   CoulombComparison c = choose_coulomb(with, no);
   IdentifyResult& win = c.chosen == "coulomb" ? with : no;
-  win.wall_time = with.wall_time + no.wall_time;
+  win.wall_time = std::chrono::duration<double>(Clock::now() - t0).count();  // both fits
   win.coulomb_comparison = std::move(c);
   return std::move(win);
 }
