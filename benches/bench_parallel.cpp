@@ -131,52 +131,19 @@ class SpeedupReporter : public benchmark::ConsoleReporter {
 
 }  // namespace
 
-BENCHMARK(BM_verify_default)
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-BENCHMARK(BM_identify_monte_carlo_8_seeds)
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-BENCHMARK(BM_tune_evaluation_8_starts)
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-
-BENCHMARK(BM_tune_ipopt_4_starts)
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
-
-BENCHMARK(BM_tune_ipopt_4_starts_exact_fd)
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime()
-    ->MeasureProcessCPUTime();
+// Every pair: 1 and 2 threads, wall time (the speed-up) and the process's CPU time (all
+// threads), medians of `reps` repetitions; `one_iteration` = false lets Google Benchmark choose
+// the iterations (the short tune evaluation).
+void one_vs_two_threads(benchmark::internal::Benchmark* b, int reps, bool one_iteration = true) {
+  b->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Repetitions(reps);
+  if (one_iteration) b->Iterations(1);
+  b->ReportAggregatesOnly(true)->UseRealTime()->MeasureProcessCPUTime();
+}
+BENCHMARK(BM_verify_default)->Apply([](auto* b) { one_vs_two_threads(b, 3); });
+BENCHMARK(BM_identify_monte_carlo_8_seeds)->Apply([](auto* b) { one_vs_two_threads(b, 5); });
+BENCHMARK(BM_tune_evaluation_8_starts)->Apply([](auto* b) { one_vs_two_threads(b, 5, false); });
+BENCHMARK(BM_tune_ipopt_4_starts)->Apply([](auto* b) { one_vs_two_threads(b, 5); });
+BENCHMARK(BM_tune_ipopt_4_starts_exact_fd)->Apply([](auto* b) { one_vs_two_threads(b, 3); });
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
