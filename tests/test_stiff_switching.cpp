@@ -42,11 +42,12 @@ struct StiffRamp {
 
 // Records the step ends, the events and the dense output's error at each step's middle.
 struct DenseCheck {
+  DenseCheck(const StiffRamp& s, const StiffRamp::State& x) : sys(s), x0(x) {}
   const StiffRamp& sys;
   StiffRamp::State x0;
   std::vector<double> event_times;
   double worst_mid = 0.0, worst_end = 0.0;
-  StiffRamp::State last;
+  StiffRamp::State last = StiffRamp::State::Zero();
   void sample(double, const StiffRamp::State&, int) {}
   void step(double t, const StiffRamp::State& x, int) {
     worst_end = std::max(worst_end, (x - sys.exact(t, x0)).lpNorm<Eigen::Infinity>());

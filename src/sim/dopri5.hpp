@@ -57,6 +57,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "model/inline.hpp"
 #include "sim/integrator_options.hpp"
 #include "sim/rodas4.hpp"
 
@@ -167,7 +168,9 @@ struct Dopri5Run {
     mode = sys.initial_mode(x);
   }
 
-  void f(double tt, const State& xx, State& dx) {
+  // Inlined into every stage (GCC kept it out of line: a call, and the spills around it, per
+  // right-hand side; 5 % of the paper step's kernel, bit-identical).
+  GTS_ALWAYS_INLINE void f(double tt, const State& xx, State& dx) {
     sys.rhs(tt, xx, mode, dx);
     ++st.rhs_evals;
   }
