@@ -51,12 +51,12 @@ int contact_changes(const std::vector<PlantState<double>>& x, const PlantParams&
 }
 // The acceptance log (20 s PD sine, the sensors, seed 1) and the four backlash
 // parameters free from factor-2 guesses, as the hard_events tests fit them.
-const std::vector<std::string> kBacklashParams = {"k_l", "k_r", "alpha_l", "alpha_r"};
+const std::vector<std::string>& kBacklashParams = gts::test::kBacklash;
 ExperimentLog acceptance_log() {
   return experiment(paper_pd_sine(20.0), acceptance_sensors(1), "seed1");
 }
 IdentifyOptions backlash_options_from_factor2(const PlantParams& truth) {
-  return free_options(truth, kBacklashParams, {2.0, 0.5, 0.5, 2.0});
+  return free_options(truth, kBacklashParams, gts::test::kFactor2);
 }
 }  // namespace
 

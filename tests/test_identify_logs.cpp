@@ -14,8 +14,8 @@ using gts::test::paper_pd_sine;
 
 namespace {
 
-const std::vector<std::string> kBacklash = {"k_l", "k_r", "alpha_l", "alpha_r"};
-const std::vector<double> kFactor2 = {2.0, 0.5, 0.5, 2.0};
+using gts::test::kBacklash;
+using gts::test::kFactor2;
 
 const ParameterEstimate& estimate(const IdentifyResult& r, const std::string& name) {
   for (const auto& e : r.estimates)

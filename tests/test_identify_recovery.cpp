@@ -15,8 +15,8 @@ using gts::test::free_options;
 using gts::test::paper_pd_sine;
 
 namespace {
-const std::vector<std::string> kBacklash = {"k_l", "k_r", "alpha_l", "alpha_r"};
-const std::vector<double> kFactor2 = {2.0, 0.5, 0.5, 2.0};
+using gts::test::kBacklash;
+using gts::test::kFactor2;
 
 double rel_err(const IdentifyResult& r, int i, const PlantParams& truth) {
   const double t = plant_param(truth, plant_param_index(r.estimates[i].name));

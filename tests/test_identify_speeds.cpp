@@ -18,8 +18,8 @@ using gts::test::paper_pd_sine;
 
 namespace {
 
-const std::vector<std::string> kBacklash = {"k_l", "k_r", "alpha_l", "alpha_r"};
-const std::vector<double> kFactor2 = {2.0, 0.5, 0.5, 2.0};
+using gts::test::kBacklash;
+using gts::test::kFactor2;
 
 // The paper experiment logged with speeds: omega_m, omega_l = true speed + N(0, sigma_w²)
 // (the encoder and torque channels get the same noise draws whatever sigma_w is:

@@ -26,8 +26,8 @@ namespace {
 
 json read_json(const fs::path& p) { return json::parse(slurp(p)); }
 
-const std::vector<std::string> kBacklash = {"k_l", "k_r", "alpha_l", "alpha_r"};
-const std::vector<double> kFactor2 = {2.0, 0.5, 0.5, 2.0};  // initial guesses off by 2
+using gts::test::kBacklash;
+using gts::test::kFactor2;
 
 }  // namespace
 

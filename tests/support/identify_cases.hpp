@@ -62,6 +62,11 @@ inline ExperimentLog experiment(SimulationProblem pb, const SensorOptions& s,
   return e;
 }
 
+// The four backlash parameters, and initial guesses off by a factor of 2, each the wrong way
+// (the identification issue's acceptance start), for free_options.
+inline const std::vector<std::string> kBacklash = {"k_l", "k_r", "alpha_l", "alpha_r"};
+inline const std::vector<double> kFactor2 = {2.0, 0.5, 0.5, 2.0};
+
 // Options with the given parameters free, from initial guesses `factor`× the truth.
 inline IdentifyOptions free_options(const PlantParams& truth, const std::vector<std::string>& names,
                                     const std::vector<double>& factors) {
