@@ -2,7 +2,9 @@
 // it give results bit-identical to the serial run whatever the thread count. The reference
 // is each site run on one thread; the same call on 2-4 threads must equal it exactly (every
 // double compared by its bits, every count and text by ==).
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <cstring>
 #include <mutex>
 #include <set>
@@ -108,24 +110,41 @@ TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's ex
     parallel_for(
         hits.size(), [&](size_t i) { ++hits[i]; }, w);
     for (int h : hits) CHECK(h == 1);
-    // A parallel_for inside a task of a parallel one runs on the task's thread.
+    // A parallel_for inside a task of a parallel one: every index once; while every thread of
+    // the outer loop has a task, on the task's own thread (the first w tasks start their inner
+    // loops once all w threads hold one, and end once all w inner loops have: no thread is idle
+    // meanwhile).
     std::mutex mu;
-    bool nested_elsewhere = false, outer_marked = true;
+    bool nested_elsewhere = false, deeper_elsewhere = false, outer_marked = true;
+    std::atomic<int> started{0}, finished{0};
+    std::vector<int> inner_hits(4 * 8, 0);
     parallel_for(
         4,
-        [&](size_t) {
+        [&](size_t k) {
           const auto me = std::this_thread::get_id();
           const bool marked = in_parallel_region();
-          parallel_for(8, [&](size_t) {
+          ++started;
+          const bool all_busy = k < size_t(w);
+          while (all_busy && started.load() < w) std::this_thread::yield();
+          parallel_for(8, [&](size_t i) {
             std::lock_guard<std::mutex> lock(mu);
-            nested_elsewhere |= std::this_thread::get_id() != me;
+            ++inner_hits[k * 8 + i];
+            if (all_busy) nested_elsewhere |= std::this_thread::get_id() != me;
+            // deeper still: serial on the thread running this inner task
+            const auto here = std::this_thread::get_id();
+            parallel_for(2,
+                         [&](size_t) { deeper_elsewhere |= std::this_thread::get_id() != here; });
           });
+          ++finished;
+          while (all_busy && finished.load() < w) std::this_thread::yield();
           std::lock_guard<std::mutex> lock(mu);
           outer_marked &= marked || w == 1;
         },
         w);
+    for (int h : inner_hits) CHECK(h == 1);
     // (On one worker the outer loop is serial and leaves the cores to the inner one.)
     if (w > 1) CHECK_FALSE(nested_elsewhere);
+    CHECK_FALSE(deeper_elsewhere);
     CHECK(outer_marked);
     CHECK_FALSE(in_parallel_region());
     // Tasks 3 and 7 throw: the serial loop's exception (index 3) is the one rethrown.
@@ -143,6 +162,50 @@ TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's ex
   }
   CHECK_THROWS_WITH(set_default_workers(0), Catch::Contains("workers = 0"));
   CHECK(hardware_threads() >= 1);
+}
+
+TEST_CASE("parallel_for: a thread out of tasks helps the inner loops of the last one",
+          "[parallel]") {
+  // Task 0 ends at once; task 1's inner loop of 16 slow indices gets the idle thread too, and
+  // an inner exception is still the lowest index's.
+  std::mutex mu;
+  std::set<std::thread::id> ran_inner;
+  std::vector<int> hits(16, 0);
+  parallel_for(
+      2,
+      [&](size_t k) {
+        if (k == 0) return;
+        parallel_for(
+            16,
+            [&](size_t i) {
+              std::this_thread::sleep_for(std::chrono::milliseconds(5));
+              std::lock_guard<std::mutex> lock(mu);
+              ++hits[i];
+              ran_inner.insert(std::this_thread::get_id());
+            },
+            2);
+      },
+      2);
+  for (int h : hits) CHECK(h == 1);
+  CHECK(ran_inner.size() == 2);
+  try {
+    parallel_for(
+        2,
+        [&](size_t k) {
+          if (k == 0) return;
+          parallel_for(
+              16,
+              [&](size_t i) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                if (i == 5 || i == 11) throw std::runtime_error("inner " + std::to_string(i));
+              },
+              2);
+        },
+        2);
+    FAIL("no exception");
+  } catch (const std::runtime_error& e) {
+    CHECK(std::string(e.what()) == "inner 5");
+  }
 }
 
 TEST_CASE("evaluate_design: the scenarios on 1 and 4 threads, bit-identical", "[parallel][tune]") {

@@ -16,19 +16,139 @@ namespace gts {
 
 namespace {
 std::atomic<int> g_default_workers{0};  // 0: not set, hardware_threads()
-thread_local bool t_in_region = false;
 
-// Marks the current thread as inside a parallel region for its lifetime.
+// One loop's indices [0, n), handed out in increasing order to whichever threads work on it;
+// the exception of the lowest index that threw is kept, and indices above it may be skipped.
+class IndexLoop {
+ public:
+  IndexLoop(std::size_t n, const std::function<void(std::size_t)>& f)
+      : n_(n), f_(f), failed_at_(n), error_index_(n) {}
+  // Takes indices until none is left (any number of threads at once).
+  void work() {
+    for (std::size_t i = next_++; i < n_ && i < failed_at_.load(); i = next_++) {
+      try {
+        f_(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu_);
+        if (i < error_index_) {
+          error_index_ = i;
+          error_ = std::current_exception();
+          failed_at_.store(i);
+        }
+      }
+    }
+  }
+  bool has_work() const { return next_.load() < std::min(n_, failed_at_.load()); }
+  void rethrow() const {
+    if (error_) std::rethrow_exception(error_);
+  }
+  int helpers = 0;  // threads other than the owner inside work() (guarded by the Region's mutex)
+
+ private:
+  const std::size_t n_;
+  const std::function<void(std::size_t)>& f_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<std::size_t> failed_at_;  // lowest index that threw so far
+  std::mutex mu_;
+  std::exception_ptr error_;
+  std::size_t error_index_;
+};
+
+// A parallel_for running on several threads. A thread that runs out of the region's indices
+// stays on as a helper until every thread has: it takes indices of the inner loops (parallel_for
+// calls inside the tasks still running) so that one long last task — a multistart's slowest
+// start — does not leave a core idle while its own loops (the 2n gradient runs of a
+// finite-difference Hessian) could use it. Each index writes only its own slot (the callers'
+// contract), so where an index runs does not change the result.
+struct Region {
+  std::mutex mu;
+  std::condition_variable cv;
+  std::size_t working = 0;       // threads still taking the region's own indices
+  std::vector<IndexLoop*> open;  // inner loops that accept helpers
+};
+
+thread_local bool t_in_region = false;
+thread_local Region* t_region = nullptr;  // the region whose task this thread runs
+thread_local bool t_in_inner = false;     // running an inner loop's task: deeper loops serial
+
+// Marks the current thread as working in `region` (null: an inner loop's task) for its
+// lifetime.
 class RegionScope {
  public:
-  RegionScope() : was_(t_in_region) { t_in_region = true; }
-  ~RegionScope() { t_in_region = was_; }
+  explicit RegionScope(Region* region)
+      : was_in_(t_in_region), was_region_(t_region), was_inner_(t_in_inner) {
+    t_in_region = true;
+    if (region) {
+      t_region = region;
+      t_in_inner = false;
+    } else {
+      t_in_inner = true;
+    }
+  }
+  ~RegionScope() {
+    t_in_region = was_in_;
+    t_region = was_region_;
+    t_in_inner = was_inner_;
+  }
   RegionScope(const RegionScope&) = delete;
   RegionScope& operator=(const RegionScope&) = delete;
 
  private:
-  bool was_;
+  bool was_in_;
+  Region* was_region_;
+  bool was_inner_;
 };
+
+// After its last index of the region: helps the open inner loops until no thread of the region
+// has a task left (then no inner loop can open any more).
+void help_until_done(Region& r) {
+  std::unique_lock<std::mutex> lock(r.mu);
+  if (--r.working == 0) {
+    r.cv.notify_all();
+    return;
+  }
+  while (true) {
+    IndexLoop* loop = nullptr;
+    r.cv.wait(lock, [&] {
+      for (IndexLoop* l : r.open)
+        if (l->has_work()) {
+          loop = l;
+          return true;
+        }
+      return r.working == 0;
+    });
+    if (!loop) return;
+    ++loop->helpers;
+    lock.unlock();
+    {
+      RegionScope inner(nullptr);
+      loop->work();
+    }
+    lock.lock();
+    if (--loop->helpers == 0) r.cv.notify_all();
+  }
+}
+
+// A parallel_for inside a task of `r`: open to the region's idle threads, run by the calling
+// thread too, closed once its indices are handed out and its helpers have left.
+void run_helped(Region& r, std::size_t n, const std::function<void(std::size_t)>& f) {
+  IndexLoop loop(n, f);
+  {
+    std::lock_guard<std::mutex> lock(r.mu);
+    r.open.push_back(&loop);
+  }
+  r.cv.notify_all();
+  {
+    RegionScope inner(nullptr);
+    loop.work();
+  }
+  {
+    std::unique_lock<std::mutex> lock(r.mu);
+    r.open.erase(std::find(r.open.begin(), r.open.end(), &loop));
+    r.cv.wait(lock, [&] { return loop.helpers == 0; });
+  }
+  loop.rethrow();
+}
 }  // namespace
 
 int hardware_threads() { return std::max(1, int(std::thread::hardware_concurrency())); }
@@ -125,31 +245,27 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, int 
   if (n == 0) return;
   const int w = workers > 0 ? workers : default_workers();
   const std::size_t threads = std::min<std::size_t>(std::size_t(w), n);
+  if (threads > 1 && t_in_region && t_region && !t_in_inner) {
+    // Inside a task of a region on several threads: its idle threads may help.
+    run_helped(*t_region, n, f);
+    return;
+  }
   if (threads <= 1 || t_in_region) {
     // On this thread alone: a parallel_for inside f may still use the cores (one start's
     // scenarios), unless this thread is a worker of an outer one.
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> failed_at{n};  // lowest index that threw so far
-  std::mutex mu;
-  std::exception_ptr error;
-  std::size_t error_index = n;
+  IndexLoop loop(n, f);
+  Region region;
   auto work = [&]() {
-    RegionScope scope;
-    for (std::size_t i = next++; i < n && i < failed_at.load(); i = next++) {
-      try {
-        f(i);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (i < error_index) {
-          error_index = i;
-          error = std::current_exception();
-          failed_at.store(i);
-        }
-      }
+    RegionScope scope(&region);
+    {
+      std::lock_guard<std::mutex> lock(region.mu);
+      ++region.working;
     }
+    loop.work();
+    help_until_done(region);
   };
   const std::function<void()> job = work;
   if (!WorkerPool::instance().run(threads - 1, job)) {
@@ -164,7 +280,7 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, int 
     work();
     for (auto& t : pool) t.join();
   }
-  if (error) std::rethrow_exception(error);
+  loop.rethrow();
 }
 
 }  // namespace gts

@@ -10,9 +10,12 @@
 // the thread count: task i writes only its own slot i, shares no RNG and no "best so far",
 // and whatever combines the slots runs after parallel_for returns, in index order.
 //
-// Nesting: a parallel_for called from inside a task of another one runs serially on the
-// calling thread (so a tune's multistarts on two threads evaluate each design's scenarios
-// serially, and nothing oversubscribes the cores).
+// Nesting: a parallel_for called from inside a task of another one runs on the calling thread,
+// joined only by threads of the outer one that have run out of its tasks (so a tune's
+// multistarts on two threads evaluate each design's scenarios on the start's own thread while
+// both starts run, nothing oversubscribes the cores, and the slowest start's finite-difference
+// Hessian gets the core the finished starts left). One level deep: a parallel_for inside such
+// an inner task is serial.
 #include <cstddef>
 #include <functional>
 
@@ -27,13 +30,14 @@ int hardware_threads();
 int default_workers();
 void set_default_workers(int n);
 
-// True on a thread running a task of parallel_for (its inner parallel_for runs serially).
+// True on a thread running a task of parallel_for (its inner parallel_for is not spread over idle
+// cores of its own; see "Nesting").
 bool in_parallel_region();
 
 // Runs f(i) for every i in [0, n), each exactly once, on up to `workers` threads (0: the
 // default above; the calling thread is one of them), handing out indices in increasing
-// order. Serial when workers or n is 1 or inside another parallel_for (a serial one leaves
-// the cores to the parallel_for calls inside its tasks). When tasks throw,
+// order. Serial when workers or n is 1 (a serial one leaves the cores to the parallel_for
+// calls inside its tasks); inside another parallel_for see "Nesting" above. When tasks throw,
 // the exception of the lowest index is rethrown after every started task has finished
 // (indices above a failed one may be skipped), as a serial loop would throw it.
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, int workers = 0);
