@@ -6,8 +6,10 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <random>
 
+#include "model/parallel.hpp"
 #include "support/tune_paper_like.hpp"
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/smooth_nlp.hpp"
@@ -105,4 +107,26 @@ TEST_CASE("FD Hessian of the Lagrangian agrees with second differences of its va
   CHECK(compared == n * (n + 1) / 2);
   // Symmetry is built in; the epigraph variable enters the objective and the rows linearly.
   CHECK(std::abs(Ha[size_t(n * n - 1)]) <= 1e-6 * scale);
+}
+
+TEST_CASE("FD Hessian: the 2n gradient runs on 1 and 2 threads, bit-identical",
+          "[tune][hessian][parallel]") {
+  const TuneProblem p = paper_like();
+  const SmoothNlp nlp(p, objective_references(p));
+  std::vector<double> x;
+  REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
+  const std::vector<double> lambda(static_cast<size_t>(nlp.m()), 0.5);
+  const int before = default_workers();
+  set_default_workers(1);
+  const auto serial = fd_hessian(nlp, x, 0.7, lambda, 1e-4);
+  set_default_workers(2);
+  const auto par = fd_hessian(nlp, x, 0.7, lambda, 1e-4);
+  set_default_workers(before);
+  REQUIRE(serial.size() == par.size());
+  for (size_t i = 0; i < serial.size(); ++i) CHECK(serial[i] == par[i]);
+  // and a failing evaluation still fails the whole Hessian: a non-evaluable x
+  std::vector<double> bad = x;
+  bad[0] = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> packed(size_t(nlp.n() * (nlp.n() + 1) / 2));
+  CHECK_FALSE(lagrangian_hessian_fd(nlp, bad.data(), 0.7, lambda.data(), packed.data(), 1e-4));
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/parallel.hpp"
+
 namespace gts {
 
 bool lagrangian_value(const SmoothNlp& nlp, const double* x, double sigma, const double* lambda,
@@ -38,18 +40,31 @@ bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
                            const double* lambda, double* hessian_lower, double rel_step) {
   const int n = nlp.n();
   const size_t nn = size_t(n);
-  std::vector<double> full(nn * nn), xs(x, x + n), gp(nn), gm(nn);
+  // The 2n gradient runs x ± h_j e_j are independent: on the cores (model/parallel.hpp), run
+  // k = 2j (+) or 2j + 1 (−) into its own row of `g`, so the columns below do not depend on
+  // the thread count.
+  std::vector<double> full(nn * nn), g(2 * nn * nn), span(nn);
+  std::vector<char> ok(2 * nn, 0);
   for (int j = 0; j < n; ++j) {
     const double h = rel_step * std::max(1.0, std::abs(x[j]));
     volatile double xp = x[j] + h, xm = x[j] - h;  // representable points
-    const double span = xp - xm;
-    xs[size_t(j)] = xp;
-    if (!lagrangian_gradient(nlp, xs.data(), sigma, lambda, gp.data())) return false;
-    xs[size_t(j)] = xm;
-    if (!lagrangian_gradient(nlp, xs.data(), sigma, lambda, gm.data())) return false;
-    xs[size_t(j)] = x[j];
+    span[size_t(j)] = xp - xm;
+  }
+  parallel_for(2 * nn, [&](size_t k) {
+    const size_t j = k / 2;
+    const double h = rel_step * std::max(1.0, std::abs(x[j]));
+    volatile double xs_j = (k % 2 == 0) ? x[j] + h : x[j] - h;
+    std::vector<double> xs(x, x + n);
+    xs[j] = xs_j;
+    ok[k] = lagrangian_gradient(nlp, xs.data(), sigma, lambda, g.data() + k * nn);
+  });
+  for (size_t k = 0; k < 2 * nn; ++k)
+    if (!ok[k]) return false;
+  for (int j = 0; j < n; ++j) {
+    const double* gp = g.data() + size_t(2 * j) * nn;
+    const double* gm = gp + nn;
     for (int i = 0; i < n; ++i)
-      full[size_t(i) * nn + size_t(j)] = (gp[size_t(i)] - gm[size_t(i)]) / span;
+      full[size_t(i) * nn + size_t(j)] = (gp[size_t(i)] - gm[size_t(i)]) / span[size_t(j)];
   }
   for (int i = 0; i < n; ++i)
     for (int j = 0; j <= i; ++j)

@@ -9,7 +9,8 @@
 //
 //   H_·j ≈ (∇L(x + h_j e_j) - ∇L(x - h_j e_j)) / (2 h_j),   H ← (H + Hᵀ)/2
 //
-// 2n derivative evaluations (n ≤ 7 here: design variables and epigraph variables).
+// 2n derivative evaluations (n ≤ 7 here: design variables and epigraph variables), side by
+// side on the cores (model/parallel.hpp; bit-identical on any thread count).
 // Step h_j = rel_step · max(1, |x_j|) (rel_step = 1e-4 by default), rounded to a
 // representable difference. Why 1e-4: the error of the quotient is h²/6 ∇⁴L (truncation) plus
 // δ/h with δ the absolute noise of ∇L. In exact arithmetic ∇L is exact to ~1e-16, but the
