@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstring>
+#include <functional>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -166,42 +167,33 @@ TEST_CASE("parallel_for: every index once, nesting serial, the lowest index's ex
 
 TEST_CASE("parallel_for: a thread out of tasks helps the inner loops of the last one",
           "[parallel]") {
-  // Task 0 ends at once; task 1's inner loop of 16 slow indices gets the idle thread too, and
-  // an inner exception is still the lowest index's.
-  std::mutex mu;
-  std::set<std::thread::id> ran_inner;
-  std::vector<int> hits(16, 0);
-  parallel_for(
-      2,
-      [&](size_t k) {
-        if (k == 0) return;
-        parallel_for(
-            16,
-            [&](size_t i) {
-              std::this_thread::sleep_for(std::chrono::milliseconds(5));
-              std::lock_guard<std::mutex> lock(mu);
-              ++hits[i];
-              ran_inner.insert(std::this_thread::get_id());
-            },
-            2);
-      },
-      2);
-  for (int h : hits) CHECK(h == 1);
-  CHECK(ran_inner.size() == 2);
-  try {
+  // Two tasks on two threads: task 0 ends at once; task 1 runs `inner` over 16 slow indices,
+  // which the idle thread joins.
+  const auto last_task_runs = [](const std::function<void(size_t)>& inner) {
     parallel_for(
         2,
         [&](size_t k) {
-          if (k == 0) return;
-          parallel_for(
-              16,
-              [&](size_t i) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(2));
-                if (i == 5 || i == 11) throw std::runtime_error("inner " + std::to_string(i));
-              },
-              2);
+          if (k == 1) parallel_for(16, inner, 2);
         },
         2);
+  };
+  std::mutex mu;
+  std::set<std::thread::id> ran_inner;
+  std::vector<int> hits(16, 0);
+  last_task_runs([&](size_t i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::lock_guard<std::mutex> lock(mu);
+    ++hits[i];
+    ran_inner.insert(std::this_thread::get_id());
+  });
+  for (int h : hits) CHECK(h == 1);
+  CHECK(ran_inner.size() == 2);
+  // An inner exception is still the lowest index's.
+  try {
+    last_task_runs([&](size_t i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (i == 5 || i == 11) throw std::runtime_error("inner " + std::to_string(i));
+    });
     FAIL("no exception");
   } catch (const std::runtime_error& e) {
     CHECK(std::string(e.what()) == "inner 5");

@@ -55,14 +55,20 @@ std::vector<double> fd_hessian(const SmoothNlp& nlp, const std::vector<double>& 
   return H;
 }
 
+// The smooth program's point for one fixed design of the unit box (paper_like: n = 6).
+std::vector<double> test_point(const SmoothNlp& nlp) {
+  std::vector<double> x;
+  REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
+  return x;
+}
+
 }  // namespace
 
 TEST_CASE("FD Hessian of the Lagrangian agrees with second differences of its value",
           "[tune][hessian]") {
   const TuneProblem p = paper_like();
   const SmoothNlp nlp(p, objective_references(p));
-  std::vector<double> x;
-  REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
+  const std::vector<double> x = test_point(nlp);
   const int n = nlp.n(), m = nlp.m();
   REQUIRE(n == 6);
   // Seeded multipliers in [0, 1) on every row, σ = 0.7.
@@ -113,8 +119,7 @@ TEST_CASE("FD Hessian: the 2n gradient runs on 1 and 2 threads, bit-identical",
           "[tune][hessian][parallel]") {
   const TuneProblem p = paper_like();
   const SmoothNlp nlp(p, objective_references(p));
-  std::vector<double> x;
-  REQUIRE(nlp.start_point({0.26, 0.29, 0.27, 0.28, 0.46}, x));
+  const std::vector<double> x = test_point(nlp);
   const std::vector<double> lambda(static_cast<size_t>(nlp.m()), 0.5);
   const int before = default_workers();
   set_default_workers(1);
