@@ -55,7 +55,9 @@ class ClosedLoop {
 
   // Reference used inside the current segment: left limit at the segment's end, so a step
   // that ends on a jump never sees the new level.
-  double reference(double t) const { return t >= seg_end_ ? ref_.left_limit(t) : ref_(t); }
+  GTS_ALWAYS_INLINE double reference(double t) const {
+    return t >= seg_end_ ? ref_.left_limit(t) : ref_(t);
+  }
 
   GTS_ALWAYS_INLINE double commanded_torque(double t, const State& x, bool* singular) const {
     return controller_torque(x, reference(t), law_p_, spec_, c_, fl_, singular);
