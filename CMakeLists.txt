@@ -74,7 +74,7 @@ function(gts_layer target)
 endfunction()
 
 gts_layer(gts_model
-  SOURCES src/model/parallel.cpp src/model/plant_params.cpp
+  SOURCES src/model/parallel.cpp src/model/plant_params.cpp src/model/process_map.cpp
   PUBLIC Eigen3::Eigen)
 gts_layer(gts_control
   SOURCES src/control/controller.cpp src/control/pole_placement.cpp
@@ -229,7 +229,7 @@ if(BUILD_TESTING)
     tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
     tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_local_derivatives.cpp
     tests/test_metrics.cpp
-    tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_parallel.cpp
+    tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_parallel.cpp tests/test_process_map.cpp
     tests/test_plant.cpp tests/test_plant_extension.cpp
     tests/test_pole_placement.cpp tests/test_problem_io.cpp tests/test_reference.cpp
     tests/test_reliability.cpp tests/test_rk4_ad.cpp tests/test_rk4_events.cpp

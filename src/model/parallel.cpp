@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "model/errors.hpp"
+#include "model/process_map.hpp"
 
 namespace gts {
 
@@ -245,14 +246,15 @@ void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, int 
   if (n == 0) return;
   const int w = workers > 0 ? workers : default_workers();
   const std::size_t threads = std::min<std::size_t>(std::size_t(w), n);
-  if (threads > 1 && t_in_region && t_region && !t_in_inner) {
+  if (threads > 1 && t_in_region && t_region && !t_in_inner && !in_process_task()) {
     // Inside a task of a region on several threads: its idle threads may help.
     run_helped(*t_region, n, f);
     return;
   }
-  if (threads <= 1 || t_in_region) {
+  if (threads <= 1 || t_in_region || in_process_task()) {
     // On this thread alone: a parallel_for inside f may still use the cores (one start's
-    // scenarios), unless this thread is a worker of an outer one.
+    // scenarios), unless this thread is a worker of an outer one. In a child of process_map the
+    // pool is the parent's copy, without its threads.
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }
