@@ -25,6 +25,7 @@
 #include "io/tune_problem_file.hpp"
 #include "io/verify_inputs.hpp"
 #include "model/parallel.hpp"
+#include "model/process_map.hpp"
 #include "sim/simulate.hpp"
 #include "support/identify_cases.hpp"
 #include "support/tune_support.hpp"
@@ -83,18 +84,32 @@ void BM_tune_evaluation_8_starts(benchmark::State& state) {
 // ipopt and 4 starts (the box centre, 3 seeded random points; one plain solve each), with
 // the limited-memory Hessian (Ipopt's own steps, which take turns, are ~37 % of a solve) and
 // with exact_fd (2n gradient runs per iteration: the evaluations are ~94 %).
-void ipopt_4_starts(benchmark::State& state, const char* hessian) {
+// `processes`: the starts in processes of their own (model/process_map.hpp, as `gts tune` runs
+// them) instead of threads; the CPU column then counts this process only.
+void ipopt_4_starts(benchmark::State& state, const char* hessian, bool processes) {
   const TuneProblem p = gts::test::short_paper(
       {"solver.name=ipopt", "solver.multistart=4", std::string("solver.hessian=") + hessian});
   set_default_workers(int(state.range(0)));
+  allow_process_tasks(processes);
   for (auto _ : state) {
     BestTracker tracker;
     benchmark::DoNotOptimize(run_solver_pipeline(p, {}, tracker).iterations);
   }
+  allow_process_tasks(false);
   set_default_workers(hardware_threads());
 }
-void BM_tune_ipopt_4_starts(benchmark::State& state) { ipopt_4_starts(state, "limited_memory"); }
-void BM_tune_ipopt_4_starts_exact_fd(benchmark::State& state) { ipopt_4_starts(state, "exact_fd"); }
+void BM_tune_ipopt_4_starts(benchmark::State& state) {
+  ipopt_4_starts(state, "limited_memory", false);
+}
+void BM_tune_ipopt_4_starts_exact_fd(benchmark::State& state) {
+  ipopt_4_starts(state, "exact_fd", false);
+}
+void BM_tune_ipopt_4_starts_processes(benchmark::State& state) {
+  ipopt_4_starts(state, "limited_memory", true);
+}
+void BM_tune_ipopt_4_starts_exact_fd_processes(benchmark::State& state) {
+  ipopt_4_starts(state, "exact_fd", true);
+}
 
 // Console output as usual, and the medians kept for the speed-up lines.
 class SpeedupReporter : public benchmark::ConsoleReporter {
@@ -144,6 +159,10 @@ BENCHMARK(BM_identify_monte_carlo_8_seeds)->Apply([](auto* b) { one_vs_two_threa
 BENCHMARK(BM_tune_evaluation_8_starts)->Apply([](auto* b) { one_vs_two_threads(b, 5, false); });
 BENCHMARK(BM_tune_ipopt_4_starts)->Apply([](auto* b) { one_vs_two_threads(b, 5); });
 BENCHMARK(BM_tune_ipopt_4_starts_exact_fd)->Apply([](auto* b) { one_vs_two_threads(b, 3); });
+BENCHMARK(BM_tune_ipopt_4_starts_processes)->Apply([](auto* b) { one_vs_two_threads(b, 5); });
+BENCHMARK(BM_tune_ipopt_4_starts_exact_fd_processes)->Apply([](auto* b) {
+  one_vs_two_threads(b, 3);
+});
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);

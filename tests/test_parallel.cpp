@@ -19,6 +19,7 @@
 #include "identify/monte_carlo.hpp"
 #include "io/verify_inputs.hpp"
 #include "model/parallel.hpp"
+#include "model/process_map.hpp"
 #include "report/tune_report.hpp"
 #include "support/fl_designs.hpp"
 #include "support/identify_cases.hpp"
@@ -229,7 +230,8 @@ TEST_CASE("tune: the local stage's multistarts on 1 and 3 threads, bit-identical
   check_same(p, serial, par);
 }
 
-TEST_CASE("tune: the Ipopt multistarts on 1 and 2 threads, bit-identical", "[parallel][tune]") {
+TEST_CASE("tune: the Ipopt multistarts on 1 and 2 threads and in 2 processes, bit-identical",
+          "[parallel][tune]") {
   // Three starts (the box centre, two seeded random points), each a plain solve, then two
   // in a trust region with the finite-difference Hessian (eval_h): every start on an
   // application of its own, the evaluations outside the Ipopt lock.
@@ -239,14 +241,19 @@ TEST_CASE("tune: the Ipopt multistarts on 1 and 2 threads, bit-identical", "[par
                                  "solver.trust_radius=0.05", "solver.max_iter=60",
                                  "solver.hessian=exact_fd"}}) {
     const TuneProblem p = test::short_paper(o);
-    TuneResult serial, par;
+    TuneResult serial, par, procs;
     serial = on_workers(1, [&] { return run_tune(p, {}); });
     par = on_workers(2, [&] { return run_tune(p, {}); });
+    // and in two processes (model/process_map.hpp, as gts tune runs them)
+    allow_process_tasks(true);
+    procs = on_workers(2, [&] { return run_tune(p, {}); });
+    allow_process_tasks(false);
     INFO(serial.solver.solver);
     CHECK(serial.solver.solver.find(std::to_string(p.solver.ipopt.multistart) + " starts") !=
           std::string::npos);
     CHECK(serial.solver.gradient_evaluations > 0);
     check_same(p, serial, par);
+    check_same(p, serial, procs);
   }
 }
 

@@ -17,6 +17,7 @@
 #include "io/output_folder.hpp"
 #include "io/tune_problem_file.hpp"
 #include "model/errors.hpp"
+#include "model/process_map.hpp"
 #include "report/tune_report.hpp"
 #include "tune/tune_outcome.hpp"
 #include "tune/tuner.hpp"
@@ -48,6 +49,9 @@ std::string progress_line(const Progress& pr) {
 int run_tune_cmd(const TuneArgs& a) {
   // 1. Parse and check.
   use_workers(a.workers);
+  // Ipopt's multistarts may run in processes of their own (model/process_map.hpp): this
+  // command's process has no threads of its own besides gts's pool.
+  allow_process_tasks(true);
   std::vector<std::string> sets = a.sets;
   if (!a.solver.empty()) {
     if (a.solver != "nlopt" && a.solver != "ipopt")

@@ -3,6 +3,8 @@
 #include <signal.h>
 #include <time.h>
 
+#include "model/process_map.hpp"
+
 namespace gts::cli {
 
 namespace {
@@ -22,6 +24,7 @@ extern "C" void on_interrupt(int sig) {
   const long long now = ts.tv_sec * 1'000'000'000LL + ts.tv_nsec;
   if (!g_interrupt.exchange(true)) {
     g_first_ns.store(now);
+    signal_process_tasks(sig);  // the Ipopt starts in processes of their own stop too
     return;
   }
   if (now - g_first_ns.load() < kRepeatWindowNs) return;

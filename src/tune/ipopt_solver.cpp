@@ -5,10 +5,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
+#include <string>
 
+#include "model/bytes.hpp"
 #include "model/parallel.hpp"
+#include "model/process_map.hpp"
 #include "tune/lagrangian_hessian.hpp"
 #include "tune/smooth_nlp.hpp"
 #include "tune/trust_region.hpp"
@@ -31,7 +35,8 @@ using Ipopt::Number;
 // (model/parallel.hpp) evaluate on every core while their Ipopt steps take turns here.
 // Interleaving the solves of different applications (each with its own MUMPS instance) is
 // what a single thread running several solves one step at a time would do; MUMPS supports
-// several instances in one process.
+// several instances in one process. Where the process allows it (`gts tune`), the multistarts
+// run in processes of their own instead (model/process_map.hpp), which share no lock.
 std::mutex& ipopt_mutex() {
   static std::mutex m;
   return m;
@@ -321,6 +326,32 @@ struct StartRun {
   std::string note;  // trust-region summary
 };
 
+// A StartRun as bytes and back, for a start run in a process of its own (process_map): its
+// fields in one order for both.
+template <class F>
+void for_each_field(StartRun& r, F&& f) {
+  f(r.ran);
+  f(r.status);
+  f(r.x);
+  f(r.iterations);
+  f(r.value_evaluations);
+  f(r.gradient_evaluations);
+  f(r.note);
+}
+
+std::string encode(StartRun r) {
+  Bytes b;
+  for_each_field(r, [&](auto& v) { b.put(v); });
+  return std::move(b).str();
+}
+
+StartRun decode(const std::string& s) {
+  StartRun r;
+  BytesReader in(s);
+  for_each_field(r, [&](auto& v) { in.get(v); });
+  return r;
+}
+
 // An IpoptApplication with the problem's options (solver.ipopt.*), created, initialised and
 // destroyed holding ipopt_mutex(). One per start: the starts on several threads share no
 // Ipopt state, and the trust region's max_iter per subproblem is the start's own.
@@ -511,24 +542,37 @@ StageResult IpoptLocalStage::run(const StageContext& c, std::vector<std::vector<
     while (!(have_x0[k] = m.nlp.start_point(u, x0[k])) && ++tries < 20);
   }
   const int workers = p.solver.print_level > 0 ? 1 : default_workers();
-  // Other Ipopt solves side by side: this stage's on several threads, or another run's (a
-  // Pareto front's sweeps).
-  const bool concurrent = (workers > 1 && ns > 1) || in_parallel_region();
   std::vector<StartRun> runs(ns);
-  parallel_for(
-      ns,
-      [&](size_t k) {
-        if (!have_x0[k] || c.control.interrupted()) return;
-        std::ostringstream stage;
-        stage << "ipopt start " << k + 1 << "/" << ns;
-        IpoptApp app(p, concurrent);
-        runs[k] = trust ? trust_region_start(m.nlp, app, x0[k], p, c.control, c.clock, stage.str(),
-                                             c.tracker)
-                        : plain_start(m.nlp, app, x0[k], c.control, c.clock, stage.str(), c.tracker,
-                                      exact_hessian);
-        runs[k].ran = true;
-      },
-      workers);
+  // One start, on an application of its own; `concurrent`: other solves run side by side in
+  // this process (TuneTnlp::set_speculate); in a child of process_map the start keeps quiet.
+  auto run_start = [&](size_t k, bool concurrent) {
+    StartRun r;
+    if (!have_x0[k] || c.control.interrupted()) return r;
+    std::ostringstream stage;
+    stage << "ipopt start " << k + 1 << "/" << ns;
+    SolverControl control = c.control;
+    if (in_process_task()) control.progress = nullptr;
+    IpoptApp app(p, concurrent);
+    r = trust ? trust_region_start(m.nlp, app, x0[k], p, control, c.clock, stage.str(), c.tracker)
+              : plain_start(m.nlp, app, x0[k], control, c.clock, stage.str(), c.tracker,
+                            exact_hessian);
+    r.ran = true;
+    return r;
+  };
+  // The starts in processes of their own where the process allows it (model/process_map.hpp:
+  // `gts tune`): MUMPS takes one lock per process, so on threads their Ipopt steps take turns.
+  // Else on threads: their evaluations side by side, their Ipopt steps under the lock (other
+  // solves side by side: this stage's on several threads, or another run's, a Pareto front's
+  // sweeps).
+  const std::optional<std::vector<std::string>> in_processes = process_map(
+      ns, [&](size_t k) { return encode(run_start(k, false)); }, workers);
+  if (in_processes) {
+    for (size_t k = 0; k < ns; ++k) runs[k] = decode((*in_processes)[k]);
+  } else {
+    const bool concurrent = (workers > 1 && ns > 1) || in_parallel_region();
+    parallel_for(
+        ns, [&](size_t k) { runs[k] = run_start(k, concurrent); }, workers);
+  }
   StageResult out;
   std::ostringstream desc;
   bool any_converged = false;
