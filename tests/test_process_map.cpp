@@ -58,7 +58,8 @@ TEST_CASE("process_map declines unless allowed, for one process or task, inside 
   CHECK_FALSE(in_process_task());
 }
 
-TEST_CASE("process_map: every index once, in index order, on both processes", "[parallel][process]") {
+TEST_CASE("process_map: every index once, in index order, on both processes",
+          "[parallel][process]") {
   AllowProcesses allow;
   const auto out = process_map(12, index_and_pid, 2);
   REQUIRE(out);
@@ -74,7 +75,8 @@ TEST_CASE("process_map: every index once, in index order, on both processes", "[
   const auto bytes = process_map(
       3, [](size_t i) { return std::string("\0\xff", 2) + std::string(i * 100000, char(i)); }, 2);
   REQUIRE(bytes);
-  for (size_t i = 0; i < 3; ++i) CHECK((*bytes)[i] == std::string("\0\xff", 2) + std::string(i * 100000, char(i)));
+  for (size_t i = 0; i < 3; ++i)
+    CHECK((*bytes)[i] == std::string("\0\xff", 2) + std::string(i * 100000, char(i)));
 }
 
 TEST_CASE("process_map: a failing or dying child's tasks run here; the lowest index's exception",
@@ -107,7 +109,8 @@ TEST_CASE("process_map: signal_process_tasks reaches the children's tasks", "[pa
   // The task this process runs waits 200 ms (the child takes the other), then signals the
   // children; the task in the child waits for its own process's flag (at most 10 s).
   AllowProcesses allow;
-  struct sigaction sa {}, prev {};
+  struct sigaction sa {
+  }, prev{};
   sa.sa_handler = on_usr1;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGUSR1, &sa, &prev);

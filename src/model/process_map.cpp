@@ -45,8 +45,8 @@ void unregister_child(pid_t pid) {
 class SharedCounter {
  public:
   SharedCounter() {
-    void* p = mmap(nullptr, sizeof(Counter), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS,
-                   -1, 0);
+    void* p =
+        mmap(nullptr, sizeof(Counter), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (p != MAP_FAILED) counter_ = new (p) Counter(0);
   }
   ~SharedCounter() {
@@ -137,8 +137,7 @@ std::optional<std::vector<std::string>> process_map(
     return std::nullopt;
   SharedCounter counter;
   if (!counter.ok()) return std::nullopt;
-  const std::size_t nchild =
-      std::min({std::size_t(processes), n, kMaxChildren + 1}) - 1;
+  const std::size_t nchild = std::min({std::size_t(processes), n, kMaxChildren + 1}) - 1;
   std::vector<Child> children;
   for (std::size_t c = 0; c < nchild; ++c) {
     int fds[2];
