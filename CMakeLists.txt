@@ -226,7 +226,7 @@ if(BUILD_TESTING)
     tests/test_identify_hard_events.cpp tests/test_identify_identifiability.cpp
     tests/test_identify_integrator.cpp tests/test_identify_recovery.cpp
     tests/test_identify_segment_cost.cpp
-    tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp
+    tests/test_identify_speeds.cpp tests/test_input_interpolation.cpp tests/test_integrator.cpp tests/test_closed_loop_fast.cpp
     tests/test_l1_norm.cpp tests/test_law_plant.cpp tests/test_local_derivatives.cpp
     tests/test_metrics.cpp
     tests/test_output_folder.cpp tests/test_output_folder_kill.cpp tests/test_parallel.cpp tests/test_process_map.cpp

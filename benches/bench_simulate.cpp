@@ -63,6 +63,7 @@
 #include "model/errors.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
+#include "sim/integrate_closed_loop.hpp"
 #include "sim/simulate.hpp"
 
 // ---- counting global operator new (bench-only check: no heap allocation per step) ----
@@ -226,7 +227,8 @@ gts::IntegratorStats run_kernel(const gts::SimulationProblem& pb, LastSample& ob
   gts::ClosedLoop loop(pb.plant, pb.plant_model, pb.controller, pb.reference);
   const gts::LoopState<double> X0 = gts::initial_loop_state(pb);
   const long a0 = g_heap_allocs.load(std::memory_order_relaxed);
-  gts::IntegratorStats s = gts::integrate_dopri5(loop, 0.0, X0, pb.t_final, pb.integrator, obs);
+  gts::IntegratorStats s =
+      gts::integrate_closed_loop(loop, 0.0, X0, pb.t_final, pb.integrator, obs);
   *allocs = g_heap_allocs.load(std::memory_order_relaxed) - a0;
   return s;
 }

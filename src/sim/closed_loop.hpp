@@ -85,6 +85,66 @@ class ClosedLoop {
     dx = closed_loop_rhs_given(x, tau, D, p_, spec_);
   }
 
+  // The common case the paper's runs, tune and verify take: the FL law (17) as derived, the
+  // hard deadzone, the law live (no hold), no Coulomb terms, no observer, a step reference.
+  // Then rhs_fl_hard() gives rhs()'s numbers bit for bit (tests/test_closed_loop_fast.cpp), and
+  // integrate_closed_loop (sim/integrate_closed_loop.hpp) integrates with it.
+  bool fl_hard_live() const {
+    return spec_.type == ControllerType::fl && pm_.kind == DeadzoneKind::hard && !sampled() &&
+           !spec_.has_observer() && p_.T_cl == 0.0 && p_.T_cm == 0.0 &&
+           ref_.type == Reference::Type::step;
+  }
+  // rhs() without its run-time switches, for fl_hard_live() loops: the same operations in the
+  // same order — the coordinates (15) with T_s, ι, λ (3),(16) (smooth_deadzone), u (21) with
+  // kᵀz in the order Eigen's dot() sums four doubles, τ (17, derived form; fl_torque_given),
+  // the saturation, then (14) with the frozen piece of (2). Why it exists: the same law behind
+  // rhs()'s switches and generic helpers measures 28 µs slower on the paper step (75 against
+  // 52 µs for 1140 right-hand sides; benches/README.md, session 14).
+  GTS_ALWAYS_INLINE void rhs_fl_hard(double t, const State& x, int mode, State& dx) {
+    const PlantParams& p = law_p_;
+    const SoftDegree<double>& sd = fl_.sd;
+    // reference(t) for a step: left limit at the segment's end, no call into Reference.
+    const double r = t >= seg_end_ ? (t <= ref_.time ? ref_.initial : ref_.value)
+                                   : (t < ref_.time ? ref_.initial : ref_.value);
+    const double theta = x[2] - p.N0 * x[0];
+    const double theta_dot = x[3] - p.N0 * x[1];
+    const double dr = theta - p.alpha_r, dl = -(theta + p.alpha_l);
+    const double a = sd.rho_kr * dr, b = sd.rho_kl * dl;
+    const bool a_pos = a > 0.0, b_pos = b > 0.0;
+    const double ea = a_pos ? std::exp(-a) : std::exp(a);
+    const double eb = b_pos ? std::exp(-b) : std::exp(b);
+    const double ia = 1.0 / (1.0 + ea), ib = 1.0 / (1.0 + eb);
+    const double spa = std::log1p(ea) * sd.inv_rho, spb = std::log1p(eb) * sd.inv_rho;
+    const double Ts = (a_pos ? p.k_r * dr + spa : spa) - (b_pos ? p.k_l * dl + spb : spb);
+    const double iota = p.k_r * (a_pos ? ia : ea * ia) + p.k_l * (b_pos ? ib : eb * ib);
+    const double lambda = sd.rho_kr2 * ea * ia * ia - sd.rho_kl2 * eb * ib * ib;
+    const double z2 = (p.N0 * Ts - p.c_l * x[1]) * fl_.inv_Jl;
+    const double z3 = (p.N0 * iota * theta_dot - p.c_l * z2) * fl_.inv_Jl;
+    const Eigen::Matrix<double, 4, 1>& k = c_.k;
+    const double u = -((k[0] * x[0] + k[2] * z2) + (k[1] * x[1] + k[3] * z3)) + c_.k_g * r;
+    const double N0i = p.N0 * iota;
+    double tau = 0.0;
+    if (!(iota > fl_.iota_min_abs)) {
+      failure_ = Status::controller_singular;
+    } else {
+      tau = p.J_m / N0i *
+                (p.J_l * u - p.N0 * lambda * theta_dot * theta_dot + p.N0 * N0i * z2 + p.c_l * z3) +
+            Ts + p.c_m * x[3];
+      if (!std::isfinite(tau)) failure_ = Status::controller_singular;
+    }
+    tau = saturate(tau, spec_.torque_limit);
+    last_tau_ = tau;
+    const double D = dead_piece(x[2] - p_.N0 * x[0], p_, Contact(mode));
+    const double load = p_.N0 * D - p_.c_l * x[1];
+    const double motor = tau - D - p_.c_m * x[3];
+    dx[0] = x[1];
+    dx[1] = load / p_.J_l;
+    dx[2] = x[3];
+    dx[3] = motor / p_.J_m;
+    dx[4] = 0.0;
+    dx[5] = 0.0;
+  }
+
   double next_time_stop(double t) const {
     double next = ref_.next_breakpoint(t);
     if (sampled()) {
@@ -131,6 +191,30 @@ class ClosedLoop {
   double last_tau_ = 0.0;
   double seg_end_ = std::numeric_limits<double>::infinity();
   Status failure_ = Status::ok;
+};
+
+// A fl_hard_live() ClosedLoop as a system of its own for the integrators: rhs() is
+// rhs_fl_hard(), everything else the loop's.
+class ClosedLoopFlHard {
+ public:
+  static constexpr int N = ClosedLoop::N;
+  static constexpr int kNumEvents = ClosedLoop::kNumEvents;
+  using State = ClosedLoop::State;
+  explicit ClosedLoopFlHard(ClosedLoop& loop) : loop_(loop) {}
+  int initial_mode(const State& x) const { return loop_.initial_mode(x); }
+  double event(int i, const State& x) const { return loop_.event(i, x); }
+  int event_side(int i, int mode) const { return loop_.event_side(i, mode); }
+  int mode_after(int i, int mode) const { return loop_.mode_after(i, mode); }
+  GTS_ALWAYS_INLINE void rhs(double t, const State& x, int mode, State& dx) {
+    loop_.rhs_fl_hard(t, x, mode, dx);
+  }
+  double next_time_stop(double t) const { return loop_.next_time_stop(t); }
+  void on_time_stop(double t, const State& x, int mode) { loop_.on_time_stop(t, x, mode); }
+  Status failure() const { return loop_.failure(); }
+  void clear_failure() { loop_.clear_failure(); }
+
+ private:
+  ClosedLoop& loop_;
 };
 
 }  // namespace gts

@@ -145,7 +145,10 @@ struct Dopri5Run {
   Obs& obs;
   const IntegratorOptions& o;
   const double t0, t_final;
-  IntegratorStats st;
+  // Outside the run object (integrate_dopri5 owns it): its std::string is handed to libstdc++,
+  // and a run object whose address escapes that way is memory any libm call might change, so
+  // the compiler would keep every stage vector in memory around each exp/log1p of the law.
+  IntegratorStats& st;
   State x, k1, k2, k3, k4, k5, k6, k7, y1, xt, tmp, err;
   Dopri5Dense<State> dense;
   Rodas4Step<State> ro;  // the stiff stages (stiff_switching)
@@ -163,8 +166,11 @@ struct Dopri5Run {
   bool final_sampled = false;
 
   Dopri5Run(Sys& s, Obs& ob, const IntegratorOptions& opt, double t_start, const State& x0,
-            double t_end)
-      : sys(s), obs(ob), o(opt), t0(t_start), t_final(t_end), x(x0), t(t_start) {
+            double t_end, IntegratorStats& stats)
+      : sys(s), obs(ob), o(opt), t0(t_start), t_final(t_end), st(stats), x(x0), t(t_start) {
+    // (zero, for the compiler's uninitialised-use analysis of the flattened loop)
+    k1.setZero(), k2.setZero(), k3.setZero(), k4.setZero(), k5.setZero(), k6.setZero();
+    k7.setZero(), y1.setZero(), xt.setZero(), tmp.setZero(), err.setZero();
     mode = sys.initial_mode(x);
   }
 
@@ -194,7 +200,7 @@ struct Dopri5Run {
     return std::min(to, t_final);
   }
 
-  IntegratorStats integrate() {
+  void integrate() {
     sys.on_time_stop(t, x, mode);
     obs.sample(t, x, mode);
     ++out_j;
@@ -220,7 +226,6 @@ struct Dopri5Run {
     }
     if (st.status == Status::ok && sys.failure() != Status::ok) st.status = sys.failure();
     st.t_end = t;
-    return std::move(st);
   }
 
   // Hairer's starting step (HNW I, §II.4, "Starting Step Size"): h0 from ‖x‖/‖f‖, one
@@ -289,21 +294,27 @@ struct Dopri5Run {
 
   // Stages 2–7 of the Dormand–Prince tableau (HNW I, §II.5) from (t, x) with
   // k1 = f(t, x) given; y1 is the 5th-order solution and k7 = f(t + h, y1) (FSAL: the
-  // next step's k1).
+  // next step's k1). The stage sums are plain loops, component by component in the order the
+  // Eigen expressions x + h (a_1 k1 + …) had (the same numbers): with them the paper step's
+  // kernel is 10 µs faster (benches/README.md, session 14).
   void trial_step() {
     if (stiff) return trial_step_stiff();
     using namespace dp5;
-    tmp = x + h * a21 * k1;
+    constexpr int n = Sys::N;
+    for (int i = 0; i < n; ++i) tmp[i] = x[i] + h * a21 * k1[i];
     f(t + c2 * h, tmp, k2);
-    tmp = x + h * (a31 * k1 + a32 * k2);
+    for (int i = 0; i < n; ++i) tmp[i] = x[i] + h * (a31 * k1[i] + a32 * k2[i]);
     f(t + c3 * h, tmp, k3);
-    tmp = x + h * (a41 * k1 + a42 * k2 + a43 * k3);
+    for (int i = 0; i < n; ++i) tmp[i] = x[i] + h * (a41 * k1[i] + a42 * k2[i] + a43 * k3[i]);
     f(t + c4 * h, tmp, k4);
-    tmp = x + h * (a51 * k1 + a52 * k2 + a53 * k3 + a54 * k4);
+    for (int i = 0; i < n; ++i)
+      tmp[i] = x[i] + h * (a51 * k1[i] + a52 * k2[i] + a53 * k3[i] + a54 * k4[i]);
     f(t + c5 * h, tmp, k5);
-    tmp = x + h * (a61 * k1 + a62 * k2 + a63 * k3 + a64 * k4 + a65 * k5);
+    for (int i = 0; i < n; ++i)
+      tmp[i] = x[i] + h * (a61 * k1[i] + a62 * k2[i] + a63 * k3[i] + a64 * k4[i] + a65 * k5[i]);
     f(t + h, tmp, k6);
-    y1 = x + h * (a71 * k1 + a73 * k3 + a74 * k4 + a75 * k5 + a76 * k6);
+    for (int i = 0; i < n; ++i)
+      y1[i] = x[i] + h * (a71 * k1[i] + a73 * k3[i] + a74 * k4[i] + a75 * k5[i] + a76 * k6[i]);
     f(t + h, y1, k7);
   }
 
@@ -586,11 +597,17 @@ struct Dopri5Run {
 
 }  // namespace detail_dp5
 
+// Flattened: the run object is a local of this one function, and nothing takes its address out
+// of it, so the compiler keeps its stage vectors as it would local arrays across the law's libm
+// calls (with integrate() a method called on it, *this was memory any call might change: the
+// floor's own loop slows by 40 % that way; benches/README.md, session 14).
 template <class Sys, class Obs>
-IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0, double t_final,
-                                 const IntegratorOptions& o, Obs& obs) {
-  detail_dp5::Dopri5Run<Sys, Obs> run(sys, obs, o, t0, x0, t_final);
-  return run.integrate();
+GTS_FLATTEN IntegratorStats integrate_dopri5(Sys& sys, double t0, const typename Sys::State& x0,
+                                             double t_final, const IntegratorOptions& o, Obs& obs) {
+  IntegratorStats st;
+  detail_dp5::Dopri5Run<Sys, Obs> run(sys, obs, o, t0, x0, t_final, st);
+  run.integrate();
+  return st;
 }
 
 }  // namespace gts

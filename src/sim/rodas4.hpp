@@ -50,8 +50,12 @@ template <class State>
 struct Rodas4Step {
   static constexpr int N = State::RowsAtCompileTime;
   using Matrix = Eigen::Matrix<double, N, N>;
-  Matrix J, E;
-  State ft, u1, u2, u3, u4, u5, u6, ys, fs, xp;
+  // Zero at the start (written before they are read; set so that the flattened integrator,
+  // sim/dopri5.hpp, gives the compiler no uninitialised path to warn about).
+  Matrix J = Matrix::Zero(), E = Matrix::Zero();
+  State ft = State::Zero(), u1 = State::Zero(), u2 = State::Zero(), u3 = State::Zero(),
+        u4 = State::Zero(), u5 = State::Zero(), u6 = State::Zero(), ys = State::Zero(),
+        fs = State::Zero(), xp = State::Zero();
   Eigen::PartialPivLU<Matrix> lu{N};  // fixed size: storage inside the object
   bool jacobian_valid = false;        // J, ft belong to the current step start
 

@@ -8,6 +8,7 @@
 
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
+#include "sim/integrate_closed_loop.hpp"
 #include "sim/rk4.hpp"
 #include "sim/torque_peak.hpp"
 
@@ -210,7 +211,8 @@ SimulationResult simulate(const SimulationProblem& pb) {
     res.traj.y_segments.reserve(1024);
     res.traj.has_observer = pb.controller.has_observer();
     Recorder rec{loop, res.traj};
-    res.stats = integrate_dopri5(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
+    res.stats =
+        integrate_closed_loop(loop, 0.0, initial_loop_state(pb), pb.t_final, pb.integrator, rec);
     if (res.stats.status == Status::ok)
       for (size_t i = 0; i < res.traj.x.size(); ++i)
         if (const auto why = divergence(res.traj.x[i])) {
