@@ -90,8 +90,7 @@ TEST_CASE("ClosedLoop fast path: taken for the FL law on the hard deadzone only"
   CHECK(off([](SimulationProblem& pb) { pb.reference.type = Reference::Type::ramp; }));
 }
 
-TEST_CASE("ClosedLoop fast path: rhs_fl_hard gives rhs()'s numbers bit for bit",
-          "[sim][fast]") {
+TEST_CASE("ClosedLoop fast path: rhs_fl_hard gives rhs()'s numbers bit for bit", "[sim][fast]") {
   // The generic plant (no special values), a law on other parameters (model mismatch), a
   // torque limit that binds, ϱ from soft to stiff; states around the gap in all three modes,
   // times before, at and after the step and the segment's end.
