@@ -43,19 +43,18 @@ bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
   // The 2n gradient runs x ± h_j e_j are independent: on the cores (model/parallel.hpp), run
   // k = 2j (+) or 2j + 1 (−) into its own row of `g`, so the columns below do not depend on
   // the thread count.
-  std::vector<double> full(nn * nn), g(2 * nn * nn), span(nn);
+  // The points x_j ± h_j, each rounded to a representable double once (`point`: + then −).
+  std::vector<double> full(nn * nn), g(2 * nn * nn), point(2 * nn);
   std::vector<char> ok(2 * nn, 0);
   for (int j = 0; j < n; ++j) {
     const double h = rel_step * std::max(1.0, std::abs(x[j]));
     volatile double xp = x[j] + h, xm = x[j] - h;  // representable points
-    span[size_t(j)] = xp - xm;
+    point[2 * size_t(j)] = xp;
+    point[2 * size_t(j) + 1] = xm;
   }
   parallel_for(2 * nn, [&](size_t k) {
-    const size_t j = k / 2;
-    const double h = rel_step * std::max(1.0, std::abs(x[j]));
-    volatile double xs_j = (k % 2 == 0) ? x[j] + h : x[j] - h;
     std::vector<double> xs(x, x + n);
-    xs[j] = xs_j;
+    xs[k / 2] = point[k];
     ok[k] = lagrangian_gradient(nlp, xs.data(), sigma, lambda, g.data() + k * nn);
   });
   for (size_t k = 0; k < 2 * nn; ++k)
@@ -64,7 +63,8 @@ bool lagrangian_hessian_fd(const SmoothNlp& nlp, const double* x, double sigma,
     const double* gp = g.data() + size_t(2 * j) * nn;
     const double* gm = gp + nn;
     for (int i = 0; i < n; ++i)
-      full[size_t(i) * nn + size_t(j)] = (gp[size_t(i)] - gm[size_t(i)]) / span[size_t(j)];
+      full[size_t(i) * nn + size_t(j)] =
+          (gp[size_t(i)] - gm[size_t(i)]) / (point[2 * size_t(j)] - point[2 * size_t(j) + 1]);
   }
   for (int i = 0; i < n; ++i)
     for (int j = 0; j <= i; ++j)
