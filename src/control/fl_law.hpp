@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "model/inline.hpp"
 #include "model/plant.hpp"
@@ -77,6 +78,19 @@ GTS_ALWAYS_INLINE FlCoordinates<T> fl_coordinates(const PlantState<T>& x, const 
 }
 
 namespace detail {
+// kᵀz of (21). For double written out in the order Eigen's dot() sums four doubles (SSE2
+// packets of two: (k0 z0 + k2 z2) + (k1 z1 + k3 z3)), so the numbers are dot()'s: dot() reads
+// z, just stored component by component, as 16-byte packets, a load the CPU cannot forward
+// from the two stores, and that stall in every right-hand side cost the paper step's kernel
+// about 10 µs (benches/README.md, session 14). Other scalars (ceres::Jet) keep dot().
+template <class T>
+GTS_ALWAYS_INLINE T dot4(const Eigen::Matrix<T, 4, 1>& k, const Eigen::Matrix<T, 4, 1>& z) {
+  if constexpr (std::is_same_v<T, double>)
+    return (k[0] * z[0] + k[2] * z[2]) + (k[1] * z[1] + k[3] * z[3]);
+  else
+    return k.dot(z);
+}
+
 // The law (17) for the virtual input u, with the singularity bound iota_min_abs on ι.
 template <class T, class P>
 GTS_ALWAYS_INLINE T fl_torque_given(const FlCoordinates<T>& c, const PlantState<T>& x, const T& u,
@@ -120,7 +134,7 @@ GTS_ALWAYS_INLINE T fl_torque(const PlantState<T>& x, const T& r, const PlantPar
                               const FlConstants<T>& f, const Eigen::Matrix<T, 4, 1>& k,
                               const T& k_g, FlVariant variant, bool* singular) {
   const FlCoordinates<T> c = fl_coordinates(x, p, f);
-  const T u = -k.dot(c.z) + k_g * r;
+  const T u = -detail::dot4(k, c.z) + k_g * r;
   return detail::fl_torque_given(c, x, u, p, variant, f.iota_min_abs, singular);
 }
 

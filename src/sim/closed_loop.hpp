@@ -94,47 +94,25 @@ class ClosedLoop {
            !spec_.has_observer() && p_.T_cl == 0.0 && p_.T_cm == 0.0 &&
            ref_.type == Reference::Type::step;
   }
-  // rhs() without its run-time switches, for fl_hard_live() loops: the same operations in the
-  // same order — the coordinates (15) with T_s, ι, λ (3),(16) (smooth_deadzone), u (21) with
-  // kᵀz in the order Eigen's dot() sums four doubles, τ (17, derived form; fl_torque_given),
-  // the saturation, then (14) with the frozen piece of (2). Why it exists: the same law behind
-  // rhs()'s switches and generic helpers measures 28 µs slower on the paper step (75 against
-  // 52 µs for 1140 right-hand sides; benches/README.md, session 14).
+  // rhs() without its run-time switches, for fl_hard_live() loops: the same law (fl_torque, the
+  // saturation) and (14) with the frozen piece of (2), in the same order. Why it exists: the
+  // same computation behind rhs()'s switches (controller type, deadzone kind, hold, Coulomb
+  // terms, observer, reference type) measures 80 against 55 µs on the paper step's 1140
+  // right-hand sides (benches/README.md, session 14).
   GTS_ALWAYS_INLINE void rhs_fl_hard(double t, const State& x, int mode, State& dx) {
     const PlantParams& p = law_p_;
-    const SoftDegree<double>& sd = fl_.sd;
     // reference(t) for a step: left limit at the segment's end, no call into Reference.
     const double r = t >= seg_end_ ? (t <= ref_.time ? ref_.initial : ref_.value)
                                    : (t < ref_.time ? ref_.initial : ref_.value);
-    const double theta = x[2] - p.N0 * x[0];
-    const double theta_dot = x[3] - p.N0 * x[1];
-    const double dr = theta - p.alpha_r, dl = -(theta + p.alpha_l);
-    const double a = sd.rho_kr * dr, b = sd.rho_kl * dl;
-    const bool a_pos = a > 0.0, b_pos = b > 0.0;
-    const double ea = a_pos ? std::exp(-a) : std::exp(a);
-    const double eb = b_pos ? std::exp(-b) : std::exp(b);
-    const double ia = 1.0 / (1.0 + ea), ib = 1.0 / (1.0 + eb);
-    const double spa = std::log1p(ea) * sd.inv_rho, spb = std::log1p(eb) * sd.inv_rho;
-    const double Ts = (a_pos ? p.k_r * dr + spa : spa) - (b_pos ? p.k_l * dl + spb : spb);
-    const double iota = p.k_r * (a_pos ? ia : ea * ia) + p.k_l * (b_pos ? ib : eb * ib);
-    const double lambda = sd.rho_kr2 * ea * ia * ia - sd.rho_kl2 * eb * ib * ib;
-    const double z2 = (p.N0 * Ts - p.c_l * x[1]) * fl_.inv_Jl;
-    const double z3 = (p.N0 * iota * theta_dot - p.c_l * z2) * fl_.inv_Jl;
-    const Eigen::Matrix<double, 4, 1>& k = c_.k;
-    const double u = -((k[0] * x[0] + k[2] * z2) + (k[1] * x[1] + k[3] * z3)) + c_.k_g * r;
-    const double N0i = p.N0 * iota;
-    double tau = 0.0;
-    if (!(iota > fl_.iota_min_abs)) {
-      failure_ = Status::controller_singular;
-    } else {
-      tau = p.J_m / N0i *
-                (p.J_l * u - p.N0 * lambda * theta_dot * theta_dot + p.N0 * N0i * z2 + p.c_l * z3) +
-            Ts + p.c_m * x[3];
-      if (!std::isfinite(tau)) failure_ = Status::controller_singular;
-    }
+    const PlantState<double> xp = x.template head<4>();
+    bool sing = false;
+    double tau = fl_torque(xp, r, p, fl_, c_.k, c_.k_g, FlVariant::derived, &sing);
+    if (sing) failure_ = Status::controller_singular;
     tau = saturate(tau, spec_.torque_limit);
     last_tau_ = tau;
-    const double D = dead_piece(x[2] - p_.N0 * x[0], p_, Contact(mode));
+    // (14) without its Coulomb terms (zero here), written into dx: plant_rhs_given_torque's
+    // 4-vector, returned and copied in as packets, puts the kernel back at 74 µs.
+    const double D = dead_piece(theta(x), p_, Contact(mode));
     const double load = p_.N0 * D - p_.c_l * x[1];
     const double motor = tau - D - p_.c_m * x[3];
     dx[0] = x[1];
