@@ -58,6 +58,12 @@ ExperimentLog acceptance_log() {
 IdentifyOptions backlash_options_from_factor2(const PlantParams& truth) {
   return free_options(truth, kBacklashParams, gts::test::kFactor2);
 }
+// The same, model hard_events.
+IdentifyOptions hard_events_options(const PlantParams& truth) {
+  IdentifyOptions o = backlash_options_from_factor2(truth);
+  o.model = IdentifyModel::hard_events;
+  return o;
+}
 }  // namespace
 
 TEST_CASE("identify: hard_events segment on the stiff gear keeps order 4", "[identify]") {
@@ -205,8 +211,7 @@ TEST_CASE("identify: hard_events with input_hold auto: the warm zoh fit equals a
           "[identify]") {
   const PlantParams truth;
   const ExperimentLog log = acceptance_log();
-  IdentifyOptions o = backlash_options_from_factor2(truth);
-  o.model = IdentifyModel::hard_events;
+  IdentifyOptions o = hard_events_options(truth);
   o.hold_auto = true;
   const IdentifyResult a = identify({log}, o);
   REQUIRE(a.status == Status::ok);
@@ -258,8 +263,7 @@ TEST_CASE("identify: the settle rule of hard_events stops on the parameters, not
           "[identify]") {
   const PlantParams truth;
   const ExperimentLog log = acceptance_log();
-  IdentifyOptions o = backlash_options_from_factor2(truth);
-  o.model = IdentifyModel::hard_events;
+  IdentifyOptions o = hard_events_options(truth);
   o.settle_tolerance = 0.0;  // off: Ceres's own tolerances end the final stage
   const IdentifyResult off = identify({log}, o);
   o.settle_tolerance = 1e-6;  // the default

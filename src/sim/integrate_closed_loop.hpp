@@ -2,7 +2,7 @@
 // integrate_dopri5 on a ClosedLoop, through its fast right-hand side where it has one
 // (ClosedLoop::fl_hard_live: FL law, hard deadzone, live law, step reference), else through
 // rhs(). The two give the same numbers bit for bit; the fast one is the paper step's kernel at
-// about 1.05× the hand-written floor instead of 1.5× (benches/README.md, session 14).
+// 1.06–1.11× the hand-written floor instead of 1.5× (benches/README.md, session 14).
 #include "sim/closed_loop.hpp"
 #include "sim/dopri5.hpp"
 
