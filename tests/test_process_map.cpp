@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <mutex>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -98,6 +99,54 @@ TEST_CASE("process_map: a failing or dying child's tasks run here; the lowest in
     return std::to_string(i);
   };
   CHECK_THROWS_WITH(process_map(8, failing, 2), "task 3");
+}
+
+TEST_CASE("process_map: the last task claims the cores of the processes out of tasks",
+          "[parallel][process]") {
+  AllowProcesses allow;
+  CHECK_FALSE(in_process_map_tasks());
+  CHECK(claim_idle_process_cores(1) == 0);  // outside a map's tasks: none
+  // In a child or on this process: there the task waits until the other process has run out
+  // of tasks and its core can be claimed (at most 10 s), gives it back, then runs a
+  // parallel_for of 2 sleeping tasks, which gets the idle core: 2 threads. The other
+  // process's task takes 20 ms (so that each process takes one of the two).
+  for (const bool in_child : {true, false}) {
+    const auto out = process_map(
+        2,
+        [&](size_t) -> std::string {
+          if (in_process_task() != in_child) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            return "quick";
+          }
+          const bool inside = in_process_map_tasks();
+          const auto t0 = std::chrono::steady_clock::now();
+          int got = 0;
+          while ((got = claim_idle_process_cores(2)) == 0 &&
+                 std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10))
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          release_idle_process_cores(got);
+          std::mutex mu;
+          std::set<std::thread::id> threads;
+          parallel_for(
+              2,
+              [&](size_t) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                std::lock_guard<std::mutex> lock(mu);
+                threads.insert(std::this_thread::get_id());
+              },
+              2);
+          const int after = claim_idle_process_cores(2);  // given back by the parallel_for
+          release_idle_process_cores(after);
+          return std::to_string(inside) + " claimed " + std::to_string(got) + ", threads " +
+                 std::to_string(threads.size()) + ", back " + std::to_string(after);
+        },
+        2);
+    REQUIRE(out);
+    INFO((in_child ? "in the child: " : "on this process: ") << (*out)[0] << " | " << (*out)[1]);
+    const std::multiset<std::string> got(out->begin(), out->end());
+    CHECK(got == std::multiset<std::string>{"quick", "1 claimed 1, threads 2, back 1"});
+  }
+  CHECK_FALSE(in_process_map_tasks());
 }
 
 namespace {

@@ -1,11 +1,14 @@
 #include "model/parallel.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -177,7 +180,13 @@ class WorkerPool {
  public:
   static WorkerPool& instance() {
     static WorkerPool pool;
-    return pool;
+    static const pid_t owner = getpid();
+    if (getpid() == owner) return pool;
+    // A child of process_map (model/process_map.hpp): the copy above holds thread objects of
+    // the parent's threads, which do not exist here, so the child starts a pool of its own
+    // (never destroyed: the children end with _exit).
+    static WorkerPool* own = new WorkerPool;
+    return *own;
   }
   ~WorkerPool() {
     {
@@ -240,21 +249,40 @@ class WorkerPool {
   bool stop_ = false;
 };
 
+// Cores claimed from the process_map whose tasks this thread runs, given back at the end.
+class ClaimedCores {
+ public:
+  explicit ClaimedCores(int wanted) : n_(claim_idle_process_cores(wanted)) {}
+  ~ClaimedCores() { release_idle_process_cores(n_); }
+  ClaimedCores(const ClaimedCores&) = delete;
+  ClaimedCores& operator=(const ClaimedCores&) = delete;
+  int count() const { return n_; }
+
+ private:
+  int n_;
+};
+
 }  // namespace
 
 void parallel_for(std::size_t n, const std::function<void(std::size_t)>& f, int workers) {
   if (n == 0) return;
   const int w = workers > 0 ? workers : default_workers();
-  const std::size_t threads = std::min<std::size_t>(std::size_t(w), n);
-  if (threads > 1 && t_in_region && t_region && !t_in_inner && !in_process_task()) {
+  std::size_t threads = std::min<std::size_t>(std::size_t(w), n);
+  if (threads > 1 && t_in_region && t_region && !t_in_inner) {
     // Inside a task of a region on several threads: its idle threads may help.
     run_helped(*t_region, n, f);
     return;
   }
-  if (threads <= 1 || t_in_region || in_process_task()) {
+  // In a task of process_map (model/process_map.hpp) this process has one core of the map's,
+  // and those of the map's processes that have run out of tasks, if any are left unclaimed.
+  std::optional<ClaimedCores> claimed;
+  if (threads > 1 && !t_in_region && in_process_map_tasks()) {
+    claimed.emplace(int(threads) - 1);
+    threads = 1 + std::size_t(claimed->count());
+  }
+  if (threads <= 1 || t_in_region) {
     // On this thread alone: a parallel_for inside f may still use the cores (one start's
-    // scenarios), unless this thread is a worker of an outer one. In a child of process_map the
-    // pool is the parent's copy, without its threads.
+    // scenarios), unless this thread is a worker of an outer one.
     for (std::size_t i = 0; i < n; ++i) f(i);
     return;
   }

@@ -16,6 +16,10 @@
 // both starts run, nothing oversubscribes the cores, and the slowest start's finite-difference
 // Hessian gets the core the finished starts left). One level deep: a parallel_for inside such
 // an inner task is serial.
+//
+// In a task of process_map (model/process_map.hpp, the tune's Ipopt multistarts in processes of
+// their own) a parallel_for runs on this process's thread and on the cores of the map's
+// processes that have run out of tasks, if it can claim any, with a pool of this process's own.
 #include <cstddef>
 #include <functional>
 

@@ -41,26 +41,55 @@ void unregister_child(pid_t pid) {
   }
 }
 
-// The index counter the processes share: an anonymous shared mapping.
-class SharedCounter {
+// What the processes of one process_map share, in an anonymous shared mapping: the index
+// counter, and the number of its processes that have run out of tasks (their cores idle,
+// which the tasks still running may claim for their parallel_for calls).
+struct Shared {
+  std::atomic<std::uint64_t> next{0};
+  std::atomic<int> idle{0};
+};
+static_assert(std::atomic<std::uint64_t>::is_always_lock_free &&
+                  std::atomic<int>::is_always_lock_free,
+              "lock-free atomics work across processes");
+
+class SharedState {
  public:
-  SharedCounter() {
+  SharedState() {
     void* p =
-        mmap(nullptr, sizeof(Counter), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-    if (p != MAP_FAILED) counter_ = new (p) Counter(0);
+        mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (p != MAP_FAILED) shared_ = new (p) Shared();
   }
-  ~SharedCounter() {
-    if (counter_) munmap(counter_, sizeof(Counter));
+  ~SharedState() {
+    if (shared_) munmap(shared_, sizeof(Shared));
   }
-  SharedCounter(const SharedCounter&) = delete;
-  SharedCounter& operator=(const SharedCounter&) = delete;
-  bool ok() const { return counter_ != nullptr; }
-  std::uint64_t next() { return counter_->fetch_add(1); }
+  SharedState(const SharedState&) = delete;
+  SharedState& operator=(const SharedState&) = delete;
+  bool ok() const { return shared_ != nullptr; }
+  std::uint64_t next() { return shared_->next.fetch_add(1); }
+  Shared* get() { return shared_; }
 
  private:
-  using Counter = std::atomic<std::uint64_t>;
-  static_assert(Counter::is_always_lock_free, "a lock-free counter works across processes");
-  Counter* counter_ = nullptr;
+  Shared* shared_ = nullptr;
+};
+
+// The process_map whose tasks this thread runs (the parent's calling thread, or a child's one
+// thread), null elsewhere: where idle cores may be claimed.
+thread_local Shared* t_tasks = nullptr;
+
+// Marks the thread as running tasks of `s` for its lifetime; at the end this process's core is
+// idle.
+class TaskScope {
+ public:
+  explicit TaskScope(Shared* s) : s_(s) { t_tasks = s; }
+  ~TaskScope() {
+    t_tasks = nullptr;
+    s_->idle.fetch_add(1);
+  }
+  TaskScope(const TaskScope&) = delete;
+  TaskScope& operator=(const TaskScope&) = delete;
+
+ private:
+  Shared* s_;
 };
 
 bool write_all(int fd, const void* data, std::size_t len) {
@@ -95,19 +124,22 @@ struct RecordHead {
 };
 
 [[noreturn]] void child_main(std::size_t n, const std::function<std::string(std::size_t)>& task,
-                             SharedCounter& counter, int fd) {
+                             SharedState& shared, int fd) {
   g_in_child = true;
   for (auto& c : g_children) c.store(0);  // the parent's, not this process's
   prctl(PR_SET_PDEATHSIG, SIGKILL);       // no orphan if the parent dies
-  for (std::uint64_t i = counter.next(); i < n; i = counter.next()) {
-    std::string out;
-    try {
-      out = task(std::size_t(i));
-    } catch (...) {
-      continue;  // run again by the parent, where the exception is thrown again
+  {
+    TaskScope scope(shared.get());
+    for (std::uint64_t i = shared.next(); i < n; i = shared.next()) {
+      std::string out;
+      try {
+        out = task(std::size_t(i));
+      } catch (...) {
+        continue;  // run again by the parent, where the exception is thrown again
+      }
+      const RecordHead h{i, out.size()};
+      if (!write_all(fd, &h, sizeof h) || !write_all(fd, out.data(), out.size())) break;
     }
-    const RecordHead h{i, out.size()};
-    if (!write_all(fd, &h, sizeof h) || !write_all(fd, out.data(), out.size())) break;
   }
   close(fd);
   _exit(0);
@@ -124,6 +156,23 @@ void allow_process_tasks(bool allowed) { g_allowed.store(allowed); }
 bool process_tasks_allowed() { return g_allowed.load(); }
 bool in_process_task() { return g_in_child; }
 
+int claim_idle_process_cores(int wanted) {
+  Shared* s = t_tasks;
+  if (!s || wanted <= 0) return 0;
+  int idle = s->idle.load();
+  while (idle > 0) {
+    const int take = std::min(idle, wanted);
+    if (s->idle.compare_exchange_weak(idle, idle - take)) return take;
+  }
+  return 0;
+}
+
+void release_idle_process_cores(int n) {
+  if (t_tasks && n > 0) t_tasks->idle.fetch_add(n);
+}
+
+bool in_process_map_tasks() { return t_tasks != nullptr; }
+
 void signal_process_tasks(int sig) noexcept {
   for (auto& c : g_children) {
     const pid_t pid = c.load();
@@ -135,8 +184,8 @@ std::optional<std::vector<std::string>> process_map(
     std::size_t n, const std::function<std::string(std::size_t)>& task, int processes) {
   if (!g_allowed.load() || g_in_child || processes < 2 || n < 2 || in_parallel_region())
     return std::nullopt;
-  SharedCounter counter;
-  if (!counter.ok()) return std::nullopt;
+  SharedState shared;
+  if (!shared.ok()) return std::nullopt;
   const std::size_t nchild = std::min({std::size_t(processes), n, kMaxChildren + 1}) - 1;
   std::vector<Child> children;
   for (std::size_t c = 0; c < nchild; ++c) {
@@ -151,7 +200,7 @@ std::optional<std::vector<std::string>> process_map(
     if (pid == 0) {
       close(fds[0]);
       for (const Child& ch : children) close(ch.fd);
-      child_main(n, task, counter, fds[1]);
+      child_main(n, task, shared, fds[1]);
     }
     close(fds[1]);
     register_child(pid);
@@ -161,12 +210,15 @@ std::optional<std::vector<std::string>> process_map(
   std::vector<std::string> out(n);
   std::vector<char> have(n, 0);
   std::vector<std::exception_ptr> error(n);
-  for (std::uint64_t i = counter.next(); i < n; i = counter.next()) {
-    try {
-      out[i] = task(std::size_t(i));
-      have[i] = 1;
-    } catch (...) {
-      error[i] = std::current_exception();
+  {
+    TaskScope scope(shared.get());
+    for (std::uint64_t i = shared.next(); i < n; i = shared.next()) {
+      try {
+        out[i] = task(std::size_t(i));
+        have[i] = 1;
+      } catch (...) {
+        error[i] = std::current_exception();
+      }
     }
   }
   for (const Child& ch : children) {

@@ -28,6 +28,17 @@ bool process_tasks_allowed();
 // output would interleave with the parent's).
 bool in_process_task();
 
+// Idle cores of the process_map whose tasks this thread runs (on the parent or in a child):
+// one per process that has run out of tasks. A task still running may claim them for its
+// parallel_for calls (model/parallel.hpp does), so the last, longest task of a map gets the
+// cores the others left; it returns them when its loop ends.
+// - in_process_map_tasks: this thread runs tasks of a process_map.
+// - claim_idle_process_cores: takes up to `wanted` of them (0 outside such tasks).
+// - release_idle_process_cores: gives `n` claimed cores back.
+bool in_process_map_tasks();
+int claim_idle_process_cores(int wanted);
+void release_idle_process_cores(int n);
+
 // Sends `sig` to the children of the process_map calls under way (async-signal-safe: a signal
 // handler forwards SIGINT/SIGTERM with it, so `kill -INT` of the parent stops its children's
 // tasks as it stops its own; Ctrl-C reaches the whole process group anyway).
