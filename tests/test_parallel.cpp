@@ -25,6 +25,7 @@
 #include "support/identify_cases.hpp"
 #include "support/tune_support.hpp"
 #include "tune/evaluate.hpp"
+#include "tune/smooth_nlp.hpp"
 #include "tune/tune_outcome.hpp"
 #include "tune/tuner.hpp"
 
@@ -211,6 +212,36 @@ TEST_CASE("evaluate_design: the scenarios on 1 and 4 threads, bit-identical", "[
     serial = on_workers(1, [&] { return evaluate_design(p, d); });
     par = on_workers(4, [&] { return evaluate_design(p, d); });
     check_same(p, serial, par);
+  }
+}
+
+TEST_CASE("smooth program: values, gradient and Jacobian on 1 and 2 threads, bit-identical",
+          "[parallel][tune]") {
+  // tune_paper_margins (one scenario: its simulation beside the gap grid's rest points and
+  // contact decay rates) and tune_robust (several scenarios), at two designs.
+  for (const char* name : {"embedded:tune_paper_margins", "embedded:tune_robust"}) {
+    INFO(name);
+    const TuneProblem p = load_tune_problem(name).problem;
+    const SmoothNlp nlp(p, objective_references(p));
+    const size_t n = size_t(nlp.n()), m = size_t(nlp.m());
+    for (double u : {0.5, 0.3}) {
+      std::vector<double> x;
+      REQUIRE(nlp.start_point(std::vector<double>(size_t(nlp.n_design()), u), x));
+      auto values = [&] {
+        std::vector<double> g(m + 1);
+        REQUIRE(nlp.eval(x.data(), g[m], g.data()));
+        return g;
+      };
+      auto derivatives = [&] {
+        std::vector<double> out(1 + n + m + m * n);
+        REQUIRE(nlp.eval_derivatives(x.data(), out[0], out.data() + 1, out.data() + 1 + n,
+                                     out.data() + 1 + n + m));
+        return out;
+      };
+      check_same(on_workers(1, values), on_workers(2, values));
+      const std::vector<double> d1 = on_workers(1, derivatives), d2 = on_workers(2, derivatives);
+      check_same(d1, d2);
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 #include "analysis/contact_stability.hpp"
 #include "analysis/rest_analysis.hpp"
 #include "model/errors.hpp"
+#include "model/parallel.hpp"
 #include "tune/evaluate.hpp"
 #include "tune/sensitivity.hpp"
 
@@ -132,25 +133,48 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
   const double ts = settling_limit(p);
   const double rho_max = std::pow(10.0, p.design.log10_rho().hi);
   if (term_values) term_values->assign(p.objective.size(), 0.0);
-  SampledRun<T> run;
-  std::vector<RestPoint<T>> rest(static_cast<size_t>(nth));
-  for (const Scenario& sc : p.scenarios) {
-    simulate_sampled<T>(sc.plant, p.plant, spec, c, sc.x0, r, p.t_final, p.solver.smooth.rk4_dt,
-                        sample_every_, run);
-    if (run.singular || !run.finite || run.t.size() != sample_t_.size()) return false;
-    bool need_rest = false;
-    for (const auto& t : p.objective) need_rest |= t.metric == TuneMetric::steady_state_error_worst;
-    for (const auto& cn : p.constraints)
-      need_rest |= cn.metric == TuneMetric::steady_state_error_worst ||
-                   cn.metric == TuneMetric::rest_decay_rate ||
-                   cn.metric == TuneMetric::contact_decay_rate;
-    if (need_rest) {
-      for (int j = 0; j < nth; ++j) {
-        rest[size_t(j)] = rest_point<T>(gap_point(sc.plant, j, nth), r, sc.plant, p.plant, spec, c,
-                                        rest_theta_step(sc.plant, p.plant, rho_max));
-        if (rest[size_t(j)].singular) return false;
-      }
+  bool need_rest = false, need_contact = false;
+  for (const auto& t : p.objective) need_rest |= t.metric == TuneMetric::steady_state_error_worst;
+  for (const auto& cn : p.constraints) {
+    need_contact |= cn.metric == TuneMetric::contact_decay_rate;
+    need_rest |= cn.metric == TuneMetric::steady_state_error_worst ||
+                 cn.metric == TuneMetric::rest_decay_rate || need_contact;
+  }
+  // The costly parts are independent, so they run side by side (model/parallel.hpp): each
+  // scenario's simulation first, then each point of each scenario's gap grid — its rest point
+  // and, for contact_decay_rate, its contact decay rate (which with Jets searches the critical
+  // contact stiffness: as long as a simulation). Each task writes its own slot; the rows below
+  // are assembled in order, so the result does not depend on the thread count.
+  const size_t nsc = p.scenarios.size(), ngrid = need_rest ? size_t(nth) : 0;
+  std::vector<SampledRun<T>> runs(nsc);
+  std::vector<RestPoint<T>> rests(nsc * ngrid);
+  std::vector<T> contact_rates(need_contact ? nsc * ngrid : 0);
+  parallel_for(nsc * (1 + ngrid), [&](size_t i) {
+    if (i < nsc) {
+      const Scenario& sc = p.scenarios[i];
+      simulate_sampled<T>(sc.plant, p.plant, spec, c, sc.x0, r, p.t_final, p.solver.smooth.rk4_dt,
+                          sample_every_, runs[i]);
+      return;
     }
+    const size_t k = i - nsc;
+    const Scenario& sc = p.scenarios[k / ngrid];
+    const int j = int(k % ngrid);
+    RestPoint<T>& rp = rests[k];
+    rp = rest_point<T>(gap_point(sc.plant, j, nth), r, sc.plant, p.plant, spec, c,
+                       rest_theta_step(sc.plant, p.plant, rho_max));
+    if (need_contact && !rp.singular) {
+      const double kmax = std::max(sc.plant.k_l, sc.plant.k_r);
+      contact_rates[k] = contact_decay_rate_t(contact_polynomial(rp, sc.plant), p.contact_lo * kmax,
+                                              p.contact_hi * kmax);
+    }
+  });
+  for (size_t si = 0; si < nsc; ++si) {
+    const Scenario& sc = p.scenarios[si];
+    const SampledRun<T>& run = runs[si];
+    if (run.singular || !run.finite || run.t.size() != sample_t_.size()) return false;
+    const RestPoint<T>* rest = rests.data() + si * ngrid;
+    for (size_t j = 0; j < ngrid; ++j)
+      if (rest[j].singular) return false;
     const size_t ns = run.t.size();
     const double delta = r - sc.x0[0];
     const bool step_metrics = std::abs(delta) > p.settling_band;
@@ -246,15 +270,10 @@ bool SmoothNlp::assemble(const T* x, T& f, std::vector<T>& g,
             g.push_back(-(L * L - rp.d * L + rp.q) / (1.0 + L * L));
           }
           break;
-        case TuneMetric::contact_decay_rate: {
-          const double kmax = std::max(sc.plant.k_l, sc.plant.k_r);
-          for (int j = 0; j < nth; ++j) {
-            const T rate = contact_decay_rate_t(contact_polynomial(rest[size_t(j)], sc.plant),
-                                                p.contact_lo * kmax, p.contact_hi * kmax);
-            g.push_back((L - rate) / contact_rate_scale(L));
-          }
+        case TuneMetric::contact_decay_rate:
+          for (int j = 0; j < nth; ++j)
+            g.push_back((L - contact_rates[si * ngrid + size_t(j)]) / contact_rate_scale(L));
           break;
-        }
         default:
           rows(cn.metric, L, T(1.0), nullptr);
       }
